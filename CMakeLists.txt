@@ -1,0 +1,86 @@
+cmake_minimum_required(VERSION 3.22)
+
+project(autodrive
+  VERSION 0.1.0
+  DESCRIPTION "Planning, control and simulation of a self-driving, self-parking electric van"
+  LANGUAGES CXX)
+
+# ---------------------------------------------------------------------------
+# Options (all prefixed AUTODRIVE_)
+option(AUTODRIVE_BUILD_TESTS "Build the unit and scenario tests" ON)
+option(AUTODRIVE_BUILD_APPS "Build the autodrive command line" ON)
+option(AUTODRIVE_BUILD_SHARED "Build shared libraries" ON)
+option(AUTODRIVE_WERROR "Treat compiler warnings as errors" OFF)
+set(AUTODRIVE_SANITIZE "" CACHE STRING
+  "Semicolon-separated sanitizers for all targets, e.g. address;undefined")
+
+set(BUILD_SHARED_LIBS ${AUTODRIVE_BUILD_SHARED})
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE RelWithDebInfo CACHE STRING "Build type" FORCE)
+endif()
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+include(GNUInstallDirs)
+include(CMakePackageConfigHelpers)
+list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
+include(AutodriveModule)
+
+# ---------------------------------------------------------------------------
+# Dependencies (each belongs to the one module that needs it)
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(yaml-cpp REQUIRED)
+
+# ---------------------------------------------------------------------------
+# Modules: dependencies point inward (see README "Architecture")
+autodrive_add_module(core
+  SOURCES src/core/error.cpp src/core/path.cpp
+  PUBLIC_DEPS Eigen3::Eigen)
+
+autodrive_add_module(vehicle
+  SOURCES
+    src/vehicle/params.cpp
+    src/vehicle/params_yaml.cpp
+    src/vehicle/longitudinal.cpp
+    src/vehicle/kinematic_bicycle.cpp
+    src/vehicle/dynamic_bicycle.cpp
+    src/vehicle/four_wheel.cpp
+    src/vehicle/powertrain.cpp
+    src/vehicle/plant.cpp
+  PUBLIC_DEPS autodrive::core
+  PRIVATE_DEPS yaml-cpp)
+
+# Umbrella target: links every module.
+add_library(autodrive_all INTERFACE)
+set_target_properties(autodrive_all PROPERTIES EXPORT_NAME autodrive)
+get_property(_autodrive_modules GLOBAL PROPERTY AUTODRIVE_MODULES)
+target_link_libraries(autodrive_all INTERFACE ${_autodrive_modules})
+add_library(autodrive::autodrive ALIAS autodrive_all)
+
+# ---------------------------------------------------------------------------
+if(AUTODRIVE_BUILD_APPS)
+  add_subdirectory(apps)
+endif()
+
+if(AUTODRIVE_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(test)
+endif()
+
+# ---------------------------------------------------------------------------
+# Install and package config: find_package(autodrive) in other projects.
+install(DIRECTORY include/autodrive DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(TARGETS autodrive_all EXPORT autodriveTargets)
+install(DIRECTORY config/ DESTINATION ${CMAKE_INSTALL_DATADIR}/autodrive/config)
+install(EXPORT autodriveTargets
+  NAMESPACE autodrive::
+  DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/autodrive)
+configure_package_config_file(cmake/autodriveConfig.cmake.in
+  ${CMAKE_CURRENT_BINARY_DIR}/autodriveConfig.cmake
+  INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/autodrive)
+write_basic_package_version_file(
+  ${CMAKE_CURRENT_BINARY_DIR}/autodriveConfigVersion.cmake
+  COMPATIBILITY SameMinorVersion)
+install(FILES
+  ${CMAKE_CURRENT_BINARY_DIR}/autodriveConfig.cmake
+  ${CMAKE_CURRENT_BINARY_DIR}/autodriveConfigVersion.cmake
+  DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/autodrive)

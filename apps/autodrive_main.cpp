@@ -1,0 +1,50 @@
+// The autodrive command line. Exit codes: 0 success, 1 a check failed,
+// 2 bad input or usage (with a message on stderr).
+
+#include <cstdio>
+#include <string>
+
+#include <CLI/CLI.hpp>
+
+#include "autodrive/core/error.hpp"
+#include "autodrive/vehicle/params.hpp"
+#include "demo.hpp"
+
+int main(int argc, char** argv) {
+  CLI::App app{"autodrive: plan, control and simulate a self-driving electric van"};
+  app.require_subcommand(1);
+
+  autodrive::apps::DemoOptions demo;
+  CLI::App* demo_cmd = app.add_subcommand("demo", "Drive the vehicle models through a scripted test drive");
+  demo_cmd->add_option("--vehicle", demo.vehicle_file, "Vehicle file")->required()->check(CLI::ExistingFile);
+  demo_cmd->add_option("--out", demo.out_dir, "Output folder for trace.csv and summary.json")->required();
+  demo_cmd->add_option("--model", demo.model, "Body model")
+      ->check(CLI::IsMember({"four_wheel", "dynamic_bicycle", "kinematic"}));
+  demo_cmd->add_option("--dt", demo.dt_s, "Integration step [s]")->check(CLI::Range(1e-4, 0.05));
+
+  std::string vehicle_file;
+  CLI::App* check_cmd = app.add_subcommand("check-vehicle", "Validate a vehicle file and print derived figures");
+  check_cmd->add_option("file", vehicle_file, "Vehicle file")->required();
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    const int code = app.exit(e);
+    return code == 0 ? 0 : 2;
+  }
+
+  try {
+    if (*demo_cmd) return autodrive::apps::run_demo(demo);
+    if (*check_cmd) {
+      const auto p = autodrive::vehicle::load_vehicle_params(vehicle_file);
+      std::printf("%s: ok\n", vehicle_file.c_str());
+      std::printf("  mass %.0f kg, wheelbase %.3f m, min turning radius %.2f m (rear axle)\n", p.inertia.mass_kg,
+                  p.geometry.wheelbase_m, p.min_turning_radius_m());
+      return 0;
+    }
+  } catch (const autodrive::Error& e) {
+    std::fprintf(stderr, "autodrive: error: %s\n", e.what());
+    return 2;
+  }
+  return 2;
+}

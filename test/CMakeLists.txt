@@ -1,0 +1,49 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# autodrive_add_test(<module> <name>): test/<module>/<name>.cpp -> one gtest
+# executable, each TEST registered with ctest under "<module>.".
+function(autodrive_add_test module name)
+  set(target test_${module}_${name})
+  add_executable(${target} ${module}/${name}.cpp)
+  target_link_libraries(${target} PRIVATE autodrive::autodrive GTest::gtest GTest::gtest_main
+                        $<BUILD_INTERFACE:autodrive_build_flags>)
+  target_compile_definitions(${target} PRIVATE AUTODRIVE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  gtest_discover_tests(${target} TEST_PREFIX "${module}." DISCOVERY_TIMEOUT 60
+                       PROPERTIES LABELS "unit;${module}")
+endfunction()
+
+autodrive_add_test(core angles_test)
+autodrive_add_test(core pose_test)
+autodrive_add_test(core path_test)
+autodrive_add_test(core error_test)
+autodrive_add_test(vehicle params_test)
+autodrive_add_test(vehicle kinematic_bicycle_test)
+autodrive_add_test(vehicle longitudinal_test)
+autodrive_add_test(vehicle dynamic_bicycle_test)
+autodrive_add_test(vehicle four_wheel_test)
+autodrive_add_test(vehicle powertrain_test)
+autodrive_add_test(vehicle plant_test)
+
+# The consumer project: installs this build into a scratch prefix and builds
+# test/consumer against it with find_package(autodrive), then runs it.
+add_test(NAME consumer.find_package
+  COMMAND ${CMAKE_COMMAND}
+    -DAUTODRIVE_BUILD_DIR=${PROJECT_BINARY_DIR}
+    -DCONSUMER_SOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/consumer
+    -DWORK_DIR=${PROJECT_BINARY_DIR}/consumer_test
+    -DEVAN_YAML=${PROJECT_SOURCE_DIR}/config/evan.yaml
+    -DCMAKE_GENERATOR=${CMAKE_GENERATOR}
+    "-DSANITIZE=${AUTODRIVE_SANITIZE}"
+    -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run_consumer_test.cmake)
+set_tests_properties(consumer.find_package PROPERTIES LABELS "consumer" TIMEOUT 600)
+
+if(AUTODRIVE_BUILD_APPS)
+  add_test(NAME cli.demo COMMAND autodrive_cli demo --vehicle ${PROJECT_SOURCE_DIR}/config/evan.yaml
+           --out ${PROJECT_BINARY_DIR}/cli_demo_test)
+  add_test(NAME cli.bad_vehicle_file COMMAND autodrive_cli check-vehicle ${CMAKE_CURRENT_SOURCE_DIR}/data/bad_vehicle_unit.yaml)
+  set_tests_properties(cli.bad_vehicle_file PROPERTIES
+    PASS_REGULAR_EXPRESSION "bad_vehicle_unit.yaml: inertia.mass_kg \\(line [0-9]+\\): expected unit 'kg', got 'lb'")
+  add_test(NAME cli.check_vehicle COMMAND autodrive_cli check-vehicle ${PROJECT_SOURCE_DIR}/config/evan.yaml)
+  set_tests_properties(cli.check_vehicle PROPERTIES PASS_REGULAR_EXPRESSION "min turning radius 3.61 m")
+endif()

@@ -1,0 +1,28 @@
+// Links libautodrive from an installed package, loads the e-van and drives
+// the kinematic model for a second. Exit code 0 when the numbers make sense.
+
+#include <cmath>
+#include <cstdio>
+
+#include <autodrive/core/types.hpp>
+#include <autodrive/vehicle/kinematic_bicycle.hpp>
+#include <autodrive/vehicle/params.hpp>
+#include <autodrive/vehicle/plant.hpp>
+
+int main(int argc, char** argv) {
+  if (argc != 2) {
+    std::fprintf(stderr, "usage: consumer evan.yaml\n");
+    return 2;
+  }
+  try {
+    const auto params = autodrive::vehicle::load_vehicle_params(argv[1]);
+    autodrive::vehicle::VehiclePlant plant(params, autodrive::vehicle::BodyModel::kFourWheel, {});
+    for (int i = 0; i < 500; ++i) plant.step(autodrive::Command{0.0, 50.0, 0.0, autodrive::Gear::kDrive}, 0.002);
+    const double v = plant.snapshot().state.vx_mps;
+    std::printf("consumer: mass %.0f kg, speed after 1 s at 50%% pedal %.2f m/s\n", params.inertia.mass_kg, v);
+    return (v > 0.5 && v < 5.0) ? 0 : 1;
+  } catch (const autodrive::Error& e) {
+    std::fprintf(stderr, "consumer: %s\n", e.what());
+    return 1;
+  }
+}
