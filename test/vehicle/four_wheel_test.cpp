@@ -1,1 +1,132 @@
+#include "autodrive/vehicle/four_wheel.hpp"
+
 #include <gtest/gtest.h>
+
+#include "autodrive/core/angles.hpp"
+#include "autodrive/vehicle/integrator.hpp"
+#include "autodrive/vehicle/longitudinal.hpp"
+#include "test_support.hpp"
+
+namespace autodrive::vehicle {
+namespace {
+
+using FW = FourWheelModel;
+
+struct Steady {
+  FW::State x;
+  FW::Input u;
+};
+
+// Rear-wheel drive at a held speed with fixed steering until it settles.
+Steady steady_circle(const VehicleParams& p, double v, double delta) {
+  const FW model(p);
+  FW::State x = FW::State::Zero();
+  x(FW::kVx) = v;
+  FW::Input u;
+  u.steering_rad = delta;
+  auto f = [&](const FW::State& s, const FW::Input& in) { return model.derivative(s, in); };
+  for (int i = 0; i < 20000; ++i) {
+    const double drive = resistance_force_n(p, x(FW::kVx)) + p.inertia.mass_kg * 5.0 * (v - x(FW::kVx));
+    // Add what the steered front tyres' lateral forces take from the x balance.
+    const auto wf = model.wheel_forces(x, u);
+    const double front_drag = -(wf[0].lateral_n * std::sin(wf[0].steer_rad) + wf[1].lateral_n * std::sin(wf[1].steer_rad));
+    const double total = drive - front_drag - p.inertia.mass_kg * x(FW::kVy) * x(FW::kYawRate);
+    u.wheel_force_n = {0.0, 0.0, 0.5 * total, 0.5 * total};
+    x = rk4_step(f, x, u, 1e-3);
+  }
+  return {x, u};
+}
+
+}  // namespace
+
+TEST(FourWheel, AckermannWheelsRollAboutTheRearAxleCentre) {
+  const VehicleParams p;
+  const FW model(p);
+  const double delta = 0.4;
+  const auto a = model.ackermann_angles(delta);
+  EXPECT_GT(a[0], delta);  // inner (left) wheel steers more in a left turn
+  EXPECT_LT(a[1], delta);
+  const double R = p.geometry.wheelbase_m / std::tan(delta);
+  EXPECT_NEAR(std::tan(a[0]), p.geometry.wheelbase_m / (R - 0.5 * p.geometry.track_front_m), 1e-12);
+  EXPECT_NEAR(std::tan(a[1]), p.geometry.wheelbase_m / (R + 0.5 * p.geometry.track_front_m), 1e-12);
+  const auto z = model.ackermann_angles(0.0);
+  EXPECT_EQ(z[0], 0.0);
+  EXPECT_EQ(z[1], 0.0);
+}
+
+TEST(FourWheel, AgreesWithKinematicTurnRadiusAtLowSpeed) {
+  const VehicleParams p;
+  for (double delta : {0.1, 0.3, -0.55}) {
+    const Steady s = steady_circle(p, 3.0, delta);
+    const double radius = s.x(FW::kVx) / s.x(FW::kYawRate);
+    EXPECT_NEAR(radius / (p.geometry.wheelbase_m / std::tan(delta)), 1.0, 0.01) << "delta " << delta;
+  }
+}
+
+TEST(FourWheel, SteadyCorneringGivesTheUndersteerGradientAtSmallLateralAcceleration) {
+  // In the linear range (a_y ~ 0.4 m/s^2) the four-wheel model must behave as
+  // the linear bicycle: delta = L / R + K a_y, within 5 % of K (the tanh
+  // saturation and the Ackermann angles add small second-order terms).
+  const VehicleParams p = testing::understeering_van();
+  const double delta = 0.01;
+  const Steady s = steady_circle(p, 10.0, delta);
+  const double r = s.x(FW::kYawRate), v = s.x(FW::kVx);
+  const double k_measured = (delta - p.geometry.wheelbase_m * r / v) / (v * r);
+  EXPECT_NEAR(k_measured, testing::understeer_gradient(p), 0.05 * testing::understeer_gradient(p));
+}
+
+TEST(FourWheel, NormalLoadsSumToWeightAndShiftOutwardInATurn) {
+  const VehicleParams p;
+  const FW model(p);
+  const Steady s = steady_circle(p, 8.0, 0.15);  // left turn, a_y ~ 2.9 m/s^2
+  const auto wf = model.wheel_forces(s.x, s.u);
+  double sum = 0.0;
+  for (const auto& w : wf) sum += w.normal_n;
+  EXPECT_NEAR(sum, p.inertia.mass_kg * p.resistance.gravity_mps2, 1e-6 * sum);
+  EXPECT_GT(wf[kFrontRight].normal_n, wf[kFrontLeft].normal_n);
+  EXPECT_GT(wf[kRearRight].normal_n, wf[kRearLeft].normal_n);
+  // Lateral transfer per axle = half of m a_y h / track.
+  const double ay = s.x(FW::kVx) * s.x(FW::kYawRate);
+  EXPECT_NEAR(wf[kRearRight].normal_n - wf[kRearLeft].normal_n,
+              p.inertia.mass_kg * ay * p.geometry.cg_height_m / p.geometry.track_rear_m, 1e-6);
+  // Lateral forces balance the centripetal force.
+  double fy = 0.0;
+  for (const auto& w : wf) fy += w.lateral_n * std::cos(w.steer_rad) + w.longitudinal_n * std::sin(w.steer_rad);
+  EXPECT_NEAR(fy, p.inertia.mass_kg * ay, 0.01 * p.inertia.mass_kg * ay);
+}
+
+TEST(FourWheel, TyreForcesNeverExceedTheFrictionCircle) {
+  const VehicleParams p;
+  const FW model(p);
+  FW::State x = FW::State::Zero();
+  x(FW::kVx) = 25.0;
+  x(FW::kVy) = -3.0;
+  x(FW::kYawRate) = 0.8;
+  FW::Input u;
+  u.steering_rad = 0.5;
+  u.wheel_force_n = {0.0, 0.0, 8000.0, 8000.0};
+  for (const auto& w : model.wheel_forces(x, u)) {
+    const double mu_n = p.tyres.friction_coefficient * w.normal_n;
+    EXPECT_LE(std::hypot(w.longitudinal_n, w.lateral_n), mu_n * (1.0 + 1e-9));
+  }
+}
+
+TEST(FourWheel, MirrorSymmetricAndFiniteAtStandstill) {
+  const VehicleParams p;
+  const FW model(p);
+  FW::State x = FW::State::Zero();
+  x(FW::kVx) = 12.0;
+  FW::Input left, right;
+  left.steering_rad = 0.2;
+  right.steering_rad = -0.2;
+  const FW::State dl = model.derivative(x, left), dr = model.derivative(x, right);
+  EXPECT_NEAR(dl(FW::kYawRate), -dr(FW::kYawRate), 1e-9);
+  EXPECT_NEAR(dl(FW::kVy), -dr(FW::kVy), 1e-9);
+  EXPECT_NEAR(dl(FW::kVx), dr(FW::kVx), 1e-9);
+  for (double vx : {0.0, 1e-12, -0.3}) {
+    x(FW::kVx) = vx;
+    EXPECT_TRUE(model.derivative(x, left).allFinite()) << vx;
+  }
+}
+
+}  // namespace autodrive::vehicle
