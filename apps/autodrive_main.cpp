@@ -8,9 +8,11 @@
 
 #include "autodrive/core/error.hpp"
 #include "autodrive/vehicle/params.hpp"
+
 #include "demo.hpp"
 
-int main(int argc, char** argv) {
+namespace {
+int run(int argc, char** argv) {
   CLI::App app{"autodrive: plan, control and simulate a self-driving electric van"};
   app.require_subcommand(1);
 
@@ -47,4 +49,14 @@ int main(int argc, char** argv) {
     return 2;
   }
   return 2;
+}
+}  // namespace
+
+int main(int argc, char** argv) {
+  try {
+    return run(argc, argv);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "autodrive: internal error: %s\n", e.what());
+    return 3;
+  }
 }

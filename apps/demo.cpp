@@ -36,8 +36,8 @@ int run_demo(const DemoOptions& opt) {
   vehicle::VehiclePlant plant(p, parse_model(opt.model), VehicleState{});
   // Script: full accelerator for 8 s; hold 20 km/h on a 0.15 rad steady
   // circle until 30 s; straighten and brake at 30 % to a stop by 45 s.
-  const double kAccelEnd = 8.0, kCircleEnd = 30.0, kEnd = 45.0;
-  const double kCircleSpeed = kph_to_mps(20.0), kCircleSteer = 0.15;
+  constexpr double kAccelEnd = 8.0, kCircleEnd = 30.0, kEnd = 45.0;
+  constexpr double kCircleSpeed = kph_to_mps(20.0), kCircleSteer = 0.15;
   double t_to_50 = -1.0, speed_at_accel_end = 0.0, energy_before_brake = 0.0, max_speed = 0.0;
   double radius_sum = 0.0, ay_sum = 0.0;
   int radius_n = 0;

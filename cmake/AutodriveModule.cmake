@@ -12,7 +12,10 @@ target_compile_options(autodrive_build_flags INTERFACE
 if(AUTODRIVE_SANITIZE)
   string(REPLACE ";" "," _autodrive_san "${AUTODRIVE_SANITIZE}")
   target_compile_options(autodrive_build_flags INTERFACE
-    -fsanitize=${_autodrive_san} -fno-omit-frame-pointer -fno-sanitize-recover=all)
+    -fsanitize=${_autodrive_san} -fno-omit-frame-pointer -fno-sanitize-recover=all
+    # GCC 12's flow analysis gives false maybe-uninitialized reports inside
+    # libstdc++ (std::function in <regex>) when sanitizers instrument the code.
+    $<$<CXX_COMPILER_ID:GNU>:-Wno-maybe-uninitialized>)
   target_link_options(autodrive_build_flags INTERFACE -fsanitize=${_autodrive_san})
 endif()
 

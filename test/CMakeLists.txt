@@ -47,3 +47,14 @@ if(AUTODRIVE_BUILD_APPS)
   add_test(NAME cli.check_vehicle COMMAND autodrive_cli check-vehicle ${PROJECT_SOURCE_DIR}/config/evan.yaml)
   set_tests_properties(cli.check_vehicle PROPERTIES PASS_REGULAR_EXPRESSION "min turning radius 3.61 m")
 endif()
+
+# The code is formatted (.clang-format): fails on any file clang-format would change.
+find_program(CLANG_FORMAT clang-format)
+if(CLANG_FORMAT)
+  file(GLOB_RECURSE _autodrive_sources CONFIGURE_DEPENDS
+    ${PROJECT_SOURCE_DIR}/include/*.hpp ${PROJECT_SOURCE_DIR}/src/*.cpp ${PROJECT_SOURCE_DIR}/src/*.hpp
+    ${PROJECT_SOURCE_DIR}/apps/*.cpp ${PROJECT_SOURCE_DIR}/apps/*.hpp
+    ${PROJECT_SOURCE_DIR}/test/*.cpp ${PROJECT_SOURCE_DIR}/test/*.hpp)
+  add_test(NAME style.clang_format COMMAND ${CLANG_FORMAT} --dry-run --Werror ${_autodrive_sources})
+  set_tests_properties(style.clang_format PROPERTIES LABELS "style")
+endif()

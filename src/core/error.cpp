@@ -27,10 +27,14 @@ void check_failed(const char* expr, const char* file, int line, const std::strin
 
 const char* to_string(Gear g) noexcept {
   switch (g) {
-    case Gear::kPark: return "P";
-    case Gear::kReverse: return "R";
-    case Gear::kNeutral: return "N";
-    case Gear::kDrive: return "D";
+    case Gear::kPark:
+      return "P";
+    case Gear::kReverse:
+      return "R";
+    case Gear::kNeutral:
+      return "N";
+    case Gear::kDrive:
+      return "D";
   }
   return "?";
 }

@@ -82,8 +82,8 @@ PathPoint Path::interpolate(double s_m) const {
   AUTODRIVE_CHECK(!points_.empty(), "interpolate on an empty path");
   if (s_m <= points_.front().s_m) return points_.front();
   if (s_m >= points_.back().s_m) return points_.back();
-  const auto it = std::upper_bound(points_.begin(), points_.end(), s_m,
-                                   [](double s, const PathPoint& q) { return s < q.s_m; });
+  const auto it =
+      std::upper_bound(points_.begin(), points_.end(), s_m, [](double s, const PathPoint& q) { return s < q.s_m; });
   const PathPoint& b = *it;
   const PathPoint& a = *(it - 1);
   const double ds = b.s_m - a.s_m;

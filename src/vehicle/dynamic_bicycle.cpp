@@ -39,9 +39,9 @@ Terms dynamic_terms(const VehicleParams& p, const DynamicBicycle::State& z, cons
   const double fres = resistance_force_n(p, vx);
 
   Terms t{};
-  t.vy_dot = (ff * c + fr) / m - vx * r;                // eq. (17)
+  t.vy_dot = (ff * c + fr) / m - vx * r;                     // eq. (17)
   t.vx_dot = u(S::kAccel) - ff * s / m - fres / m + vy * r;  // eq. (18), see header
-  t.r_dot = (lf * ff * c - lr * fr) / iz;               // eq. (19)
+  t.r_dot = (lf * ff * c - lr * fr) / iz;                    // eq. (19)
   if (!grad) return t;
 
   double ga_f, gb_f, ga_r, gb_r;
@@ -83,26 +83,26 @@ Terms dynamic_terms(const VehicleParams& p, const DynamicBicycle::State& z, cons
 Terms kinematic_terms(const VehicleParams& p, const DynamicBicycle::State& z, const DynamicBicycle::Input& u,
                       bool grad) noexcept {
   using S = DynamicBicycle;
-  const double L = p.geometry.wheelbase_m, lr = p.geometry.lr_m, tau = p.low_speed.relax_time_s;
+  const double wb = p.geometry.wheelbase_m, lr = p.geometry.lr_m, tau = p.low_speed.relax_time_s;
   const double vx = z(S::kVx), delta = u(S::kDelta);
   const double c = std::cos(delta), tn = std::tan(delta);
-  const double r_kin = vx * tn / L;
+  const double r_kin = vx * tn / wb;
   Terms t{};
   t.vy_dot = (lr * r_kin - z(S::kVy)) / tau;
   t.vx_dot = u(S::kAccel) - resistance_force_n(p, vx) / p.inertia.mass_kg;
   t.r_dot = (r_kin - z(S::kYawRate)) / tau;
   if (!grad) return t;
   t.g_vy_dot = Grad::Zero();
-  t.g_vy_dot(S::kVx) = lr * tn / (L * tau);
+  t.g_vy_dot(S::kVx) = lr * tn / (wb * tau);
   t.g_vy_dot(S::kVy) = -1.0 / tau;
-  t.g_vy_dot(kD) = lr * vx / (L * c * c * tau);
+  t.g_vy_dot(kD) = lr * vx / (wb * c * c * tau);
   t.g_vx_dot = Grad::Zero();
   t.g_vx_dot(S::kVx) = -resistance_force_derivative(p, vx) / p.inertia.mass_kg;
   t.g_vx_dot(kA) = 1.0;
   t.g_r_dot = Grad::Zero();
-  t.g_r_dot(S::kVx) = tn / (L * tau);
+  t.g_r_dot(S::kVx) = tn / (wb * tau);
   t.g_r_dot(S::kYawRate) = -1.0 / tau;
-  t.g_r_dot(kD) = vx / (L * c * c * tau);
+  t.g_r_dot(kD) = vx / (wb * c * c * tau);
   return t;
 }
 
@@ -110,9 +110,9 @@ Terms blended_terms(const VehicleParams& p, const DynamicBicycle::State& z, cons
                     bool grad) noexcept {
   const double vx = z(DynamicBicycle::kVx);
   const double w = dynamic_weight(p.low_speed, vx);
-  const Terms k = kinematic_terms(p, z, u, grad);
+  Terms k = kinematic_terms(p, z, u, grad);
   if (w <= 0.0) return k;
-  const Terms d = dynamic_terms(p, z, u, grad);
+  Terms d = dynamic_terms(p, z, u, grad);
   if (w >= 1.0) return d;
   Terms t{};
   t.vy_dot = w * d.vy_dot + (1.0 - w) * k.vy_dot;

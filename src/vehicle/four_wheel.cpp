@@ -12,9 +12,9 @@ namespace autodrive::vehicle {
 std::array<double, 2> FourWheelModel::ackermann_angles(double steering_rad) const noexcept {
   // Turning centre on the rear-axle line at R = L / tan(delta) from the
   // rear-axle centre: tan(delta_i) = L / (R -+ T/2) = L tan(delta) / (L -+ T/2 tan(delta)).
-  const double L = p_.geometry.wheelbase_m, half_t = 0.5 * p_.geometry.track_front_m;
+  const double wb = p_.geometry.wheelbase_m, half_t = 0.5 * p_.geometry.track_front_m;
   const double tn = std::tan(steering_rad);
-  return {std::atan(L * tn / (L - half_t * tn)), std::atan(L * tn / (L + half_t * tn))};
+  return {std::atan(wb * tn / (wb - half_t * tn)), std::atan(wb * tn / (wb + half_t * tn))};
 }
 
 std::array<WheelForce, 4> FourWheelModel::wheel_forces(const State& x, const Input& u) const noexcept {
@@ -27,10 +27,9 @@ std::array<WheelForce, 4> FourWheelModel::wheel_forces(const State& x, const Inp
   const std::array<double, 4> px{g.lf_m, g.lf_m, -g.lr_m, -g.lr_m};
   const std::array<double, 4> py{0.5 * g.track_front_m, -0.5 * g.track_front_m, 0.5 * g.track_rear_m,
                                  -0.5 * g.track_rear_m};
-  const std::array<double, 4> stiffness{0.5 * p_.tyres.cornering_stiffness_front_npr,
-                                        0.5 * p_.tyres.cornering_stiffness_front_npr,
-                                        0.5 * p_.tyres.cornering_stiffness_rear_npr,
-                                        0.5 * p_.tyres.cornering_stiffness_rear_npr};
+  const std::array<double, 4> stiffness{
+      0.5 * p_.tyres.cornering_stiffness_front_npr, 0.5 * p_.tyres.cornering_stiffness_front_npr,
+      0.5 * p_.tyres.cornering_stiffness_rear_npr, 0.5 * p_.tyres.cornering_stiffness_rear_npr};
 
   // Quasi-static load transfer from the demanded longitudinal force (eq. 6-7)
   // and the centripetal acceleration v_x r, shared equally by the axles' roll

@@ -13,11 +13,11 @@ Jacobians<3, 2> KinematicBicycle::linearize(const State& x, const Input& u) cons
   const double v = u(kV), psi = x(kYaw), delta = u(kDelta);
   const double c = std::cos(delta);
   Jacobians<3, 2> j;
-  j.A << 0, 0, -v * std::sin(psi),  //
-      0, 0, v * std::cos(psi),      //
-      0, 0, 0;                      // eq. (15), A1(3,3) = 0
-  j.B << std::cos(psi), 0,          //
-      std::sin(psi), 0,             //
+  j.A << 0, 0, -v * std::sin(psi),                                 //
+      0, 0, v * std::cos(psi),                                     //
+      0, 0, 0;                                                     // eq. (15), A1(3,3) = 0
+  j.B << std::cos(psi), 0,                                         //
+      std::sin(psi), 0,                                            //
       std::tan(delta) / wheelbase_m_, v / (wheelbase_m_ * c * c);  // eq. (16)
   return j;
 }

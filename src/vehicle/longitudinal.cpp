@@ -9,15 +9,15 @@ WheelLoads wheel_loads(const VehicleParams& p, double vx_mps, double ax_mps2) no
   const auto& g = p.geometry;
   const auto& r = p.resistance;
   const double m = p.inertia.mass_kg;
-  const double L = g.wheelbase_m;
+  const double wb = g.wheelbase_m;
   const double cos_t = std::cos(r.grade_rad), sin_t = std::sin(r.grade_rad);
   const double drag_n = 0.5 * r.air_density_kgpm3 * r.drag_coefficient * r.frontal_area_m2 * vx_mps * std::abs(vx_mps);
   // Moment about the contact points: aerodynamic drag at h_a, inertia and the
   // grade's weight component at h_m shift load from front to rear.
   const double transfer = drag_n * g.aero_height_m + m * g.cg_height_m * (ax_mps2 + r.gravity_mps2 * sin_t);
   WheelLoads w;
-  w.front_n = (m * r.gravity_mps2 * g.lr_m * cos_t - transfer) / (2.0 * L);  // eq. (6)
-  w.rear_n = (m * r.gravity_mps2 * g.lf_m * cos_t + transfer) / (2.0 * L);   // eq. (7)
+  w.front_n = (m * r.gravity_mps2 * g.lr_m * cos_t - transfer) / (2.0 * wb);  // eq. (6)
+  w.rear_n = (m * r.gravity_mps2 * g.lf_m * cos_t + transfer) / (2.0 * wb);   // eq. (7)
   return w;
 }
 

@@ -24,8 +24,10 @@ struct NumberField {
   std::function<double&(VehicleParams&)> ref;
 };
 
-#define AD_FIELD(group, member, unit) \
-  NumberField { #group, #member, unit, [](VehicleParams& p) -> double& { return p.group.member; } }
+#define AD_FIELD(group, member, unit)                                                  \
+  NumberField {                                                                        \
+#group, #member, unit, [](VehicleParams & p) -> double& { return p.group.member; } \
+  }
 
 std::vector<NumberField> number_fields() {
   return {
@@ -137,7 +139,9 @@ VehicleParams parse_vehicle_params(const std::string& yaml_text, const std::stri
       known_keys.insert(std::string(f.group) + "." + f.key);
       const std::string where = std::string(f.group) + "." + f.key;
       const YAML::Node n = leaf(root, f.group, f.key);
-      if (!n["unit"] || !n["unit"].IsScalar()) throw Error(where + line_of(n), std::string("missing 'unit' (expected '") + f.unit + "')");
+      if (!n["unit"] || !n["unit"].IsScalar()) {
+        throw Error(where + line_of(n), std::string("missing 'unit' (expected '") + f.unit + "')");
+      }
       const std::string unit = n["unit"].as<std::string>();
       if (unit != f.unit) {
         throw Error(where + line_of(n), "expected unit '" + std::string(f.unit) + "', got '" + unit + "'");

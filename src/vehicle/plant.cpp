@@ -118,8 +118,8 @@ PlantSnapshot VehiclePlant::snapshot() const noexcept {
   s.pedal_pct = x_(kPedal);
   s.brake_pct = x_(kBrake);
   s.energy_used_wh = x_(kEnergyWh);
-  s.soc = std::clamp((p_.battery.capacity_wh * p_.battery.initial_soc - x_(kEnergyWh)) / p_.battery.capacity_wh,
-                     0.0, 1.0);
+  s.soc =
+      std::clamp((p_.battery.capacity_wh * p_.battery.initial_soc - x_(kEnergyWh)) / p_.battery.capacity_wh, 0.0, 1.0);
   s.powertrain = powertrain_.evaluate(x_(kPedal), x_(kBrake), last_cmd_.gear, x_(kVx));
   return s;
 }

@@ -45,8 +45,8 @@ PowertrainOutput Powertrain::evaluate(double pedal_pct, double brake_pct, Gear g
   o.motor_power_w = torque * o.motor_speed_radps;
   // Losses: the gearbox takes its share on the way to the wheels when
   // motoring and on the way back when regenerating; likewise the motor.
-  o.drive_force_n = o.motor_power_w >= 0.0 ? torque * pt.gear_ratio * eta_dt / rw
-                                          : torque * pt.gear_ratio / (eta_dt * rw);
+  o.drive_force_n =
+      o.motor_power_w >= 0.0 ? torque * pt.gear_ratio * eta_dt / rw : torque * pt.gear_ratio / (eta_dt * rw);
   const double electrical_w =
       o.motor_power_w >= 0.0 ? o.motor_power_w / pt.motor_efficiency : o.motor_power_w * pt.motor_efficiency;
   o.battery_power_w = electrical_w + p_.battery.auxiliary_power_w;

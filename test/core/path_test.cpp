@@ -49,8 +49,8 @@ TEST(Path, SplitsAtTheCusp) {
 }
 
 TEST(Path, InterpolateAndNearest) {
-  const Path p = Path::from_poses({{0, 0, 0}, {1, 0, 0}, {2, 0, 0.2}}, {Direction::kForward, Direction::kForward,
-                                                                       Direction::kForward});
+  const Path p = Path::from_poses({{0, 0, 0}, {1, 0, 0}, {2, 0, 0.2}},
+                                  {Direction::kForward, Direction::kForward, Direction::kForward});
   const PathPoint q = p.interpolate(1.5);
   EXPECT_NEAR(q.pose.x_m, 1.5, 1e-12);
   EXPECT_NEAR(q.pose.yaw_rad, 0.1, 1e-12);

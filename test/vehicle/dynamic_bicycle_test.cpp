@@ -7,6 +7,7 @@
 #include "autodrive/core/angles.hpp"
 #include "autodrive/vehicle/integrator.hpp"
 #include "autodrive/vehicle/longitudinal.hpp"
+
 #include "test_support.hpp"
 
 namespace autodrive::vehicle {
@@ -57,10 +58,10 @@ TEST(DynamicBicycle, JacobiansMatchCentralDifferences) {
       const auto num = numeric_jacobians<6, 2>(f, z, u, 1e-7);
       const double scale_a = 1.0 + num.A.cwiseAbs().maxCoeff();
       const double scale_b = 1.0 + num.B.cwiseAbs().maxCoeff();
-      EXPECT_LT((a.A - num.A).cwiseAbs().maxCoeff(), 1e-6 * scale_a) << "z " << z.transpose() << " u "
-                                                                     << u.transpose() << "\nA\n"
-                                                                     << a.A << "\nnum\n"
-                                                                     << num.A;
+      EXPECT_LT((a.A - num.A).cwiseAbs().maxCoeff(), 1e-6 * scale_a)
+          << "z " << z.transpose() << " u " << u.transpose() << "\nA\n"
+          << a.A << "\nnum\n"
+          << num.A;
       EXPECT_LT((a.B - num.B).cwiseAbs().maxCoeff(), 1e-6 * scale_b) << "z " << z.transpose();
       ++n_checked;
     }
@@ -80,12 +81,12 @@ TEST(DynamicBicycle, PaperLinearisationOnAStraightReference) {
   DB::State z = DB::State::Zero();
   z(DB::kVx) = vx;
   const auto j = model.linearize(z, DB::Input(0.0, 0.0));
-  EXPECT_NEAR(j.A(DB::kVy, DB::kVy), -(cf + cr) / (m * vx), 1e-9);                // A11
-  EXPECT_NEAR(j.A(DB::kVy, DB::kYawRate), -vx + (lr * cr - lf * cf) / (m * vx), 1e-9);  // A14
-  EXPECT_NEAR(j.A(DB::kYawRate, DB::kVy), (lr * cr - lf * cf) / (iz * vx), 1e-9);  // A41
+  EXPECT_NEAR(j.A(DB::kVy, DB::kVy), -(cf + cr) / (m * vx), 1e-9);                                 // A11
+  EXPECT_NEAR(j.A(DB::kVy, DB::kYawRate), -vx + (lr * cr - lf * cf) / (m * vx), 1e-9);             // A14
+  EXPECT_NEAR(j.A(DB::kYawRate, DB::kVy), (lr * cr - lf * cf) / (iz * vx), 1e-9);                  // A41
   EXPECT_NEAR(j.A(DB::kYawRate, DB::kYawRate), -(lf * lf * cf + lr * lr * cr) / (iz * vx), 1e-9);  // A44
-  EXPECT_NEAR(j.B(DB::kVy, DB::kDelta), cf / m, 1e-9);                             // B2(1,1)
-  EXPECT_NEAR(j.B(DB::kYawRate, DB::kDelta), lf * cf / iz, 1e-9);                  // B2(4,1)
+  EXPECT_NEAR(j.B(DB::kVy, DB::kDelta), cf / m, 1e-9);                                             // B2(1,1)
+  EXPECT_NEAR(j.B(DB::kYawRate, DB::kDelta), lf * cf / iz, 1e-9);                                  // B2(4,1)
   EXPECT_NEAR(j.B(DB::kVx, DB::kDelta), 0.0, 1e-12);  // the paper prints 2 C_af / m
   EXPECT_NEAR(j.B(DB::kVx, DB::kAccel), 1.0, 1e-12);  // B2(2,2)
 }

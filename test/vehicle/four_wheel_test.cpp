@@ -5,6 +5,7 @@
 #include "autodrive/core/angles.hpp"
 #include "autodrive/vehicle/integrator.hpp"
 #include "autodrive/vehicle/longitudinal.hpp"
+
 #include "test_support.hpp"
 
 namespace autodrive::vehicle {
@@ -29,7 +30,8 @@ Steady steady_circle(const VehicleParams& p, double v, double delta) {
     const double drive = resistance_force_n(p, x(FW::kVx)) + p.inertia.mass_kg * 5.0 * (v - x(FW::kVx));
     // Add what the steered front tyres' lateral forces take from the x balance.
     const auto wf = model.wheel_forces(x, u);
-    const double front_drag = -(wf[0].lateral_n * std::sin(wf[0].steer_rad) + wf[1].lateral_n * std::sin(wf[1].steer_rad));
+    const double front_drag =
+        -(wf[0].lateral_n * std::sin(wf[0].steer_rad) + wf[1].lateral_n * std::sin(wf[1].steer_rad));
     const double total = drive - front_drag - p.inertia.mass_kg * x(FW::kVy) * x(FW::kYawRate);
     u.wheel_force_n = {0.0, 0.0, 0.5 * total, 0.5 * total};
     x = rk4_step(f, x, u, 1e-3);

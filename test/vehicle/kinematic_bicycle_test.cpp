@@ -37,8 +37,8 @@ TEST(KinematicBicycle, ConstantSteeringDrivesACircleOfRadiusLOverTanDelta) {
   const int n = 20000;
   double max_radius_error = 0.0;
   for (int i = 0; i < n; ++i) {
-    x = rk4_step([&](const KB::State& s, const KB::Input& u) { return model.derivative(s, u); }, x,
-                 KB::Input(v, delta), period / n);
+    x = rk4_step([&](const KB::State& s, const KB::Input& u) { return model.derivative(s, u); }, x, KB::Input(v, delta),
+                 period / n);
     // Centre of the circle is (0, r) for a left turn from the origin heading +x.
     max_radius_error = std::max(max_radius_error, std::abs(std::hypot(x(0), x(1) - r) - r));
   }

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "autodrive/vehicle/integrator.hpp"
+
 #include "test_support.hpp"
 
 namespace autodrive::vehicle {

@@ -67,8 +67,7 @@ TEST(Powertrain, BatteryEnergyIsTheIntegralOfMotorPowerAndMatchesTheEnergyBalanc
   auto f = [&](const X& x, const Eigen::Vector2d& pedals) {
     const PowertrainOutput o = pt.evaluate(pedals(0), pedals(1), Gear::kDrive, x(0));
     const double force = o.drive_force_n - o.friction_brake_force_n * motion_sign(p, x(0));
-    return X(longitudinal_accel_mps2(p, force, x(0)), o.battery_power_w / 3600.0,
-             resistance_force_n(p, x(0)) * x(0));
+    return X(longitudinal_accel_mps2(p, force, x(0)), o.battery_power_w / 3600.0, resistance_force_n(p, x(0)) * x(0));
   };
   X x = X::Zero();
   double trapezoid_wh = 0.0;
@@ -87,7 +86,8 @@ TEST(Powertrain, BatteryEnergyIsTheIntegralOfMotorPowerAndMatchesTheEnergyBalanc
   }
   EXPECT_NEAR(x(1), trapezoid_wh, 1e-4 * std::abs(trapezoid_wh) + 1e-6);
   const double eta = p.powertrain.motor_efficiency * p.powertrain.drivetrain_efficiency;
-  const double expected_wh = (ke_motoring_j + work_motoring_j) / eta / 3600.0 + p.battery.auxiliary_power_w * 12.0 / 3600.0;
+  const double expected_wh =
+      (ke_motoring_j + work_motoring_j) / eta / 3600.0 + p.battery.auxiliary_power_w * 12.0 / 3600.0;
   EXPECT_NEAR(e_motoring_wh, expected_wh, 1e-3 * expected_wh);
   // Braking recovered energy: the counter went down.
   EXPECT_LT(x(1), e_motoring_wh);

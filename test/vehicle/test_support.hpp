@@ -10,7 +10,9 @@
 
 namespace autodrive::vehicle::testing {
 
-inline std::string evan_yaml() { return std::string(AUTODRIVE_SOURCE_DIR) + "/config/evan.yaml"; }
+inline std::string evan_yaml() {
+  return std::string(AUTODRIVE_SOURCE_DIR) + "/config/evan.yaml";
+}
 
 /// Understeer gradient of a linear bicycle with axle cornering stiffnesses,
 /// K = m / L (l_r / C_f - l_f / C_r) [rad / (m/s^2)] (e.g. Rajamani, Vehicle

@@ -47,11 +47,11 @@ namespace detail {
 }  // namespace autodrive
 
 /// Aborts with a message when a programming contract is violated (channel 1).
-#define AUTODRIVE_CHECK(cond, msg)                                               \
-  do {                                                                           \
-    if (!(cond)) {                                                               \
-      std::ostringstream autodrive_check_os_;                                    \
-      autodrive_check_os_ << msg;                                                \
+#define AUTODRIVE_CHECK(cond, msg)                                                             \
+  do {                                                                                         \
+    if (!(cond)) {                                                                             \
+      std::ostringstream autodrive_check_os_;                                                  \
+      autodrive_check_os_ << msg; /* NOLINT(bugprone-macro-parentheses) */                     \
       ::autodrive::detail::check_failed(#cond, __FILE__, __LINE__, autodrive_check_os_.str()); \
-    }                                                                            \
+    }                                                                                          \
   } while (false)

@@ -12,12 +12,14 @@ namespace autodrive {
 
 enum class Direction : std::int8_t { kReverse = -1, kForward = 1 };
 
-constexpr double direction_sign(Direction d) noexcept { return d == Direction::kForward ? 1.0 : -1.0; }
+constexpr double direction_sign(Direction d) noexcept {
+  return d == Direction::kForward ? 1.0 : -1.0;
+}
 
 struct PathPoint {
-  Pose2 pose;                  ///< rear-axle pose; yaw is the vehicle heading (not the travel direction)
-  double s_m{0.0};             ///< arc length from the path start, non-decreasing
-  double curvature_1pm{0.0};   ///< signed curvature of the driven curve, + left turn
+  Pose2 pose;                 ///< rear-axle pose; yaw is the vehicle heading (not the travel direction)
+  double s_m{0.0};            ///< arc length from the path start, non-decreasing
+  double curvature_1pm{0.0};  ///< signed curvature of the driven curve, + left turn
   Direction direction{Direction::kForward};
 
   /// Curvature a kinematic bicycle steers to follow this point,

@@ -45,12 +45,12 @@ struct Pose2 {
     return {p.x_m, p.y_m, angle_diff(other.yaw_rad, yaw_rad)};
   }
 
-  bool is_finite() const noexcept {
-    return std::isfinite(x_m) && std::isfinite(y_m) && std::isfinite(yaw_rad);
-  }
+  bool is_finite() const noexcept { return std::isfinite(x_m) && std::isfinite(y_m) && std::isfinite(yaw_rad); }
 };
 
-inline double distance(Point2 a, Point2 b) noexcept { return std::hypot(a.x_m - b.x_m, a.y_m - b.y_m); }
+inline double distance(Point2 a, Point2 b) noexcept {
+  return std::hypot(a.x_m - b.x_m, a.y_m - b.y_m);
+}
 inline double distance(const Pose2& a, const Pose2& b) noexcept {
   return std::hypot(a.x_m - b.x_m, a.y_m - b.y_m);
 }

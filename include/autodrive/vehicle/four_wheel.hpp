@@ -32,7 +32,7 @@ class FourWheelModel {
   using State = Eigen::Matrix<double, kStates, 1>;
 
   struct Input {
-    double steering_rad{0.0};  ///< bicycle-equivalent road-wheel angle; the wheels get Ackermann angles
+    double steering_rad{0.0};               ///< bicycle-equivalent road-wheel angle; the wheels get Ackermann angles
     std::array<double, 4> wheel_force_n{};  ///< longitudinal tyre force demand per wheel (drive + brake), wheel frame
   };
 

@@ -16,13 +16,13 @@ namespace autodrive::vehicle {
 enum class BodyModel { kFourWheel, kDynamicBicycle, kKinematic };
 
 struct PlantSnapshot {
-  VehicleState state;                ///< rear-axle pose, velocities, actual steering, acceleration
-  double pedal_pct{0.0};             ///< actual accelerator position after the lag
-  double brake_pct{0.0};             ///< actual brake position after the lag
-  double lat_accel_mps2{0.0};        ///< body-frame lateral acceleration of the centre of mass
-  double energy_used_wh{0.0};        ///< battery energy drawn since the start (net of regeneration)
-  double soc{0.0};                   ///< battery state of charge 0..1
-  PowertrainOutput powertrain;       ///< at the end of the last step
+  VehicleState state;           ///< rear-axle pose, velocities, actual steering, acceleration
+  double pedal_pct{0.0};        ///< actual accelerator position after the lag
+  double brake_pct{0.0};        ///< actual brake position after the lag
+  double lat_accel_mps2{0.0};   ///< body-frame lateral acceleration of the centre of mass
+  double energy_used_wh{0.0};   ///< battery energy drawn since the start (net of regeneration)
+  double soc{0.0};              ///< battery state of charge 0..1
+  PowertrainOutput powertrain;  ///< at the end of the last step
 };
 
 class VehiclePlant {

@@ -9,12 +9,12 @@
 namespace autodrive::vehicle {
 
 struct PowertrainOutput {
-  double motor_torque_nm{0.0};       ///< + drives the van forward
-  double motor_speed_radps{0.0};     ///< + when the van rolls forward
-  double motor_power_w{0.0};         ///< shaft power, torque * speed (< 0 when regenerating)
-  double drive_force_n{0.0};         ///< total force of the motor at the driven tyres, + forward
+  double motor_torque_nm{0.0};         ///< + drives the van forward
+  double motor_speed_radps{0.0};       ///< + when the van rolls forward
+  double motor_power_w{0.0};           ///< shaft power, torque * speed (< 0 when regenerating)
+  double drive_force_n{0.0};           ///< total force of the motor at the driven tyres, + forward
   double friction_brake_force_n{0.0};  ///< magnitude, opposes the motion
-  double battery_power_w{0.0};       ///< drawn from the battery incl. auxiliaries (< 0 charges)
+  double battery_power_w{0.0};         ///< drawn from the battery incl. auxiliaries (< 0 charges)
 };
 
 class Powertrain {
