@@ -29,6 +29,10 @@ include(AutodriveModule)
 # Dependencies (each belongs to the one module that needs it)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(yaml-cpp REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
+find_package(fcl 0.7 REQUIRED)
+find_package(octomap REQUIRED)
 
 # ---------------------------------------------------------------------------
 # Modules: dependencies point inward (see README "Architecture")
@@ -48,6 +52,20 @@ autodrive_add_module(vehicle
     src/vehicle/plant.cpp
   PUBLIC_DEPS autodrive::core
   PRIVATE_DEPS yaml-cpp)
+
+autodrive_add_module(map
+  SOURCES
+    src/map/polygon.cpp
+    src/map/occupancy_grid.cpp
+    src/map/map_io.cpp
+    src/map/parking_lot.cpp
+    src/map/route.cpp
+    src/map/tpcap.cpp
+    src/map/generators.cpp
+  PUBLIC_DEPS autodrive::core
+  PRIVATE_DEPS yaml-cpp PkgConfig::STB)
+target_include_directories(autodrive_map PRIVATE ${PROJECT_SOURCE_DIR}/src)
+target_include_directories(autodrive_vehicle PRIVATE ${PROJECT_SOURCE_DIR}/src)
 
 # Umbrella target: links every module.
 add_library(autodrive_all INTERFACE)

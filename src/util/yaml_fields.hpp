@@ -1,0 +1,89 @@
+#pragma once
+// Typed access to YAML fields with autodrive::Error messages that name the
+// file, the field path and the line. Private to the library's loaders.
+
+#include <cmath>
+#include <limits>
+#include <string>
+
+#include <yaml-cpp/yaml.h>
+
+#include "autodrive/core/error.hpp"
+
+namespace autodrive::util {
+
+inline std::string yaml_line(const YAML::Node& n) {
+  const YAML::Mark m = n.Mark();
+  return m.line >= 0 ? " (line " + std::to_string(m.line + 1) + ")" : "";
+}
+
+/// Parses YAML text; syntax errors become autodrive::Error with the line.
+inline YAML::Node parse_yaml(const std::string& text, const std::string& origin) {
+  try {
+    return YAML::Load(text);
+  } catch (const YAML::Exception& e) {
+    throw Error(origin + ": line " + std::to_string(e.mark.line + 1), "YAML syntax error: " + e.msg);
+  }
+}
+
+inline YAML::Node load_yaml_file(const std::string& path, const std::string& what) {
+  try {
+    return YAML::LoadFile(path);
+  } catch (const YAML::BadFile&) {
+    throw Error(path, "cannot open " + what);
+  } catch (const YAML::Exception& e) {
+    throw Error(path + ": line " + std::to_string(e.mark.line + 1), "YAML syntax error: " + e.msg);
+  }
+}
+
+/// A required child; `where` is the dotted path used in messages.
+inline YAML::Node require_field(const YAML::Node& parent, const std::string& key, const std::string& where) {
+  if (!parent.IsMap()) throw Error(where + yaml_line(parent), "expected a map");
+  const YAML::Node n = parent[key];
+  if (!n) throw Error(where.empty() ? key : where + "." + key, "missing field");
+  return n;
+}
+
+inline double as_number(const YAML::Node& n, const std::string& where) {
+  if (!n.IsScalar()) throw Error(where + yaml_line(n), "expected a number");
+  const std::string t = n.Scalar();
+  if (t == ".nan" || t == ".NaN" || t == "nan" || t == "NaN") return std::numeric_limits<double>::quiet_NaN();
+  if (t == ".inf" || t == "inf" || t == "+.inf") return std::numeric_limits<double>::infinity();
+  if (t == "-.inf" || t == "-inf") return -std::numeric_limits<double>::infinity();
+  try {
+    std::size_t used = 0;
+    const double d = std::stod(t, &used);
+    if (used == t.size()) return d;
+  } catch (const std::exception&) {
+  }
+  throw Error(where + yaml_line(n), "expected a number, got '" + t + "'");
+}
+
+/// A finite number.
+inline double as_finite(const YAML::Node& n, const std::string& where) {
+  const double d = as_number(n, where);
+  if (!std::isfinite(d)) throw Error(where + yaml_line(n), "expected a finite number, got '" + n.Scalar() + "'");
+  return d;
+}
+
+inline std::string as_string(const YAML::Node& n, const std::string& where) {
+  if (!n.IsScalar()) throw Error(where + yaml_line(n), "expected a string");
+  return n.Scalar();
+}
+
+inline bool as_bool(const YAML::Node& n, const std::string& where) {
+  if (n.IsScalar()) {
+    const std::string t = n.Scalar();
+    if (t == "true" || t == "True" || t == "1") return true;
+    if (t == "false" || t == "False" || t == "0") return false;
+  }
+  throw Error(where + yaml_line(n), "expected true/false (or 1/0)");
+}
+
+inline int as_int(const YAML::Node& n, const std::string& where) {
+  const double d = as_finite(n, where);
+  if (d != std::floor(d) || std::abs(d) > 1e9) throw Error(where + yaml_line(n), "expected an integer");
+  return static_cast<int>(d);
+}
+
+}  // namespace autodrive::util
