@@ -64,6 +64,15 @@ autodrive_add_module(map
     src/map/generators.cpp
   PUBLIC_DEPS autodrive::core
   PRIVATE_DEPS yaml-cpp PkgConfig::STB)
+autodrive_add_module(collision
+  SOURCES
+    src/collision/footprint.cpp
+    src/collision/distance_field.cpp
+    src/collision/fcl_collision_checker.cpp
+    src/collision/obstacle_layer.cpp
+  PUBLIC_DEPS autodrive::map
+  PRIVATE_DEPS fcl octomap)
+
 target_include_directories(autodrive_map PRIVATE ${PROJECT_SOURCE_DIR}/src)
 target_include_directories(autodrive_vehicle PRIVATE ${PROJECT_SOURCE_DIR}/src)
 

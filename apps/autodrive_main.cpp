@@ -7,6 +7,7 @@
 #include <CLI/CLI.hpp>
 
 #include "autodrive/core/error.hpp"
+#include "autodrive/map/generators.hpp"
 #include "autodrive/vehicle/params.hpp"
 
 #include "demo.hpp"
@@ -28,6 +29,12 @@ int run(int argc, char** argv) {
   CLI::App* check_cmd = app.add_subcommand("check-vehicle", "Validate a vehicle file and print derived figures");
   check_cmd->add_option("file", vehicle_file, "Vehicle file")->required();
 
+  std::string maps_dir;
+  std::string maps_vehicle = "config/evan.yaml";
+  CLI::App* maps_cmd = app.add_subcommand("make-maps", "Regenerate the shipped maps (parking lot, route, ISO 3888-2 course)");
+  maps_cmd->add_option("--out", maps_dir, "Output folder")->required();
+  maps_cmd->add_option("--vehicle", maps_vehicle, "Vehicle file (its width sizes the lane-change course)");
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -37,6 +44,12 @@ int run(int argc, char** argv) {
 
   try {
     if (*demo_cmd) return autodrive::apps::run_demo(demo);
+    if (*maps_cmd) {
+      const auto p = autodrive::vehicle::load_vehicle_params(maps_vehicle);
+      autodrive::map::write_shipped_maps(maps_dir, p.geometry.width_m);
+      std::printf("wrote the shipped maps to %s\n", maps_dir.c_str());
+      return 0;
+    }
     if (*check_cmd) {
       const auto p = autodrive::vehicle::load_vehicle_params(vehicle_file);
       std::printf("%s: ok\n", vehicle_file.c_str());
