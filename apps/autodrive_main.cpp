@@ -31,7 +31,8 @@ int run(int argc, char** argv) {
 
   std::string maps_dir;
   std::string maps_vehicle = "config/evan.yaml";
-  CLI::App* maps_cmd = app.add_subcommand("make-maps", "Regenerate the shipped maps (parking lot, route, ISO 3888-2 course)");
+  CLI::App* maps_cmd =
+      app.add_subcommand("make-maps", "Regenerate the shipped maps (parking lot, route, ISO 3888-2 course)");
   maps_cmd->add_option("--out", maps_dir, "Output folder")->required();
   maps_cmd->add_option("--vehicle", maps_vehicle, "Vehicle file (its width sizes the lane-change course)");
 

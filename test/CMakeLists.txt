@@ -24,6 +24,15 @@ autodrive_add_test(vehicle dynamic_bicycle_test)
 autodrive_add_test(vehicle four_wheel_test)
 autodrive_add_test(vehicle powertrain_test)
 autodrive_add_test(vehicle plant_test)
+autodrive_add_test(map polygon_test)
+autodrive_add_test(map map_io_test)
+autodrive_add_test(map parking_lot_test)
+autodrive_add_test(map tpcap_test)
+autodrive_add_test(map shipped_maps_test)
+autodrive_add_test(collision footprint_test)
+autodrive_add_test(collision distance_field_test)
+autodrive_add_test(collision collision_checker_test)
+autodrive_add_test(collision obstacle_layer_test)
 
 # The consumer project: installs this build into a scratch prefix and builds
 # test/consumer against it with find_package(autodrive), then runs it.

@@ -19,7 +19,8 @@ void dt1d(const float* f, float* d, int n, std::vector<int>& v, std::vector<floa
   z[0] = -inf;
   z[1] = inf;
   auto intersect = [&](int q, int r) {
-    return ((f[q] + static_cast<float>(q) * q) - (f[r] + static_cast<float>(r) * r)) / (2.0f * static_cast<float>(q - r));
+    return ((f[q] + static_cast<float>(q) * q) - (f[r] + static_cast<float>(r) * r)) /
+           (2.0f * static_cast<float>(q - r));
   };
   for (int q = 1; q < n; ++q) {
     float s = intersect(q, v[k]);
@@ -44,7 +45,8 @@ void dt1d(const float* f, float* d, int n, std::vector<int>& v, std::vector<floa
 
 DistanceField::DistanceField(const map::OccupancyGrid& grid, int upsample, const std::vector<map::Polygon>& polygons,
                              bool unknown_is_obstacle) {
-  if (upsample < 1 || upsample > 50) throw Error("distance_field_upsample", "expected 1..50, got " + std::to_string(upsample));
+  if (upsample < 1 || upsample > 50)
+    throw Error("distance_field_upsample", "expected 1..50, got " + std::to_string(upsample));
   const double res = grid.resolution_m() / upsample;
   obstacles_ = map::OccupancyGrid(grid.width() * upsample, grid.height() * upsample, res, grid.origin());
   for (int iy = 0; iy < obstacles_.height(); ++iy) {
@@ -72,7 +74,8 @@ void DistanceField::compute() {
     }
   }
   const int n = std::max(width_, height_);
-  std::vector<float> in(static_cast<std::size_t>(n)), out(static_cast<std::size_t>(n)), z(static_cast<std::size_t>(n) + 1);
+  std::vector<float> in(static_cast<std::size_t>(n)), out(static_cast<std::size_t>(n)),
+      z(static_cast<std::size_t>(n) + 1);
   std::vector<int> v(static_cast<std::size_t>(n));
   for (int x = 0; x < width_; ++x) {  // columns
     for (int y = 0; y < height_; ++y) in[y] = f[static_cast<std::size_t>(y) * width_ + x];

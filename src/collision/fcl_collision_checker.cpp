@@ -49,9 +49,9 @@ struct FclCollisionChecker::Impl {
     const octomap::point3d p(static_cast<float>((ix + 0.5) * r), static_cast<float>((iy + 0.5) * r),
                              static_cast<float>(0.5 * r));
     if (occupied) {
-      tree->updateNode(p, tree->getClampingThresMaxLog(), true);
+      tree->setNodeValue(p, tree->getClampingThresMaxLog(), true);
     } else {
-      tree->deleteNode(p);
+      tree->setNodeValue(p, tree->getClampingThresMinLog(), true);  // free (see obstacle_layer.cpp)
     }
   }
 
@@ -66,8 +66,8 @@ struct FclCollisionChecker::Impl {
 
   fcl::CollisionObjectd box_at(const Footprint& fp, const Pose2& rear_axle, double inflate) const {
     const Pose2 c = fp.center_pose(rear_axle);
-    auto box = std::make_shared<fcl::Boxd>(2.0 * fp.half_length_m() + 2.0 * inflate, 2.0 * fp.half_width_m() + 2.0 * inflate,
-                                           box_height);
+    auto box = std::make_shared<fcl::Boxd>(2.0 * fp.half_length_m() + 2.0 * inflate,
+                                           2.0 * fp.half_width_m() + 2.0 * inflate, box_height);
     fcl::Transform3d tf = fcl::Transform3d::Identity();
     tf.linear() = Eigen::AngleAxisd(c.yaw_rad, Eigen::Vector3d::UnitZ()).toRotationMatrix();
     tf.translation() = fcl::Vector3d(c.x_m, c.y_m, 0.5 * box_height);

@@ -13,7 +13,9 @@ void Footprint::validate() const {
   require::non_negative(margin_m, "footprint.margin_m");
 }
 
-double Footprint::circumscribed_radius_m() const noexcept { return std::hypot(half_length_m(), half_width_m()); }
+double Footprint::circumscribed_radius_m() const noexcept {
+  return std::hypot(half_length_m(), half_width_m());
+}
 
 std::vector<Circle> Footprint::covering_circles(int n) const {
   std::vector<Circle> out;

@@ -76,7 +76,9 @@ void ObstacleLayer::decay(double now_s) {
   if (impl_->options.decay_time_s <= 0.0) return;
   for (auto it = impl_->last_hit_s.begin(); it != impl_->last_hit_s.end();) {
     if (now_s - it->second > impl_->options.decay_time_s) {
-      impl_->tree.deleteNode(it->first);
+      // Mark free rather than deleteNode(): deleting a leaf of a pruned
+      // branch trips an assertion in OctoMap 1.9.
+      impl_->tree.setNodeValue(it->first, impl_->tree.getClampingThresMinLog());
       it = impl_->last_hit_s.erase(it);
     } else {
       ++it;

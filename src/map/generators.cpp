@@ -61,9 +61,9 @@ GeneratedLot make_parking_lot() {
 
   // Walls: south, north, east; the west wall has the entrance gap at aisle 1.
   const double aisle1_lo = 6.0, aisle1_hi = 13.0;
-  for (const Polygon& w : {box(kWestWallX, 0.0, kW, kWall), box(kWestWallX, kH - kWall, kW, kH), box(kW - kWall, 0.0, kW, kH),
-                           box(kWestWallX, 0.0, kWestWallX + kWall, aisle1_lo),
-                           box(kWestWallX, aisle1_hi, kWestWallX + kWall, kH)}) {
+  for (const Polygon& w :
+       {box(kWestWallX, 0.0, kW, kWall), box(kWestWallX, kH - kWall, kW, kH), box(kW - kWall, 0.0, kW, kH),
+        box(kWestWallX, 0.0, kWestWallX + kWall, aisle1_lo), box(kWestWallX, aisle1_hi, kWestWallX + kWall, kH)}) {
     g.fill_polygon(w, OccupancyGrid::kOccupied, false);
   }
   lot.entrance = {7.0, 0.5 * (aisle1_lo + aisle1_hi), 0.0};
@@ -111,8 +111,8 @@ GeneratedLot make_parking_lot() {
 
   // Parked cars (4.5 x 1.8 m) in about 40 % of the spaces, fixed pattern;
   // the spaces the experiments use stay free.
-  const std::vector<std::string> keep_free = {"A06", "A10", "B05", "B07", "B12", "C04", "C08", "C12",
-                                              "D03", "D09", "D14", "P2", "P4", "P6"};
+  const std::vector<std::string> keep_free = {"A06", "A10", "B05", "B07", "B12", "C04", "C08",
+                                              "C12", "D03", "D09", "D14", "P2",  "P4",  "P6"};
   Lcg rng{2447u};  // the paper's article number
   for (ParkingSpace& s : lot.spaces) {
     const double u = rng.next(), dx = rng.next() - 0.5, dy = rng.next() - 0.5;
@@ -149,8 +149,8 @@ GeneratedCourse make_route_course() {
   append_arc(p, {10.0, 10.0}, kR, kPi, 1.5 * kPi, kStep);
   // The block inside the loop (buildings) and the outer boundary are obstacles.
   out.grid.fill_polygon(box(7.0, 7.0, 103.0, 53.0), OccupancyGrid::kOccupied, false);
-  for (const Polygon& w : {box(-15.0, -15.0, 125.0, -14.0), box(-15.0, 74.0, 125.0, 75.0), box(-15.0, -15.0, -14.0, 75.0),
-                           box(124.0, -15.0, 125.0, 75.0)}) {
+  for (const Polygon& w : {box(-15.0, -15.0, 125.0, -14.0), box(-15.0, 74.0, 125.0, 75.0),
+                           box(-15.0, -15.0, -14.0, 75.0), box(124.0, -15.0, 125.0, 75.0)}) {
     out.grid.fill_polygon(w, OccupancyGrid::kOccupied, false);
   }
   return out;

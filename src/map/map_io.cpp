@@ -11,6 +11,7 @@
 #include <stb_image_write.h>
 
 #include "autodrive/core/error.hpp"
+
 #include "util/yaml_fields.hpp"
 
 namespace autodrive::map {
@@ -79,7 +80,8 @@ OccupancyGrid grid_from_pixels(const unsigned char* gray, const unsigned char* a
   for (int row = 0; row < height; ++row) {
     const int iy = height - 1 - row;  // image row 0 is the top of the map
     for (int ix = 0; ix < width; ++ix) {
-      const std::size_t k = static_cast<std::size_t>(row) * static_cast<std::size_t>(width) + static_cast<std::size_t>(ix);
+      const std::size_t k =
+          static_cast<std::size_t>(row) * static_cast<std::size_t>(width) + static_cast<std::size_t>(ix);
       const int value = gray[k];
       std::int8_t out;
       if (meta.mode == MapMode::kRaw) {

@@ -11,12 +11,12 @@ namespace autodrive::map {
 OccupancyGrid::OccupancyGrid(int width, int height, double resolution_m, Point2 origin, std::int8_t fill)
     : width_(width), height_(height), resolution_m_(resolution_m), origin_(origin) {
   if (width <= 0 || height <= 0) {
-    throw Error("OccupancyGrid", "expected a positive size, got " + std::to_string(width) + " x " +
-                                     std::to_string(height));
+    throw Error("OccupancyGrid",
+                "expected a positive size, got " + std::to_string(width) + " x " + std::to_string(height));
   }
   if (static_cast<long long>(width) * height > 400'000'000LL) {
-    throw Error("OccupancyGrid", "size " + std::to_string(width) + " x " + std::to_string(height) +
-                                     " exceeds the limit of 4e8 cells");
+    throw Error("OccupancyGrid",
+                "size " + std::to_string(width) + " x " + std::to_string(height) + " exceeds the limit of 4e8 cells");
   }
   if (!std::isfinite(resolution_m) || resolution_m <= 0.0) {
     throw Error("OccupancyGrid", "expected a resolution > 0 m/cell, got " + std::to_string(resolution_m));

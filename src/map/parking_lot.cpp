@@ -7,6 +7,7 @@
 
 #include "autodrive/core/angles.hpp"
 #include "autodrive/core/error.hpp"
+
 #include "util/yaml_fields.hpp"
 
 namespace autodrive::map {
@@ -16,7 +17,9 @@ using util::as_finite;
 using util::as_string;
 using util::require_field;
 
-const char* to_string(SpaceType t) noexcept { return t == SpaceType::kParallel ? "parallel" : "perpendicular"; }
+const char* to_string(SpaceType t) noexcept {
+  return t == SpaceType::kParallel ? "parallel" : "perpendicular";
+}
 const char* to_string(ParkingDirection d) noexcept {
   return d == ParkingDirection::kReverseIn ? "reverse_in" : "forward_in";
 }
@@ -29,7 +32,8 @@ const ParkingSpace& ParkingLot::space(const std::string& id) const {
 }
 
 Pose2 parking_goal(const ParkingSpace& space, ParkingDirection dir, double rear_axle_to_center_m) noexcept {
-  const double yaw = dir == ParkingDirection::kForwardIn ? space.center.yaw_rad : wrap_angle(space.center.yaw_rad + kPi);
+  const double yaw =
+      dir == ParkingDirection::kForwardIn ? space.center.yaw_rad : wrap_angle(space.center.yaw_rad + kPi);
   return {space.center.x_m - rear_axle_to_center_m * std::cos(yaw),
           space.center.y_m - rear_axle_to_center_m * std::sin(yaw), wrap_angle(yaw)};
 }
@@ -71,20 +75,24 @@ ParkingLot load_parking_lot(const std::string& path) {
         a.id = as_string(require_field(aisles[i], "id", w), w + ".id");
         a.width_m = read_positive(aisles[i], "width_m", w);
         const YAML::Node cl = require_field(aisles[i], "centerline", w);
-        if (!cl.IsSequence() || cl.size() < 2) throw Error(w + ".centerline" + util::yaml_line(cl), "expected >= 2 points");
-        for (std::size_t k = 0; k < cl.size(); ++k) a.centerline.push_back(read_point(cl[k], w + ".centerline[" + std::to_string(k) + "]"));
+        if (!cl.IsSequence() || cl.size() < 2)
+          throw Error(w + ".centerline" + util::yaml_line(cl), "expected >= 2 points");
+        for (std::size_t k = 0; k < cl.size(); ++k)
+          a.centerline.push_back(read_point(cl[k], w + ".centerline[" + std::to_string(k) + "]"));
         lot.aisles.push_back(std::move(a));
       }
     }
     const YAML::Node spaces = require_field(root, "spaces", "");
-    if (!spaces.IsSequence() || spaces.size() == 0) throw Error("spaces" + util::yaml_line(spaces), "expected a non-empty list");
+    if (!spaces.IsSequence() || spaces.size() == 0)
+      throw Error("spaces" + util::yaml_line(spaces), "expected a non-empty list");
     std::set<std::string> ids;
     for (std::size_t i = 0; i < spaces.size(); ++i) {
       const YAML::Node n = spaces[i];
       const std::string w = "spaces[" + std::to_string(i) + "]";
       ParkingSpace s;
       s.id = as_string(require_field(n, "id", w), w + ".id");
-      if (!ids.insert(s.id).second) throw Error(w + ".id" + util::yaml_line(n["id"]), "duplicate space id '" + s.id + "'");
+      if (!ids.insert(s.id).second)
+        throw Error(w + ".id" + util::yaml_line(n["id"]), "duplicate space id '" + s.id + "'");
       const std::string type = as_string(require_field(n, "type", w), w + ".type");
       if (type == "perpendicular") {
         s.type = SpaceType::kPerpendicular;

@@ -76,8 +76,7 @@ bool Polygon::contains(Point2 p) const noexcept {
     const Point2& a = vertices[i];
     const Point2& b = vertices[j];
     if (segment_distance(p, a, b) == 0.0) return true;
-    if ((a.y_m > p.y_m) != (b.y_m > p.y_m) &&
-        p.x_m < (b.x_m - a.x_m) * (p.y_m - a.y_m) / (b.y_m - a.y_m) + a.x_m) {
+    if ((a.y_m > p.y_m) != (b.y_m > p.y_m) && p.x_m < (b.x_m - a.x_m) * (p.y_m - a.y_m) / (b.y_m - a.y_m) + a.x_m) {
       inside = !inside;
     }
   }

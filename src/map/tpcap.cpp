@@ -61,16 +61,16 @@ TpcapCase parse_tpcap(const std::string& text, const std::string& origin) {
   for (std::size_t i = 0; i < n_obs; ++i) {
     const double c = v[7 + i];
     if (c < 3 || c != std::floor(c) || c > 100000) {
-      throw Error(origin + ": value " + std::to_string(8 + i),
-                  "obstacle " + std::to_string(i + 1) + ": expected an integer vertex count >= 3, got " +
-                      std::to_string(c));
+      throw Error(
+          origin + ": value " + std::to_string(8 + i),
+          "obstacle " + std::to_string(i + 1) + ": expected an integer vertex count >= 3, got " + std::to_string(c));
     }
     counts[i] = static_cast<std::size_t>(c);
     expected += 2 * counts[i];
   }
   if (v.size() != expected) {
-    throw Error(origin, "the counts imply " + std::to_string(expected) + " values, the file has " +
-                            std::to_string(v.size()));
+    throw Error(origin,
+                "the counts imply " + std::to_string(expected) + " values, the file has " + std::to_string(v.size()));
   }
 
   TpcapCase out;

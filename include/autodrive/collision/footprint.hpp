@@ -20,8 +20,8 @@ struct Footprint {
   double margin_m{0.0};           ///< safety margin added on every side
 
   /// From a vehicle's dimensions (e.g. VehicleParams::geometry or TPCAP's).
-  static Footprint from_dimensions(double wheelbase_m, double front_overhang_m, double rear_overhang_m,
-                                   double width_m, double margin_m = 0.0) noexcept {
+  static Footprint from_dimensions(double wheelbase_m, double front_overhang_m, double rear_overhang_m, double width_m,
+                                   double margin_m = 0.0) noexcept {
     return {wheelbase_m + front_overhang_m + rear_overhang_m, width_m, rear_overhang_m, margin_m};
   }
 

@@ -12,11 +12,11 @@
 namespace autodrive::collision {
 
 struct ObstacleLayerOptions {
-  double max_range_m{40.0};        ///< hits beyond are ignored (rays still clear up to this range)
-  double hit_probability{0.7};     ///< OctoMap sensor model
+  double max_range_m{40.0};     ///< hits beyond are ignored (rays still clear up to this range)
+  double hit_probability{0.7};  ///< OctoMap sensor model
   double miss_probability{0.4};
-  double decay_time_s{0.0};        ///< cells not seen occupied for this long are removed; 0 keeps them
-  double sensor_height_m{0.5};     ///< height of the scan plane
+  double decay_time_s{0.0};     ///< cells not seen occupied for this long are removed; 0 keeps them
+  double sensor_height_m{0.5};  ///< height of the scan plane
 
   void validate() const;
 };

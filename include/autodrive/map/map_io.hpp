@@ -12,11 +12,11 @@ namespace autodrive::map {
 enum class MapMode { kTrinary, kScale, kRaw };
 
 struct MapMetadata {
-  std::string image;              ///< path relative to the YAML file (or absolute)
-  double resolution_m{0.05};      ///< cell size [m/cell]
-  Pose2 origin;                   ///< pose of the lower-left pixel; yaw must be 0
-  double occupied_thresh{0.65};   ///< occupancy probability above which a cell is occupied
-  double free_thresh{0.196};      ///< below which it is free
+  std::string image;             ///< path relative to the YAML file (or absolute)
+  double resolution_m{0.05};     ///< cell size [m/cell]
+  Pose2 origin;                  ///< pose of the lower-left pixel; yaw must be 0
+  double occupied_thresh{0.65};  ///< occupancy probability above which a cell is occupied
+  double free_thresh{0.196};     ///< below which it is free
   bool negate{false};
   MapMode mode{MapMode::kTrinary};
 

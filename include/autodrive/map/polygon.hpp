@@ -23,8 +23,8 @@ struct Polygon {
 
   double signed_area() const noexcept;  ///< > 0 counter-clockwise
   BoundingBox bounds() const noexcept;
-  bool contains(Point2 p) const noexcept;            ///< even-odd rule; boundary counts as inside
-  double boundary_distance(Point2 p) const noexcept; ///< distance to the nearest edge
+  bool contains(Point2 p) const noexcept;             ///< even-odd rule; boundary counts as inside
+  double boundary_distance(Point2 p) const noexcept;  ///< distance to the nearest edge
   /// Signed distance: negative inside, positive outside.
   double signed_distance(Point2 p) const noexcept;
   bool is_convex() const noexcept;

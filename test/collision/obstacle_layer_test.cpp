@@ -1,0 +1,87 @@
+#include "autodrive/collision/obstacle_layer.hpp"
+
+#include <gtest/gtest.h>
+
+#include "autodrive/collision/collision_checker.hpp"
+
+namespace autodrive::collision {
+namespace {
+map::OccupancyGrid empty_lot() {
+  return map::OccupancyGrid(60, 40, 0.5, {0.0, 0.0});
+}
+
+// A lidar-like scan of a short wall at x = 15 m, y in [8, 12], from (5, 10).
+std::vector<Point2> wall_scan() {
+  std::vector<Point2> hits;
+  for (double y = 8.0; y <= 12.0; y += 0.1) hits.push_back({15.0, y});
+  return hits;
+}
+}  // namespace
+
+TEST(ObstacleLayer, ScanMarksHitsAndProjectsChangedCells) {
+  const map::OccupancyGrid base = empty_lot();
+  ObstacleLayer layer(base);
+  layer.insert_scan({5.0, 10.0}, wall_scan(), 0.0);
+  map::OccupancyGrid combined;
+  const auto changed = layer.project(base, &combined);
+  EXPECT_EQ(changed.size(), 9u);  // cells y 8.0 .. 12.0 at 0.5 m in the x = 15 column
+  for (const auto& c : changed) {
+    EXPECT_EQ(c.x, 30);
+    EXPECT_TRUE(combined.is_obstacle(c.x, c.y));
+  }
+  EXPECT_TRUE(layer.project(base, &combined).empty());  // nothing new
+}
+
+TEST(ObstacleLayer, RaysClearCellsThatAreNoLongerThere) {
+  const map::OccupancyGrid base = empty_lot();
+  ObstacleLayer layer(base);
+  layer.insert_scan({5.0, 10.0}, {{10.0, 10.0}}, 0.0);  // an obstacle at 10 m
+  map::OccupancyGrid combined;
+  layer.project(base, &combined);
+  EXPECT_TRUE(combined.is_obstacle(20, 20));
+  // It moved away: later beams pass through its cell to a wall behind.
+  for (int i = 0; i < 5; ++i) layer.insert_scan({5.0, 10.0}, {{20.0, 10.0}}, 1.0 + i);
+  const auto changed = layer.project(base, &combined);
+  EXPECT_FALSE(combined.is_obstacle(20, 20));
+  EXPECT_TRUE(combined.is_obstacle(40, 20));
+  EXPECT_EQ(changed.size(), 2u);
+}
+
+TEST(ObstacleLayer, OldObstaclesDecay) {
+  const map::OccupancyGrid base = empty_lot();
+  ObstacleLayerOptions o;
+  o.decay_time_s = 2.0;
+  ObstacleLayer layer(base, o);
+  layer.insert_scan({5.0, 10.0}, wall_scan(), 0.0);
+  layer.decay(1.0);
+  EXPECT_EQ(layer.occupied_cells(), 9u);
+  layer.decay(2.5);
+  EXPECT_EQ(layer.occupied_cells(), 0u);
+}
+
+TEST(ObstacleLayer, BadPointsAreSkippedAndCounted) {
+  const map::OccupancyGrid base = empty_lot();
+  ObstacleLayer layer(base);
+  layer.insert_scan({5.0, 10.0}, {{std::nan(""), 1.0}, {1e9, 1.0}, {12.0, 10.0}}, 0.0);
+  EXPECT_EQ(layer.skipped_points(), 2u);
+  EXPECT_EQ(layer.occupied_cells(), 1u);
+}
+
+TEST(ObstacleLayer, FeedsTheCollisionChecker) {
+  // The re-planning loop: sensors see an obstacle, the grid is updated, the
+  // checker answers accordingly.
+  const map::OccupancyGrid base = empty_lot();
+  FclCollisionChecker checker(Footprint{4.569, 1.844, 1.048, 0.0}, base, {});
+  const Pose2 in_front_of_wall{12.0, 10.0, 0.0};  // nose at 15.5 m
+  EXPECT_FALSE(checker.in_collision(in_front_of_wall));
+  ObstacleLayer layer(base);
+  layer.insert_scan({5.0, 10.0}, wall_scan(), 0.0);
+  map::OccupancyGrid combined;
+  const auto changed = layer.project(base, &combined);
+  checker.update_grid(combined, changed);
+  EXPECT_TRUE(checker.in_collision(in_front_of_wall));
+  EXPECT_FALSE(checker.in_collision({8.0, 10.0, 0.0}));
+  EXPECT_NEAR(checker.clearance_m({8.0, 10.0, 0.0}), 15.0 - 11.521, 1e-3);
+}
+
+}  // namespace autodrive::collision
