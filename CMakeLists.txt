@@ -9,6 +9,7 @@ project(autodrive
 # Options (all prefixed AUTODRIVE_)
 option(AUTODRIVE_BUILD_TESTS "Build the unit and scenario tests" ON)
 option(AUTODRIVE_BUILD_APPS "Build the autodrive command line" ON)
+option(AUTODRIVE_BUILD_BENCHMARKS "Build the Google Benchmark targets" ON)
 option(AUTODRIVE_BUILD_SHARED "Build shared libraries" ON)
 option(AUTODRIVE_WERROR "Treat compiler warnings as errors" OFF)
 set(AUTODRIVE_SANITIZE "" CACHE STRING
@@ -91,6 +92,10 @@ endif()
 if(AUTODRIVE_BUILD_TESTS)
   enable_testing()
   add_subdirectory(test)
+endif()
+
+if(AUTODRIVE_BUILD_BENCHMARKS)
+  add_subdirectory(bench)
 endif()
 
 # ---------------------------------------------------------------------------

@@ -8,6 +8,8 @@ PACKAGES=(
   build-essential cmake ninja-build ccache pkg-config git
   # core + vehicle
   libeigen3-dev libyaml-cpp-dev
+  # map + collision (image decoding, exact checks, octree obstacle layer)
+  libstb-dev libfcl-dev liboctomap-dev
   # command line and output
   libcli11-dev libfmt-dev nlohmann-json3-dev
   # tests and benchmarks

@@ -63,7 +63,8 @@ if(CLANG_FORMAT)
   file(GLOB_RECURSE _autodrive_sources CONFIGURE_DEPENDS
     ${PROJECT_SOURCE_DIR}/include/*.hpp ${PROJECT_SOURCE_DIR}/src/*.cpp ${PROJECT_SOURCE_DIR}/src/*.hpp
     ${PROJECT_SOURCE_DIR}/apps/*.cpp ${PROJECT_SOURCE_DIR}/apps/*.hpp
-    ${PROJECT_SOURCE_DIR}/test/*.cpp ${PROJECT_SOURCE_DIR}/test/*.hpp)
+    ${PROJECT_SOURCE_DIR}/test/*.cpp ${PROJECT_SOURCE_DIR}/test/*.hpp
+    ${PROJECT_SOURCE_DIR}/bench/*.cpp)
   add_test(NAME style.clang_format COMMAND ${CLANG_FORMAT} --dry-run --Werror ${_autodrive_sources})
   set_tests_properties(style.clang_format PROPERTIES LABELS "style")
 endif()

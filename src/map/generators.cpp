@@ -89,7 +89,7 @@ GeneratedLot make_parking_lot() {
   for (const Row& r : rows) {
     for (int i = 0; i < kSpacesPerRow; ++i) {
       ParkingSpace s;
-      char id[8];
+      char id[16];
       std::snprintf(id, sizeof id, "%c%02d", r.name, i + 1);
       s.id = id;
       s.type = SpaceType::kPerpendicular;
