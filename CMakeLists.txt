@@ -34,6 +34,7 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
 find_package(fcl 0.7 REQUIRED)
 find_package(octomap REQUIRED)
+pkg_check_modules(IPOPT REQUIRED IMPORTED_TARGET ipopt)
 
 # ---------------------------------------------------------------------------
 # Modules: dependencies point inward (see README "Architecture")
@@ -73,6 +74,15 @@ autodrive_add_module(collision
     src/collision/obstacle_layer.cpp
   PUBLIC_DEPS autodrive::map
   PRIVATE_DEPS fcl octomap)
+
+autodrive_add_module(control
+  SOURCES
+    src/control/reference.cpp
+    src/control/pid.cpp
+    src/control/mpc_qp.cpp
+    src/control/mpc_ipopt.cpp
+  PUBLIC_DEPS autodrive::vehicle
+  PRIVATE_DEPS PkgConfig::IPOPT)
 
 target_include_directories(autodrive_map PRIVATE ${PROJECT_SOURCE_DIR}/src)
 target_include_directories(autodrive_vehicle PRIVATE ${PROJECT_SOURCE_DIR}/src)

@@ -33,6 +33,7 @@ autodrive_add_test(collision footprint_test)
 autodrive_add_test(collision distance_field_test)
 autodrive_add_test(collision collision_checker_test)
 autodrive_add_test(collision obstacle_layer_test)
+autodrive_add_test(control mpc_test)
 
 # The consumer project: installs this build into a scratch prefix and builds
 # test/consumer against it with find_package(autodrive), then runs it.

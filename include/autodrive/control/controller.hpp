@@ -1,0 +1,40 @@
+#pragma once
+// The seam between the reference and the actuators: every controller (MPC,
+// PID, ...) turns a state and a reference into a command, at the rate the
+// caller drives it (10 Hz in the paper).
+
+#include <string>
+
+#include "autodrive/control/reference.hpp"
+#include "autodrive/core/command.hpp"
+#include "autodrive/core/state.hpp"
+
+namespace autodrive::control {
+
+enum class ControlStatus {
+  kOk,        ///< the controller's own command
+  kFallback,  ///< a solver failed; the shifted previous plan is used
+  kStopping,  ///< repeated failures: a controlled stop
+  kFinished,  ///< the reference is done; holding the brake
+};
+
+const char* to_string(ControlStatus s) noexcept;
+
+struct ControlOutput {
+  Command command;
+  ControlStatus status{ControlStatus::kOk};
+  Tracking tracking;           ///< where the vehicle was on the reference
+  double compute_time_ms{0.0};
+};
+
+class Controller {
+ public:
+  virtual ~Controller() = default;
+  /// One control step at time t_s. Never throws: failures become a status.
+  virtual ControlOutput step(const VehicleState& state, const ReferenceTrajectory& reference, double t_s) noexcept = 0;
+  /// Forgets the internal state (integrators, warm starts, tracking).
+  virtual void reset() noexcept = 0;
+  virtual std::string name() const = 0;
+};
+
+}  // namespace autodrive::control

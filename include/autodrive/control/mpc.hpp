@@ -1,0 +1,132 @@
+#pragma once
+// Time-varying linearised MPC of the seed paper (sec. 4): the 8-weight cost
+// of eq. (30), hard input and rate constraints and a soft cross-track
+// constraint (eq. 31), solved by Ipopt every control period over the next N
+// reference points. Ipopt stays behind a pimpl (src/control/mpc_ipopt.cpp).
+
+#include <array>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "autodrive/control/controller.hpp"
+#include "autodrive/vehicle/params.hpp"
+
+namespace autodrive::control {
+
+/// The eight weights of eq. (30), in percent as the paper gives them (Table 1).
+struct MpcWeights {
+  double w_et{27.5};      ///< cross-track error
+  double w_epsi{27.5};    ///< heading error
+  double w_p{5.0};        ///< pedal
+  double w_pdot{5.0};     ///< pedal rate
+  double w_delta{2.5};    ///< steering angle
+  double w_ddelta{2.5};   ///< steering change
+  double w_vdelta{10.0};  ///< speed x steering
+  double w_v{20.0};       ///< speed error
+
+  /// Throws autodrive::Error if a weight is negative or not finite, or all are zero.
+  void validate() const;
+  double sum() const noexcept { return w_et + w_epsi + w_p + w_pdot + w_delta + w_ddelta + w_vdelta + w_v; }
+};
+
+/// Setting 1 (safety) and 2 (comfort) of the paper's Table 1 as its text
+/// describes them; pairs the text does not split are split evenly.
+MpcWeights paper_setting_1() noexcept;
+MpcWeights paper_setting_2() noexcept;
+
+/// The magnitudes at which each term of eq. (30) costs its full weight, so
+/// that the terms are dimensionless and a percentage means what the paper
+/// says: J = sum_k sum_i (w_i / 100) (term_i / scale_i)^2.
+struct MpcScales {
+  double cross_track_m{1.0};
+  double heading_rad{0.1};
+  double pedal_pct{100.0};
+  double pedal_step_pct{10.0};      ///< pedal change per step
+  double steering_rad{0.6};         ///< about full lock
+  double steering_step_rad{0.06};   ///< steering change per step (EPS rate x period)
+  double speed_steering_mps_rad{1.0};
+  double speed_mps{1.0};
+};
+
+enum class PredictionModel {
+  kKinematic,  ///< eq. (14)-(16) with a speed state (parking speeds, forward and reverse)
+  kDynamic,    ///< eq. (22)-(29) (road speeds, forward)
+  kAuto,       ///< kinematic below switch_speed, dynamic above
+};
+
+struct MpcSolverOptions {
+  int max_iterations{100};
+  double max_cpu_time_s{0.05};     ///< half the 100 ms period
+  double tolerance{1e-8};
+  double mu_init{1e-4};            ///< for warm starts (measured: about half the time of a cold start)
+  bool warm_start{true};
+  int max_consecutive_failures{3};  ///< then a controlled stop
+  double stop_decel_mps2{2.5};
+};
+
+struct MpcConfig {
+  MpcWeights weights;
+  MpcScales scales;
+  PredictionModel model{PredictionModel::kAuto};
+  double switch_speed_mps{5.0};
+  int horizon{30};                 ///< N: reference points ahead (the paper uses 20-40)
+  double dt_s{0.1};                ///< control period and prediction step
+  double max_steering_rad{0.6};
+  double max_steering_rate_radps{0.6};
+  double max_pedal_rate_pctps{200.0};
+  double lane_half_width_m{1.0};   ///< soft bound on |cross-track error|
+  double slack_weight{1000.0};     ///< quadratic penalty on the bound's violation [1/m^2]
+  double slack_linear_weight{100.0};  ///< linear penalty [1/m], makes the soft bound exact while feasible
+  MpcSolverOptions solver;
+
+  /// Throws autodrive::Error naming the field.
+  void validate() const;
+};
+
+enum class MpcStatus { kSolved, kMaxIterations, kTimeout, kInfeasible, kFailed };
+const char* to_string(MpcStatus s) noexcept;
+
+/// One solve, for logging and display.
+struct MpcSolution {
+  MpcStatus status{MpcStatus::kFailed};
+  int iterations{0};
+  double solve_time_ms{0.0};
+  double cost{0.0};
+  /// Cost by term in the order of eq. (30): et, epsi, p, pdot, delta, ddelta, vdelta, v; then slack.
+  std::array<double, 9> cost_terms{};
+  std::vector<Pose2> predicted_poses;    ///< x_1 .. x_N, rear axle
+  std::vector<double> predicted_speed_mps;
+  std::vector<double> steering_rad;      ///< u_0 .. u_{N-1}
+  std::vector<double> pedal_pct;         ///< signed: + accelerator, - brake
+  bool used_dynamic_model{false};
+};
+
+class MpcController final : public Controller {
+ public:
+  /// Throws autodrive::Error for an invalid config or vehicle.
+  MpcController(const vehicle::VehicleParams& vehicle, const MpcConfig& config);
+  ~MpcController() override;
+  MpcController(const MpcController&) = delete;
+  MpcController& operator=(const MpcController&) = delete;
+
+  ControlOutput step(const VehicleState& state, const ReferenceTrajectory& reference, double t_s) noexcept override;
+  void reset() noexcept override;
+  std::string name() const override { return "mpc"; }
+
+  /// The last solve (also when it failed).
+  const MpcSolution& last_solution() const noexcept;
+  const MpcConfig& config() const noexcept;
+  /// Weights may change at run time (e.g. dynamic_reconfigure); validated.
+  void set_weights(const MpcWeights& w);
+
+  /// Solves once for a given state, previous command and reference window,
+  /// without touching the controller's tracking state (tests, benchmarks).
+  MpcSolution solve(const VehicleState& state, const Command& previous, const std::vector<ReferencePoint>& window);
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace autodrive::control

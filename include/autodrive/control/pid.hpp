@@ -1,0 +1,53 @@
+#pragma once
+// The baseline: a lateral PID on the cross-track error (steering) and a
+// longitudinal PID on the speed error (signed pedal), with anti-windup and
+// output limits. The lateral gains are normalised by speed so that one set
+// of gains holds from parking speed to 80 km/h and in reverse:
+//   delta = atan(L kappa) - (L / v^2) (kp e_y + ki int e_y + kd de_y/dt),
+// with de_y/dt = v sin(e_psi) (the rear axle's lateral speed). For the
+// kinematic error dynamics (e_y'' = v^2 / L (delta - delta_ff)) this places
+// the closed loop at e_y'' + kd e_y' + kp e_y + ki int e_y = 0 in both
+// directions. The gains and how they were tuned are in config/pid.yaml.
+
+#include <string>
+
+#include "autodrive/control/controller.hpp"
+#include "autodrive/vehicle/params.hpp"
+
+namespace autodrive::control {
+
+struct PidConfig {
+  double lateral_kp{1.2};          ///< [1/s^2]
+  double lateral_ki{0.05};         ///< [1/s^3]
+  double lateral_kd{1.8};          ///< [1/s]
+  double lateral_integral_limit_ms{1.0};  ///< |int e_y dt| bound [m s]
+  double min_schedule_speed_mps{1.0};     ///< v in L / v^2 is at least this
+  double speed_kp{25.0};           ///< [% per m/s]
+  double speed_ki{8.0};            ///< [% per m]
+  double speed_integral_limit_pct{40.0};
+  double max_steering_rad{0.6};
+  double max_steering_rate_radps{0.6};
+  double max_pedal_rate_pctps{200.0};
+  double dt_s{0.1};
+
+  void validate() const;
+};
+
+class PidController final : public Controller {
+ public:
+  PidController(const vehicle::VehicleParams& vehicle, const PidConfig& config);
+  ControlOutput step(const VehicleState& state, const ReferenceTrajectory& reference, double t_s) noexcept override;
+  void reset() noexcept override;
+  std::string name() const override { return "pid"; }
+  const PidConfig& config() const noexcept { return config_; }
+
+ private:
+  vehicle::VehicleParams vehicle_;
+  PidConfig config_;
+  Tracking tracking_;
+  double lateral_integral_{0.0};
+  double speed_integral_{0.0};
+  Command previous_{};
+};
+
+}  // namespace autodrive::control

@@ -1,0 +1,565 @@
+// The MPC controller: prediction models, warm-started Ipopt through its C++
+// TNLP interface, fallback and controlled stop. Ipopt types stay here.
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdlib>
+
+#include <IpIpoptApplication.hpp>
+#include <IpSolveStatistics.hpp>
+#include <IpTNLP.hpp>
+
+#include "autodrive/control/mpc.hpp"
+#include "autodrive/core/angles.hpp"
+#include "autodrive/core/error.hpp"
+#include "autodrive/core/validate.hpp"
+#include "autodrive/vehicle/dynamic_bicycle.hpp"
+#include "autodrive/vehicle/kinematic_bicycle.hpp"
+#include "autodrive/vehicle/linearization.hpp"
+#include "autodrive/vehicle/longitudinal.hpp"
+#include "autodrive/vehicle/powertrain.hpp"
+#include "mpc_qp.hpp"
+
+namespace autodrive::control {
+
+// ---------------------------------------------------------------- config
+void MpcWeights::validate() const {
+  const double all[] = {w_et, w_epsi, w_p, w_pdot, w_delta, w_ddelta, w_vdelta, w_v};
+  const char* names[] = {"w_et", "w_epsi", "w_p", "w_pdot", "w_delta", "w_ddelta", "w_vdelta", "w_v"};
+  for (int i = 0; i < 8; ++i) require::non_negative(all[i], std::string("mpc.weights.") + names[i]);
+  if (sum() <= 0.0) throw Error("mpc.weights", "at least one weight must be positive");
+}
+
+MpcWeights paper_setting_1() noexcept {
+  // Table 1, Setting 1 (safety): 85 % on the states.
+  return MpcWeights{27.5, 27.5, 5.0, 5.0, 2.5, 2.5, 10.0, 20.0};
+}
+
+MpcWeights paper_setting_2() noexcept {
+  // Table 1, Setting 2 (comfort): 62.5 % on the states.
+  return MpcWeights{17.5, 17.5, 10.0, 10.0, 8.75, 8.75, 15.0, 12.5};
+}
+
+void MpcConfig::validate() const {
+  weights.validate();
+  require::positive(scales.cross_track_m, "mpc.scales.cross_track_m");
+  require::positive(scales.heading_rad, "mpc.scales.heading_rad");
+  require::positive(scales.pedal_pct, "mpc.scales.pedal_pct");
+  require::positive(scales.pedal_step_pct, "mpc.scales.pedal_step_pct");
+  require::positive(scales.steering_rad, "mpc.scales.steering_rad");
+  require::positive(scales.steering_step_rad, "mpc.scales.steering_step_rad");
+  require::positive(scales.speed_steering_mps_rad, "mpc.scales.speed_steering_mps_rad");
+  require::positive(scales.speed_mps, "mpc.scales.speed_mps");
+  if (horizon < 2 || horizon > 200) throw Error("mpc.horizon", "expected 2..200, got " + std::to_string(horizon));
+  require::in_range(dt_s, 0.005, 1.0, "mpc.dt_s");
+  require::positive(switch_speed_mps, "mpc.switch_speed_mps");
+  require::in_range(max_steering_rad, 0.01, 1.2, "mpc.max_steering_rad");
+  require::positive(max_steering_rate_radps, "mpc.max_steering_rate_radps");
+  require::positive(max_pedal_rate_pctps, "mpc.max_pedal_rate_pctps");
+  require::positive(lane_half_width_m, "mpc.lane_half_width_m");
+  require::non_negative(slack_weight, "mpc.slack_weight");
+  require::non_negative(slack_linear_weight, "mpc.slack_linear_weight");
+  if (solver.max_iterations < 1) throw Error("mpc.solver.max_iterations", "expected >= 1");
+  require::positive(solver.max_cpu_time_s, "mpc.solver.max_cpu_time_s");
+  require::positive(solver.tolerance, "mpc.solver.tolerance");
+  require::positive(solver.mu_init, "mpc.solver.mu_init");
+  if (solver.max_consecutive_failures < 1) throw Error("mpc.solver.max_consecutive_failures", "expected >= 1");
+  require::positive(solver.stop_decel_mps2, "mpc.solver.stop_decel_mps2");
+}
+
+const char* to_string(MpcStatus s) noexcept {
+  switch (s) {
+    case MpcStatus::kSolved: return "solved";
+    case MpcStatus::kMaxIterations: return "max_iterations";
+    case MpcStatus::kTimeout: return "timeout";
+    case MpcStatus::kInfeasible: return "infeasible";
+    case MpcStatus::kFailed: return "failed";
+  }
+  return "?";
+}
+
+const char* to_string(ControlStatus s) noexcept {
+  switch (s) {
+    case ControlStatus::kOk: return "ok";
+    case ControlStatus::kFallback: return "fallback";
+    case ControlStatus::kStopping: return "stopping";
+    case ControlStatus::kFinished: return "finished";
+  }
+  return "?";
+}
+
+namespace {
+
+using detail::MpcProblem;
+using detail::Qp;
+
+// ---------------------------------------------------------------- Ipopt adapter
+class QpNlp final : public Ipopt::TNLP {
+ public:
+  const Qp* qp{nullptr};
+  const std::vector<double>* start{nullptr};    // primal warm start (size n) or null
+  const std::vector<double>* start_zl{nullptr};  // bound multipliers or null
+  const std::vector<double>* start_zu{nullptr};
+  const std::vector<double>* start_lambda{nullptr};
+  std::vector<double> x, zl, zu, lambda;
+  Ipopt::SolverReturn status{Ipopt::INTERNAL_ERROR};
+  double objective{0.0};
+  // Wall-clock cap, checked after every iteration. (Ipopt 3.11's max_cpu_time
+  // keeps counting across ReOptimizeTNLP calls, so it cannot serve as a
+  // per-solve cap.)
+  std::chrono::steady_clock::time_point deadline;
+  bool timed_out{false};
+
+  bool intermediate_callback(Ipopt::AlgorithmMode, Ipopt::Index, Ipopt::Number, Ipopt::Number, Ipopt::Number,
+                             Ipopt::Number, Ipopt::Number, Ipopt::Number, Ipopt::Number, Ipopt::Number, Ipopt::Index,
+                             const Ipopt::IpoptData*, Ipopt::IpoptCalculatedQuantities*) override {
+    timed_out = std::chrono::steady_clock::now() > deadline;
+    return !timed_out;
+  }
+
+  bool get_nlp_info(Ipopt::Index& n, Ipopt::Index& m, Ipopt::Index& nnz_jac, Ipopt::Index& nnz_h,
+                    IndexStyleEnum& style) override {
+    n = qp->n;
+    m = qp->m;
+    nnz_jac = static_cast<Ipopt::Index>(qp->jac_val.size());
+    nnz_h = static_cast<Ipopt::Index>(qp->hess_val.size());
+    style = C_STYLE;
+    return true;
+  }
+  bool get_bounds_info(Ipopt::Index n, Ipopt::Number* xl, Ipopt::Number* xu, Ipopt::Index m, Ipopt::Number* gl,
+                       Ipopt::Number* gu) override {
+    const double big = 1e19;  // Ipopt's infinity
+    for (int i = 0; i < n; ++i) {
+      xl[i] = std::max(qp->x_l[static_cast<std::size_t>(i)], -big);
+      xu[i] = std::min(qp->x_u[static_cast<std::size_t>(i)], big);
+    }
+    for (int i = 0; i < m; ++i) {
+      gl[i] = std::max(qp->g_l[static_cast<std::size_t>(i)], -big);
+      gu[i] = std::min(qp->g_u[static_cast<std::size_t>(i)], big);
+    }
+    return true;
+  }
+  bool get_starting_point(Ipopt::Index n, bool init_x, Ipopt::Number* x0, bool init_z, Ipopt::Number* z_l,
+                          Ipopt::Number* z_u, Ipopt::Index m, bool init_lambda, Ipopt::Number* lam) override {
+    if (init_x) {
+      for (int i = 0; i < n; ++i) {
+        double v = start ? (*start)[static_cast<std::size_t>(i)] : 0.0;
+        v = std::clamp(v, qp->x_l[static_cast<std::size_t>(i)], qp->x_u[static_cast<std::size_t>(i)]);
+        x0[i] = v;
+      }
+    }
+    if (init_z) {
+      for (int i = 0; i < n; ++i) {
+        z_l[i] = start_zl ? (*start_zl)[static_cast<std::size_t>(i)] : 0.0;
+        z_u[i] = start_zu ? (*start_zu)[static_cast<std::size_t>(i)] : 0.0;
+      }
+    }
+    if (init_lambda) {
+      for (int i = 0; i < m; ++i) lam[i] = start_lambda ? (*start_lambda)[static_cast<std::size_t>(i)] : 0.0;
+    }
+    return true;
+  }
+  bool eval_f(Ipopt::Index, const Ipopt::Number* z, bool, Ipopt::Number& f) override {
+    f = qp->objective(z);
+    return true;
+  }
+  bool eval_grad_f(Ipopt::Index, const Ipopt::Number* z, bool, Ipopt::Number* g) override {
+    qp->gradient(z, g);
+    return true;
+  }
+  bool eval_g(Ipopt::Index, const Ipopt::Number* z, bool, Ipopt::Index m, Ipopt::Number* g) override {
+    std::fill(g, g + m, 0.0);
+    for (std::size_t k = 0; k < qp->jac_val.size(); ++k) g[qp->jac_row[k]] += qp->jac_val[k] * z[qp->jac_col[k]];
+    return true;
+  }
+  bool eval_jac_g(Ipopt::Index, const Ipopt::Number*, bool, Ipopt::Index, Ipopt::Index, Ipopt::Index* rows,
+                  Ipopt::Index* cols, Ipopt::Number* values) override {
+    if (values == nullptr) {
+      for (std::size_t k = 0; k < qp->jac_val.size(); ++k) {
+        rows[k] = qp->jac_row[k];
+        cols[k] = qp->jac_col[k];
+      }
+    } else {
+      std::copy(qp->jac_val.begin(), qp->jac_val.end(), values);
+    }
+    return true;
+  }
+  bool eval_h(Ipopt::Index, const Ipopt::Number*, bool, Ipopt::Number obj_factor, Ipopt::Index, const Ipopt::Number*,
+              bool, Ipopt::Index, Ipopt::Index* rows, Ipopt::Index* cols, Ipopt::Number* values) override {
+    if (values == nullptr) {
+      for (std::size_t k = 0; k < qp->hess_val.size(); ++k) {
+        rows[k] = qp->hess_row[k];
+        cols[k] = qp->hess_col[k];
+      }
+    } else {
+      for (std::size_t k = 0; k < qp->hess_val.size(); ++k) values[k] = obj_factor * qp->hess_val[k];
+    }
+    return true;
+  }
+  void finalize_solution(Ipopt::SolverReturn s, Ipopt::Index n, const Ipopt::Number* z, const Ipopt::Number* z_l,
+                         const Ipopt::Number* z_u, Ipopt::Index m, const Ipopt::Number*, const Ipopt::Number* lam,
+                         Ipopt::Number obj, const Ipopt::IpoptData*, Ipopt::IpoptCalculatedQuantities*) override {
+    status = s;
+    objective = obj;
+    x.assign(z, z + n);
+    zl.assign(z_l, z_l + n);
+    zu.assign(z_u, z_u + n);
+    lambda.assign(lam, lam + m);
+  }
+};
+
+MpcStatus map_status(Ipopt::SolverReturn s) {
+  switch (s) {
+    case Ipopt::SUCCESS:
+    case Ipopt::STOP_AT_ACCEPTABLE_POINT: return MpcStatus::kSolved;
+    case Ipopt::MAXITER_EXCEEDED: return MpcStatus::kMaxIterations;
+    case Ipopt::CPUTIME_EXCEEDED: return MpcStatus::kTimeout;
+    case Ipopt::LOCAL_INFEASIBILITY: return MpcStatus::kInfeasible;
+    default: return MpcStatus::kFailed;
+  }
+}
+
+}  // namespace
+
+// ---------------------------------------------------------------- controller
+struct MpcController::Impl {
+  vehicle::VehicleParams vehicle;
+  MpcConfig config;
+  vehicle::Powertrain powertrain;
+  Ipopt::SmartPtr<Ipopt::IpoptApplication> app;
+  Ipopt::SmartPtr<QpNlp> nlp;
+  MpcSolution last;
+  Tracking tracking;
+  // Warm start: the previous solution and its multipliers, shifted one stage.
+  std::vector<double> warm_x, warm_zl, warm_zu, warm_lambda;
+  bool have_warm{false};
+  bool warm_dynamic{false};
+  // Structure of the last problem handed to Ipopt: equal structure allows
+  // ReOptimizeTNLP, which skips the set-up of a fresh solve.
+  struct Shape {
+    int n{-1}, m{-1};
+    std::size_t nnz_jac{0}, nnz_h{0};
+    bool operator==(const Shape& o) const { return n == o.n && m == o.m && nnz_jac == o.nnz_jac && nnz_h == o.nnz_h; }
+  } last_shape;
+  std::vector<double> plan_steering, plan_pedal;  // inputs of the last good plan, for the fallback
+  std::size_t plan_cursor{0};
+  int failures{0};
+  Command previous{};
+
+  Impl(const vehicle::VehicleParams& v, const MpcConfig& c) : vehicle(v), config(c), powertrain(v) {
+    app = IpoptApplicationFactory();
+    auto opt = app->Options();
+    opt->SetIntegerValue("print_level", std::getenv("MPC_IPOPT_PRINT") ? std::atoi(std::getenv("MPC_IPOPT_PRINT")) : 0);
+    opt->SetStringValue("sb", "yes");
+    opt->SetStringValue("hessian_constant", "yes");
+    opt->SetStringValue("jac_c_constant", "yes");
+    opt->SetStringValue("jac_d_constant", "yes");
+    opt->SetStringValue("linear_solver", "mumps");
+    if (std::getenv("MPC_MEHROTRA")) opt->SetStringValue("mehrotra_algorithm", "yes");
+    if (std::getenv("MPC_MUMPS_MEM")) opt->SetIntegerValue("mumps_mem_percent", std::atoi(std::getenv("MPC_MUMPS_MEM")));
+    if (std::getenv("MPC_MUMPS_PS")) opt->SetIntegerValue("mumps_permuting_scaling", std::atoi(std::getenv("MPC_MUMPS_PS")));
+    if (std::getenv("MPC_MUMPS_PO")) opt->SetIntegerValue("mumps_pivot_order", std::atoi(std::getenv("MPC_MUMPS_PO")));
+    if (std::getenv("MPC_MUMPS_SC")) opt->SetIntegerValue("mumps_scaling", std::atoi(std::getenv("MPC_MUMPS_SC")));
+    if (std::getenv("MPC_IPOPT_TIMING")) opt->SetStringValue("print_timing_statistics", "yes");
+    if (app->Initialize() != Ipopt::Solve_Succeeded) throw Error("mpc", "Ipopt failed to initialise");
+    nlp = new QpNlp();
+  }
+
+  // Accelerator gain [m/s^2 per %] at a speed, from the powertrain's torque
+  // curve; the brake gain from the brake system.
+  double accel_gain(double v) const {
+    const double w = v * vehicle.powertrain.gear_ratio / vehicle.geometry.wheel_radius_m;
+    return powertrain.available_torque_nm(w) * vehicle.powertrain.gear_ratio * vehicle.powertrain.drivetrain_efficiency /
+           (vehicle.geometry.wheel_radius_m * vehicle.inertia.mass_kg) / 100.0;
+  }
+  double brake_gain() const { return vehicle.brakes.max_decel_mps2 / 100.0; }
+
+  bool use_dynamic(double speed) const {
+    switch (config.model) {
+      case PredictionModel::kKinematic: return false;
+      case PredictionModel::kDynamic: return true;
+      case PredictionModel::kAuto: return std::abs(speed) >= config.switch_speed_mps;
+    }
+    return false;
+  }
+
+  MpcProblem build(const VehicleState& s, const Command& prev, const std::vector<ReferencePoint>& ref,
+                   bool dynamic) const {
+    MpcProblem p;
+    const int N = static_cast<int>(ref.size());
+    const double L = vehicle.geometry.wheelbase_m, m = vehicle.inertia.mass_kg, dt = config.dt_s;
+    p.weights = config.weights;
+    p.scales = config.scales;
+    p.max_steering_rad = std::min(config.max_steering_rad, vehicle.steering.max_angle_rad);
+    p.max_steering_step_rad = config.max_steering_rate_radps * dt;
+    p.max_pedal_step_pct = config.max_pedal_rate_pctps * dt;
+    p.lane_half_width_m = config.lane_half_width_m;
+    p.slack_weight = config.slack_weight;
+    p.slack_linear_weight = config.slack_linear_weight;
+    p.steering_prev_rad = s.steering_rad;
+    p.pedal_prev_pct = prev.signed_pedal_pct();
+    p.reference = ref;
+    // Yaw references unwrapped to be continuous and near the current yaw.
+    double yaw = s.pose.yaw_rad;
+    for (const ReferencePoint& r : ref) {
+      yaw += angle_diff(r.pose.yaw_rad, yaw);
+      p.yaw_ref_unwrapped.push_back(yaw);
+      p.steering_ref_rad.push_back(std::atan(L * r.steering_curvature_1pm));
+    }
+    const double x_yaw_unwrapped = s.pose.yaw_rad;
+
+    if (!dynamic) {
+      p.layout = {4, 0, 1, 2, 3};
+      p.x0 = Eigen::Vector4d(s.pose.x_m, s.pose.y_m, x_yaw_unwrapped, s.vx_mps);
+    } else {
+      using DB = vehicle::DynamicBicycle;
+      p.layout = {6, DB::kX, DB::kY, DB::kYaw, DB::kVx};
+      Eigen::VectorXd x0(6);
+      x0 << s.vy_mps, s.vx_mps, x_yaw_unwrapped, s.yaw_rate_radps, s.pose.y_m, s.pose.x_m;
+      p.x0 = x0;
+    }
+
+    const vehicle::KinematicBicycle kin(L);
+    const vehicle::DynamicBicycle dyn(vehicle);
+    for (int k = 0; k < N; ++k) {
+      const ReferencePoint& r = ref[static_cast<std::size_t>(k)];
+      const double sigma = direction_sign(r.direction);
+      const double delta_r = p.steering_ref_rad[static_cast<std::size_t>(k)];
+      const double v_r = r.v_mps;
+      // The pedal's sign in the last plan picks the gain (accelerator or brake).
+      double pedal_guess = 0.0;
+      if (have_warm && static_cast<std::size_t>(k + 1) < plan_pedal.size()) {
+        pedal_guess = plan_pedal[static_cast<std::size_t>(k + 1)];
+      } else {
+        pedal_guess = vehicle::resistance_force_n(vehicle, v_r) * sigma;  // positive: needs the accelerator
+      }
+      const double gain = pedal_guess >= 0.0 ? sigma * accel_gain(v_r) : sigma * brake_gain();
+      const double yaw_r = p.yaw_ref_unwrapped[static_cast<std::size_t>(k)];
+      detail::StageModel st;
+      if (!dynamic) {
+        // Eq. (14)-(16) plus the speed: v' = gain * p - F_res(v) / m.
+        using KB = vehicle::KinematicBicycle;
+        const KB::State xr(r.pose.x_m, r.pose.y_m, yaw_r);
+        const KB::Input ur(v_r, delta_r);
+        const auto j = kin.linearize(xr, ur);
+        const KB::State f3 = kin.derivative(xr, ur);
+        Eigen::Matrix4d A = Eigen::Matrix4d::Zero();
+        Eigen::Matrix<double, 4, 2> B = Eigen::Matrix<double, 4, 2>::Zero();
+        A.topLeftCorner<3, 3>() = j.A;
+        A.block<3, 1>(0, 3) = j.B.col(KB::kV);
+        A(3, 3) = -vehicle::resistance_force_derivative(vehicle, v_r) / m;
+        B.block<3, 1>(0, 0) = j.B.col(KB::kDelta);
+        B(3, 1) = gain;
+        const double p_r = 0.0;  // linearisation point of the pedal (the model is linear in it)
+        Eigen::Vector4d f;
+        f << f3, gain * p_r - vehicle::resistance_force_n(vehicle, v_r) / m;
+        const Eigen::Vector4d xbar(r.pose.x_m, r.pose.y_m, yaw_r, v_r);
+        const Eigen::Vector2d ubar(delta_r, p_r);
+        const Eigen::Vector4d c = f - A * xbar - B * ubar;
+        vehicle::Jacobians<4, 3> aug;
+        aug.A = A;
+        aug.B << B, c;
+        const auto d = vehicle::discretize_zoh(aug, dt);
+        st.Ad = d.Ad;
+        st.Bd = d.Bd.leftCols<2>();
+        st.cd = d.Bd.col(2);
+      } else {
+        using DB = vehicle::DynamicBicycle;
+        DB::State zr;
+        const double r_r = v_r * r.steering_curvature_1pm;
+        zr << vehicle.geometry.lr_m * r_r, v_r, yaw_r, r_r, r.pose.y_m, r.pose.x_m;
+        const DB::Input ur(delta_r, 0.0);
+        const auto j = dyn.linearize(zr, ur);
+        const DB::State f = dyn.derivative(zr, ur);
+        Eigen::Matrix<double, 6, 2> B;
+        B.col(0) = j.B.col(DB::kDelta);
+        B.col(1) = j.B.col(DB::kAccel) * gain;
+        const Eigen::Matrix<double, 6, 1> c = f - j.A * zr - B * Eigen::Vector2d(delta_r, 0.0);
+        vehicle::Jacobians<6, 3> aug;
+        aug.A = j.A;
+        aug.B << B, c;
+        const auto d = vehicle::discretize_zoh(aug, dt);
+        st.Ad = d.Ad;
+        st.Bd = d.Bd.leftCols<2>();
+        st.cd = d.Bd.col(2);
+      }
+      p.stages.push_back(std::move(st));
+    }
+    return p;
+  }
+
+  void shift_warm_start(const Qp& q) {
+    const int stride = q.nu + q.nx + 1, n = q.n;
+    auto shift = [&](std::vector<double>& v, int block, int total) {
+      if (static_cast<int>(v.size()) != total) return;
+      std::rotate(v.begin(), v.begin() + block, v.end());
+      std::copy(v.end() - 2 * block, v.end() - block, v.end() - block);  // repeat the last block
+    };
+    shift(warm_x, stride, n);
+    shift(warm_zl, stride, n);
+    shift(warm_zu, stride, n);
+    // Multipliers: dynamics (nx per stage), rates (nu per stage, N-1 of them), lateral (2 per stage).
+    const int N = n / stride;
+    if (static_cast<int>(warm_lambda.size()) == q.m) {
+      std::vector<double> l = warm_lambda;
+      auto shift_range = [&](int offset, int block, int count) {
+        std::rotate(l.begin() + offset, l.begin() + offset + block, l.begin() + offset + block * count);
+        std::copy(l.begin() + offset + block * (count - 2), l.begin() + offset + block * (count - 1),
+                  l.begin() + offset + block * (count - 1));
+      };
+      shift_range(0, q.nx, N);
+      if (N > 2) shift_range(q.nx * N, q.nu, N - 1);
+      shift_range(q.nx * N + q.nu * (N - 1), 2, N);
+      warm_lambda = l;
+    }
+  }
+
+  MpcSolution solve(const VehicleState& s, const Command& prev, const std::vector<ReferencePoint>& ref) {
+    MpcSolution out;
+    const bool dynamic = use_dynamic(s.vx_mps);
+    out.used_dynamic_model = dynamic;
+    const MpcProblem problem = build(s, prev, ref, dynamic);
+    const Qp qp = detail::assemble(problem);
+    if (dynamic != warm_dynamic) have_warm = false;
+    const bool warm = config.solver.warm_start && have_warm && static_cast<int>(warm_x.size()) == qp.n;
+    if (warm) shift_warm_start(qp);
+
+    auto opt = app->Options();
+    opt->SetIntegerValue("max_iter", config.solver.max_iterations);
+    opt->SetNumericValue("max_cpu_time", 1e6);  // the cap is the wall-clock deadline below
+    opt->SetNumericValue("tol", config.solver.tolerance);
+    opt->SetNumericValue("acceptable_tol", std::max(1e-6, 100.0 * config.solver.tolerance));
+    if (warm) {
+      opt->SetStringValue("warm_start_init_point", "yes");
+      opt->SetNumericValue("mu_init", config.solver.mu_init);
+      opt->SetNumericValue("warm_start_bound_push", 1e-6);
+      opt->SetNumericValue("warm_start_mult_bound_push", 1e-6);
+      opt->SetNumericValue("warm_start_slack_bound_push", 1e-6);
+    } else {
+      opt->SetStringValue("warm_start_init_point", "no");
+      opt->SetNumericValue("mu_init", 0.1);
+    }
+    nlp->qp = &qp;
+    nlp->start = warm ? &warm_x : nullptr;
+    nlp->start_zl = warm ? &warm_zl : nullptr;
+    nlp->start_zu = warm ? &warm_zu : nullptr;
+    nlp->start_lambda = warm ? &warm_lambda : nullptr;
+    nlp->status = Ipopt::INTERNAL_ERROR;
+    const auto t0 = std::chrono::steady_clock::now();
+    nlp->timed_out = false;
+    nlp->deadline = t0 + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                             std::chrono::duration<double>(config.solver.max_cpu_time_s));
+    Ipopt::ApplicationReturnStatus rs = Ipopt::Internal_Error;
+    const Shape shape{qp.n, qp.m, qp.jac_val.size(), qp.hess_val.size()};
+    try {
+      rs = shape == last_shape ? app->ReOptimizeTNLP(Ipopt::SmartPtr<Ipopt::TNLP>(GetRawPtr(nlp)))
+                               : app->OptimizeTNLP(Ipopt::SmartPtr<Ipopt::TNLP>(GetRawPtr(nlp)));
+      last_shape = shape;
+    } catch (...) {
+      rs = Ipopt::NonIpopt_Exception_Thrown;
+    }
+    out.solve_time_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+    Ipopt::SmartPtr<Ipopt::SolveStatistics> stats = app->Statistics();
+    out.iterations = IsValid(stats) ? stats->IterationCount() : 0;
+    out.status = rs == Ipopt::NonIpopt_Exception_Thrown ? MpcStatus::kFailed : map_status(nlp->status);
+    if (nlp->timed_out) out.status = MpcStatus::kTimeout;
+    if (static_cast<int>(nlp->x.size()) != qp.n) out.status = MpcStatus::kFailed;
+    if (out.status == MpcStatus::kSolved) {
+      const std::vector<double>& z = nlp->x;
+      out.cost = qp.objective(z.data());
+      out.cost_terms = qp.terms(z.data());
+      const int N = static_cast<int>(ref.size());
+      for (int k = 0; k < N; ++k) {
+        out.steering_rad.push_back(z[qp.u_index(k, 0)]);
+        out.pedal_pct.push_back(z[qp.u_index(k, 1)]);
+        out.predicted_poses.push_back({z[qp.x_index(k + 1, problem.layout.x)], z[qp.x_index(k + 1, problem.layout.y)],
+                                       wrap_angle(z[qp.x_index(k + 1, problem.layout.yaw)])});
+        out.predicted_speed_mps.push_back(z[qp.x_index(k + 1, problem.layout.v)]);
+      }
+      warm_x = nlp->x;
+      warm_zl = nlp->zl;
+      warm_zu = nlp->zu;
+      warm_lambda = nlp->lambda;
+      have_warm = true;
+      warm_dynamic = dynamic;
+    } else {
+      have_warm = false;
+    }
+    nlp->qp = nullptr;
+    return out;
+  }
+};
+
+MpcController::MpcController(const vehicle::VehicleParams& vehicle, const MpcConfig& config) {
+  vehicle.validate();
+  config.validate();
+  impl_ = std::make_unique<Impl>(vehicle, config);
+}
+
+MpcController::~MpcController() = default;
+
+const MpcSolution& MpcController::last_solution() const noexcept { return impl_->last; }
+const MpcConfig& MpcController::config() const noexcept { return impl_->config; }
+
+void MpcController::set_weights(const MpcWeights& w) {
+  w.validate();
+  impl_->config.weights = w;
+}
+
+void MpcController::reset() noexcept {
+  impl_->have_warm = false;
+  impl_->tracking = Tracking{};
+  impl_->plan_steering.clear();
+  impl_->plan_pedal.clear();
+  impl_->failures = 0;
+  impl_->previous = Command{};
+}
+
+MpcSolution MpcController::solve(const VehicleState& state, const Command& previous,
+                                 const std::vector<ReferencePoint>& window) {
+  return impl_->solve(state, previous, window);
+}
+
+ControlOutput MpcController::step(const VehicleState& state, const ReferenceTrajectory& reference, double) noexcept {
+  Impl& m = *impl_;
+  ControlOutput out;
+  const auto t0 = std::chrono::steady_clock::now();
+  try {
+    m.tracking = reference.track(state, m.tracking);
+    out.tracking = m.tracking;
+    const std::vector<ReferencePoint> window = reference.window(m.tracking, m.config.horizon, m.config.dt_s);
+    const Gear gear = window.front().direction == Direction::kForward ? Gear::kDrive : Gear::kReverse;
+    if (m.tracking.finished) {
+      out.status = ControlStatus::kFinished;
+      out.command = Command{state.steering_rad, 0.0, 30.0, gear};
+    } else {
+      m.last = m.solve(state, m.previous, window);
+      if (m.last.status == MpcStatus::kSolved) {
+        m.failures = 0;
+        m.plan_steering = m.last.steering_rad;
+        m.plan_pedal = m.last.pedal_pct;
+        m.plan_cursor = 0;
+        out.command = Command::from_signed_pedal(m.last.steering_rad.front(), m.last.pedal_pct.front(), gear);
+      } else if (++m.failures <= m.config.solver.max_consecutive_failures && m.plan_cursor + 1 < m.plan_pedal.size()) {
+        // The shifted previous plan.
+        ++m.plan_cursor;
+        out.status = ControlStatus::kFallback;
+        out.command = Command::from_signed_pedal(m.plan_steering[m.plan_cursor], m.plan_pedal[m.plan_cursor], gear);
+      } else {
+        out.status = ControlStatus::kStopping;
+        const double brake = std::min(100.0, m.config.solver.stop_decel_mps2 / m.brake_gain());
+        out.command = Command{state.steering_rad, 0.0, std::abs(state.vx_mps) > 0.05 ? brake : 30.0, gear};
+      }
+    }
+  } catch (...) {
+    out.status = ControlStatus::kStopping;
+    out.command = Command{state.steering_rad, 0.0, 30.0, m.previous.gear};
+  }
+  if (!out.command.is_finite()) out.command = Command{0.0, 0.0, 30.0, m.previous.gear};
+  m.previous = out.command;
+  out.compute_time_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+  return out;
+}
+
+}  // namespace autodrive::control

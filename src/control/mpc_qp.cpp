@@ -1,0 +1,177 @@
+#include "mpc_qp.hpp"
+
+#include <cmath>
+#include <limits>
+
+namespace autodrive::control::detail {
+
+double Qp::objective(const double* z) const noexcept {
+  double f = 0.0;
+  for (const Residual& r : residuals) {
+    double e = -r.b;
+    for (const auto& [i, a] : r.a) e += a * z[i];
+    f += r.weight * e * e;
+  }
+  for (int i = 0; i < n; ++i) f += linear[static_cast<std::size_t>(i)] * z[i];
+  return f;
+}
+
+void Qp::gradient(const double* z, double* grad) const noexcept {
+  for (int i = 0; i < n; ++i) grad[i] = linear[static_cast<std::size_t>(i)];
+  for (const Residual& r : residuals) {
+    double e = -r.b;
+    for (const auto& [i, a] : r.a) e += a * z[i];
+    for (const auto& [i, a] : r.a) grad[i] += 2.0 * r.weight * e * a;
+  }
+}
+
+std::array<double, 9> Qp::terms(const double* z) const noexcept {
+  std::array<double, 9> t{};
+  for (const Residual& r : residuals) {
+    double e = -r.b;
+    for (const auto& [i, a] : r.a) e += a * z[i];
+    t[static_cast<std::size_t>(r.term)] += r.weight * e * e;
+  }
+  for (int i = 0; i < n; ++i) t[8] += linear[static_cast<std::size_t>(i)] * z[i];
+  return t;
+}
+
+Qp assemble(const MpcProblem& p) {
+  const int nx = p.layout.nx, nu = 2;
+  const int N = static_cast<int>(p.stages.size());
+  const double inf = std::numeric_limits<double>::infinity();
+  Qp q;
+  q.nx = nx;
+  q.nu = nu;
+  q.n = N * (nu + nx + 1);
+  q.x_l.assign(static_cast<std::size_t>(q.n), -inf);
+  q.x_u.assign(static_cast<std::size_t>(q.n), inf);
+  q.linear.assign(static_cast<std::size_t>(q.n), 0.0);
+
+  // Bounds: steering lock, pedal range; the first input also within one rate
+  // step of the last applied input (eq. 31, hard).
+  for (int k = 0; k < N; ++k) {
+    q.x_l[q.u_index(k, 0)] = -p.max_steering_rad;
+    q.x_u[q.u_index(k, 0)] = p.max_steering_rad;
+    q.x_l[q.u_index(k, 1)] = -100.0;
+    q.x_u[q.u_index(k, 1)] = 100.0;
+    q.x_l[q.s_index(k + 1)] = 0.0;
+  }
+  auto tighten = [&](int idx, double lo, double hi) {
+    q.x_l[idx] = std::max(q.x_l[idx], lo);
+    q.x_u[idx] = std::min(q.x_u[idx], hi);
+    if (q.x_l[idx] > q.x_u[idx]) q.x_l[idx] = q.x_u[idx] = 0.5 * (q.x_l[idx] + q.x_u[idx]);
+  };
+  tighten(q.u_index(0, 0), p.steering_prev_rad - p.max_steering_step_rad, p.steering_prev_rad + p.max_steering_step_rad);
+  tighten(q.u_index(0, 1), p.pedal_prev_pct - p.max_pedal_step_pct, p.pedal_prev_pct + p.max_pedal_step_pct);
+
+  int row = 0;
+  auto add = [&](int r, int c, double v) {
+    q.jac_row.push_back(r);
+    q.jac_col.push_back(c);
+    q.jac_val.push_back(v);
+  };
+  // Dynamics: x_{k+1} - Ad x_k - Bd u_k = cd (+ Ad x0 for k = 0).
+  for (int k = 0; k < N; ++k) {
+    const StageModel& s = p.stages[static_cast<std::size_t>(k)];
+    Eigen::VectorXd rhs = s.cd;
+    if (k == 0) rhs += s.Ad * p.x0;
+    for (int i = 0; i < nx; ++i) {
+      add(row + i, q.x_index(k + 1, i), 1.0);
+      if (k > 0) {
+        // Dense blocks: the sparsity pattern must not change from step to
+        // step (the solver re-uses its symbolic factorisation).
+        for (int j = 0; j < nx; ++j) add(row + i, q.x_index(k, j), -s.Ad(i, j));
+      }
+      for (int j = 0; j < nu; ++j) add(row + i, q.u_index(k, j), -s.Bd(i, j));
+      q.g_l.push_back(rhs(i));
+      q.g_u.push_back(rhs(i));
+    }
+    row += nx;
+  }
+  // Input rates for k >= 1 (hard).
+  for (int k = 1; k < N; ++k) {
+    const double lim[2] = {p.max_steering_step_rad, p.max_pedal_step_pct};
+    for (int j = 0; j < nu; ++j) {
+      add(row, q.u_index(k, j), 1.0);
+      add(row, q.u_index(k - 1, j), -1.0);
+      q.g_l.push_back(-lim[j]);
+      q.g_u.push_back(lim[j]);
+      ++row;
+    }
+  }
+  // Soft cross-track bound: |n . (pos - pos_ref)| <= b + s.
+  for (int k = 0; k < N; ++k) {
+    const ReferencePoint& r = p.reference[static_cast<std::size_t>(k)];
+    const double nxr = -std::sin(r.pose.yaw_rad), nyr = std::cos(r.pose.yaw_rad);
+    const double off = nxr * r.pose.x_m + nyr * r.pose.y_m;
+    for (double sign : {1.0, -1.0}) {
+      add(row, q.x_index(k + 1, p.layout.x), sign * nxr);
+      add(row, q.x_index(k + 1, p.layout.y), sign * nyr);
+      add(row, q.s_index(k + 1), -1.0);
+      q.g_l.push_back(-inf);
+      q.g_u.push_back(p.lane_half_width_m + sign * off);
+      ++row;
+    }
+  }
+  q.m = row;
+
+  // Eq. (30), each term made dimensionless by its scale.
+  const MpcWeights& w = p.weights;
+  const MpcScales& sc = p.scales;
+  auto weight = [](double w_pct, double scale) { return w_pct / 100.0 / (scale * scale); };
+  auto residual = [&](int term, double wt, std::vector<std::pair<int, double>> a, double b) {
+    if (wt > 0.0) q.residuals.push_back({std::move(a), b, wt, term});
+  };
+  for (int k = 0; k < N; ++k) {
+    const ReferencePoint& r = p.reference[static_cast<std::size_t>(k)];
+    const double nxr = -std::sin(r.pose.yaw_rad), nyr = std::cos(r.pose.yaw_rad);
+    const int ix = q.x_index(k + 1, p.layout.x), iy = q.x_index(k + 1, p.layout.y);
+    const int iyaw = q.x_index(k + 1, p.layout.yaw), iv = q.x_index(k + 1, p.layout.v);
+    const int id = q.u_index(k, 0), ip = q.u_index(k, 1);
+    // e_t: lateral offset from the reference line at the reference point.
+    residual(0, weight(w.w_et, sc.cross_track_m), {{ix, nxr}, {iy, nyr}}, nxr * r.pose.x_m + nyr * r.pose.y_m);
+    residual(1, weight(w.w_epsi, sc.heading_rad), {{iyaw, 1.0}}, p.yaw_ref_unwrapped[static_cast<std::size_t>(k)]);
+    residual(2, weight(w.w_p, sc.pedal_pct), {{ip, 1.0}}, 0.0);
+    if (k == 0) {
+      residual(3, weight(w.w_pdot, sc.pedal_step_pct), {{ip, 1.0}}, p.pedal_prev_pct);
+      residual(5, weight(w.w_ddelta, sc.steering_step_rad), {{id, 1.0}}, p.steering_prev_rad);
+    } else {
+      residual(3, weight(w.w_pdot, sc.pedal_step_pct), {{ip, 1.0}, {q.u_index(k - 1, 1), -1.0}}, 0.0);
+      residual(5, weight(w.w_ddelta, sc.steering_step_rad), {{id, 1.0}, {q.u_index(k - 1, 0), -1.0}}, 0.0);
+    }
+    residual(4, weight(w.w_delta, sc.steering_rad), {{id, 1.0}}, 0.0);
+    // v * delta, linearised about the reference: v_r delta + delta_r v - v_r delta_r.
+    const double vr = r.v_mps, dr = p.steering_ref_rad[static_cast<std::size_t>(k)];
+    residual(6, weight(w.w_vdelta, sc.speed_steering_mps_rad), {{id, vr}, {iv, dr}}, vr * dr);
+    residual(7, weight(w.w_v, sc.speed_mps), {{iv, 1.0}}, vr);
+    residual(8, p.slack_weight, {{q.s_index(k + 1), 1.0}}, 0.0);
+    q.linear[static_cast<std::size_t>(q.s_index(k + 1))] = p.slack_linear_weight;
+  }
+
+  // Hessian (constant): 2 sum w a a', lower triangle, accumulated densely.
+  Eigen::MatrixXd h = Eigen::MatrixXd::Zero(q.n, q.n);
+  Eigen::Matrix<bool, Eigen::Dynamic, Eigen::Dynamic> pattern =
+      Eigen::Matrix<bool, Eigen::Dynamic, Eigen::Dynamic>::Constant(q.n, q.n, false);
+  for (const Residual& r : q.residuals) {
+    for (const auto& [i, ai] : r.a) {
+      for (const auto& [j, aj] : r.a) {
+        if (j > i) continue;
+        h(i, j) += 2.0 * r.weight * ai * aj;
+        pattern(i, j) = true;
+      }
+    }
+  }
+  for (int j = 0; j < q.n; ++j) {
+    for (int i = j; i < q.n; ++i) {
+      if (pattern(i, j)) {
+        q.hess_row.push_back(i);
+        q.hess_col.push_back(j);
+        q.hess_val.push_back(h(i, j));
+      }
+    }
+  }
+  return q;
+}
+
+}  // namespace autodrive::control::detail

@@ -1,0 +1,83 @@
+#pragma once
+// The MPC's quadratic program (private to the control module; tests include
+// it to compare with independent solutions). Built anew every step from the
+// linearised, discretised prediction model along the reference window.
+
+#include <array>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "autodrive/control/mpc.hpp"
+
+namespace autodrive::control::detail {
+
+/// x_{k+1} = Ad x_k + Bd u_k + cd, u = [delta, signed pedal %].
+struct StageModel {
+  Eigen::MatrixXd Ad;
+  Eigen::MatrixXd Bd;
+  Eigen::VectorXd cd;
+};
+
+/// Index of quantities in the prediction model's state.
+struct StateLayout {
+  int nx{4};
+  int x{0}, y{1}, yaw{2}, v{3};
+};
+
+/// Everything that defines one MPC problem, before assembly.
+struct MpcProblem {
+  StateLayout layout;
+  Eigen::VectorXd x0;                 ///< current state in the model's coordinates
+  double steering_prev_rad{0.0};      ///< the input applied in the last period
+  double pedal_prev_pct{0.0};
+  std::vector<StageModel> stages;     ///< N stages
+  std::vector<ReferencePoint> reference;  ///< N points; reference[k] belongs to x_{k+1}
+  std::vector<double> yaw_ref_unwrapped;
+  std::vector<double> steering_ref_rad;   ///< atan(L kappa), for the linearised v*delta term
+  MpcWeights weights;
+  MpcScales scales;
+  double max_steering_rad{0.6};
+  double max_steering_step_rad{0.06};
+  double max_pedal_step_pct{20.0};
+  double lane_half_width_m{1.0};
+  double slack_weight{1000.0};
+  double slack_linear_weight{100.0};
+};
+
+/// One squared term of the objective: weight * (a . z - b)^2.
+struct Residual {
+  std::vector<std::pair<int, double>> a;
+  double b{0.0};
+  double weight{0.0};
+  int term{0};  ///< 0..7 in the order of eq. (30), 8 = slack
+};
+
+/// The assembled QP: min sum residuals + linear' z s.t. g_l <= J z <= g_u,
+/// x_l <= z <= x_u. Variables per stage k: [u_k (2), x_{k+1} (nx), s_{k+1}].
+struct Qp {
+  int n{0};
+  int m{0};
+  int nu{2};
+  int nx{4};
+  std::vector<double> x_l, x_u, g_l, g_u;
+  std::vector<int> jac_row, jac_col;
+  std::vector<double> jac_val;
+  std::vector<int> hess_row, hess_col;  ///< lower triangle
+  std::vector<double> hess_val;
+  std::vector<double> linear;
+  std::vector<Residual> residuals;
+
+  int stage_base(int k) const noexcept { return k * (nu + nx + 1); }
+  int u_index(int k, int i) const noexcept { return stage_base(k) + i; }
+  int x_index(int k1, int i) const noexcept { return stage_base(k1 - 1) + nu + i; }  ///< state x_{k1}, k1 >= 1
+  int s_index(int k1) const noexcept { return stage_base(k1 - 1) + nu + nx; }
+
+  double objective(const double* z) const noexcept;
+  void gradient(const double* z, double* grad) const noexcept;
+  std::array<double, 9> terms(const double* z) const noexcept;
+};
+
+Qp assemble(const MpcProblem& p);
+
+}  // namespace autodrive::control::detail

@@ -1,0 +1,160 @@
+#include "autodrive/control/reference.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "autodrive/core/angles.hpp"
+#include "autodrive/core/error.hpp"
+#include "autodrive/core/validate.hpp"
+
+namespace autodrive::control {
+
+void SpeedProfileConfig::validate() const {
+  require::positive(max_speed_mps, "speed_profile.max_speed_mps");
+  require::positive(max_lat_accel_mps2, "speed_profile.max_lat_accel_mps2");
+  require::positive(max_accel_mps2, "speed_profile.max_accel_mps2");
+  require::positive(max_decel_mps2, "speed_profile.max_decel_mps2");
+  require::in_range(min_speed_mps, 0.0, max_speed_mps, "speed_profile.min_speed_mps");
+  require::positive(stop_tolerance_m, "speed_profile.stop_tolerance_m");
+  require::positive(stopped_speed_mps, "speed_profile.stopped_speed_mps");
+}
+
+ReferenceTrajectory::ReferenceTrajectory(Path path, const SpeedProfileConfig& config)
+    : path_(std::move(path)), config_(config) {
+  config_.validate();
+  if (path_.size() < 2) throw Error("reference", "expected a path of at least 2 points, got " + std::to_string(path_.size()));
+  const auto& pts = path_.points();
+  std::size_t begin = 0;
+  for (std::size_t i = 1; i < pts.size(); ++i) {
+    if (pts[i].direction != pts[i - 1].direction) {
+      segments_.push_back({begin, i - 1});
+      begin = i - 1;  // the cusp point ends one segment and starts the next
+    }
+  }
+  segments_.push_back({begin, pts.size() - 1});
+
+  speed_.assign(pts.size(), config_.max_speed_mps);
+  for (std::size_t si = 0; si < segments_.size(); ++si) {
+    const Segment& seg = segments_[si];
+    const bool stop_here = si + 1 < segments_.size() || config_.stop_at_end;
+    for (std::size_t i = seg.begin; i <= seg.end; ++i) {
+      const double k = std::abs(pts[i].curvature_1pm);
+      if (k > 1e-9) speed_[i] = std::min(speed_[i], std::sqrt(config_.max_lat_accel_mps2 / k));
+      const double from_start = pts[i].s_m - pts[seg.begin].s_m;
+      const double to_end = pts[seg.end].s_m - pts[i].s_m;
+      const double v0 = config_.min_speed_mps;
+      speed_[i] = std::min(speed_[i], std::sqrt(v0 * v0 + 2.0 * config_.max_accel_mps2 * from_start));
+      if (stop_here) speed_[i] = std::min(speed_[i], std::sqrt(2.0 * config_.max_decel_mps2 * to_end));
+    }
+  }
+}
+
+ReferenceTrajectory ReferenceTrajectory::constant_speed(Path path, double speed_mps) {
+  SpeedProfileConfig c;
+  c.max_speed_mps = speed_mps;
+  c.max_lat_accel_mps2 = 1e6;
+  c.max_accel_mps2 = 1e6;
+  c.max_decel_mps2 = 1.0;
+  c.min_speed_mps = std::min(0.3, speed_mps);
+  c.stop_at_end = false;
+  c.stop_tolerance_m = 0.5;
+  return ReferenceTrajectory(std::move(path), c);
+}
+
+Tracking ReferenceTrajectory::track(const VehicleState& state, const Tracking& previous) const noexcept {
+  Tracking t = previous;
+  if (path_.empty()) return t;
+  t.segment = std::min(t.segment, segments_.size() - 1);
+  const auto& pts = path_.points();
+  for (;;) {
+    const Segment& seg = segments_[t.segment];
+    std::size_t from = std::max(seg.begin, std::min(t.index, seg.end));
+    // Allow a little slack backwards (noise), search a bounded distance ahead.
+    const double s_prev = pts[from].s_m;
+    while (from > seg.begin && s_prev - pts[from - 1].s_m < 1.0) --from;
+    std::size_t best = from;
+    double best_d2 = std::numeric_limits<double>::infinity();
+    for (std::size_t i = from; i <= seg.end && pts[i].s_m - s_prev < 20.0; ++i) {
+      const double dx = state.pose.x_m - pts[i].pose.x_m, dy = state.pose.y_m - pts[i].pose.y_m;
+      const double d2 = dx * dx + dy * dy;
+      if (d2 < best_d2) {
+        best_d2 = d2;
+        best = i;
+      }
+    }
+    t.index = best;
+    // Project onto the path line at the nearest point.
+    const Pose2& p = pts[best].pose;
+    const double dx = state.pose.x_m - p.x_m, dy = state.pose.y_m - p.y_m;
+    const double c = std::cos(p.yaw_rad), s = std::sin(p.yaw_rad);
+    const double along = c * dx + s * dy;
+    // Along the heading; a reversing segment runs against it.
+    const double sign = direction_sign(pts[std::min(best + 1, seg.end)].direction);
+    t.s_m = std::clamp(pts[best].s_m + sign * along, pts[seg.begin].s_m, pts[seg.end].s_m);
+    t.cross_track_m = -s * dx + c * dy;
+    t.heading_error_rad = angle_diff(state.pose.yaw_rad, p.yaw_rad);
+    // Remaining: from the projection to the segment end, and not less than the
+    // straight distance to the end point (so a vehicle beside the end is not "there").
+    const Pose2& e = pts[seg.end].pose;
+    t.remaining_in_segment_m =
+        std::max(pts[seg.end].s_m - t.s_m, std::hypot(state.pose.x_m - e.x_m, state.pose.y_m - e.y_m));
+    const bool last = t.segment + 1 == segments_.size();
+    const bool must_stop = !last || config_.stop_at_end;
+    const bool done = t.remaining_in_segment_m <= config_.stop_tolerance_m &&
+                      (!must_stop || std::abs(state.vx_mps) <= config_.stopped_speed_mps);
+    if (done && t.segment + 1 < segments_.size()) {
+      ++t.segment;
+      t.index = segments_[t.segment].begin;
+      continue;
+    }
+    t.finished = done && t.segment + 1 == segments_.size();
+    return t;
+  }
+}
+
+ReferencePoint ReferenceTrajectory::point_at(double s_m, std::size_t segment) const {
+  const Segment& seg = segments_[segment];
+  const auto& pts = path_.points();
+  s_m = std::clamp(s_m, pts[seg.begin].s_m, pts[seg.end].s_m);
+  // Interpolate within the segment's own points (cusp points share s).
+  std::size_t i = seg.begin;
+  while (i + 1 < seg.end && pts[i + 1].s_m <= s_m) ++i;
+  const std::size_t j = std::min(i + 1, seg.end);
+  const double ds = pts[j].s_m - pts[i].s_m;
+  const double t = ds > 1e-12 ? std::clamp((s_m - pts[i].s_m) / ds, 0.0, 1.0) : 0.0;
+  const Direction dir = pts[std::min(seg.begin + 1, seg.end)].direction;
+  ReferencePoint r;
+  r.pose.x_m = pts[i].pose.x_m + t * (pts[j].pose.x_m - pts[i].pose.x_m);
+  r.pose.y_m = pts[i].pose.y_m + t * (pts[j].pose.y_m - pts[i].pose.y_m);
+  r.pose.yaw_rad = angle_lerp(pts[i].pose.yaw_rad, pts[j].pose.yaw_rad, t);
+  r.direction = dir;
+  r.s_m = s_m;
+  const double k = pts[i].curvature_1pm + t * (pts[j].curvature_1pm - pts[i].curvature_1pm);
+  r.steering_curvature_1pm = direction_sign(dir) * k;
+  const double v = speed_[i] + t * (speed_[j] - speed_[i]);
+  r.v_mps = direction_sign(dir) * v;
+  return r;
+}
+
+std::vector<ReferencePoint> ReferenceTrajectory::window(const Tracking& tracking, int n, double dt_s) const {
+  std::vector<ReferencePoint> out;
+  out.reserve(static_cast<std::size_t>(std::max(n, 0)));
+  const std::size_t segment = std::min(tracking.segment, segments_.size() - 1);
+  const double s_end = path_.points()[segments_[segment].end].s_m;
+  double s = tracking.s_m;
+  constexpr int kSubsteps = 4;
+  for (int k = 0; k < n; ++k) {
+    for (int q = 0; q < kSubsteps; ++q) {
+      const double v = std::max(std::abs(point_at(s, segment).v_mps), config_.min_speed_mps);
+      s = std::min(s + v * dt_s / kSubsteps, s_end);
+    }
+    ReferencePoint p = point_at(s, segment);
+    const bool stops = segment + 1 < segments_.size() || config_.stop_at_end;
+    if (stops && s >= s_end - 1e-9) p.v_mps = 0.0;  // the reference stops at the end of the segment
+    out.push_back(p);
+  }
+  return out;
+}
+
+}  // namespace autodrive::control
