@@ -81,11 +81,13 @@ autodrive_add_module(control
     src/control/pid.cpp
     src/control/mpc_qp.cpp
     src/control/mpc_ipopt.cpp
+    src/control/config_io.cpp
   PUBLIC_DEPS autodrive::vehicle
-  PRIVATE_DEPS PkgConfig::IPOPT)
+  PRIVATE_DEPS PkgConfig::IPOPT yaml-cpp)
 
 target_include_directories(autodrive_map PRIVATE ${PROJECT_SOURCE_DIR}/src)
 target_include_directories(autodrive_vehicle PRIVATE ${PROJECT_SOURCE_DIR}/src)
+target_include_directories(autodrive_control PRIVATE ${PROJECT_SOURCE_DIR}/src)
 
 # Umbrella target: links every module.
 add_library(autodrive_all INTERFACE)

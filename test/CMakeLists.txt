@@ -9,6 +9,8 @@ function(autodrive_add_test module name)
   target_link_libraries(${target} PRIVATE autodrive::autodrive GTest::gtest GTest::gtest_main
                         $<BUILD_INTERFACE:autodrive_build_flags>)
   target_compile_definitions(${target} PRIVATE AUTODRIVE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  # Tests may include private headers of the modules they test (src/<module>/...).
+  target_include_directories(${target} PRIVATE ${PROJECT_SOURCE_DIR}/src)
   gtest_discover_tests(${target} TEST_PREFIX "${module}." DISCOVERY_TIMEOUT 60
                        PROPERTIES LABELS "unit;${module}")
 endfunction()
@@ -33,7 +35,10 @@ autodrive_add_test(collision footprint_test)
 autodrive_add_test(collision distance_field_test)
 autodrive_add_test(collision collision_checker_test)
 autodrive_add_test(collision obstacle_layer_test)
+autodrive_add_test(control reference_test)
+autodrive_add_test(control pid_test)
 autodrive_add_test(control mpc_test)
+autodrive_add_test(control config_io_test)
 
 # The consumer project: installs this build into a scratch prefix and builds
 # test/consumer against it with find_package(autodrive), then runs it.

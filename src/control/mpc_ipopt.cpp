@@ -7,6 +7,7 @@
 #include <cstdlib>
 
 #include <IpIpoptApplication.hpp>
+#include <unsupported/Eigen/MatrixFunctions>
 #include <IpSolveStatistics.hpp>
 #include <IpTNLP.hpp>
 
@@ -222,6 +223,138 @@ MpcStatus map_status(Ipopt::SolverReturn s) {
 
 }  // namespace
 
+namespace detail {
+
+double accel_gain_per_pct(const vehicle::VehicleParams& vehicle, double v) {
+  const vehicle::Powertrain powertrain(vehicle);
+  const double w = v * vehicle.powertrain.gear_ratio / vehicle.geometry.wheel_radius_m;
+  return powertrain.available_torque_nm(w) * vehicle.powertrain.gear_ratio * vehicle.powertrain.drivetrain_efficiency /
+         (vehicle.geometry.wheel_radius_m * vehicle.inertia.mass_kg) / 100.0;
+}
+
+double brake_gain_per_pct(const vehicle::VehicleParams& vehicle) { return vehicle.brakes.max_decel_mps2 / 100.0; }
+
+MpcProblem build_problem(const vehicle::VehicleParams& vehicle, const MpcConfig& config, const VehicleState& s,
+                       const Command& prev, const std::vector<ReferencePoint>& ref, bool dynamic,
+                       const std::vector<double>* plan_pedal) {
+  MpcProblem p;
+  const int N = static_cast<int>(ref.size());
+  const double L = vehicle.geometry.wheelbase_m, m = vehicle.inertia.mass_kg, dt = config.dt_s;
+  p.weights = config.weights;
+  p.scales = config.scales;
+  p.max_steering_rad = std::min(config.max_steering_rad, vehicle.steering.max_angle_rad);
+  p.max_steering_step_rad = config.max_steering_rate_radps * dt;
+  p.max_pedal_step_pct = config.max_pedal_rate_pctps * dt;
+  p.lane_half_width_m = config.lane_half_width_m;
+  p.slack_weight = config.slack_weight;
+  p.slack_linear_weight = config.slack_linear_weight;
+  p.steering_prev_rad = s.steering_rad;
+  p.pedal_prev_pct = prev.signed_pedal_pct();
+  p.reference = ref;
+  // Yaw references unwrapped to be continuous and near the current yaw.
+  double yaw = s.pose.yaw_rad;
+  for (const ReferencePoint& r : ref) {
+    yaw += angle_diff(r.pose.yaw_rad, yaw);
+    p.yaw_ref_unwrapped.push_back(yaw);
+    p.steering_ref_rad.push_back(std::atan(L * r.steering_curvature_1pm));
+  }
+  const double x_yaw_unwrapped = s.pose.yaw_rad;
+
+  // The EPS is a first-order lag (steering.time_constant_s): the model
+  // carries the actual steering angle as a state and the input is the
+  // commanded angle, so the plan accounts for the lag.
+  const double tau = vehicle.steering.time_constant_s;
+  if (!dynamic) {
+    p.layout = {5, 0, 1, 2, 3};
+    Eigen::VectorXd x0(5);
+    x0 << s.pose.x_m, s.pose.y_m, x_yaw_unwrapped, s.vx_mps, s.steering_rad;
+    p.x0 = x0;
+  } else {
+    using DB = vehicle::DynamicBicycle;
+    p.layout = {7, DB::kX, DB::kY, DB::kYaw, DB::kVx};
+    Eigen::VectorXd x0(7);
+    x0 << s.vy_mps, s.vx_mps, x_yaw_unwrapped, s.yaw_rate_radps, s.pose.y_m, s.pose.x_m, s.steering_rad;
+    p.x0 = x0;
+  }
+
+  const vehicle::KinematicBicycle kin(L);
+  const vehicle::DynamicBicycle dyn(vehicle);
+  for (int k = 0; k < N; ++k) {
+    const ReferencePoint& r = ref[static_cast<std::size_t>(k)];
+    const double sigma = direction_sign(r.direction);
+    const double delta_r = p.steering_ref_rad[static_cast<std::size_t>(k)];
+    const double v_r = r.v_mps;
+    // The pedal's sign in the last plan picks the gain (accelerator or brake).
+    double pedal_guess = 0.0;
+    if (plan_pedal != nullptr && static_cast<std::size_t>(k + 1) < plan_pedal->size()) {
+      pedal_guess = (*plan_pedal)[static_cast<std::size_t>(k + 1)];
+    } else {
+      pedal_guess = vehicle::resistance_force_n(vehicle, v_r) * sigma;  // positive: needs the accelerator
+    }
+    const double gain = pedal_guess >= 0.0 ? sigma * accel_gain_per_pct(vehicle, v_r) : sigma * brake_gain_per_pct(vehicle);
+    const double yaw_r = p.yaw_ref_unwrapped[static_cast<std::size_t>(k)];
+    // Continuous model x' = A x + B_delta delta + B_p p + c, with delta the
+    // actual steering (a state below).
+    Eigen::MatrixXd A, Bd1, Bp;
+    Eigen::VectorXd f, xbar;
+    if (!dynamic) {
+      // Eq. (14)-(16) plus the speed: v' = gain * p - F_res(v) / m.
+      using KB = vehicle::KinematicBicycle;
+      const KB::State xr(r.pose.x_m, r.pose.y_m, yaw_r);
+      const KB::Input ur(v_r, delta_r);
+      const auto j = kin.linearize(xr, ur);
+      A = Eigen::MatrixXd::Zero(4, 4);
+      A.topLeftCorner<3, 3>() = j.A;
+      A.block<3, 1>(0, 3) = j.B.col(KB::kV);
+      A(3, 3) = -vehicle::resistance_force_derivative(vehicle, v_r) / m;
+      Bd1 = Eigen::VectorXd::Zero(4);
+      Bd1.topRows<3>() = j.B.col(KB::kDelta);
+      Bp = Eigen::VectorXd::Zero(4);
+      Bp(3) = gain;
+      f = Eigen::VectorXd(4);
+      f << kin.derivative(xr, ur), -vehicle::resistance_force_n(vehicle, v_r) / m;
+      xbar = Eigen::Vector4d(r.pose.x_m, r.pose.y_m, yaw_r, v_r);
+    } else {
+      // Eq. (22)-(29), see DynamicBicycle; a = gain * p.
+      using DB = vehicle::DynamicBicycle;
+      DB::State zr;
+      const double r_r = v_r * r.steering_curvature_1pm;
+      zr << vehicle.geometry.lr_m * r_r, v_r, yaw_r, r_r, r.pose.y_m, r.pose.x_m;
+      const DB::Input ur(delta_r, 0.0);
+      const auto j = dyn.linearize(zr, ur);
+      A = j.A;
+      Bd1 = j.B.col(DB::kDelta);
+      Bp = j.B.col(DB::kAccel) * gain;
+      f = dyn.derivative(zr, ur);
+      xbar = zr;
+    }
+    // Augment with the steering lag: delta' = (delta_cmd - delta) / tau.
+    const int n = static_cast<int>(A.rows());
+    Eigen::MatrixXd Aa = Eigen::MatrixXd::Zero(n + 1, n + 1);
+    Aa.topLeftCorner(n, n) = A;
+    Aa.block(0, n, n, 1) = Bd1;
+    Aa(n, n) = -1.0 / tau;
+    Eigen::MatrixXd Ba = Eigen::MatrixXd::Zero(n + 1, 3);  // [delta_cmd, p, 1]
+    Ba.block(0, 1, n, 1) = Bp;
+    Ba(n, 0) = 1.0 / tau;
+    // Affine term of the linearisation at (xbar, delta_r, p = 0).
+    Ba.block(0, 2, n, 1) = f - A * xbar - Bd1 * delta_r;
+    // Exact zero-order hold: exp([[Aa, Ba], [0, 0]] dt).
+    Eigen::MatrixXd M = Eigen::MatrixXd::Zero(n + 4, n + 4);
+    M.topLeftCorner(n + 1, n + 1) = Aa * dt;
+    M.topRightCorner(n + 1, 3) = Ba * dt;
+    const Eigen::MatrixXd E = M.exp();
+    detail::StageModel st;
+    st.Ad = E.topLeftCorner(n + 1, n + 1);
+    st.Bd = E.block(0, n + 1, n + 1, 2);
+    st.cd = E.block(0, n + 3, n + 1, 1);
+    p.stages.push_back(std::move(st));
+  }
+  return p;
+}
+
+}  // namespace detail
+
 // ---------------------------------------------------------------- controller
 struct MpcController::Impl {
   vehicle::VehicleParams vehicle;
@@ -250,30 +383,20 @@ struct MpcController::Impl {
   Impl(const vehicle::VehicleParams& v, const MpcConfig& c) : vehicle(v), config(c), powertrain(v) {
     app = IpoptApplicationFactory();
     auto opt = app->Options();
-    opt->SetIntegerValue("print_level", std::getenv("MPC_IPOPT_PRINT") ? std::atoi(std::getenv("MPC_IPOPT_PRINT")) : 0);
+    opt->SetIntegerValue("print_level", c.solver.print_level);
     opt->SetStringValue("sb", "yes");
     opt->SetStringValue("hessian_constant", "yes");
     opt->SetStringValue("jac_c_constant", "yes");
     opt->SetStringValue("jac_d_constant", "yes");
     opt->SetStringValue("linear_solver", "mumps");
-    if (std::getenv("MPC_MEHROTRA")) opt->SetStringValue("mehrotra_algorithm", "yes");
-    if (std::getenv("MPC_MUMPS_MEM")) opt->SetIntegerValue("mumps_mem_percent", std::atoi(std::getenv("MPC_MUMPS_MEM")));
-    if (std::getenv("MPC_MUMPS_PS")) opt->SetIntegerValue("mumps_permuting_scaling", std::atoi(std::getenv("MPC_MUMPS_PS")));
-    if (std::getenv("MPC_MUMPS_PO")) opt->SetIntegerValue("mumps_pivot_order", std::atoi(std::getenv("MPC_MUMPS_PO")));
-    if (std::getenv("MPC_MUMPS_SC")) opt->SetIntegerValue("mumps_scaling", std::atoi(std::getenv("MPC_MUMPS_SC")));
-    if (std::getenv("MPC_IPOPT_TIMING")) opt->SetStringValue("print_timing_statistics", "yes");
+    // Measured here: MUMPS with a small work-space reserve is faster for these
+    // small systems than with the default 1000 % (see README, MPC benchmark).
+    opt->SetIntegerValue("mumps_mem_percent", c.solver.mumps_mem_percent);
     if (app->Initialize() != Ipopt::Solve_Succeeded) throw Error("mpc", "Ipopt failed to initialise");
     nlp = new QpNlp();
   }
 
-  // Accelerator gain [m/s^2 per %] at a speed, from the powertrain's torque
-  // curve; the brake gain from the brake system.
-  double accel_gain(double v) const {
-    const double w = v * vehicle.powertrain.gear_ratio / vehicle.geometry.wheel_radius_m;
-    return powertrain.available_torque_nm(w) * vehicle.powertrain.gear_ratio * vehicle.powertrain.drivetrain_efficiency /
-           (vehicle.geometry.wheel_radius_m * vehicle.inertia.mass_kg) / 100.0;
-  }
-  double brake_gain() const { return vehicle.brakes.max_decel_mps2 / 100.0; }
+  double brake_gain() const { return detail::brake_gain_per_pct(vehicle); }
 
   bool use_dynamic(double speed) const {
     switch (config.model) {
@@ -282,111 +405,6 @@ struct MpcController::Impl {
       case PredictionModel::kAuto: return std::abs(speed) >= config.switch_speed_mps;
     }
     return false;
-  }
-
-  MpcProblem build(const VehicleState& s, const Command& prev, const std::vector<ReferencePoint>& ref,
-                   bool dynamic) const {
-    MpcProblem p;
-    const int N = static_cast<int>(ref.size());
-    const double L = vehicle.geometry.wheelbase_m, m = vehicle.inertia.mass_kg, dt = config.dt_s;
-    p.weights = config.weights;
-    p.scales = config.scales;
-    p.max_steering_rad = std::min(config.max_steering_rad, vehicle.steering.max_angle_rad);
-    p.max_steering_step_rad = config.max_steering_rate_radps * dt;
-    p.max_pedal_step_pct = config.max_pedal_rate_pctps * dt;
-    p.lane_half_width_m = config.lane_half_width_m;
-    p.slack_weight = config.slack_weight;
-    p.slack_linear_weight = config.slack_linear_weight;
-    p.steering_prev_rad = s.steering_rad;
-    p.pedal_prev_pct = prev.signed_pedal_pct();
-    p.reference = ref;
-    // Yaw references unwrapped to be continuous and near the current yaw.
-    double yaw = s.pose.yaw_rad;
-    for (const ReferencePoint& r : ref) {
-      yaw += angle_diff(r.pose.yaw_rad, yaw);
-      p.yaw_ref_unwrapped.push_back(yaw);
-      p.steering_ref_rad.push_back(std::atan(L * r.steering_curvature_1pm));
-    }
-    const double x_yaw_unwrapped = s.pose.yaw_rad;
-
-    if (!dynamic) {
-      p.layout = {4, 0, 1, 2, 3};
-      p.x0 = Eigen::Vector4d(s.pose.x_m, s.pose.y_m, x_yaw_unwrapped, s.vx_mps);
-    } else {
-      using DB = vehicle::DynamicBicycle;
-      p.layout = {6, DB::kX, DB::kY, DB::kYaw, DB::kVx};
-      Eigen::VectorXd x0(6);
-      x0 << s.vy_mps, s.vx_mps, x_yaw_unwrapped, s.yaw_rate_radps, s.pose.y_m, s.pose.x_m;
-      p.x0 = x0;
-    }
-
-    const vehicle::KinematicBicycle kin(L);
-    const vehicle::DynamicBicycle dyn(vehicle);
-    for (int k = 0; k < N; ++k) {
-      const ReferencePoint& r = ref[static_cast<std::size_t>(k)];
-      const double sigma = direction_sign(r.direction);
-      const double delta_r = p.steering_ref_rad[static_cast<std::size_t>(k)];
-      const double v_r = r.v_mps;
-      // The pedal's sign in the last plan picks the gain (accelerator or brake).
-      double pedal_guess = 0.0;
-      if (have_warm && static_cast<std::size_t>(k + 1) < plan_pedal.size()) {
-        pedal_guess = plan_pedal[static_cast<std::size_t>(k + 1)];
-      } else {
-        pedal_guess = vehicle::resistance_force_n(vehicle, v_r) * sigma;  // positive: needs the accelerator
-      }
-      const double gain = pedal_guess >= 0.0 ? sigma * accel_gain(v_r) : sigma * brake_gain();
-      const double yaw_r = p.yaw_ref_unwrapped[static_cast<std::size_t>(k)];
-      detail::StageModel st;
-      if (!dynamic) {
-        // Eq. (14)-(16) plus the speed: v' = gain * p - F_res(v) / m.
-        using KB = vehicle::KinematicBicycle;
-        const KB::State xr(r.pose.x_m, r.pose.y_m, yaw_r);
-        const KB::Input ur(v_r, delta_r);
-        const auto j = kin.linearize(xr, ur);
-        const KB::State f3 = kin.derivative(xr, ur);
-        Eigen::Matrix4d A = Eigen::Matrix4d::Zero();
-        Eigen::Matrix<double, 4, 2> B = Eigen::Matrix<double, 4, 2>::Zero();
-        A.topLeftCorner<3, 3>() = j.A;
-        A.block<3, 1>(0, 3) = j.B.col(KB::kV);
-        A(3, 3) = -vehicle::resistance_force_derivative(vehicle, v_r) / m;
-        B.block<3, 1>(0, 0) = j.B.col(KB::kDelta);
-        B(3, 1) = gain;
-        const double p_r = 0.0;  // linearisation point of the pedal (the model is linear in it)
-        Eigen::Vector4d f;
-        f << f3, gain * p_r - vehicle::resistance_force_n(vehicle, v_r) / m;
-        const Eigen::Vector4d xbar(r.pose.x_m, r.pose.y_m, yaw_r, v_r);
-        const Eigen::Vector2d ubar(delta_r, p_r);
-        const Eigen::Vector4d c = f - A * xbar - B * ubar;
-        vehicle::Jacobians<4, 3> aug;
-        aug.A = A;
-        aug.B << B, c;
-        const auto d = vehicle::discretize_zoh(aug, dt);
-        st.Ad = d.Ad;
-        st.Bd = d.Bd.leftCols<2>();
-        st.cd = d.Bd.col(2);
-      } else {
-        using DB = vehicle::DynamicBicycle;
-        DB::State zr;
-        const double r_r = v_r * r.steering_curvature_1pm;
-        zr << vehicle.geometry.lr_m * r_r, v_r, yaw_r, r_r, r.pose.y_m, r.pose.x_m;
-        const DB::Input ur(delta_r, 0.0);
-        const auto j = dyn.linearize(zr, ur);
-        const DB::State f = dyn.derivative(zr, ur);
-        Eigen::Matrix<double, 6, 2> B;
-        B.col(0) = j.B.col(DB::kDelta);
-        B.col(1) = j.B.col(DB::kAccel) * gain;
-        const Eigen::Matrix<double, 6, 1> c = f - j.A * zr - B * Eigen::Vector2d(delta_r, 0.0);
-        vehicle::Jacobians<6, 3> aug;
-        aug.A = j.A;
-        aug.B << B, c;
-        const auto d = vehicle::discretize_zoh(aug, dt);
-        st.Ad = d.Ad;
-        st.Bd = d.Bd.leftCols<2>();
-        st.cd = d.Bd.col(2);
-      }
-      p.stages.push_back(std::move(st));
-    }
-    return p;
   }
 
   void shift_warm_start(const Qp& q) {
@@ -419,7 +437,7 @@ struct MpcController::Impl {
     MpcSolution out;
     const bool dynamic = use_dynamic(s.vx_mps);
     out.used_dynamic_model = dynamic;
-    const MpcProblem problem = build(s, prev, ref, dynamic);
+    const MpcProblem problem = detail::build_problem(vehicle, config, s, prev, ref, dynamic, have_warm ? &plan_pedal : nullptr);
     const Qp qp = detail::assemble(problem);
     if (dynamic != warm_dynamic) have_warm = false;
     const bool warm = config.solver.warm_start && have_warm && static_cast<int>(warm_x.size()) == qp.n;
@@ -505,6 +523,15 @@ const MpcConfig& MpcController::config() const noexcept { return impl_->config; 
 void MpcController::set_weights(const MpcWeights& w) {
   w.validate();
   impl_->config.weights = w;
+}
+
+void MpcController::set_solver_options(const MpcSolverOptions& o) {
+  MpcConfig c = impl_->config;
+  c.solver = o;
+  c.validate();
+  impl_->config = c;
+  impl_->app->Options()->SetIntegerValue("print_level", o.print_level);
+  impl_->app->Options()->SetIntegerValue("mumps_mem_percent", o.mumps_mem_percent);
 }
 
 void MpcController::reset() noexcept {

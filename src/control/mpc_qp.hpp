@@ -80,4 +80,16 @@ struct Qp {
 
 Qp assemble(const MpcProblem& p);
 
+/// Linearises and discretises the prediction model along the reference
+/// window (exact zero-order hold of the affine model, with the EPS lag as a
+/// state). `plan_pedal` (the last plan's pedal, may be null) picks the
+/// accelerator or brake gain per stage.
+MpcProblem build_problem(const vehicle::VehicleParams& vehicle, const MpcConfig& config, const VehicleState& state,
+                         const Command& previous, const std::vector<ReferencePoint>& window, bool dynamic,
+                         const std::vector<double>* plan_pedal);
+
+/// Accelerator gain [m/s^2 per %] at a speed (from the torque curve) and brake gain.
+double accel_gain_per_pct(const vehicle::VehicleParams& vehicle, double speed_mps);
+double brake_gain_per_pct(const vehicle::VehicleParams& vehicle);
+
 }  // namespace autodrive::control::detail

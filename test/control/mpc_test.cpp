@@ -1,19 +1,155 @@
 #include "autodrive/control/mpc.hpp"
 
+#include <algorithm>
+
+#include <Eigen/Dense>
 #include <gtest/gtest.h>
 
+#include "autodrive/core/error.hpp"
+#include "autodrive/map/route.hpp"
 #include "closed_loop.hpp"
+#include "control/mpc_qp.hpp"
 
 namespace autodrive::control {
 using testing::run_closed_loop;
 using testing::straight_path;
 
-TEST(MpcExplore, StraightLineFromOneMetreOffset) {
+namespace {
+// A gentle S-bend at 2 m/s with the van 0.4 m off the path: a small problem
+// in which the soft corridor and the input bounds stay inactive.
+struct SmallCase {
+  vehicle::VehicleParams vehicle;
+  MpcConfig config;
+  VehicleState state;
+  std::vector<ReferencePoint> window;
+};
+
+SmallCase small_case(int horizon) {
+  SmallCase c;
+  c.config.horizon = horizon;
+  c.config.model = PredictionModel::kKinematic;
+  std::vector<Pose2> poses;
+  std::vector<Direction> dirs;
+  for (double x = 0.0; x <= 30.0; x += 0.1) {
+    const double y = 0.5 * std::sin(x / 5.0);
+    poses.push_back({x, y, std::atan(0.1 * std::cos(x / 5.0))});
+    dirs.push_back(Direction::kForward);
+  }
+  SpeedProfileConfig sp;
+  sp.max_speed_mps = 2.0;
+  sp.min_speed_mps = 2.0;
+  const ReferenceTrajectory ref(Path::from_poses(poses, dirs), sp);
+  c.state.pose = {1.0, 0.5, 0.05};
+  c.state.vx_mps = 2.0;
+  c.window = ref.window(ref.track(c.state, Tracking{}), horizon, c.config.dt_s);
+  return c;
+}
+
+// Independent solution of the equality-constrained QP (all inequalities
+// dropped): the KKT system [H A'; A 0] [z; nu] = [-g; b], solved densely.
+Eigen::VectorXd kkt_solution(const detail::Qp& q) {
+  Eigen::MatrixXd H = Eigen::MatrixXd::Zero(q.n, q.n);
+  for (std::size_t k = 0; k < q.hess_val.size(); ++k) {
+    H(q.hess_row[k], q.hess_col[k]) += q.hess_val[k];
+    if (q.hess_row[k] != q.hess_col[k]) H(q.hess_col[k], q.hess_row[k]) += q.hess_val[k];
+  }
+  Eigen::VectorXd g(q.n);
+  std::vector<double> zero(static_cast<std::size_t>(q.n), 0.0);
+  q.gradient(zero.data(), g.data());
+  std::vector<int> eq_rows;
+  for (int i = 0; i < q.m; ++i) {
+    if (q.g_l[static_cast<std::size_t>(i)] == q.g_u[static_cast<std::size_t>(i)]) eq_rows.push_back(i);
+  }
+  // Equality rows, plus slack = 0 (the slacks appear only in the dropped inequalities).
+  const int stages = q.n / (q.nu + q.nx + 1);
+  const int me = static_cast<int>(eq_rows.size()) + stages;
+  Eigen::MatrixXd A = Eigen::MatrixXd::Zero(me, q.n);
+  Eigen::VectorXd b = Eigen::VectorXd::Zero(me);
+  for (std::size_t r = 0; r < eq_rows.size(); ++r) b(static_cast<int>(r)) = q.g_l[static_cast<std::size_t>(eq_rows[r])];
+  for (int k = 1; k <= stages; ++k) A(static_cast<int>(eq_rows.size()) + k - 1, q.s_index(k)) = 1.0;
+  for (std::size_t k = 0; k < q.jac_val.size(); ++k) {
+    const auto it = std::find(eq_rows.begin(), eq_rows.end(), q.jac_row[k]);
+    if (it != eq_rows.end()) A(static_cast<int>(it - eq_rows.begin()), q.jac_col[k]) += q.jac_val[k];
+  }
+  Eigen::MatrixXd K = Eigen::MatrixXd::Zero(q.n + me, q.n + me);
+  K.topLeftCorner(q.n, q.n) = H;
+  K.topRightCorner(q.n, me) = A.transpose();
+  K.bottomLeftCorner(me, q.n) = A;
+  Eigen::VectorXd rhs(q.n + me);
+  rhs << -g, b;
+  return K.fullPivLu().solve(rhs).head(q.n);
+}
+}  // namespace
+
+TEST(Mpc, IpoptMatchesAnIndependentKktSolutionAndMeetsItsConstraints) {
+  for (int horizon : {5, 20}) {
+    SmallCase c = small_case(horizon);
+    MpcController mpc(c.vehicle, c.config);
+    const MpcSolution sol = mpc.solve(c.state, Command{c.state.steering_rad, 5.0, 0.0, Gear::kDrive}, c.window);
+    ASSERT_EQ(sol.status, MpcStatus::kSolved);
+    const detail::MpcProblem problem =
+        detail::build_problem(c.vehicle, c.config, c.state, Command{c.state.steering_rad, 5.0, 0.0, Gear::kDrive},
+                              c.window, false, nullptr);
+    const detail::Qp qp = detail::assemble(problem);
+    const Eigen::VectorXd z = kkt_solution(qp);
+    // The independent optimum: same inputs and the same cost.
+    for (int k = 0; k < horizon; ++k) {
+      EXPECT_NEAR(sol.steering_rad[static_cast<std::size_t>(k)], z(qp.u_index(k, 0)), 1e-5) << "N " << horizon << " k " << k;
+      EXPECT_NEAR(sol.pedal_pct[static_cast<std::size_t>(k)], z(qp.u_index(k, 1)), 1e-3) << "N " << horizon << " k " << k;
+    }
+    EXPECT_NEAR(sol.cost, qp.objective(z.data()), 1e-6 * std::max(1.0, std::abs(sol.cost)));
+    // Constraints of eq. (31) hold for the Ipopt solution.
+    double prev_d = c.state.steering_rad, prev_p = 5.0;
+    for (int k = 0; k < horizon; ++k) {
+      const double d = sol.steering_rad[static_cast<std::size_t>(k)], p = sol.pedal_pct[static_cast<std::size_t>(k)];
+      EXPECT_LE(std::abs(d), c.config.max_steering_rad + 1e-7);
+      EXPECT_LE(std::abs(p), 100.0 + 1e-6);
+      EXPECT_LE(std::abs(d - prev_d), c.config.max_steering_rate_radps * c.config.dt_s + 1e-7);
+      EXPECT_LE(std::abs(p - prev_p), c.config.max_pedal_rate_pctps * c.config.dt_s + 1e-6);
+      prev_d = d;
+      prev_p = p;
+    }
+  }
+}
+
+TEST(Mpc, ActiveBoundsAreRespectedWhenTheReferenceAsksForMore) {
+  // A sharp turn demands more than full lock and the EPS rate: the hard
+  // constraints must bind, not be violated.
+  const vehicle::VehicleParams p;
+  MpcConfig cfg;
+  cfg.model = PredictionModel::kKinematic;
+  MpcController mpc(p, cfg);
+  std::vector<Pose2> poses;
+  std::vector<Direction> dirs;
+  for (double a = 0.0; a < 3.0; a += 0.02) {  // radius 2 m, tighter than the van can turn
+    poses.push_back({2.0 * std::sin(a), 2.0 * (1 - std::cos(a)), a});
+    dirs.push_back(Direction::kForward);
+  }
+  SpeedProfileConfig sp;
+  sp.max_speed_mps = 1.0;
+  const ReferenceTrajectory ref(Path::from_poses(poses, dirs), sp);
+  VehicleState s;
+  s.vx_mps = 1.0;
+  const MpcSolution sol = mpc.solve(s, Command{}, ref.window(ref.track(s, Tracking{}), 30, 0.1));
+  ASSERT_EQ(sol.status, MpcStatus::kSolved);
+  double prev = 0.0, max_delta = 0.0;
+  for (double d : sol.steering_rad) {
+    EXPECT_LE(std::abs(d), cfg.max_steering_rad + 1e-7);
+    EXPECT_LE(std::abs(d - prev), cfg.max_steering_rate_radps * cfg.dt_s + 1e-7);
+    max_delta = std::max(max_delta, std::abs(d));
+    prev = d;
+  }
+  EXPECT_GT(max_delta, cfg.max_steering_rad - 1e-3);  // the lock binds
+}
+
+TEST(Mpc, ClosedLoopConvergesOntoAStraightLineForwardAndInReverse) {
+  // From 1 m beside a straight path at 2 m/s, against the four-wheel plant
+  // (not the MPC's model). Bounds: within 5 cm after 30 s of the 40 m path
+  // and no overshoot to the other side beyond 5 cm (5 % of the offset).
   const vehicle::VehicleParams p;
   for (Direction dir : {Direction::kForward, Direction::kReverse}) {
     MpcConfig cfg;
     cfg.model = PredictionModel::kKinematic;
-    cfg.scales.cross_track_m = std::getenv("CT_SCALE") ? std::atof(std::getenv("CT_SCALE")) : 1.0;
     MpcController mpc(p, cfg);
     SpeedProfileConfig sp;
     sp.max_speed_mps = 2.0;
@@ -21,18 +157,101 @@ TEST(MpcExplore, StraightLineFromOneMetreOffset) {
     VehicleState s0;
     s0.pose = {0.0, 1.0, 0.0};
     const auto tr = run_closed_loop(mpc, ref, p, s0, 40.0);
-    double min_ct = 0;
-    for (double e : tr.cross_track) min_ct = std::min(min_ct, e);
-    std::printf("dir %d: steps %zu, final ct %.3f, overshoot %.3f, final pose %.2f %.2f, finished %d, max solve %.2f ms, median-ish %.2f\n",
-                static_cast<int>(dir), tr.t.size(), tr.cross_track.back(), min_ct, tr.final_pose.x_m, tr.final_pose.y_m,
-                tr.finished, tr.max_abs(tr.solve_ms), tr.solve_ms[tr.solve_ms.size() / 2]);
-    std::printf("last iterations %d\n", mpc.last_solution().iterations);
-    for (std::size_t i = 0; i < tr.t.size(); i += 20) {
-      std::printf("  t %.1f ct %.3f he %.3f v %.2f vref %.2f steer %.3f pedal %.1f st %s solve %.2f\n", tr.t[i],
-                  tr.cross_track[i], tr.heading_error[i], tr.speed[i], tr.ref_speed[i], tr.steering[i], tr.pedal[i],
-                  to_string(tr.status[i]), tr.solve_ms[i]);
-    }
+    EXPECT_TRUE(tr.finished) << static_cast<int>(dir);
+    EXPECT_LT(std::abs(tr.final_pose.y_m), 0.05);
+    EXPECT_LT(std::abs(tr.final_pose.x_m - direction_sign(dir) * 40.0), 0.3);
+    double other_side = 0.0;
+    for (double e : tr.cross_track) other_side = std::min(other_side, e);
+    EXPECT_GT(other_side, -0.05) << "overshoot, direction " << static_cast<int>(dir);
+    EXPECT_LT(std::abs(tr.final_speed), 0.1);
+    for (ControlStatus st : tr.status) EXPECT_NE(st, ControlStatus::kStopping);
   }
+}
+
+TEST(Mpc, SettingOneTracksTighterAndSettingTwoIsSmootherOnTheRouteLoop) {
+  // The paper's Figs. 11-13 on the first 60 s of the route loop at 10 km/h:
+  // Setting 1 (safety) has the lower RMS cross-track error, Setting 2
+  // (comfort) the lower peak lateral acceleration.
+  const vehicle::VehicleParams p;
+  const map::Route route = map::load_route(std::string(AUTODRIVE_SOURCE_DIR) + "/maps/route_loop.route.yaml");
+  const ReferenceTrajectory ref = ReferenceTrajectory::constant_speed(route.to_path(), route.reference_speed_mps);
+  VehicleState s0;
+  s0.pose = {route.points[0].x_m, route.points[0].y_m, 0.0};
+  s0.vx_mps = route.reference_speed_mps;
+  double rms[2], peak_ay[2];
+  for (int i = 0; i < 2; ++i) {
+    MpcConfig cfg;
+    cfg.weights = i == 0 ? paper_setting_1() : paper_setting_2();
+    MpcController mpc(p, cfg);
+    const auto tr = run_closed_loop(mpc, ref, p, s0, 60.0);
+    rms[i] = tr.rms(tr.cross_track);
+    peak_ay[i] = tr.max_abs(tr.lat_accel);
+    std::printf("setting %d: rms cross-track %.3f m, max %.3f m, peak lateral acceleration %.3f m/s^2\n", i + 1, rms[i],
+                tr.max_abs(tr.cross_track), peak_ay[i]);
+  }
+  EXPECT_LT(rms[0], rms[1]);
+  EXPECT_LT(peak_ay[1], peak_ay[0]);
+}
+
+TEST(Mpc, ForcedNonConvergenceFallsBackToThePlanThenStops) {
+  const vehicle::VehicleParams p;
+  MpcConfig cfg;
+  cfg.model = PredictionModel::kKinematic;
+  MpcController mpc(p, cfg);
+  SpeedProfileConfig sp;
+  sp.max_speed_mps = 2.0;
+  const ReferenceTrajectory ref(straight_path(60.0, Direction::kForward), sp);
+  VehicleState s0;
+  s0.pose = {0.0, 0.5, 0.0};
+  vehicle::VehiclePlant plant(p, vehicle::BodyModel::kFourWheel, s0);
+  std::vector<ControlStatus> statuses;
+  for (int k = 0; k < 120; ++k) {
+    if (k == 40) {  // the solver stops converging
+      MpcSolverOptions o = cfg.solver;
+      o.max_iterations = 1;
+      mpc.set_solver_options(o);
+    }
+    const ControlOutput out = mpc.step(plant.snapshot().state, ref, 0.1 * k);
+    ASSERT_TRUE(out.command.is_finite());
+    statuses.push_back(out.status);
+    for (int i = 0; i < 50; ++i) plant.step(out.command, 0.002);
+  }
+  for (int k = 0; k < 40; ++k) EXPECT_EQ(statuses[static_cast<std::size_t>(k)], ControlStatus::kOk) << k;
+  for (int k = 40; k < 43; ++k) EXPECT_EQ(statuses[static_cast<std::size_t>(k)], ControlStatus::kFallback) << k;
+  for (int k = 43; k < 120; ++k) EXPECT_EQ(statuses[static_cast<std::size_t>(k)], ControlStatus::kStopping) << k;
+  EXPECT_NE(mpc.last_solution().status, MpcStatus::kSolved);
+  EXPECT_LT(std::abs(plant.snapshot().state.vx_mps), 0.05);  // a controlled stop
+}
+
+TEST(Mpc, BadConfigurationIsRejected) {
+  const vehicle::VehicleParams p;
+  MpcConfig cfg;
+  cfg.weights.w_v = -1.0;
+  try {
+    MpcController m(p, cfg);
+    FAIL();
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("mpc.weights.w_v"), std::string::npos);
+  }
+  cfg = MpcConfig{};
+  cfg.horizon = 1;
+  EXPECT_THROW(MpcController(p, cfg), Error);
+  cfg = MpcConfig{};
+  cfg.dt_s = std::nan("");
+  EXPECT_THROW(MpcController(p, cfg), Error);
+  MpcController ok(p, MpcConfig{});
+  MpcWeights w;
+  w.w_et = std::nan("");
+  EXPECT_THROW(ok.set_weights(w), Error);
+}
+
+TEST(Mpc, PaperSettingsSumToOneHundredPercent) {
+  EXPECT_NEAR(paper_setting_1().sum(), 100.0, 1e-12);
+  EXPECT_NEAR(paper_setting_2().sum(), 100.0, 1e-12);
+  // Setting 1 puts 85 % on the states, Setting 2 62.5 % (paper sec. 5.1).
+  const auto states = [](const MpcWeights& w) { return w.w_et + w.w_epsi + w.w_v + w.w_vdelta; };
+  EXPECT_NEAR(states(paper_setting_1()), 85.0, 1e-12);
+  EXPECT_NEAR(states(paper_setting_2()), 62.5, 1e-12);
 }
 
 }  // namespace autodrive::control

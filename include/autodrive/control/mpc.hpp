@@ -39,7 +39,10 @@ MpcWeights paper_setting_2() noexcept;
 /// that the terms are dimensionless and a percentage means what the paper
 /// says: J = sum_k sum_i (w_i / 100) (term_i / scale_i)^2.
 struct MpcScales {
-  double cross_track_m{1.0};
+  /// Chosen by closed-loop trials (straight line, 1 m offset, 2 m/s): 1 m
+  /// converges sluggishly (1 m -> 0.15 m in 22 s), 0.25 m overshoots by 18 %,
+  /// 0.35 m converges without overshoot (1 m -> 0.03 m in 8 s).
+  double cross_track_m{0.35};
   double heading_rad{0.1};
   double pedal_pct{100.0};
   double pedal_step_pct{10.0};      ///< pedal change per step
@@ -57,11 +60,13 @@ enum class PredictionModel {
 
 struct MpcSolverOptions {
   int max_iterations{100};
-  double max_cpu_time_s{0.05};     ///< half the 100 ms period
+  double max_cpu_time_s{0.05};     ///< wall-clock cap per solve: half the 100 ms period
   double tolerance{1e-8};
   double mu_init{1e-4};            ///< for warm starts (measured: about half the time of a cold start)
   bool warm_start{true};
   int max_consecutive_failures{3};  ///< then a controlled stop
+  int mumps_mem_percent{10};       ///< MUMPS work-space reserve (Ipopt's default is 1000)
+  int print_level{0};              ///< Ipopt's print_level (0 = silent)
   double stop_decel_mps2{2.5};
 };
 
@@ -119,6 +124,8 @@ class MpcController final : public Controller {
   const MpcConfig& config() const noexcept;
   /// Weights may change at run time (e.g. dynamic_reconfigure); validated.
   void set_weights(const MpcWeights& w);
+  /// Solver options may change at run time too (fault injection, tuning); validated.
+  void set_solver_options(const MpcSolverOptions& o);
 
   /// Solves once for a given state, previous command and reference window,
   /// without touching the controller's tracking state (tests, benchmarks).

@@ -17,9 +17,9 @@
 namespace autodrive::control {
 
 struct PidConfig {
-  double lateral_kp{1.2};          ///< [1/s^2]
-  double lateral_ki{0.05};         ///< [1/s^3]
-  double lateral_kd{1.8};          ///< [1/s]
+  double lateral_kp{0.2};          ///< [1/s^2]
+  double lateral_ki{0.004};        ///< [1/s^3]
+  double lateral_kd{1.25};         ///< [1/s]
   double lateral_integral_limit_ms{1.0};  ///< |int e_y dt| bound [m s]
   double min_schedule_speed_mps{1.0};     ///< v in L / v^2 is at least this
   double speed_kp{25.0};           ///< [% per m/s]

@@ -1,0 +1,53 @@
+#include "autodrive/control/pid.hpp"
+
+#include <gtest/gtest.h>
+
+#include "autodrive/core/error.hpp"
+#include "closed_loop.hpp"
+
+namespace autodrive::control {
+using testing::run_closed_loop;
+using testing::straight_path;
+
+TEST(Pid, ConvergesOntoAStraightLineForwardAndInReverse) {
+  // The speed-normalised gains place the error dynamics at the same poles in
+  // both directions: within 5 cm at the end, overshoot under 20 cm.
+  const vehicle::VehicleParams p;
+  for (Direction dir : {Direction::kForward, Direction::kReverse}) {
+    PidController pid(p, PidConfig{});
+    SpeedProfileConfig sp;
+    sp.max_speed_mps = 2.0;
+    const ReferenceTrajectory ref(straight_path(40.0, dir), sp);
+    VehicleState s0;
+    s0.pose = {0.0, 1.0, 0.0};
+    const auto tr = run_closed_loop(pid, ref, p, s0, 40.0);
+    EXPECT_TRUE(tr.finished);
+    EXPECT_LT(std::abs(tr.final_pose.y_m), 0.05) << static_cast<int>(dir);
+    double other_side = 0.0;
+    for (double e : tr.cross_track) other_side = std::min(other_side, e);
+    EXPECT_GT(other_side, -0.2) << static_cast<int>(dir);
+  }
+}
+
+TEST(Pid, TracksTheSpeedProfile) {
+  const vehicle::VehicleParams p;
+  PidController pid(p, PidConfig{});
+  const ReferenceTrajectory ref = ReferenceTrajectory::constant_speed(straight_path(120.0, Direction::kForward), 5.0);
+  VehicleState s0;
+  s0.vx_mps = 5.0;
+  const auto tr = run_closed_loop(pid, ref, p, s0, 15.0);
+  double max_err = 0.0;
+  for (std::size_t i = 20; i < tr.speed.size(); ++i) max_err = std::max(max_err, std::abs(tr.speed[i] - 5.0));
+  EXPECT_LT(max_err, 0.1);
+}
+
+TEST(Pid, BadGainsAreRejected) {
+  PidConfig c;
+  c.lateral_kp = -1.0;
+  EXPECT_THROW(PidController(vehicle::VehicleParams{}, c), Error);
+  c = PidConfig{};
+  c.dt_s = 0.0;
+  EXPECT_THROW(PidController(vehicle::VehicleParams{}, c), Error);
+}
+
+}  // namespace autodrive::control
