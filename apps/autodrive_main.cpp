@@ -10,6 +10,7 @@
 #include "autodrive/map/generators.hpp"
 #include "autodrive/vehicle/params.hpp"
 
+#include "bench_mpc.hpp"
 #include "demo.hpp"
 
 namespace {
@@ -36,6 +37,16 @@ int run(int argc, char** argv) {
   maps_cmd->add_option("--out", maps_dir, "Output folder")->required();
   maps_cmd->add_option("--vehicle", maps_vehicle, "Vehicle file (its width sizes the lane-change course)");
 
+  autodrive::apps::BenchMpcOptions bench_mpc;
+  CLI::App* bench_cmd = app.add_subcommand("bench", "Benchmarks");
+  CLI::App* bench_mpc_cmd = bench_cmd->add_subcommand("mpc", "Closed-loop MPC solve times at N = 20, 30, 40");
+  bench_cmd->require_subcommand(1);
+  bench_mpc_cmd->add_flag("--json", bench_mpc.json, "Print one JSON object");
+  bench_mpc_cmd->add_option("--source", bench_mpc.source_dir, "Folder with config/ and maps/")
+      ->check(CLI::ExistingDirectory);
+  bench_mpc_cmd->add_option("--dlc-speed-kph", bench_mpc.dlc_speed_kph, "Entry speed of the lane change")
+      ->check(CLI::Range(5.0, 120.0));
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -45,6 +56,7 @@ int run(int argc, char** argv) {
 
   try {
     if (*demo_cmd) return autodrive::apps::run_demo(demo);
+    if (*bench_mpc_cmd) return autodrive::apps::run_bench_mpc(bench_mpc);
     if (*maps_cmd) {
       const auto p = autodrive::vehicle::load_vehicle_params(maps_vehicle);
       autodrive::map::write_shipped_maps(maps_dir, p.geometry.width_m);

@@ -74,3 +74,9 @@ if(CLANG_FORMAT)
   add_test(NAME style.clang_format COMMAND ${CLANG_FORMAT} --dry-run --Werror ${_autodrive_sources})
   set_tests_properties(style.clang_format PROPERTIES LABELS "style")
 endif()
+
+if(AUTODRIVE_BUILD_APPS)
+  add_test(NAME cli.bench_mpc_json COMMAND autodrive_cli bench mpc --json --source ${PROJECT_SOURCE_DIR})
+  set_tests_properties(cli.bench_mpc_json PROPERTIES LABELS "bench" TIMEOUT 300
+    PASS_REGULAR_EXPRESSION "\"median_iterations\"")
+endif()

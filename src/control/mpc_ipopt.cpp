@@ -7,9 +7,9 @@
 #include <cstdlib>
 
 #include <IpIpoptApplication.hpp>
-#include <unsupported/Eigen/MatrixFunctions>
 #include <IpSolveStatistics.hpp>
 #include <IpTNLP.hpp>
+#include <unsupported/Eigen/MatrixFunctions>
 
 #include "autodrive/control/mpc.hpp"
 #include "autodrive/core/angles.hpp"
@@ -20,6 +20,7 @@
 #include "autodrive/vehicle/linearization.hpp"
 #include "autodrive/vehicle/longitudinal.hpp"
 #include "autodrive/vehicle/powertrain.hpp"
+
 #include "mpc_qp.hpp"
 
 namespace autodrive::control {
@@ -71,21 +72,30 @@ void MpcConfig::validate() const {
 
 const char* to_string(MpcStatus s) noexcept {
   switch (s) {
-    case MpcStatus::kSolved: return "solved";
-    case MpcStatus::kMaxIterations: return "max_iterations";
-    case MpcStatus::kTimeout: return "timeout";
-    case MpcStatus::kInfeasible: return "infeasible";
-    case MpcStatus::kFailed: return "failed";
+    case MpcStatus::kSolved:
+      return "solved";
+    case MpcStatus::kMaxIterations:
+      return "max_iterations";
+    case MpcStatus::kTimeout:
+      return "timeout";
+    case MpcStatus::kInfeasible:
+      return "infeasible";
+    case MpcStatus::kFailed:
+      return "failed";
   }
   return "?";
 }
 
 const char* to_string(ControlStatus s) noexcept {
   switch (s) {
-    case ControlStatus::kOk: return "ok";
-    case ControlStatus::kFallback: return "fallback";
-    case ControlStatus::kStopping: return "stopping";
-    case ControlStatus::kFinished: return "finished";
+    case ControlStatus::kOk:
+      return "ok";
+    case ControlStatus::kFallback:
+      return "fallback";
+    case ControlStatus::kStopping:
+      return "stopping";
+    case ControlStatus::kFinished:
+      return "finished";
   }
   return "?";
 }
@@ -99,7 +109,7 @@ using detail::Qp;
 class QpNlp final : public Ipopt::TNLP {
  public:
   const Qp* qp{nullptr};
-  const std::vector<double>* start{nullptr};    // primal warm start (size n) or null
+  const std::vector<double>* start{nullptr};     // primal warm start (size n) or null
   const std::vector<double>* start_zl{nullptr};  // bound multipliers or null
   const std::vector<double>* start_zu{nullptr};
   const std::vector<double>* start_lambda{nullptr};
@@ -213,11 +223,16 @@ class QpNlp final : public Ipopt::TNLP {
 MpcStatus map_status(Ipopt::SolverReturn s) {
   switch (s) {
     case Ipopt::SUCCESS:
-    case Ipopt::STOP_AT_ACCEPTABLE_POINT: return MpcStatus::kSolved;
-    case Ipopt::MAXITER_EXCEEDED: return MpcStatus::kMaxIterations;
-    case Ipopt::CPUTIME_EXCEEDED: return MpcStatus::kTimeout;
-    case Ipopt::LOCAL_INFEASIBILITY: return MpcStatus::kInfeasible;
-    default: return MpcStatus::kFailed;
+    case Ipopt::STOP_AT_ACCEPTABLE_POINT:
+      return MpcStatus::kSolved;
+    case Ipopt::MAXITER_EXCEEDED:
+      return MpcStatus::kMaxIterations;
+    case Ipopt::CPUTIME_EXCEEDED:
+      return MpcStatus::kTimeout;
+    case Ipopt::LOCAL_INFEASIBILITY:
+      return MpcStatus::kInfeasible;
+    default:
+      return MpcStatus::kFailed;
   }
 }
 
@@ -232,11 +247,13 @@ double accel_gain_per_pct(const vehicle::VehicleParams& vehicle, double v) {
          (vehicle.geometry.wheel_radius_m * vehicle.inertia.mass_kg) / 100.0;
 }
 
-double brake_gain_per_pct(const vehicle::VehicleParams& vehicle) { return vehicle.brakes.max_decel_mps2 / 100.0; }
+double brake_gain_per_pct(const vehicle::VehicleParams& vehicle) {
+  return vehicle.brakes.max_decel_mps2 / 100.0;
+}
 
 MpcProblem build_problem(const vehicle::VehicleParams& vehicle, const MpcConfig& config, const VehicleState& s,
-                       const Command& prev, const std::vector<ReferencePoint>& ref, bool dynamic,
-                       const std::vector<double>* plan_pedal) {
+                         const Command& prev, const std::vector<ReferencePoint>& ref, bool dynamic,
+                         const std::vector<double>* plan_pedal) {
   MpcProblem p;
   const int N = static_cast<int>(ref.size());
   const double L = vehicle.geometry.wheelbase_m, m = vehicle.inertia.mass_kg, dt = config.dt_s;
@@ -291,7 +308,8 @@ MpcProblem build_problem(const vehicle::VehicleParams& vehicle, const MpcConfig&
     } else {
       pedal_guess = vehicle::resistance_force_n(vehicle, v_r) * sigma;  // positive: needs the accelerator
     }
-    const double gain = pedal_guess >= 0.0 ? sigma * accel_gain_per_pct(vehicle, v_r) : sigma * brake_gain_per_pct(vehicle);
+    const double gain =
+        pedal_guess >= 0.0 ? sigma * accel_gain_per_pct(vehicle, v_r) : sigma * brake_gain_per_pct(vehicle);
     const double yaw_r = p.yaw_ref_unwrapped[static_cast<std::size_t>(k)];
     // Continuous model x' = A x + B_delta delta + B_p p + c, with delta the
     // actual steering (a state below).
@@ -400,9 +418,12 @@ struct MpcController::Impl {
 
   bool use_dynamic(double speed) const {
     switch (config.model) {
-      case PredictionModel::kKinematic: return false;
-      case PredictionModel::kDynamic: return true;
-      case PredictionModel::kAuto: return std::abs(speed) >= config.switch_speed_mps;
+      case PredictionModel::kKinematic:
+        return false;
+      case PredictionModel::kDynamic:
+        return true;
+      case PredictionModel::kAuto:
+        return std::abs(speed) >= config.switch_speed_mps;
     }
     return false;
   }
@@ -437,7 +458,8 @@ struct MpcController::Impl {
     MpcSolution out;
     const bool dynamic = use_dynamic(s.vx_mps);
     out.used_dynamic_model = dynamic;
-    const MpcProblem problem = detail::build_problem(vehicle, config, s, prev, ref, dynamic, have_warm ? &plan_pedal : nullptr);
+    const MpcProblem problem =
+        detail::build_problem(vehicle, config, s, prev, ref, dynamic, have_warm ? &plan_pedal : nullptr);
     const Qp qp = detail::assemble(problem);
     if (dynamic != warm_dynamic) have_warm = false;
     const bool warm = config.solver.warm_start && have_warm && static_cast<int>(warm_x.size()) == qp.n;
@@ -517,8 +539,12 @@ MpcController::MpcController(const vehicle::VehicleParams& vehicle, const MpcCon
 
 MpcController::~MpcController() = default;
 
-const MpcSolution& MpcController::last_solution() const noexcept { return impl_->last; }
-const MpcConfig& MpcController::config() const noexcept { return impl_->config; }
+const MpcSolution& MpcController::last_solution() const noexcept {
+  return impl_->last;
+}
+const MpcConfig& MpcController::config() const noexcept {
+  return impl_->config;
+}
 
 void MpcController::set_weights(const MpcWeights& w) {
   w.validate();

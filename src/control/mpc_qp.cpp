@@ -62,7 +62,8 @@ Qp assemble(const MpcProblem& p) {
     q.x_u[idx] = std::min(q.x_u[idx], hi);
     if (q.x_l[idx] > q.x_u[idx]) q.x_l[idx] = q.x_u[idx] = 0.5 * (q.x_l[idx] + q.x_u[idx]);
   };
-  tighten(q.u_index(0, 0), p.steering_prev_rad - p.max_steering_step_rad, p.steering_prev_rad + p.max_steering_step_rad);
+  tighten(q.u_index(0, 0), p.steering_prev_rad - p.max_steering_step_rad,
+          p.steering_prev_rad + p.max_steering_step_rad);
   tighten(q.u_index(0, 1), p.pedal_prev_pct - p.max_pedal_step_pct, p.pedal_prev_pct + p.max_pedal_step_pct);
 
   int row = 0;

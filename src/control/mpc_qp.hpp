@@ -28,13 +28,13 @@ struct StateLayout {
 /// Everything that defines one MPC problem, before assembly.
 struct MpcProblem {
   StateLayout layout;
-  Eigen::VectorXd x0;                 ///< current state in the model's coordinates
-  double steering_prev_rad{0.0};      ///< the input applied in the last period
+  Eigen::VectorXd x0;             ///< current state in the model's coordinates
+  double steering_prev_rad{0.0};  ///< the input applied in the last period
   double pedal_prev_pct{0.0};
-  std::vector<StageModel> stages;     ///< N stages
+  std::vector<StageModel> stages;         ///< N stages
   std::vector<ReferencePoint> reference;  ///< N points; reference[k] belongs to x_{k+1}
   std::vector<double> yaw_ref_unwrapped;
-  std::vector<double> steering_ref_rad;   ///< atan(L kappa), for the linearised v*delta term
+  std::vector<double> steering_ref_rad;  ///< atan(L kappa), for the linearised v*delta term
   MpcWeights weights;
   MpcScales scales;
   double max_steering_rad{0.6};

@@ -61,13 +61,13 @@ ControlOutput PidController::step(const VehicleState& state, const ReferenceTraj
   const double e_y_rate = v * std::sin(e_psi);
   const double delta_ff = std::atan(L * ref.steering_curvature_1pm);
   const double lim = config_.max_steering_rad;
-  double delta_unsat = delta_ff - (L / (v_sched * v_sched)) *
-                                      (config_.lateral_kp * e_y + config_.lateral_ki * lateral_integral_ +
-                                       config_.lateral_kd * e_y_rate);
+  double delta_unsat =
+      delta_ff - (L / (v_sched * v_sched)) * (config_.lateral_kp * e_y + config_.lateral_ki * lateral_integral_ +
+                                              config_.lateral_kd * e_y_rate);
   // Anti-windup: integrate only while the output is not saturated.
   if (std::abs(delta_unsat) < lim) {
-    lateral_integral_ = std::clamp(lateral_integral_ + e_y * dt, -config_.lateral_integral_limit_ms,
-                                   config_.lateral_integral_limit_ms);
+    lateral_integral_ =
+        std::clamp(lateral_integral_ + e_y * dt, -config_.lateral_integral_limit_ms, config_.lateral_integral_limit_ms);
   }
   double delta = std::clamp(delta_unsat, -lim, lim);
   const double step = config_.max_steering_rate_radps * dt;
@@ -86,8 +86,9 @@ ControlOutput PidController::step(const VehicleState& state, const ReferenceTraj
                     std::max(accel_per_pct, 1e-6);
   const double p_unsat = ff + config_.speed_kp * e_v + config_.speed_ki * speed_integral_;
   if (std::abs(p_unsat) < 100.0) {
-    speed_integral_ = std::clamp(speed_integral_ + e_v * dt, -config_.speed_integral_limit_pct / std::max(config_.speed_ki, 1e-9),
-                                 config_.speed_integral_limit_pct / std::max(config_.speed_ki, 1e-9));
+    speed_integral_ =
+        std::clamp(speed_integral_ + e_v * dt, -config_.speed_integral_limit_pct / std::max(config_.speed_ki, 1e-9),
+                   config_.speed_integral_limit_pct / std::max(config_.speed_ki, 1e-9));
   }
   double p = std::clamp(p_unsat, -100.0, 100.0);
   const double pstep = config_.max_pedal_rate_pctps * dt;

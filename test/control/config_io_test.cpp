@@ -48,8 +48,7 @@ TEST(ControlConfig, BadFilesNameTheField) {
             std::string::npos);
   EXPECT_NE(error_of("horizon: 12.5\n").find("horizon (line 1): expected an integer"), std::string::npos);
   EXPECT_NE(error_of("horizon: 1\n").find("mpc.horizon: expected 2..200"), std::string::npos);
-  EXPECT_NE(error_of("model: neural\n").find("model (line 1): expected kinematic, dynamic or auto"),
-            std::string::npos);
+  EXPECT_NE(error_of("model: neural\n").find("model (line 1): expected kinematic, dynamic or auto"), std::string::npos);
   EXPECT_NE(error_of("dt_s: .nan\n").find("dt_s (line 1): expected a finite number"), std::string::npos);
   EXPECT_NE(error_of("solver: {warm_start: perhaps}\n").find("solver.warm_start (line 1): expected true/false"),
             std::string::npos);

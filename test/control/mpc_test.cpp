@@ -7,6 +7,7 @@
 
 #include "autodrive/core/error.hpp"
 #include "autodrive/map/route.hpp"
+
 #include "closed_loop.hpp"
 #include "control/mpc_qp.hpp"
 
@@ -87,15 +88,16 @@ TEST(Mpc, IpoptMatchesAnIndependentKktSolutionAndMeetsItsConstraints) {
     MpcController mpc(c.vehicle, c.config);
     const MpcSolution sol = mpc.solve(c.state, Command{c.state.steering_rad, 5.0, 0.0, Gear::kDrive}, c.window);
     ASSERT_EQ(sol.status, MpcStatus::kSolved);
-    const detail::MpcProblem problem =
-        detail::build_problem(c.vehicle, c.config, c.state, Command{c.state.steering_rad, 5.0, 0.0, Gear::kDrive},
-                              c.window, false, nullptr);
+    const detail::MpcProblem problem = detail::build_problem(
+        c.vehicle, c.config, c.state, Command{c.state.steering_rad, 5.0, 0.0, Gear::kDrive}, c.window, false, nullptr);
     const detail::Qp qp = detail::assemble(problem);
     const Eigen::VectorXd z = kkt_solution(qp);
     // The independent optimum: same inputs and the same cost.
     for (int k = 0; k < horizon; ++k) {
-      EXPECT_NEAR(sol.steering_rad[static_cast<std::size_t>(k)], z(qp.u_index(k, 0)), 1e-5) << "N " << horizon << " k " << k;
-      EXPECT_NEAR(sol.pedal_pct[static_cast<std::size_t>(k)], z(qp.u_index(k, 1)), 1e-3) << "N " << horizon << " k " << k;
+      EXPECT_NEAR(sol.steering_rad[static_cast<std::size_t>(k)], z(qp.u_index(k, 0)), 1e-5)
+          << "N " << horizon << " k " << k;
+      EXPECT_NEAR(sol.pedal_pct[static_cast<std::size_t>(k)], z(qp.u_index(k, 1)), 1e-3)
+          << "N " << horizon << " k " << k;
     }
     EXPECT_NEAR(sol.cost, qp.objective(z.data()), 1e-6 * std::max(1.0, std::abs(sol.cost)));
     // Constraints of eq. (31) hold for the Ipopt solution.

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "autodrive/core/error.hpp"
+
 #include "closed_loop.hpp"
 
 namespace autodrive::control {

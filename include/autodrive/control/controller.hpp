@@ -23,7 +23,7 @@ const char* to_string(ControlStatus s) noexcept;
 struct ControlOutput {
   Command command;
   ControlStatus status{ControlStatus::kOk};
-  Tracking tracking;           ///< where the vehicle was on the reference
+  Tracking tracking;  ///< where the vehicle was on the reference
   double compute_time_ms{0.0};
 };
 

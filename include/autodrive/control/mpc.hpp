@@ -45,9 +45,9 @@ struct MpcScales {
   double cross_track_m{0.35};
   double heading_rad{0.1};
   double pedal_pct{100.0};
-  double pedal_step_pct{10.0};      ///< pedal change per step
-  double steering_rad{0.6};         ///< about full lock
-  double steering_step_rad{0.06};   ///< steering change per step (EPS rate x period)
+  double pedal_step_pct{10.0};     ///< pedal change per step
+  double steering_rad{0.6};        ///< about full lock
+  double steering_step_rad{0.06};  ///< steering change per step (EPS rate x period)
   double speed_steering_mps_rad{1.0};
   double speed_mps{1.0};
 };
@@ -60,13 +60,13 @@ enum class PredictionModel {
 
 struct MpcSolverOptions {
   int max_iterations{100};
-  double max_cpu_time_s{0.05};     ///< wall-clock cap per solve: half the 100 ms period
+  double max_cpu_time_s{0.05};  ///< wall-clock cap per solve: half the 100 ms period
   double tolerance{1e-8};
-  double mu_init{1e-4};            ///< for warm starts (measured: about half the time of a cold start)
+  double mu_init{1e-4};  ///< for warm starts (measured: about half the time of a cold start)
   bool warm_start{true};
   int max_consecutive_failures{3};  ///< then a controlled stop
-  int mumps_mem_percent{10};       ///< MUMPS work-space reserve (Ipopt's default is 1000)
-  int print_level{0};              ///< Ipopt's print_level (0 = silent)
+  int mumps_mem_percent{10};        ///< MUMPS work-space reserve (Ipopt's default is 1000)
+  int print_level{0};               ///< Ipopt's print_level (0 = silent)
   double stop_decel_mps2{2.5};
 };
 
@@ -75,13 +75,13 @@ struct MpcConfig {
   MpcScales scales;
   PredictionModel model{PredictionModel::kAuto};
   double switch_speed_mps{5.0};
-  int horizon{30};                 ///< N: reference points ahead (the paper uses 20-40)
-  double dt_s{0.1};                ///< control period and prediction step
+  int horizon{30};   ///< N: reference points ahead (the paper uses 20-40)
+  double dt_s{0.1};  ///< control period and prediction step
   double max_steering_rad{0.6};
   double max_steering_rate_radps{0.6};
   double max_pedal_rate_pctps{200.0};
-  double lane_half_width_m{1.0};   ///< soft bound on |cross-track error|
-  double slack_weight{1000.0};     ///< quadratic penalty on the bound's violation [1/m^2]
+  double lane_half_width_m{1.0};      ///< soft bound on |cross-track error|
+  double slack_weight{1000.0};        ///< quadratic penalty on the bound's violation [1/m^2]
   double slack_linear_weight{100.0};  ///< linear penalty [1/m], makes the soft bound exact while feasible
   MpcSolverOptions solver;
 
@@ -100,10 +100,10 @@ struct MpcSolution {
   double cost{0.0};
   /// Cost by term in the order of eq. (30): et, epsi, p, pdot, delta, ddelta, vdelta, v; then slack.
   std::array<double, 9> cost_terms{};
-  std::vector<Pose2> predicted_poses;    ///< x_1 .. x_N, rear axle
+  std::vector<Pose2> predicted_poses;  ///< x_1 .. x_N, rear axle
   std::vector<double> predicted_speed_mps;
-  std::vector<double> steering_rad;      ///< u_0 .. u_{N-1}
-  std::vector<double> pedal_pct;         ///< signed: + accelerator, - brake
+  std::vector<double> steering_rad;  ///< u_0 .. u_{N-1}
+  std::vector<double> pedal_pct;     ///< signed: + accelerator, - brake
   bool used_dynamic_model{false};
 };
 

@@ -17,13 +17,13 @@
 namespace autodrive::control {
 
 struct PidConfig {
-  double lateral_kp{0.2};          ///< [1/s^2]
-  double lateral_ki{0.004};        ///< [1/s^3]
-  double lateral_kd{1.25};         ///< [1/s]
+  double lateral_kp{0.2};                 ///< [1/s^2]
+  double lateral_ki{0.004};               ///< [1/s^3]
+  double lateral_kd{1.25};                ///< [1/s]
   double lateral_integral_limit_ms{1.0};  ///< |int e_y dt| bound [m s]
   double min_schedule_speed_mps{1.0};     ///< v in L / v^2 is at least this
-  double speed_kp{25.0};           ///< [% per m/s]
-  double speed_ki{8.0};            ///< [% per m]
+  double speed_kp{25.0};                  ///< [% per m/s]
+  double speed_ki{8.0};                   ///< [% per m]
   double speed_integral_limit_pct{40.0};
   double max_steering_rad{0.6};
   double max_steering_rate_radps{0.6};

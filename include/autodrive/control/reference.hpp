@@ -13,35 +13,35 @@
 namespace autodrive::control {
 
 struct SpeedProfileConfig {
-  double max_speed_mps{10.0 / 3.6};     ///< cruise speed (the paper drives under 10 km/h in the lot)
-  double max_lat_accel_mps2{1.5};       ///< comfort limit in curves: v <= sqrt(a / |kappa|)
+  double max_speed_mps{10.0 / 3.6};  ///< cruise speed (the paper drives under 10 km/h in the lot)
+  double max_lat_accel_mps2{1.5};    ///< comfort limit in curves: v <= sqrt(a / |kappa|)
   double max_accel_mps2{0.8};
-  double max_decel_mps2{0.8};           ///< to the stop at a cusp or at the end
-  double min_speed_mps{0.3};            ///< creep speed near a stop, so that the stop is reached in finite time
-  double stop_tolerance_m{0.25};        ///< a segment is done when this close to its end and nearly stopped
+  double max_decel_mps2{0.8};     ///< to the stop at a cusp or at the end
+  double min_speed_mps{0.3};      ///< creep speed near a stop, so that the stop is reached in finite time
+  double stop_tolerance_m{0.25};  ///< a segment is done when this close to its end and nearly stopped
   double stopped_speed_mps{0.1};
-  bool stop_at_end{true};               ///< false: hold the speed to the end (route tracking, lane change)
+  bool stop_at_end{true};  ///< false: hold the speed to the end (route tracking, lane change)
 
   void validate() const;
 };
 
 struct ReferencePoint {
-  Pose2 pose;                 ///< rear axle; yaw is the vehicle heading
-  double v_mps{0.0};          ///< signed: negative when reversing
+  Pose2 pose;                          ///< rear axle; yaw is the vehicle heading
+  double v_mps{0.0};                   ///< signed: negative when reversing
   double steering_curvature_1pm{0.0};  ///< tan(delta) / L of a kinematic bicycle following the path
   Direction direction{Direction::kForward};
-  double s_m{0.0};            ///< arc length along the whole path
+  double s_m{0.0};  ///< arc length along the whole path
 };
 
 /// Where the vehicle is relative to the reference.
 struct Tracking {
-  std::size_t segment{0};     ///< current single-direction segment
-  std::size_t index{0};       ///< nearest point, index into the whole path
-  double s_m{0.0};            ///< arc length of the nearest point (projected)
-  double cross_track_m{0.0};  ///< + when the vehicle is left of the path
+  std::size_t segment{0};         ///< current single-direction segment
+  std::size_t index{0};           ///< nearest point, index into the whole path
+  double s_m{0.0};                ///< arc length of the nearest point (projected)
+  double cross_track_m{0.0};      ///< + when the vehicle is left of the path
   double heading_error_rad{0.0};  ///< vehicle yaw - path yaw
   double remaining_in_segment_m{0.0};
-  bool finished{false};       ///< last segment done: arrived and stopped
+  bool finished{false};  ///< last segment done: arrived and stopped
 };
 
 class ReferenceTrajectory {

@@ -1,0 +1,16 @@
+#pragma once
+// `autodrive bench mpc`: closed-loop MPC runs, solve-time statistics per horizon.
+
+#include <string>
+
+namespace autodrive::apps {
+
+struct BenchMpcOptions {
+  std::string source_dir{"."};  ///< where maps/ and config/ are
+  bool json{false};
+  double dlc_speed_kph{40.0};
+};
+
+int run_bench_mpc(const BenchMpcOptions& opt);
+
+}  // namespace autodrive::apps
