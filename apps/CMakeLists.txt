@@ -3,5 +3,7 @@ find_package(nlohmann_json 3 REQUIRED)
 
 add_executable(autodrive_cli autodrive_main.cpp demo.cpp bench_mpc.cpp)
 set_target_properties(autodrive_cli PROPERTIES OUTPUT_NAME autodrive)
+# The MPC export reads the control module's private problem type.
+target_include_directories(autodrive_cli PRIVATE ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(autodrive_cli PRIVATE autodrive::autodrive CLI11::CLI11 nlohmann_json::nlohmann_json $<BUILD_INTERFACE:autodrive_build_flags>)
 install(TARGETS autodrive_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

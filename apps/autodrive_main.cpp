@@ -46,6 +46,8 @@ int run(int argc, char** argv) {
       ->check(CLI::ExistingDirectory);
   bench_mpc_cmd->add_option("--dlc-speed-kph", bench_mpc.dlc_speed_kph, "Entry speed of the lane change")
       ->check(CLI::Range(5.0, 120.0));
+  bench_mpc_cmd->add_option("--export-problems", bench_mpc.export_dir,
+                            "Write MPC problems as JSON for scripts/casadi_crosscheck.py, then exit");
 
   try {
     app.parse(argc, argv);

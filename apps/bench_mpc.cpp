@@ -1,8 +1,11 @@
 #include "bench_mpc.hpp"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
+#include <fstream>
 
 #include <nlohmann/json.hpp>
 
@@ -12,6 +15,8 @@
 #include "autodrive/map/route.hpp"
 #include "autodrive/vehicle/params.hpp"
 #include "autodrive/vehicle/plant.hpp"
+
+#include "control/mpc_qp.hpp"
 
 namespace autodrive::apps {
 namespace {
@@ -74,6 +79,77 @@ double percentile(std::vector<double> v, double q) {
   return v[std::min(i, v.size() - 1)];
 }
 
+// One MPC problem on the lane change (0.3 m off the line, at speed, before the
+// first transition), the inputs our solver saw and its optimal cost, as JSON.
+nlohmann::json export_problem(const vehicle::VehicleParams& p, const control::MpcConfig& cfg,
+                              const control::ReferenceTrajectory& ref, const VehicleState& s, const Command& prev,
+                              int repeats) {
+  control::MpcController mpc(p, cfg);
+  const control::Tracking t = ref.track(s, control::Tracking{});
+  const auto window = ref.window(t, cfg.horizon, cfg.dt_s);
+  const bool dynamic = std::abs(s.vx_mps) >= cfg.switch_speed_mps;
+  const auto problem = control::detail::build_problem(p, cfg, s, prev, window, dynamic, nullptr);
+  std::vector<double> times;
+  control::MpcSolution sol;
+  for (int i = 0; i < repeats; ++i) {
+    mpc.reset();  // cold start each time: the cross-check solves cold too
+    sol = mpc.solve(s, prev, window);
+    times.push_back(sol.solve_time_ms);
+  }
+  nlohmann::json j;
+  j["n"] = cfg.horizon;
+  j["nx"] = problem.layout.nx;
+  j["index"] = {{"x", problem.layout.x}, {"y", problem.layout.y}, {"yaw", problem.layout.yaw}, {"v", problem.layout.v}};
+  j["x0"] = std::vector<double>(problem.x0.data(), problem.x0.data() + problem.x0.size());
+  j["steering_prev_rad"] = problem.steering_prev_rad;
+  j["pedal_prev_pct"] = problem.pedal_prev_pct;
+  j["stages"] = nlohmann::json::array();
+  for (const auto& st : problem.stages) {
+    nlohmann::json a = nlohmann::json::array(), b = nlohmann::json::array();
+    for (int r = 0; r < st.Ad.rows(); ++r) {
+      a.push_back(std::vector<double>(st.Ad.cols()));
+      b.push_back(std::vector<double>(st.Bd.cols()));
+      for (int c = 0; c < st.Ad.cols(); ++c) a[static_cast<std::size_t>(r)][static_cast<std::size_t>(c)] = st.Ad(r, c);
+      for (int c = 0; c < st.Bd.cols(); ++c) b[static_cast<std::size_t>(r)][static_cast<std::size_t>(c)] = st.Bd(r, c);
+    }
+    j["stages"].push_back(
+        {{"Ad", a}, {"Bd", b}, {"cd", std::vector<double>(st.cd.data(), st.cd.data() + st.cd.size())}});
+  }
+  j["reference"] = nlohmann::json::array();
+  for (std::size_t k = 0; k < problem.reference.size(); ++k) {
+    const auto& r = problem.reference[k];
+    j["reference"].push_back({{"x", r.pose.x_m},
+                              {"y", r.pose.y_m},
+                              {"yaw", r.pose.yaw_rad},
+                              {"yaw_unwrapped", problem.yaw_ref_unwrapped[k]},
+                              {"v", r.v_mps},
+                              {"steering_ref", problem.steering_ref_rad[k]}});
+  }
+  const auto& w = problem.weights;
+  j["weights"] = {{"w_et", w.w_et},       {"w_epsi", w.w_epsi},     {"w_p", w.w_p},           {"w_pdot", w.w_pdot},
+                  {"w_delta", w.w_delta}, {"w_ddelta", w.w_ddelta}, {"w_vdelta", w.w_vdelta}, {"w_v", w.w_v}};
+  const auto& sc = problem.scales;
+  j["scales"] = {{"cross_track_m", sc.cross_track_m},
+                 {"heading_rad", sc.heading_rad},
+                 {"pedal_pct", sc.pedal_pct},
+                 {"pedal_step_pct", sc.pedal_step_pct},
+                 {"steering_rad", sc.steering_rad},
+                 {"steering_step_rad", sc.steering_step_rad},
+                 {"speed_steering_mps_rad", sc.speed_steering_mps_rad},
+                 {"speed_mps", sc.speed_mps}};
+  j["limits"] = {{"max_steering_rad", problem.max_steering_rad},
+                 {"max_steering_step_rad", problem.max_steering_step_rad},
+                 {"max_pedal_step_pct", problem.max_pedal_step_pct},
+                 {"lane_half_width_m", problem.lane_half_width_m},
+                 {"slack_weight", problem.slack_weight},
+                 {"slack_linear_weight", problem.slack_linear_weight}};
+  j["autodrive"] = {{"status", control::to_string(sol.status)},
+                    {"cost", sol.cost},
+                    {"iterations", sol.iterations},
+                    {"solve_ms_median", percentile(times, 0.5)}};
+  return j;
+}
+
 }  // namespace
 
 int run_bench_mpc(const BenchMpcOptions& opt) {
@@ -85,6 +161,24 @@ int run_bench_mpc(const BenchMpcOptions& opt) {
   control::SpeedProfileConfig sp;
   sp.max_speed_mps = kph_to_mps(8.0);
   const control::ReferenceTrajectory park_ref(parking_path(), sp);
+
+  if (!opt.export_dir.empty()) {
+    std::filesystem::create_directories(opt.export_dir);
+    VehicleState s;
+    s.pose = {-5.0, 0.3, 0.02};
+    s.vx_mps = v_dlc;
+    for (int n : {20, 30, 40}) {
+      control::MpcConfig cfg = base;
+      cfg.horizon = n;
+      const auto j = export_problem(p, cfg, dlc_ref, s, Command{0.0, 10.0, 0.0, Gear::kDrive}, 21);
+      const std::string path =
+          (std::filesystem::path(opt.export_dir) / ("mpc_problem_n" + std::to_string(n) + ".json")).string();
+      std::ofstream(path) << j.dump(1) << '\n';
+      std::printf("wrote %s (autodrive: cost %.9g, median cold solve %.2f ms)\n", path.c_str(),
+                  j["autodrive"]["cost"].get<double>(), j["autodrive"]["solve_ms_median"].get<double>());
+    }
+    return 0;
+  }
 
   nlohmann::json out;
   out["machine_threads"] = 1;

@@ -9,6 +9,7 @@ struct BenchMpcOptions {
   std::string source_dir{"."};  ///< where maps/ and config/ are
   bool json{false};
   double dlc_speed_kph{40.0};
+  std::string export_dir;  ///< if set: write MPC problems (N = 20, 30, 40) as JSON for the CasADi cross-check
 };
 
 int run_bench_mpc(const BenchMpcOptions& opt);

@@ -16,6 +16,14 @@ using testing::run_closed_loop;
 using testing::straight_path;
 
 namespace {
+// Tests do not depend on the machine's speed: a generous per-solve cap (the
+// 50 ms default is the benchmark's business, not a unit test's).
+MpcConfig test_config() {
+  MpcConfig c;
+  c.solver.max_cpu_time_s = 2.0;
+  return c;
+}
+
 // A gentle S-bend at 2 m/s with the van 0.4 m off the path: a small problem
 // in which the soft corridor and the input bounds stay inactive.
 struct SmallCase {
@@ -27,6 +35,7 @@ struct SmallCase {
 
 SmallCase small_case(int horizon) {
   SmallCase c;
+  c.config = test_config();
   c.config.horizon = horizon;
   c.config.model = PredictionModel::kKinematic;
   std::vector<Pose2> poses;
@@ -118,7 +127,7 @@ TEST(Mpc, ActiveBoundsAreRespectedWhenTheReferenceAsksForMore) {
   // A sharp turn demands more than full lock and the EPS rate: the hard
   // constraints must bind, not be violated.
   const vehicle::VehicleParams p;
-  MpcConfig cfg;
+  MpcConfig cfg = test_config();
   cfg.model = PredictionModel::kKinematic;
   MpcController mpc(p, cfg);
   std::vector<Pose2> poses;
@@ -150,7 +159,7 @@ TEST(Mpc, ClosedLoopConvergesOntoAStraightLineForwardAndInReverse) {
   // and no overshoot to the other side beyond 5 cm (5 % of the offset).
   const vehicle::VehicleParams p;
   for (Direction dir : {Direction::kForward, Direction::kReverse}) {
-    MpcConfig cfg;
+    MpcConfig cfg = test_config();
     cfg.model = PredictionModel::kKinematic;
     MpcController mpc(p, cfg);
     SpeedProfileConfig sp;
@@ -182,7 +191,7 @@ TEST(Mpc, SettingOneTracksTighterAndSettingTwoIsSmootherOnTheRouteLoop) {
   s0.vx_mps = route.reference_speed_mps;
   double rms[2], peak_ay[2];
   for (int i = 0; i < 2; ++i) {
-    MpcConfig cfg;
+    MpcConfig cfg = test_config();
     cfg.weights = i == 0 ? paper_setting_1() : paper_setting_2();
     MpcController mpc(p, cfg);
     const auto tr = run_closed_loop(mpc, ref, p, s0, 60.0);
@@ -197,7 +206,7 @@ TEST(Mpc, SettingOneTracksTighterAndSettingTwoIsSmootherOnTheRouteLoop) {
 
 TEST(Mpc, ForcedNonConvergenceFallsBackToThePlanThenStops) {
   const vehicle::VehicleParams p;
-  MpcConfig cfg;
+  MpcConfig cfg = test_config();
   cfg.model = PredictionModel::kKinematic;
   MpcController mpc(p, cfg);
   SpeedProfileConfig sp;
@@ -227,7 +236,7 @@ TEST(Mpc, ForcedNonConvergenceFallsBackToThePlanThenStops) {
 
 TEST(Mpc, BadConfigurationIsRejected) {
   const vehicle::VehicleParams p;
-  MpcConfig cfg;
+  MpcConfig cfg = test_config();
   cfg.weights.w_v = -1.0;
   try {
     MpcController m(p, cfg);
