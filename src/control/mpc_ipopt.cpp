@@ -241,10 +241,7 @@ MpcStatus map_status(Ipopt::SolverReturn s) {
 namespace detail {
 
 double accel_gain_per_pct(const vehicle::VehicleParams& vehicle, double v) {
-  const vehicle::Powertrain powertrain(vehicle);
-  const double w = v * vehicle.powertrain.gear_ratio / vehicle.geometry.wheel_radius_m;
-  return powertrain.available_torque_nm(w) * vehicle.powertrain.gear_ratio * vehicle.powertrain.drivetrain_efficiency /
-         (vehicle.geometry.wheel_radius_m * vehicle.inertia.mass_kg) / 100.0;
+  return vehicle::Powertrain(vehicle).accel_per_pedal_pct(v);
 }
 
 double brake_gain_per_pct(const vehicle::VehicleParams& vehicle) {

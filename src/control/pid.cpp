@@ -77,11 +77,7 @@ ControlOutput PidController::step(const VehicleState& state, const ReferenceTraj
   // for the resistance to motion at the reference speed.
   const double sigma = direction_sign(ref.direction);
   const double e_v = sigma * (ref.v_mps - v);
-  const vehicle::Powertrain pt(vehicle_);
-  const double w = std::abs(ref.v_mps) * vehicle_.powertrain.gear_ratio / vehicle_.geometry.wheel_radius_m;
-  const double accel_per_pct = pt.available_torque_nm(w) * vehicle_.powertrain.gear_ratio *
-                               vehicle_.powertrain.drivetrain_efficiency /
-                               (vehicle_.geometry.wheel_radius_m * vehicle_.inertia.mass_kg) / 100.0;
+  const double accel_per_pct = vehicle::Powertrain(vehicle_).accel_per_pedal_pct(std::abs(ref.v_mps));
   const double ff = std::abs(vehicle::resistance_force_n(vehicle_, ref.v_mps)) / vehicle_.inertia.mass_kg /
                     std::max(accel_per_pct, 1e-6);
   const double p_unsat = ff + config_.speed_kp * e_v + config_.speed_ki * speed_integral_;

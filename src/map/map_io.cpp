@@ -109,10 +109,8 @@ OccupancyGrid grid_from_pixels(const unsigned char* gray, const unsigned char* a
 
 OccupancyGrid load_map(const std::string& yaml_path) {
   const MapMetadata meta = load_map_metadata(yaml_path);
-  fs::path image = meta.image;
-  if (image.is_relative()) image = fs::path(yaml_path).parent_path() / image;
-  const std::string image_path = image.string();
-  if (!fs::exists(image)) throw Error(yaml_path + ": image", "image file '" + image_path + "' does not exist");
+  const std::string image_path = util::resolve_beside(yaml_path, meta.image);
+  if (!fs::exists(image_path)) throw Error(yaml_path + ": image", "image file '" + image_path + "' does not exist");
   int w = 0, h = 0, channels = 0;
   unsigned char* pixels = stbi_load(image_path.c_str(), &w, &h, &channels, 0);
   if (pixels == nullptr) {

@@ -1,7 +1,6 @@
 #include "autodrive/map/parking_lot.hpp"
 
 #include <cmath>
-#include <filesystem>
 #include <fstream>
 #include <set>
 
@@ -11,7 +10,6 @@
 #include "util/yaml_fields.hpp"
 
 namespace autodrive::map {
-namespace fs = std::filesystem;
 using util::as_bool;
 using util::as_finite;
 using util::as_string;
@@ -63,9 +61,7 @@ ParkingLot load_parking_lot(const std::string& path) {
   try {
     if (!root.IsMap()) throw Error("", "expected a YAML map with name, map, entrance, aisles, spaces");
     lot.name = as_string(require_field(root, "name", ""), "name");
-    fs::path map_file = as_string(require_field(root, "map", ""), "map");
-    if (map_file.is_relative()) map_file = fs::path(path).parent_path() / map_file;
-    lot.map_file = map_file.string();
+    lot.map_file = util::resolve_beside(path, as_string(require_field(root, "map", ""), "map"));
     lot.entrance = read_pose(require_field(root, "entrance", ""), "entrance");
     if (const YAML::Node aisles = root["aisles"]) {
       if (!aisles.IsSequence()) throw Error("aisles" + util::yaml_line(aisles), "expected a list");

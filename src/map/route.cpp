@@ -1,7 +1,6 @@
 #include "autodrive/map/route.hpp"
 
 #include <cmath>
-#include <filesystem>
 #include <fstream>
 
 #include "autodrive/core/error.hpp"
@@ -9,7 +8,6 @@
 #include "util/yaml_fields.hpp"
 
 namespace autodrive::map {
-namespace fs = std::filesystem;
 using util::as_bool;
 using util::as_finite;
 using util::as_string;
@@ -38,9 +36,7 @@ Route load_route(const std::string& path) {
   try {
     if (!root.IsMap()) throw Error("", "expected a YAML map with name, map, reference_speed_mps, points");
     r.name = as_string(require_field(root, "name", ""), "name");
-    fs::path map_file = as_string(require_field(root, "map", ""), "map");
-    if (map_file.is_relative()) map_file = fs::path(path).parent_path() / map_file;
-    r.map_file = map_file.string();
+    r.map_file = util::resolve_beside(path, as_string(require_field(root, "map", ""), "map"));
     r.reference_speed_mps = as_finite(require_field(root, "reference_speed_mps", ""), "reference_speed_mps");
     if (r.reference_speed_mps <= 0.0) throw Error("reference_speed_mps", "expected a speed > 0");
     r.closed = as_bool(require_field(root, "closed", ""), "closed");

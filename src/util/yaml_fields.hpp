@@ -3,6 +3,7 @@
 // file, the field path and the line. Private to the library's loaders.
 
 #include <cmath>
+#include <filesystem>
 #include <limits>
 #include <string>
 
@@ -42,6 +43,13 @@ inline YAML::Node require_field(const YAML::Node& parent, const std::string& key
   const YAML::Node n = parent[key];
   if (!n) throw Error(where.empty() ? key : where + "." + key, "missing field");
   return n;
+}
+
+/// A file named in `file`: relative names are relative to `file`'s folder.
+inline std::string resolve_beside(const std::string& file, const std::string& name) {
+  std::filesystem::path p = name;
+  if (p.is_relative()) p = std::filesystem::path(file).parent_path() / p;
+  return p.string();
 }
 
 inline double as_number(const YAML::Node& n, const std::string& where) {

@@ -53,6 +53,13 @@ PowertrainOutput Powertrain::evaluate(double pedal_pct, double brake_pct, Gear g
   return o;
 }
 
+double Powertrain::accel_per_pedal_pct(double vx_mps) const noexcept {
+  const auto& pt = p_.powertrain;
+  const double w = vx_mps * pt.gear_ratio / p_.geometry.wheel_radius_m;
+  return available_torque_nm(w) * pt.gear_ratio * pt.drivetrain_efficiency /
+         (p_.geometry.wheel_radius_m * p_.inertia.mass_kg) / 100.0;
+}
+
 void Battery::draw(double power_w, double dt_s) noexcept {
   const double e = power_w * dt_s / 3600.0;
   used_wh_ += e;

@@ -33,6 +33,13 @@ class Powertrain {
   /// charge power), friction brakes the rest.
   PowertrainOutput evaluate(double pedal_pct, double brake_pct, Gear gear, double vx_mps) const noexcept;
 
+  /// Acceleration per percent of accelerator at a speed [m/s^2 per %]
+  /// (available torque through the reduction, no resistance): the gain a
+  /// controller's pedal model uses.
+  double accel_per_pedal_pct(double vx_mps) const noexcept;
+  /// Deceleration per percent of brake pedal [m/s^2 per %].
+  double decel_per_brake_pct() const noexcept { return p_.brakes.max_decel_mps2 / 100.0; }
+
  private:
   VehicleParams p_;
 };
