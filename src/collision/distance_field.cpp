@@ -45,8 +45,9 @@ void dt1d(const float* f, float* d, int n, std::vector<int>& v, std::vector<floa
 
 DistanceField::DistanceField(const map::OccupancyGrid& grid, int upsample, const std::vector<map::Polygon>& polygons,
                              bool unknown_is_obstacle) {
-  if (upsample < 1 || upsample > 50)
+  if (upsample < 1 || upsample > 50) {
     throw Error("distance_field_upsample", "expected 1..50, got " + std::to_string(upsample));
+  }
   const double res = grid.resolution_m() / upsample;
   obstacles_ = map::OccupancyGrid(grid.width() * upsample, grid.height() * upsample, res, grid.origin());
   for (int iy = 0; iy < obstacles_.height(); ++iy) {

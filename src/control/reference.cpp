@@ -23,8 +23,9 @@ void SpeedProfileConfig::validate() const {
 ReferenceTrajectory::ReferenceTrajectory(Path path, const SpeedProfileConfig& config)
     : path_(std::move(path)), config_(config) {
   config_.validate();
-  if (path_.size() < 2)
+  if (path_.size() < 2) {
     throw Error("reference", "expected a path of at least 2 points, got " + std::to_string(path_.size()));
+  }
   const auto& pts = path_.points();
   std::size_t begin = 0;
   for (std::size_t i = 1; i < pts.size(); ++i) {

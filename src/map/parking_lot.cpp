@@ -71,24 +71,28 @@ ParkingLot load_parking_lot(const std::string& path) {
         a.id = as_string(require_field(aisles[i], "id", w), w + ".id");
         a.width_m = read_positive(aisles[i], "width_m", w);
         const YAML::Node cl = require_field(aisles[i], "centerline", w);
-        if (!cl.IsSequence() || cl.size() < 2)
+        if (!cl.IsSequence() || cl.size() < 2) {
           throw Error(w + ".centerline" + util::yaml_line(cl), "expected >= 2 points");
-        for (std::size_t k = 0; k < cl.size(); ++k)
+        }
+        for (std::size_t k = 0; k < cl.size(); ++k) {
           a.centerline.push_back(read_point(cl[k], w + ".centerline[" + std::to_string(k) + "]"));
+        }
         lot.aisles.push_back(std::move(a));
       }
     }
     const YAML::Node spaces = require_field(root, "spaces", "");
-    if (!spaces.IsSequence() || spaces.size() == 0)
+    if (!spaces.IsSequence() || spaces.size() == 0) {
       throw Error("spaces" + util::yaml_line(spaces), "expected a non-empty list");
+    }
     std::set<std::string> ids;
     for (std::size_t i = 0; i < spaces.size(); ++i) {
       const YAML::Node n = spaces[i];
       const std::string w = "spaces[" + std::to_string(i) + "]";
       ParkingSpace s;
       s.id = as_string(require_field(n, "id", w), w + ".id");
-      if (!ids.insert(s.id).second)
+      if (!ids.insert(s.id).second) {
         throw Error(w + ".id" + util::yaml_line(n["id"]), "duplicate space id '" + s.id + "'");
+      }
       const std::string type = as_string(require_field(n, "type", w), w + ".type");
       if (type == "perpendicular") {
         s.type = SpaceType::kPerpendicular;

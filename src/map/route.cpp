@@ -41,8 +41,9 @@ Route load_route(const std::string& path) {
     if (r.reference_speed_mps <= 0.0) throw Error("reference_speed_mps", "expected a speed > 0");
     r.closed = as_bool(require_field(root, "closed", ""), "closed");
     const YAML::Node pts = require_field(root, "points", "");
-    if (!pts.IsSequence() || pts.size() < 2)
+    if (!pts.IsSequence() || pts.size() < 2) {
       throw Error("points" + util::yaml_line(pts), "expected >= 2 points [x, y]");
+    }
     for (std::size_t i = 0; i < pts.size(); ++i) {
       const std::string w = "points[" + std::to_string(i) + "]";
       if (!pts[i].IsSequence() || pts[i].size() != 2) throw Error(w + util::yaml_line(pts[i]), "expected [x, y]");
@@ -51,8 +52,9 @@ Route load_route(const std::string& path) {
     if (const YAML::Node cones = root["cones"]) {
       for (std::size_t i = 0; i < cones.size(); ++i) {
         const std::string w = "cones[" + std::to_string(i) + "]";
-        if (!cones[i].IsSequence() || cones[i].size() != 3)
+        if (!cones[i].IsSequence() || cones[i].size() != 3) {
           throw Error(w + util::yaml_line(cones[i]), "expected [x, y, radius]");
+        }
         r.cones.push_back({{as_finite(cones[i][0], w + "[0]"), as_finite(cones[i][1], w + "[1]")},
                            as_finite(cones[i][2], w + "[2]")});
       }
@@ -73,8 +75,9 @@ void save_route(const Route& r, const std::string& path, const std::string& map_
   for (const Point2& p : r.points) o << "  - [" << p.x_m << ", " << p.y_m << "]\n";
   if (!r.cones.empty()) {
     o << "cones:  # [x, y, radius]\n";
-    for (const Cone& c : r.cones)
+    for (const Cone& c : r.cones) {
       o << "  - [" << c.position.x_m << ", " << c.position.y_m << ", " << c.radius_m << "]\n";
+    }
   }
 }
 

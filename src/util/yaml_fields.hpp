@@ -54,7 +54,7 @@ inline std::string resolve_beside(const std::string& file, const std::string& na
 
 inline double as_number(const YAML::Node& n, const std::string& where) {
   if (!n.IsScalar()) throw Error(where + yaml_line(n), "expected a number");
-  const std::string t = n.Scalar();
+  const std::string& t = n.Scalar();
   if (t == ".nan" || t == ".NaN" || t == "nan" || t == "NaN") return std::numeric_limits<double>::quiet_NaN();
   if (t == ".inf" || t == "inf" || t == "+.inf") return std::numeric_limits<double>::infinity();
   if (t == "-.inf" || t == "-inf") return -std::numeric_limits<double>::infinity();
@@ -81,7 +81,7 @@ inline std::string as_string(const YAML::Node& n, const std::string& where) {
 
 inline bool as_bool(const YAML::Node& n, const std::string& where) {
   if (n.IsScalar()) {
-    const std::string t = n.Scalar();
+    const std::string& t = n.Scalar();
     if (t == "true" || t == "True" || t == "1") return true;
     if (t == "false" || t == "False" || t == "0") return false;
   }
