@@ -8,6 +8,8 @@
 #include "autodrive/core/angles.hpp"
 #include "autodrive/core/error.hpp"
 
+#include "util/files.hpp"
+
 namespace autodrive::map {
 
 TpcapCase parse_tpcap(const std::string& text, const std::string& origin) {
@@ -91,11 +93,7 @@ TpcapCase parse_tpcap(const std::string& text, const std::string& origin) {
 }
 
 TpcapCase load_tpcap(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw Error(path, "cannot open TPCAP case file");
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return parse_tpcap(ss.str(), path);
+  return parse_tpcap(util::read_text_file(path, "TPCAP case file"), path);
 }
 
 }  // namespace autodrive::map

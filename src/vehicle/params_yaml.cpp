@@ -14,6 +14,9 @@
 #include "autodrive/core/error.hpp"
 #include "autodrive/vehicle/params.hpp"
 
+#include "util/files.hpp"
+#include "util/yaml_fields.hpp"
+
 namespace autodrive::vehicle {
 namespace {
 
@@ -78,56 +81,34 @@ std::vector<NumberField> number_fields() {
 }
 #undef AD_FIELD
 
-std::string line_of(const YAML::Node& n) {
-  const YAML::Mark m = n.Mark();
-  return m.line >= 0 ? " (line " + std::to_string(m.line + 1) + ")" : "";
-}
+using util::yaml_line;
 
 // A leaf is {value: <number>, unit: <text>, source: <text>}.
 const YAML::Node leaf(const YAML::Node& root, const std::string& group, const std::string& key) {
   const std::string where = group + "." + key;
   const YAML::Node g = root[group];
   if (!g) throw Error(group, "missing group");
-  if (!g.IsMap()) throw Error(group + line_of(g), "expected a map of fields");
+  if (!g.IsMap()) throw Error(group + yaml_line(g), "expected a map of fields");
   const YAML::Node n = g[key];
   if (!n) throw Error(where, "missing field");
   if (!n.IsMap() || !n["value"]) {
-    throw Error(where + line_of(n), "expected {value: ..., unit: ..., source: ...}");
+    throw Error(where + yaml_line(n), "expected {value: ..., unit: ..., source: ...}");
   }
   if (!n["source"] || !n["source"].IsScalar() || n["source"].as<std::string>().empty()) {
-    throw Error(where + line_of(n), "missing 'source' (every value needs a source or a stated assumption)");
+    throw Error(where + yaml_line(n), "missing 'source' (every value needs a source or a stated assumption)");
   }
   return n;
 }
 
 double number(const YAML::Node& n, const std::string& where) {
-  const YAML::Node v = n["value"];
-  if (!v.IsScalar()) throw Error(where + line_of(v), "expected a number for 'value'");
-  const std::string text = v.as<std::string>();
-  // yaml-cpp converts ".nan" / ".inf" too; validate() rejects those with a clear message.
-  try {
-    std::size_t used = 0;
-    double d;
-    if (text == ".nan" || text == ".NaN" || text == "nan") return std::numeric_limits<double>::quiet_NaN();
-    if (text == ".inf" || text == "inf") return std::numeric_limits<double>::infinity();
-    if (text == "-.inf" || text == "-inf") return -std::numeric_limits<double>::infinity();
-    d = std::stod(text, &used);
-    if (used != text.size()) throw std::invalid_argument(text);
-    return d;
-  } catch (const std::exception&) {
-    throw Error(where + line_of(v), "expected a number for 'value', got '" + text + "'");
-  }
+  // NaN and infinity parse; validate() rejects them with a clear message.
+  return util::as_number(n["value"], where);
 }
 
 }  // namespace
 
 VehicleParams parse_vehicle_params(const std::string& yaml_text, const std::string& origin) {
-  YAML::Node root;
-  try {
-    root = YAML::Load(yaml_text);
-  } catch (const YAML::Exception& e) {
-    throw Error(origin + ": line " + std::to_string(e.mark.line + 1), "YAML syntax error: " + e.msg);
-  }
+  const YAML::Node root = util::parse_yaml(yaml_text, origin);
   if (!root.IsMap()) throw Error(origin, "expected a YAML map with groups geometry, inertia, ...");
 
   VehicleParams p;
@@ -140,11 +121,11 @@ VehicleParams parse_vehicle_params(const std::string& yaml_text, const std::stri
       const std::string where = std::string(f.group) + "." + f.key;
       const YAML::Node n = leaf(root, f.group, f.key);
       if (!n["unit"] || !n["unit"].IsScalar()) {
-        throw Error(where + line_of(n), std::string("missing 'unit' (expected '") + f.unit + "')");
+        throw Error(where + yaml_line(n), std::string("missing 'unit' (expected '") + f.unit + "')");
       }
       const std::string unit = n["unit"].as<std::string>();
       if (unit != f.unit) {
-        throw Error(where + line_of(n), "expected unit '" + std::string(f.unit) + "', got '" + unit + "'");
+        throw Error(where + yaml_line(n), "expected unit '" + std::string(f.unit) + "', got '" + unit + "'");
       }
       f.ref(p) = number(n, where);
     }
@@ -157,16 +138,16 @@ VehicleParams parse_vehicle_params(const std::string& yaml_text, const std::stri
     } else if (a == "front") {
       p.powertrain.drive_axle = DriveAxle::kFront;
     } else {
-      throw Error("powertrain.drive_axle" + line_of(axle), "expected 'front' or 'rear', got '" + a + "'");
+      throw Error("powertrain.drive_axle" + yaml_line(axle), "expected 'front' or 'rear', got '" + a + "'");
     }
     // Unknown fields are mistakes (a typo would otherwise silently keep a default).
     for (const auto& g : root) {
       const std::string group = g.first.as<std::string>();
       if (group == "name" || group == "description") continue;
-      if (!known_groups.count(group)) throw Error(group + line_of(g.first), "unknown group");
+      if (!known_groups.count(group)) throw Error(group + yaml_line(g.first), "unknown group");
       for (const auto& k : g.second) {
         const std::string key = group + "." + k.first.as<std::string>();
-        if (!known_keys.count(key)) throw Error(key + line_of(k.first), "unknown field");
+        if (!known_keys.count(key)) throw Error(key + yaml_line(k.first), "unknown field");
       }
     }
     p.validate();
@@ -179,11 +160,7 @@ VehicleParams parse_vehicle_params(const std::string& yaml_text, const std::stri
 }
 
 VehicleParams load_vehicle_params(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw Error(path, "cannot open vehicle file");
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return parse_vehicle_params(ss.str(), path);
+  return parse_vehicle_params(util::read_text_file(path, "vehicle file"), path);
 }
 
 }  // namespace autodrive::vehicle

@@ -84,7 +84,7 @@ INSTANTIATE_TEST_SUITE_P(
                       BadCase{"negative", R"(mass_kg:( +)\{value: 1460.0)", "mass_kg:$1{value: -5",
                               R"(inertia.mass_kg: expected a value > 0, got -5)"},
                       BadCase{"not a number", R"(capacity_wh:( +)\{value: 32000.0)", "capacity_wh:$1{value: lots",
-                              R"(battery.capacity_wh \(line \d+\): expected a number for 'value', got 'lots')"},
+                              R"(battery.capacity_wh \(line \d+\): expected a number, got 'lots')"},
                       BadCase{"wrong unit", R"(max_angle_rad:( +)\{value: 0.60, unit: rad)",
                               "max_angle_rad:$1{value: 34, unit: deg",
                               R"(steering.max_angle_rad \(line \d+\): expected unit 'rad', got 'deg')"},
