@@ -64,7 +64,8 @@ MpcConfig load_mpc_config(const std::string& path) {
                                                   {"max_consecutive_failures", integer(o.max_consecutive_failures)},
                                                   {"stop_decel_mps2", number(o.stop_decel_mps2)},
                                                   {"mumps_mem_percent", integer(o.mumps_mem_percent)},
-                                                  {"print_level", integer(o.print_level)}};
+                                                  {"print_level", integer(o.print_level)},
+                                                  {"mehrotra", boolean(o.mehrotra)}};
     const std::map<std::string, Setter> top = {
         {"name", [](const YAML::Node&, const std::string&) {}},
         {"description", [](const YAML::Node&, const std::string&) {}},

@@ -461,9 +461,27 @@ struct MpcController::Impl {
     if (dynamic != warm_dynamic) have_warm = false;
     const bool warm = config.solver.warm_start && have_warm && static_cast<int>(warm_x.size()) == qp.n;
     if (warm) shift_warm_start(qp);
+    // Without a previous solution, start from the reference itself: states on
+    // it, the steering that follows its curvature, no pedal.
+    std::vector<double> guess;
+    if (!warm) {
+      guess.assign(static_cast<std::size_t>(qp.n), 0.0);
+      const int N = static_cast<int>(ref.size());
+      for (int k = 0; k < N; ++k) {
+        const ReferencePoint& r = ref[static_cast<std::size_t>(k)];
+        guess[static_cast<std::size_t>(qp.u_index(k, 0))] = problem.steering_ref_rad[static_cast<std::size_t>(k)];
+        const auto& L = problem.layout;
+        guess[static_cast<std::size_t>(qp.x_index(k + 1, L.x))] = r.pose.x_m;
+        guess[static_cast<std::size_t>(qp.x_index(k + 1, L.y))] = r.pose.y_m;
+        guess[static_cast<std::size_t>(qp.x_index(k + 1, L.yaw))] =
+            problem.yaw_ref_unwrapped[static_cast<std::size_t>(k)];
+        guess[static_cast<std::size_t>(qp.x_index(k + 1, L.v))] = r.v_mps;
+      }
+    }
 
     auto opt = app->Options();
     opt->SetIntegerValue("max_iter", config.solver.max_iterations);
+    opt->SetStringValue("mehrotra_algorithm", config.solver.mehrotra ? "yes" : "no");
     opt->SetNumericValue("max_cpu_time", 1e6);  // the cap is the wall-clock deadline below
     opt->SetNumericValue("tol", config.solver.tolerance);
     opt->SetNumericValue("acceptable_tol", std::max(1e-6, 100.0 * config.solver.tolerance));
@@ -478,7 +496,7 @@ struct MpcController::Impl {
       opt->SetNumericValue("mu_init", 0.1);
     }
     nlp->qp = &qp;
-    nlp->start = warm ? &warm_x : nullptr;
+    nlp->start = warm ? &warm_x : &guess;
     nlp->start_zl = warm ? &warm_zl : nullptr;
     nlp->start_zu = warm ? &warm_zu : nullptr;
     nlp->start_lambda = warm ? &warm_lambda : nullptr;

@@ -67,6 +67,7 @@ struct MpcSolverOptions {
   int max_consecutive_failures{3};  ///< then a controlled stop
   int mumps_mem_percent{10};        ///< MUMPS work-space reserve (Ipopt's default is 1000)
   int print_level{0};               ///< Ipopt's print_level (0 = silent)
+  bool mehrotra{false};             ///< Ipopt's mehrotra_algorithm (predictor-corrector for convex QPs)
   double stop_decel_mps2{2.5};
 };
 
