@@ -12,6 +12,7 @@
 
 #include "bench_mpc.hpp"
 #include "demo.hpp"
+#include "tune_pid.hpp"
 
 namespace {
 int run(int argc, char** argv) {
@@ -49,6 +50,10 @@ int run(int argc, char** argv) {
   bench_mpc_cmd->add_option("--export-problems", bench_mpc.export_dir,
                             "Write MPC problems as JSON for scripts/casadi_crosscheck.py, then exit");
 
+  std::string tuning_source = ".";
+  CLI::App* tune_cmd = bench_cmd->add_subcommand("pid-tuning", "The grid search behind config/pid.yaml");
+  tune_cmd->add_option("--source", tuning_source, "Folder with config/ and maps/")->check(CLI::ExistingDirectory);
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -59,6 +64,7 @@ int run(int argc, char** argv) {
   try {
     if (*demo_cmd) return autodrive::apps::run_demo(demo);
     if (*bench_mpc_cmd) return autodrive::apps::run_bench_mpc(bench_mpc);
+    if (*tune_cmd) return autodrive::apps::run_pid_tuning(tuning_source);
     if (*maps_cmd) {
       const auto p = autodrive::vehicle::load_vehicle_params(maps_vehicle);
       autodrive::map::write_shipped_maps(maps_dir, p.geometry.width_m);

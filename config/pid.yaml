@@ -11,8 +11,7 @@
 #   acceleration (a). Best: kp 0.2, zeta 1.4 (score 0.044: RMS 0.021 m, no
 #   overshoot, 1.19 m/s^2). Stiffer gains track the loop more tightly (kp 1.2:
 #   RMS 0.008 m) but overshoot the step by 0.5-1.4 m. The ISO 3888-2 course
-#   was not used for tuning. Measured 2026-12-13 with /tmp/tune (see the
-#   control issue's note); to be redone by `autodrive sweep` when it exists.
+#   was not used for tuning. Reproduce: `autodrive bench pid-tuning`.
 name: pid
 tuning: "grid search on the route loop and a 1 m step; see the comment above"
 lateral_kp: 0.2
