@@ -32,7 +32,7 @@ Path parking_path() {
   }
   const double r = 5.0;
   for (double a = 0.0; a <= kPi / 2 + 1e-9; a += 0.1 / r) {
-    // Reversing from (12, 0) heading +x, turning so the van ends heading +y... rear first into -y.
+    // Reverse along a left-hand arc: the heading turns from 0 to pi/2 while the rear moves into -y.
     poses.push_back({12.0 - r * std::sin(a), -r * (1.0 - std::cos(a)), a});
     dirs.push_back(Direction::kReverse);
   }
