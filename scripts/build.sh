@@ -26,5 +26,9 @@ case "$flavour" in
     ;;
 esac
 
-cmake -S . -B "$dir" -G Ninja -DAUTODRIVE_WERROR=ON "${launcher[@]}" "${args[@]}" "$@"
+venv="${AUTODRIVE_VENV:-$HOME/.cache/autodrive/venv}"
+python=()
+if [[ -x "$venv/bin/python" ]]; then python=("-DAUTODRIVE_CROSSCHECK_PYTHON=$venv/bin/python"); fi
+
+cmake -S . -B "$dir" -G Ninja -DAUTODRIVE_WERROR=ON "${launcher[@]}" "${python[@]}" "${args[@]}" "$@"
 cmake --build "$dir" --parallel "$(nproc)"

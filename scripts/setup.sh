@@ -18,7 +18,22 @@ PACKAGES=(
   libgtest-dev libgmock-dev libbenchmark-dev
   # formatting and static analysis (checked in .clang-format / .clang-tidy)
   clang-format clang-tidy
+  # the CasADi cross-check of the MPC runs in a virtual environment
+  python3 python3-venv
 )
+
+# CasADi (PyPI) for scripts/casadi_crosscheck.py, in a venv outside the clone so
+# that repeated runs on one machine reuse it. AUTODRIVE_VENV overrides the place.
+VENV="${AUTODRIVE_VENV:-$HOME/.cache/autodrive/venv}"
+setup_venv() {
+  if [[ -x "$VENV/bin/python" ]] && "$VENV/bin/python" -c "import casadi" 2>/dev/null; then
+    echo "setup: CasADi venv ready at $VENV"
+    return
+  fi
+  echo "setup: creating the CasADi venv at $VENV"
+  python3 -m venv "$VENV"
+  "$VENV/bin/python" -m pip install -q "casadi==3.8.2"
+}
 
 SUDO=""
 if [[ $(id -u) -ne 0 ]]; then SUDO="sudo"; fi
@@ -32,11 +47,11 @@ done
 
 if [[ ${#missing[@]} -eq 0 ]]; then
   echo "setup: all ${#PACKAGES[@]} packages already installed"
-  exit 0
+else
+  echo "setup: installing ${#missing[@]} packages: ${missing[*]}"
+  export DEBIAN_FRONTEND=noninteractive
+  $SUDO apt-get update -q
+  $SUDO apt-get install -y -q --no-install-recommends "${missing[@]}"
 fi
-
-echo "setup: installing ${#missing[@]} packages: ${missing[*]}"
-export DEBIAN_FRONTEND=noninteractive
-$SUDO apt-get update -q
-$SUDO apt-get install -y -q --no-install-recommends "${missing[@]}"
+setup_venv
 echo "setup: done"

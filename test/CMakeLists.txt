@@ -80,3 +80,14 @@ if(AUTODRIVE_BUILD_APPS)
   set_tests_properties(cli.bench_mpc_json PROPERTIES LABELS "bench" TIMEOUT 300
     PASS_REGULAR_EXPRESSION "\"median_iterations\"")
 endif()
+
+# The MPC against an independent CasADi formulation (scripts/casadi_crosscheck.py):
+# the optimal costs must agree within 1e-6 relative. Needs a Python with casadi
+# (scripts/setup.sh makes one; scripts/build.sh passes it here).
+set(AUTODRIVE_CROSSCHECK_PYTHON "" CACHE FILEPATH "Python interpreter with casadi for the MPC cross-check")
+if(AUTODRIVE_BUILD_APPS AND AUTODRIVE_CROSSCHECK_PYTHON)
+  add_test(NAME control.casadi_crosscheck
+    COMMAND ${CMAKE_COMMAND} -E env
+      sh -c "\"$<TARGET_FILE:autodrive_cli>\" bench mpc --source \"${PROJECT_SOURCE_DIR}\" --export-problems \"${PROJECT_BINARY_DIR}/mpc_problems\" && \"${AUTODRIVE_CROSSCHECK_PYTHON}\" \"${PROJECT_SOURCE_DIR}/scripts/casadi_crosscheck.py\" \"${PROJECT_BINARY_DIR}/mpc_problems\" --repeats 1")
+  set_tests_properties(control.casadi_crosscheck PROPERTIES LABELS "crosscheck" TIMEOUT 600)
+endif()
