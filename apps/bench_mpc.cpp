@@ -170,6 +170,9 @@ int run_bench_mpc(const BenchMpcOptions& opt) {
     for (int n : {20, 30, 40}) {
       control::MpcConfig cfg = base;
       cfg.horizon = n;
+      // The export is about the optimum, not the control period: no 50 ms cap
+      // (sanitised or loaded machines need longer for a cold solve).
+      cfg.solver.max_cpu_time_s = 5.0;
       const auto j = export_problem(p, cfg, dlc_ref, s, Command{0.0, 10.0, 0.0, Gear::kDrive}, 21);
       const std::string path =
           (std::filesystem::path(opt.export_dir) / ("mpc_problem_n" + std::to_string(n) + ".json")).string();
