@@ -374,7 +374,6 @@ MpcProblem build_problem(const vehicle::VehicleParams& vehicle, const MpcConfig&
 struct MpcController::Impl {
   vehicle::VehicleParams vehicle;
   MpcConfig config;
-  vehicle::Powertrain powertrain;
   Ipopt::SmartPtr<Ipopt::IpoptApplication> app;
   Ipopt::SmartPtr<QpNlp> nlp;
   MpcSolution last;
@@ -395,7 +394,7 @@ struct MpcController::Impl {
   int failures{0};
   Command previous{};
 
-  Impl(const vehicle::VehicleParams& v, const MpcConfig& c) : vehicle(v), config(c), powertrain(v) {
+  Impl(const vehicle::VehicleParams& v, const MpcConfig& c) : vehicle(v), config(c) {
     app = IpoptApplicationFactory();
     auto opt = app->Options();
     opt->SetIntegerValue("print_level", c.solver.print_level);
