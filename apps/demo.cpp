@@ -44,9 +44,9 @@ int run_demo(const DemoOptions& opt) {
   const auto wall0 = std::chrono::steady_clock::now();
   const int steps = static_cast<int>(std::lround(kEnd / opt.dt_s));
   const int log_every = std::max(1, static_cast<int>(std::lround(0.1 / opt.dt_s)));
+  vehicle::PlantSnapshot s = plant.snapshot();  // one snapshot per step, reused as the next step's start
   for (int k = 0; k < steps; ++k) {
     const double t = plant.time_s();
-    const vehicle::PlantSnapshot s = plant.snapshot();
     Command cmd;
     if (t < kAccelEnd) {
       cmd.pedal_pct = 100.0;
@@ -65,7 +65,8 @@ int run_demo(const DemoOptions& opt) {
           << s.soc << '\n';
     }
     plant.step(cmd, opt.dt_s);
-    const vehicle::PlantSnapshot after = plant.snapshot();
+    s = plant.snapshot();
+    const vehicle::PlantSnapshot& after = s;
     max_speed = std::max(max_speed, after.state.vx_mps);
     if (t_to_50 < 0.0 && after.state.vx_mps >= kph_to_mps(50.0)) t_to_50 = plant.time_s();
     if (std::abs(plant.time_s() - kAccelEnd) < 0.5 * opt.dt_s) speed_at_accel_end = after.state.vx_mps;

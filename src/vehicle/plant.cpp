@@ -102,19 +102,22 @@ void VehiclePlant::step(const Command& cmd, double dt_s) noexcept {
   x_ = rk4_step(f, x_, cmd, dt_s);
   x_(kYaw) = wrap_angle(x_(kYaw));
   last_cmd_ = cmd;
-  last_dx_ = derivative(x_, cmd);
+  stepped_ = true;
   t_s_ += dt_s;
 }
 
 PlantSnapshot VehiclePlant::snapshot() const noexcept {
   PlantSnapshot s;
+  // Accelerations from the state derivative under the last command, computed
+  // here rather than in every integration step.
+  const Vector dx = stepped_ ? derivative(x_, last_cmd_) : Vector::Zero();
   s.state.pose = {x_(kX), x_(kY), x_(kYaw)};
   s.state.vx_mps = x_(kVx);
   s.state.vy_mps = x_(kVy);
   s.state.yaw_rate_radps = x_(kYawRate);
   s.state.steering_rad = x_(kSteer);
-  s.state.ax_mps2 = last_dx_(kVx) - x_(kVy) * x_(kYawRate);
-  s.lat_accel_mps2 = last_dx_(kVy) + x_(kVx) * x_(kYawRate);
+  s.state.ax_mps2 = dx(kVx) - x_(kVy) * x_(kYawRate);
+  s.lat_accel_mps2 = dx(kVy) + x_(kVx) * x_(kYawRate);
   s.pedal_pct = x_(kPedal);
   s.brake_pct = x_(kBrake);
   s.energy_used_wh = x_(kEnergyWh);

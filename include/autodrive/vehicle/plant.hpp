@@ -54,8 +54,8 @@ class VehiclePlant {
   FourWheelModel four_wheel_;
   Powertrain powertrain_;
   Vector x_;
-  Vector last_dx_ = Vector::Zero();
   Command last_cmd_{};
+  bool stepped_{false};  ///< accelerations are reported from the first step on
   double t_s_{0.0};
 };
 
