@@ -120,8 +120,15 @@ ReferencePoint ReferenceTrajectory::point_at(double s_m, std::size_t segment) co
   const auto& pts = path_.points();
   s_m = std::clamp(s_m, pts[seg.begin].s_m, pts[seg.end].s_m);
   // Interpolate within the segment's own points (cusp points share s).
+  // The last point i in [begin, end) with s_i <= s (s is non-decreasing): a
+  // binary search, since the window asks 4 N times per control step.
   std::size_t i = seg.begin;
-  while (i + 1 < seg.end && pts[i + 1].s_m <= s_m) ++i;
+  if (seg.end > seg.begin + 1) {
+    const auto first = pts.begin() + static_cast<std::ptrdiff_t>(seg.begin + 1);
+    const auto last = pts.begin() + static_cast<std::ptrdiff_t>(seg.end);
+    const auto it = std::upper_bound(first, last, s_m, [](double s, const PathPoint& q) { return s < q.s_m; });
+    i = static_cast<std::size_t>(it - pts.begin()) - 1;
+  }
   const std::size_t j = std::min(i + 1, seg.end);
   const double ds = pts[j].s_m - pts[i].s_m;
   const double t = ds > 1e-12 ? std::clamp((s_m - pts[i].s_m) / ds, 0.0, 1.0) : 0.0;
