@@ -43,11 +43,6 @@ Pose2 read_pose(const YAML::Node& n, const std::string& where) {
           as_finite(require_field(n, "yaw", where), where + ".yaw")};
 }
 
-Point2 read_point(const YAML::Node& n, const std::string& where) {
-  if (!n.IsSequence() || n.size() != 2) throw Error(where + util::yaml_line(n), "expected [x, y]");
-  return {as_finite(n[0], where + "[0]"), as_finite(n[1], where + "[1]")};
-}
-
 double read_positive(const YAML::Node& parent, const std::string& key, const std::string& where) {
   const double v = as_finite(require_field(parent, key, where), where + "." + key);
   if (v <= 0.0) throw Error(where + "." + key, "expected a value > 0, got " + std::to_string(v));
@@ -75,7 +70,7 @@ ParkingLot load_parking_lot(const std::string& path) {
           throw Error(w + ".centerline" + util::yaml_line(cl), "expected >= 2 points");
         }
         for (std::size_t k = 0; k < cl.size(); ++k) {
-          a.centerline.push_back(read_point(cl[k], w + ".centerline[" + std::to_string(k) + "]"));
+          a.centerline.push_back(util::as_point(cl[k], w + ".centerline[" + std::to_string(k) + "]"));
         }
         lot.aisles.push_back(std::move(a));
       }

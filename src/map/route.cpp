@@ -45,9 +45,7 @@ Route load_route(const std::string& path) {
       throw Error("points" + util::yaml_line(pts), "expected >= 2 points [x, y]");
     }
     for (std::size_t i = 0; i < pts.size(); ++i) {
-      const std::string w = "points[" + std::to_string(i) + "]";
-      if (!pts[i].IsSequence() || pts[i].size() != 2) throw Error(w + util::yaml_line(pts[i]), "expected [x, y]");
-      r.points.push_back({as_finite(pts[i][0], w + "[0]"), as_finite(pts[i][1], w + "[1]")});
+      r.points.push_back(util::as_point(pts[i], "points[" + std::to_string(i) + "]"));
     }
     if (const YAML::Node cones = root["cones"]) {
       for (std::size_t i = 0; i < cones.size(); ++i) {

@@ -10,6 +10,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include "autodrive/core/error.hpp"
+#include "autodrive/core/pose.hpp"
 
 namespace autodrive::util {
 
@@ -72,6 +73,12 @@ inline double as_finite(const YAML::Node& n, const std::string& where) {
   const double d = as_number(n, where);
   if (!std::isfinite(d)) throw Error(where + yaml_line(n), "expected a finite number, got '" + n.Scalar() + "'");
   return d;
+}
+
+/// A point written as [x, y] with finite coordinates.
+inline Point2 as_point(const YAML::Node& n, const std::string& where) {
+  if (!n.IsSequence() || n.size() != 2) throw Error(where + yaml_line(n), "expected [x, y]");
+  return {as_finite(n[0], where + "[0]"), as_finite(n[1], where + "[1]")};
 }
 
 inline std::string as_string(const YAML::Node& n, const std::string& where) {
