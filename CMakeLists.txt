@@ -35,6 +35,17 @@ pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
 find_package(fcl 0.7 REQUIRED)
 find_package(octomap REQUIRED)
 pkg_check_modules(IPOPT REQUIRED IMPORTED_TARGET ipopt)
+find_package(ompl REQUIRED)
+# OMPL 1.5's package config gives variables, not a target: wrap them in one
+# (exported, so that static builds carry the libraries into consumers).
+add_library(autodrive_ompl INTERFACE)
+set_target_properties(autodrive_ompl PROPERTIES EXPORT_NAME ompl_dependency)
+target_include_directories(autodrive_ompl SYSTEM INTERFACE ${OMPL_INCLUDE_DIRS})
+# Only libompl itself: its list also names Boost's development symlinks, which
+# libompl.so does not need at link time (it carries its own dependencies).
+find_library(AUTODRIVE_OMPL_LIBRARY NAMES ompl PATHS ${OMPL_LIBRARY_DIR} NO_DEFAULT_PATH REQUIRED)
+target_link_libraries(autodrive_ompl INTERFACE ${AUTODRIVE_OMPL_LIBRARY})
+install(TARGETS autodrive_ompl EXPORT autodriveTargets)
 
 # ---------------------------------------------------------------------------
 # Modules: dependencies point inward (see README "Architecture")
@@ -85,9 +96,19 @@ autodrive_add_module(control
   PUBLIC_DEPS autodrive::vehicle
   PRIVATE_DEPS PkgConfig::IPOPT yaml-cpp)
 
+autodrive_add_module(planning
+  SOURCES
+    src/planning/reeds_shepp.cpp
+    src/planning/heuristics.cpp
+    src/planning/hybrid_astar.cpp
+    src/planning/config_io.cpp
+  PUBLIC_DEPS autodrive::collision
+  PRIVATE_DEPS autodrive_ompl yaml-cpp)
+
 target_include_directories(autodrive_map PRIVATE ${PROJECT_SOURCE_DIR}/src)
 target_include_directories(autodrive_vehicle PRIVATE ${PROJECT_SOURCE_DIR}/src)
 target_include_directories(autodrive_control PRIVATE ${PROJECT_SOURCE_DIR}/src)
+target_include_directories(autodrive_planning PRIVATE ${PROJECT_SOURCE_DIR}/src)
 
 # Umbrella target: links every module.
 add_library(autodrive_all INTERFACE)

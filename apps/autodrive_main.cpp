@@ -11,7 +11,9 @@
 #include "autodrive/vehicle/params.hpp"
 
 #include "bench_mpc.hpp"
+#include "bench_planner.hpp"
 #include "demo.hpp"
+#include "plan.hpp"
 #include "tune_pid.hpp"
 
 namespace {
@@ -38,6 +40,24 @@ int run(int argc, char** argv) {
   maps_cmd->add_option("--out", maps_dir, "Output folder")->required();
   maps_cmd->add_option("--vehicle", maps_vehicle, "Vehicle file (its width sizes the lane-change course)");
 
+  autodrive::apps::PlanOptions plan;
+  CLI::App* plan_cmd = app.add_subcommand("plan", "Plan a path (hybrid A*) on a parking lot or a TPCAP case");
+  plan_cmd->add_option("--lot", plan.lot_file, "Parking-lot file (its map is read from it)")->check(CLI::ExistingFile);
+  plan_cmd->add_option("--tpcap", plan.tpcap_file, "TPCAP case file (the benchmark's vehicle)")->check(CLI::ExistingFile);
+  plan_cmd->add_option("--vehicle", plan.vehicle_file, "Vehicle file (lot planning)")->check(CLI::ExistingFile);
+  plan_cmd->add_option("--config", plan.config_file, "Planner config (default: built-in defaults)")
+      ->check(CLI::ExistingFile);
+  plan_cmd->add_option("--start", plan.start, "Start pose x y yaw of the rear axle (default: the lot's entrance)")
+      ->expected(3);
+  plan_cmd->add_option("--goal", plan.goal, "Goal pose x y yaw of the rear axle")->expected(3);
+  plan_cmd->add_option("--space", plan.space, "Parking space id (lot planning)");
+  plan_cmd->add_option("--direction", plan.direction, "Parking direction: auto, forward or reverse");
+  plan_cmd->add_option("--steering-limit", plan.steering_limit_rad, "Steering limit of the TPCAP vehicle [rad]")
+      ->check(CLI::Range(0.1, 1.0));
+  plan_cmd->add_option("--time-limit-ms", plan.time_limit_ms, "Planning time budget [ms]")->check(CLI::Range(1.0, 1e6));
+  plan_cmd->add_flag("--json", plan.json, "Print one JSON object");
+  plan_cmd->add_option("--png", plan.png_file, "Draw the map, search tree and path into this PNG");
+
   autodrive::apps::BenchMpcOptions bench_mpc;
   CLI::App* bench_cmd = app.add_subcommand("bench", "Benchmarks");
   CLI::App* bench_mpc_cmd = bench_cmd->add_subcommand("mpc", "Closed-loop MPC solve times at N = 20, 30, 40");
@@ -49,6 +69,17 @@ int run(int argc, char** argv) {
       ->check(CLI::Range(5.0, 120.0));
   bench_mpc_cmd->add_option("--export-problems", bench_mpc.export_dir,
                             "Write MPC problems as JSON for scripts/casadi_crosscheck.py, then exit");
+
+  autodrive::apps::BenchPlannerOptions bench_planner;
+  CLI::App* bench_planner_cmd =
+      bench_cmd->add_subcommand("planner", "Hybrid A* on lot queries and TPCAP cases, side by side with OMPL's RRT*");
+  bench_planner_cmd->add_flag("--json", bench_planner.json, "Print one JSON object");
+  bench_planner_cmd->add_option("--source", bench_planner.source_dir, "Folder with config/ and maps/")
+      ->check(CLI::ExistingDirectory);
+  bench_planner_cmd->add_option("--ompl-times", bench_planner.ompl_times_s, "RRT* time budgets [s] (0 = skip RRT*)");
+  bench_planner_cmd->add_option("--repeat", bench_planner.repeat, "Runs per query (the median is reported)")
+      ->check(CLI::Range(1, 50));
+  bench_planner_cmd->add_option("--only", bench_planner.only, "Run only queries whose name contains this");
 
   std::string tuning_source = ".";
   CLI::App* tune_cmd = bench_cmd->add_subcommand("pid-tuning", "The grid search behind config/pid.yaml");
@@ -63,6 +94,8 @@ int run(int argc, char** argv) {
 
   try {
     if (*demo_cmd) return autodrive::apps::run_demo(demo);
+    if (*plan_cmd) return autodrive::apps::run_plan(plan);
+    if (*bench_planner_cmd) return autodrive::apps::run_bench_planner(bench_planner);
     if (*bench_mpc_cmd) return autodrive::apps::run_bench_mpc(bench_mpc);
     if (*tune_cmd) return autodrive::apps::run_pid_tuning(tuning_source);
     if (*maps_cmd) {

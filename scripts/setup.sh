@@ -10,6 +10,8 @@ PACKAGES=(
   libeigen3-dev libyaml-cpp-dev
   # map + collision (image decoding, exact checks, octree obstacle layer)
   libstb-dev libfcl-dev liboctomap-dev
+  # planning (OMPL's Reeds-Shepp space for the heuristic and shots; RRT* baseline)
+  libompl-dev
   # control (Ipopt 3.11 with MUMPS; it needs LAPACK and BLAS to link)
   coinor-libipopt-dev liblapack-dev libblas-dev
   # command line and output

@@ -4,6 +4,8 @@
 
 #include <cmath>
 #include <filesystem>
+#include <functional>
+#include <map>
 #include <limits>
 #include <string>
 
@@ -99,6 +101,40 @@ inline int as_int(const YAML::Node& n, const std::string& where) {
   const double d = as_finite(n, where);
   if (d != std::floor(d) || std::abs(d) > 1e9) throw Error(where + yaml_line(n), "expected an integer");
   return static_cast<int>(d);
+}
+
+/// Config loaders: a table from field name to a setter; apply_fields() runs
+/// the setters of a YAML map and rejects any field not in the table.
+using FieldSetter = std::function<void(const YAML::Node&, const std::string&)>;
+using FieldTable = std::map<std::string, FieldSetter>;
+
+inline void apply_fields(const YAML::Node& node, const std::string& prefix, const FieldTable& table) {
+  if (!node.IsMap()) throw Error(prefix + yaml_line(node), "expected a map");
+  for (const auto& kv : node) {
+    const std::string key = kv.first.Scalar();
+    const std::string where = prefix.empty() ? key : prefix + "." + key;
+    const auto it = table.find(key);
+    if (it == table.end()) throw Error(where + yaml_line(kv.first), "unknown field");
+    it->second(kv.second, where);
+  }
+}
+
+inline FieldSetter set_number(double& target) {
+  return [&target](const YAML::Node& n, const std::string& w) { target = as_finite(n, w); };
+}
+inline FieldSetter set_int(int& target) {
+  return [&target](const YAML::Node& n, const std::string& w) { target = as_int(n, w); };
+}
+inline FieldSetter set_bool(bool& target) {
+  return [&target](const YAML::Node& n, const std::string& w) { target = as_bool(n, w); };
+}
+/// A field that documents the file (name, description) and sets nothing.
+inline FieldSetter ignore_field() {
+  return [](const YAML::Node&, const std::string&) {};
+}
+/// A nested map with its own table.
+inline FieldSetter nested(const FieldTable& table) {
+  return [&table](const YAML::Node& n, const std::string& w) { apply_fields(n, w, table); };
 }
 
 }  // namespace autodrive::util

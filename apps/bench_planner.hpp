@@ -1,0 +1,20 @@
+#pragma once
+// `autodrive bench planner`: hybrid A* on lot queries and every shipped TPCAP
+// case, side by side with OMPL's RRT* on the same queries.
+
+#include <string>
+#include <vector>
+
+namespace autodrive::apps {
+
+struct BenchPlannerOptions {
+  std::string source_dir{"."};
+  bool json{false};
+  std::vector<double> ompl_times_s{1.0, 5.0};  ///< {} or {0} skips RRT*
+  int repeat{3};
+  std::string only;
+};
+
+int run_bench_planner(const BenchPlannerOptions& opt);
+
+}  // namespace autodrive::apps

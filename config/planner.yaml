@@ -1,0 +1,27 @@
+# Hybrid A* planner (autodrive::planning::PlannerConfig). Every field is
+# optional; these are the defaults. The vehicle's wheelbase and steering lock
+# come from the vehicle file when the CLI plans (they override these two).
+name: planner_default
+description: "Lot planning at the map's 0.5 m cells, 72 headings, the paper's six primitives"
+wheelbase_m: 2.472
+max_steering_rad: 0.60
+xy_resolution_m: 0.0      # 0 = the map's resolution (0.25 m without a map)
+heading_bins: 72          # 5 degrees
+steering_samples: 3       # full left, straight, full right (odd, 3..15)
+step_length_m: 0.0        # 0 = sqrt(2) x cell size
+path_spacing_m: 0.1       # output spacing; every output pose is collision-checked (<= 0.2)
+allow_reverse: true
+costs:                    # unit: metres of forward driving
+  reverse_factor: 1.5     # per metre reversing
+  gear_switch_m: 4.0      # per cusp
+  steering_factor: 0.1    # extra per metre at full lock
+  steering_change_m: 0.25 # per full-left-to-full-right change
+  clearance_factor: 0.0   # extra per metre when clearance < clearance_ref_m (0 = off)
+  clearance_ref_m: 1.0
+heuristic_weight: 1.0
+shot_distance_m: 5.0      # Reeds-Shepp shot every 1 + floor(h / this) expansions
+rs_table_radius_m: 16.0   # Reeds-Shepp heuristic tabulated within this distance of the goal
+free_space_margin_m: 6.0  # without a map: lattice = obstacles, start, goals + this
+max_time_ms: 1000.0
+max_expansions: 500000
+record_tree: false

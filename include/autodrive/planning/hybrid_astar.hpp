@@ -1,0 +1,152 @@
+#pragma once
+// Hybrid A* (paper, sec. 3; Dolgov et al., 2010): a search over the rear-axle
+// pose (x, y, yaw) on a lattice of cells and heading bins that keeps one
+// continuous state per lattice cell (the cheaper wins), expands the van's
+// motion primitives (full left / straight / full right, forward and reverse;
+// more steering values optionally), is guided by the larger of a Reeds-Shepp
+// and a 2D obstacle-aware heuristic, and ends with an exact Reeds-Shepp shot
+// to the goal.
+
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "autodrive/collision/collision_checker.hpp"
+#include "autodrive/core/path.hpp"
+#include "autodrive/map/occupancy_grid.hpp"
+#include "autodrive/map/parking_lot.hpp"
+#include "autodrive/map/polygon.hpp"
+
+namespace autodrive::planning {
+
+/// Cost terms. The unit of cost is the metre of forward driving.
+struct PlannerCosts {
+  double reverse_factor{1.5};      ///< cost per metre of reversing (forward is 1)
+  double gear_switch_m{4.0};       ///< added at every cusp
+  double steering_factor{0.1};     ///< extra cost per metre at full lock, scaled by |delta| / delta_max
+  double steering_change_m{0.25};  ///< added per change of steering from full left to full right, scaled
+  double clearance_factor{0.0};    ///< extra cost per metre when clearance is below clearance_ref_m (0 = off)
+  double clearance_ref_m{1.0};     ///< clearance at which the clearance cost vanishes
+
+  void validate() const;
+};
+
+struct PlannerConfig {
+  double wheelbase_m{2.472};
+  double max_steering_rad{0.60};  ///< the path's curvature is at most tan(this) / wheelbase
+  /// Lattice cell size; 0 uses the map's resolution (or 0.25 m without a map).
+  double xy_resolution_m{0.0};
+  int heading_bins{72};
+  int steering_samples{3};   ///< odd, >= 3: full left .. straight .. full right
+  double step_length_m{0};   ///< length of a motion primitive; 0 = sqrt(2) x cell size
+  double path_spacing_m{0.1};  ///< output spacing; every output pose is collision-checked
+  bool allow_reverse{true};
+  PlannerCosts costs;
+  double heuristic_weight{1.0};  ///< > 1 trades path cost for search speed
+  /// Analytic expansion: a Reeds-Shepp shot is tried every k-th expansion with
+  /// k = 1 + floor(h / shot_distance_m), so every expansion near the goal.
+  double shot_distance_m{5.0};
+  /// The Reeds-Shepp heuristic is tabulated (built once per planner) within
+  /// this distance of the goal and computed by OMPL beyond it; 0 = never tabulate.
+  double rs_table_radius_m{16.0};
+  /// Without a map the lattice spans the obstacles, start and goals plus this.
+  double free_space_margin_m{6.0};
+  double max_time_ms{1000.0};
+  int max_expansions{500000};
+  bool record_tree{false};  ///< keep the search tree in the result (for drawings)
+
+  double min_turning_radius_m() const noexcept;
+  void validate() const;
+};
+
+enum class PlanStatus { kSolved, kNoPath, kTimeout, kCancelled, kInvalidStart, kInvalidGoal };
+const char* to_string(PlanStatus s) noexcept;
+
+struct SearchStats {
+  std::int64_t expansions{0};
+  std::int64_t nodes_generated{0};
+  std::int64_t collision_checks{0};
+  std::int64_t shots_tried{0};
+  double time_ms{0.0};            ///< the whole plan() call
+  double heuristic_time_ms{0.0};  ///< of which the 2D heuristic (0 when reused)
+  bool heuristic_reused{false};
+};
+
+struct TreeEdge {
+  Point2 from;
+  Point2 to;
+};
+
+struct PlanResult {
+  PlanStatus status{PlanStatus::kNoPath};
+  std::string message;
+  Path path;          ///< rear-axle poses at path_spacing_m, with direction, curvature and arc length
+  int goal_index{-1};  ///< which of the candidate goals was reached
+  double cost{0.0};
+  SearchStats stats;
+  std::vector<TreeEdge> tree;  ///< when record_tree
+
+  bool solved() const noexcept { return status == PlanStatus::kSolved; }
+  /// The path split into single-direction segments at cusps.
+  std::vector<Path> segments() const { return path.split_at_cusps(); }
+};
+
+struct PlanRequest {
+  Pose2 start;
+  std::vector<Pose2> goals;       ///< one or more candidates; the search reaches one of them exactly
+  std::function<bool()> cancel;   ///< polled during the search; true stops it
+  double max_time_ms{-1.0};       ///< overrides the config's budget when >= 0
+};
+
+class HybridAStar {
+ public:
+  /// The world: a grid (may be empty, 0 x 0, when obstacles are polygons
+  /// only; then the world is unbounded) and obstacle polygons. Throws
+  /// autodrive::Error on an invalid config, footprint or map.
+  HybridAStar(const PlannerConfig& config, const collision::Footprint& footprint, const map::OccupancyGrid& grid,
+              const std::vector<map::Polygon>& polygons = {}, const collision::CollisionOptions& collision = {});
+  ~HybridAStar();
+  HybridAStar(const HybridAStar&) = delete;
+  HybridAStar& operator=(const HybridAStar&) = delete;
+
+  /// Plans; never throws for a bad start or goal (see PlanStatus).
+  PlanResult plan(const PlanRequest& request);
+  PlanResult plan(const Pose2& start, const Pose2& goal);
+
+  /// The obstacle map changed (same geometry): `changed` cells are updated in
+  /// the collision checker; the cached 2D heuristic is kept when every change
+  /// only adds obstacles (it stays a lower bound), recomputed otherwise.
+  void update_grid(const map::OccupancyGrid& grid, const std::vector<map::CellIndex>& changed);
+
+  const PlannerConfig& config() const noexcept;
+  const collision::FclCollisionChecker& checker() const noexcept;
+  double rs_table_build_ms() const noexcept;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+/// How to enter a parking space.
+enum class ParkingChoice { kAuto, kForwardIn, kReverseIn };
+
+/// The candidate goal poses for a space: both directions for kAuto, else the
+/// forced one. Throws autodrive::Error if the space is occupied.
+std::vector<Pose2> parking_goals(const map::ParkingSpace& space, ParkingChoice choice,
+                                 const collision::Footprint& footprint);
+
+struct PathCheck {
+  bool collision_free{true};
+  std::size_t first_collision{0};  ///< index of the first pose in collision
+  double min_clearance_m{0.0};
+  double max_curvature_1pm{0.0};
+  double max_spacing_m{0.0};
+};
+
+/// Checks every pose of a path exactly (the checker without its pre-check
+/// shortcut when `exact`) and measures clearance, curvature and spacing.
+PathCheck check_path(const Path& path, const collision::FclCollisionChecker& checker, bool exact = true);
+
+}  // namespace autodrive::planning

@@ -1,0 +1,149 @@
+#include "heuristics.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <functional>
+#include <limits>
+#include <queue>
+#include <utility>
+
+namespace autodrive::planning::detail {
+
+bool Lattice::cell_of(Point2 p, int& ix, int& iy) const noexcept {
+  const double fx = (p.x_m - origin.x_m) / res, fy = (p.y_m - origin.y_m) / res;
+  if (!(fx >= 0.0 && fy >= 0.0 && fx < nx && fy < ny)) return false;  // also false for NaN
+  ix = static_cast<int>(fx);
+  iy = static_cast<int>(fy);
+  return true;
+}
+
+int Lattice::heading_bin(double yaw) const noexcept {
+  const double two_pi = 2.0 * M_PI;
+  double a = std::fmod(yaw, two_pi);
+  if (a < 0.0) a += two_pi;
+  int b = static_cast<int>(std::lround(a / two_pi * bins));
+  return b >= bins ? b - bins : b;
+}
+
+// ---------------------------------------------------------------------------
+ReedsSheppTable::ReedsSheppTable(const ReedsShepp& rs, double radius_m, double spacing_m, int bins)
+    : radius_m_(radius_m), spacing_m_(spacing_m), bins_(bins) {
+  const auto t0 = std::chrono::steady_clock::now();
+  n_ = static_cast<int>(std::floor(radius_m / spacing_m)) + 1;
+  table_.resize(static_cast<std::size_t>(n_) * n_ * bins_);
+  const Pose2 goal{};
+  std::size_t k = 0;
+  for (int ix = 0; ix < n_; ++ix) {
+    for (int iy = 0; iy < n_; ++iy) {
+      for (int b = 0; b < bins_; ++b) {
+        const Pose2 p{ix * spacing_m_, iy * spacing_m_, 2.0 * M_PI * b / bins_};
+        table_[k++] = static_cast<float>(rs.distance(p, goal));
+      }
+    }
+  }
+  build_ms_ = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+}
+
+double ReedsSheppTable::distance(const Pose2& p, const ReedsShepp& rs) const noexcept {
+  double x = p.x_m, y = p.y_m, yaw = p.yaw_rad;
+  // Fold into the tabulated quadrant; each reflection negates the heading.
+  if (x < 0.0) {
+    x = -x;
+    yaw = -yaw;
+  }
+  if (y < 0.0) {
+    y = -y;
+    yaw = -yaw;
+  }
+  const int ix = static_cast<int>(std::lround(x / spacing_m_));
+  const int iy = static_cast<int>(std::lround(y / spacing_m_));
+  if (table_.empty() || ix >= n_ || iy >= n_) return rs.distance(p, Pose2{});
+  const double two_pi = 2.0 * M_PI;
+  double a = std::fmod(yaw, two_pi);
+  if (a < 0.0) a += two_pi;
+  int b = static_cast<int>(std::lround(a / two_pi * bins_));
+  if (b >= bins_) b -= bins_;
+  return table_[(static_cast<std::size_t>(ix) * n_ + iy) * bins_ + b];
+}
+
+// ---------------------------------------------------------------------------
+void ObstacleHeuristic::compute(const Lattice& l, const std::vector<Pose2>& g, const collision::DistanceField& field,
+                                double axle_clearance_m, bool bounded_world) {
+  lattice = l;
+  goals = g;
+  const std::size_t n = l.cells();
+  dist_m.assign(n, std::numeric_limits<float>::infinity());
+  blocked.assign(n, 0);
+
+  // A cell is blocked when no point in it can hold the rear axle: even its
+  // farthest point from the obstacles (an upper bound of the distance) is
+  // closer than the axle's clearance inside the footprint.
+  const double slack = (l.res + field.resolution_m()) * std::sqrt(0.5);
+  const auto& raster = field.obstacles();
+  const double fx0 = raster.origin().x_m, fy0 = raster.origin().y_m;
+  const double fx1 = fx0 + raster.width_m(), fy1 = fy0 + raster.height_m();
+  for (int iy = 0; iy < l.ny; ++iy) {
+    for (int ix = 0; ix < l.nx; ++ix) {
+      const Point2 c = l.cell_center(ix, iy);
+      const double d = field.distance_m(c);
+      bool free = d + slack >= axle_clearance_m;
+      if (!free && !bounded_world) {
+        // Beyond the polygons the field's border is not an obstacle: a
+        // distance explained by the border says nothing.
+        const double border = std::min({c.x_m - fx0, fx1 - c.x_m, c.y_m - fy0, fy1 - c.y_m});
+        free = border <= d + field.resolution_m();
+      }
+      blocked[static_cast<std::size_t>(iy) * l.nx + ix] = free ? 0 : 1;
+    }
+  }
+
+  using Item = std::pair<float, int>;
+  std::priority_queue<Item, std::vector<Item>, std::greater<>> open;
+  for (const Pose2& goal : g) {
+    int ix = 0, iy = 0;
+    if (!l.cell_of(goal.position(), ix, iy)) continue;
+    const int c = iy * l.nx + ix;
+    dist_m[c] = 0.0f;
+    open.emplace(0.0f, c);
+  }
+  const float straight = static_cast<float>(l.res), diagonal = static_cast<float>(l.res * std::sqrt(2.0));
+  constexpr int kDx[8] = {1, -1, 0, 0, 1, 1, -1, -1};
+  constexpr int kDy[8] = {0, 0, 1, -1, 1, -1, 1, -1};
+  while (!open.empty()) {
+    const auto [d, c] = open.top();
+    open.pop();
+    if (d > dist_m[c]) continue;
+    const int cx = c % l.nx, cy = c / l.nx;
+    for (int k = 0; k < 8; ++k) {
+      const int x = cx + kDx[k], y = cy + kDy[k];
+      if (x < 0 || y < 0 || x >= l.nx || y >= l.ny) continue;
+      const int nc = y * l.nx + x;
+      if (blocked[nc]) continue;
+      const float nd = d + (k < 4 ? straight : diagonal);
+      if (nd < dist_m[nc]) {
+        dist_m[nc] = nd;
+        open.emplace(nd, nc);
+      }
+    }
+  }
+}
+
+double ObstacleHeuristic::at(Point2 p) const noexcept {
+  int ix = 0, iy = 0;
+  if (!lattice.cell_of(p, ix, iy)) return std::numeric_limits<double>::infinity();
+  const double d = dist_m[static_cast<std::size_t>(iy) * lattice.nx + ix];
+  // The start and the goal are anywhere in their cells, up to half a
+  // diagonal from the centres the distance was measured between.
+  return std::max(0.0, d - lattice.res * std::sqrt(2.0));
+}
+
+bool ObstacleHeuristic::valid_for(const Lattice& l, const std::vector<Pose2>& g) const noexcept {
+  if (!(lattice == l) || g.size() != goals.size() || dist_m.empty()) return false;
+  for (std::size_t i = 0; i < g.size(); ++i) {
+    if (g[i].x_m != goals[i].x_m || g[i].y_m != goals[i].y_m || g[i].yaw_rad != goals[i].yaw_rad) return false;
+  }
+  return true;
+}
+
+}  // namespace autodrive::planning::detail

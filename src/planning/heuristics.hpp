@@ -1,0 +1,71 @@
+#pragma once
+// The two admissible parts of the hybrid A* heuristic (private to planning).
+
+#include <cstdint>
+#include <vector>
+
+#include "autodrive/collision/distance_field.hpp"
+#include "autodrive/core/pose.hpp"
+#include "autodrive/planning/reeds_shepp.hpp"
+
+namespace autodrive::planning::detail {
+
+/// The search lattice: nx x ny cells of `res` from `origin`, `bins` headings.
+struct Lattice {
+  Point2 origin;
+  double res{0.5};
+  int nx{0};
+  int ny{0};
+  int bins{72};
+
+  bool operator==(const Lattice& o) const noexcept {
+    return origin.x_m == o.origin.x_m && origin.y_m == o.origin.y_m && res == o.res && nx == o.nx && ny == o.ny &&
+           bins == o.bins;
+  }
+  bool cell_of(Point2 p, int& ix, int& iy) const noexcept;
+  int heading_bin(double yaw) const noexcept;
+  Point2 cell_center(int ix, int iy) const noexcept {
+    return {origin.x_m + (ix + 0.5) * res, origin.y_m + (iy + 0.5) * res};
+  }
+  std::size_t cells() const noexcept { return static_cast<std::size_t>(nx) * static_cast<std::size_t>(ny); }
+};
+
+/// Reeds-Shepp distance to the goal from a pose in the goal's frame,
+/// tabulated on one quadrant (the distance is symmetric under
+/// (x, y, yaw) -> (x, -y, -yaw) and (-x, y, -yaw)) and computed exactly beyond
+/// the table's radius.
+class ReedsSheppTable {
+ public:
+  ReedsSheppTable() = default;
+  ReedsSheppTable(const ReedsShepp& rs, double radius_m, double spacing_m, int bins);
+
+  /// Distance from `pose` to the goal at the origin with yaw 0.
+  double distance(const Pose2& pose_in_goal_frame, const ReedsShepp& rs) const noexcept;
+  double build_ms() const noexcept { return build_ms_; }
+
+ private:
+  double radius_m_{0.0};
+  double spacing_m_{1.0};
+  int n_{0};
+  int bins_{1};
+  std::vector<float> table_;
+  double build_ms_{0.0};
+};
+
+/// Length of the shortest 8-connected path of the rear axle from each lattice
+/// cell to the nearest goal, through cells in which the rear axle can be
+/// (its clearance can reach `axle_clearance_m`); +inf where unreachable.
+struct ObstacleHeuristic {
+  Lattice lattice;
+  std::vector<Pose2> goals;
+  std::vector<float> dist_m;
+  std::vector<std::uint8_t> blocked;
+
+  void compute(const Lattice& l, const std::vector<Pose2>& goals, const collision::DistanceField& field,
+               double axle_clearance_m, bool bounded_world);
+  /// A lower bound of the 2D distance from p.
+  double at(Point2 p) const noexcept;
+  bool valid_for(const Lattice& l, const std::vector<Pose2>& g) const noexcept;
+};
+
+}  // namespace autodrive::planning::detail

@@ -1,0 +1,553 @@
+#include "autodrive/planning/hybrid_astar.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+#include <queue>
+#include <string>
+
+#include "autodrive/core/error.hpp"
+#include "autodrive/core/validate.hpp"
+#include "autodrive/planning/reeds_shepp.hpp"
+
+#include "heuristics.hpp"
+
+namespace autodrive::planning {
+
+using detail::Lattice;
+
+// ---------------------------------------------------------------------------
+// Configuration
+
+void PlannerCosts::validate() const {
+  require::in_range(reverse_factor, 1.0, 100.0, "costs.reverse_factor");
+  require::non_negative(gear_switch_m, "costs.gear_switch_m");
+  require::non_negative(steering_factor, "costs.steering_factor");
+  require::non_negative(steering_change_m, "costs.steering_change_m");
+  require::non_negative(clearance_factor, "costs.clearance_factor");
+  require::positive(clearance_ref_m, "costs.clearance_ref_m");
+}
+
+double PlannerConfig::min_turning_radius_m() const noexcept {
+  return wheelbase_m / std::tan(max_steering_rad);
+}
+
+void PlannerConfig::validate() const {
+  require::positive(wheelbase_m, "wheelbase_m");
+  require::in_range(max_steering_rad, 0.05, 1.2, "max_steering_rad");
+  require::non_negative(xy_resolution_m, "xy_resolution_m");
+  if (xy_resolution_m > 0.0) require::in_range(xy_resolution_m, 0.05, 5.0, "xy_resolution_m");
+  if (heading_bins < 8 || heading_bins > 360) {
+    throw Error("heading_bins", "is " + std::to_string(heading_bins) + ", expected 8..360");
+  }
+  if (steering_samples < 3 || steering_samples > 15 || steering_samples % 2 == 0) {
+    throw Error("steering_samples", "is " + std::to_string(steering_samples) + ", expected an odd number 3..15");
+  }
+  require::non_negative(step_length_m, "step_length_m");
+  require::in_range(path_spacing_m, 0.01, 0.2, "path_spacing_m");
+  costs.validate();
+  require::in_range(heuristic_weight, 1.0, 10.0, "heuristic_weight");
+  require::positive(shot_distance_m, "shot_distance_m");
+  require::non_negative(rs_table_radius_m, "rs_table_radius_m");
+  require::non_negative(free_space_margin_m, "free_space_margin_m");
+  require::positive(max_time_ms, "max_time_ms");
+  if (max_expansions < 1) throw Error("max_expansions", "must be at least 1");
+}
+
+const char* to_string(PlanStatus s) noexcept {
+  switch (s) {
+    case PlanStatus::kSolved: return "solved";
+    case PlanStatus::kNoPath: return "no_path";
+    case PlanStatus::kTimeout: return "timeout";
+    case PlanStatus::kCancelled: return "cancelled";
+    case PlanStatus::kInvalidStart: return "invalid_start";
+    case PlanStatus::kInvalidGoal: return "invalid_goal";
+  }
+  return "unknown";
+}
+
+// ---------------------------------------------------------------------------
+// The search
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double ms_since(Clock::time_point t0) {
+  return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
+}
+
+std::string pose_text(const Pose2& p) {
+  char buf[96];
+  std::snprintf(buf, sizeof buf, "(%.3f, %.3f, %.3f rad)", p.x_m, p.y_m, p.yaw_rad);
+  return buf;
+}
+
+struct Node {
+  Pose2 pose;
+  double g{0.0};
+  double f{0.0};
+  int parent{-1};
+  std::uint32_t cell{0};
+  std::int8_t steer{-1};  ///< index into the steering samples; -1 at the start
+  std::int8_t dir{0};     ///< +1 forward, -1 reverse, 0 at the start
+  bool closed{false};
+};
+
+struct HeapItem {
+  double f;
+  double h;  ///< ties broken towards the goal
+  int node;
+  bool operator>(const HeapItem& o) const noexcept { return f > o.f || (f == o.f && h > o.h); }
+};
+
+}  // namespace
+
+struct HybridAStar::Impl {
+  Impl(const PlannerConfig& c, const collision::Footprint& fp, const map::OccupancyGrid& g,
+       const std::vector<map::Polygon>& polys, const collision::CollisionOptions& co)
+      : config(c), checker(fp, g, polys, co), grid(g), polygons(polys), rs(c.min_turning_radius_m()) {
+    bounded = grid.width() > 0;
+    res = config.xy_resolution_m > 0.0 ? config.xy_resolution_m : (bounded ? grid.resolution_m() : 0.25);
+    step = config.step_length_m > 0.0 ? config.step_length_m : std::sqrt(2.0) * res;
+    substeps = static_cast<int>(std::ceil(step / config.path_spacing_m - 1e-9));
+    kappa_max = std::tan(config.max_steering_rad) / config.wheelbase_m;
+    for (int j = 0; j < config.steering_samples; ++j) {
+      kappas.push_back(kappa_max * (2.0 * j / (config.steering_samples - 1) - 1.0));
+    }
+    // The rear axle's clearance inside its own footprint: obstacles can come no nearer.
+    axle_clearance = std::min(fp.half_width_m(), fp.rear_overhang_m + fp.margin_m);
+    if (bounded) lattice_for_grid();
+    if (config.rs_table_radius_m > 0.0) {
+      rs_table = detail::ReedsSheppTable(rs, config.rs_table_radius_m, std::max(res, 0.25), config.heading_bins);
+    }
+    circles = fp.covering_circles(co.covering_circles);
+  }
+
+  PlannerConfig config;
+  collision::FclCollisionChecker checker;
+  map::OccupancyGrid grid;
+  std::vector<map::Polygon> polygons;
+  ReedsShepp rs;
+  bool bounded{false};
+  double res{0.5};
+  double step{0.7};
+  int substeps{4};
+  double kappa_max{0.2};
+  std::vector<double> kappas;
+  double axle_clearance{0.9};
+  std::vector<collision::Circle> circles;
+  Lattice lattice;
+  detail::ReedsSheppTable rs_table;
+  detail::ObstacleHeuristic h2d;
+  bool h2d_stale{false};
+
+  // Per-query scratch, kept between queries to avoid reallocation.
+  std::vector<int> cell_node;
+  std::vector<std::uint32_t> cell_stamp;
+  std::uint32_t stamp{0};
+  std::vector<Node> nodes;
+
+  void lattice_for_grid() {
+    lattice.origin = grid.origin();
+    lattice.res = res;
+    lattice.nx = static_cast<int>(std::ceil(grid.width_m() / res - 1e-9));
+    lattice.ny = static_cast<int>(std::ceil(grid.height_m() / res - 1e-9));
+    lattice.bins = config.heading_bins;
+  }
+
+  void lattice_for_query(const Pose2& start, const std::vector<Pose2>& goals) {
+    double x0 = start.x_m, y0 = start.y_m, x1 = start.x_m, y1 = start.y_m;
+    auto grow = [&](Point2 p) {
+      x0 = std::min(x0, p.x_m);
+      y0 = std::min(y0, p.y_m);
+      x1 = std::max(x1, p.x_m);
+      y1 = std::max(y1, p.y_m);
+    };
+    for (const Pose2& g : goals) grow(g.position());
+    for (const auto& poly : polygons) {
+      for (const Point2& v : poly.vertices) grow(v);
+    }
+    const double m = config.free_space_margin_m;
+    // Snap the origin to the cell size so that nearby queries share a lattice.
+    lattice.origin = {std::floor((x0 - m) / res) * res, std::floor((y0 - m) / res) * res};
+    lattice.res = res;
+    lattice.nx = static_cast<int>(std::ceil((x1 + m - lattice.origin.x_m) / res));
+    lattice.ny = static_cast<int>(std::ceil((y1 + m - lattice.origin.y_m) / res));
+    lattice.bins = config.heading_bins;
+  }
+
+  bool in_lattice(const Pose2& p) const noexcept {
+    int ix = 0, iy = 0;
+    return lattice.cell_of(p.position(), ix, iy);
+  }
+
+  std::uint32_t cell_key(const Pose2& p) const noexcept {
+    int ix = 0, iy = 0;
+    lattice.cell_of(p.position(), ix, iy);
+    return (static_cast<std::uint32_t>(iy) * static_cast<std::uint32_t>(lattice.nx) + static_cast<std::uint32_t>(ix)) *
+               static_cast<std::uint32_t>(lattice.bins) +
+           static_cast<std::uint32_t>(lattice.heading_bin(p.yaw_rad));
+  }
+
+  /// Problems with a pose as a start or goal; empty when it is usable.
+  std::string pose_problem(const Pose2& p) const {
+    if (!p.is_finite()) return "pose " + pose_text(p) + " is not finite";
+    if (!in_lattice(p)) return "pose " + pose_text(p) + " is outside the map";
+    if (checker.in_collision(p)) return "the footprint at " + pose_text(p) + " collides with an obstacle";
+    return {};
+  }
+
+  double clearance_cost(const Pose2& p) const noexcept {
+    if (config.costs.clearance_factor <= 0.0) return 0.0;
+    double c = std::numeric_limits<double>::infinity();
+    for (const auto& circle : circles) {
+      c = std::min(c, checker.distance_field().distance_m(p.transform(circle.center)) - circle.radius_m);
+    }
+    const double ref = config.costs.clearance_ref_m;
+    return config.costs.clearance_factor * std::max(0.0, (ref - c) / ref);
+  }
+
+  /// Cost of driving `len` (> 0) with steering curvature k in direction dir
+  /// after a motion with (prev_k, prev_dir); prev_dir 0 at the start.
+  double motion_cost(double len, double k, int dir, double prev_k, int prev_dir) const noexcept {
+    const PlannerCosts& c = config.costs;
+    double cost = len * (1.0 + c.steering_factor * std::abs(k) / kappa_max);
+    if (dir < 0) cost *= c.reverse_factor;
+    if (prev_dir != 0) {
+      if (prev_dir != dir) cost += c.gear_switch_m;
+      cost += c.steering_change_m * std::abs(k - prev_k) / (2.0 * kappa_max);
+    }
+    return cost;
+  }
+
+  double heuristic(const Pose2& p, const std::vector<Pose2>& goals) const noexcept {
+    double h_rs = std::numeric_limits<double>::infinity();
+    for (const Pose2& g : goals) h_rs = std::min(h_rs, rs_table.distance(g.relative(p), rs));
+    return config.heuristic_weight * std::max(h_rs, h2d.at(p.position()));
+  }
+
+  /// The shot from `from` to `goal`: its arcs and the cost after (prev_k, prev_dir);
+  /// false if any sampled pose collides.
+  bool shot(const Pose2& from, const Pose2& goal, double prev_k, int prev_dir, std::vector<ArcSegment>& arcs,
+            double& cost, std::int64_t& checks) const {
+    arcs = rs.path(from, goal);
+    cost = 0.0;
+    for (const ArcSegment& a : arcs) {
+      const int dir = a.length_m < 0.0 ? -1 : 1;
+      cost += motion_cost(std::abs(a.length_m), a.steering_curvature_1pm, dir, prev_k, prev_dir) +
+              clearance_cost(from) * std::abs(a.length_m);
+      prev_k = a.steering_curvature_1pm;
+      prev_dir = dir;
+    }
+    Pose2 p = from;
+    for (const ArcSegment& a : arcs) {
+      const int n = std::max(1, static_cast<int>(std::ceil(std::abs(a.length_m) / config.path_spacing_m - 1e-9)));
+      for (int i = 1; i <= n; ++i) {
+        const Pose2 q = drive_arc(p, a.steering_curvature_1pm, a.length_m * i / n);
+        ++checks;
+        if ((!bounded && !in_lattice(q)) || checker.in_collision(q)) return false;
+      }
+      p = drive_arc(p, a.steering_curvature_1pm, a.length_m);
+    }
+    return true;
+  }
+
+  PlanResult plan(const PlanRequest& req);
+  Path reconstruct(int last, const Pose2& shot_from, const std::vector<ArcSegment>& shot_arcs) const;
+};
+
+PlanResult HybridAStar::Impl::plan(const PlanRequest& req) {
+  const auto t0 = Clock::now();
+  PlanResult out;
+  auto finish = [&](PlanStatus s, std::string msg) {
+    out.status = s;
+    out.message = std::move(msg);
+    out.stats.time_ms = ms_since(t0);
+    return out;
+  };
+
+  if (req.goals.empty()) return finish(PlanStatus::kInvalidGoal, "no goal given");
+  if (!bounded) lattice_for_query(req.start, req.goals);
+  if (const std::string p = pose_problem(req.start); !p.empty()) {
+    return finish(PlanStatus::kInvalidStart, "start: " + p);
+  }
+  std::vector<Pose2> goals;
+  std::vector<int> goal_ids;
+  std::string goal_problems;
+  for (std::size_t i = 0; i < req.goals.size(); ++i) {
+    const std::string p = pose_problem(req.goals[i]);
+    if (p.empty()) {
+      goals.push_back(req.goals[i]);
+      goal_ids.push_back(static_cast<int>(i));
+    } else {
+      goal_problems += (goal_problems.empty() ? "" : "; ") + std::string("goal ") + std::to_string(i) + ": " + p;
+    }
+  }
+  if (goals.empty()) return finish(PlanStatus::kInvalidGoal, goal_problems);
+
+  // 2D heuristic: reused for the same goals unless the map lost obstacles.
+  if (!h2d_stale && h2d.valid_for(lattice, goals)) {
+    out.stats.heuristic_reused = true;
+  } else {
+    const auto th = Clock::now();
+    h2d.compute(lattice, goals, checker.distance_field(), axle_clearance, bounded);
+    h2d_stale = false;
+    out.stats.heuristic_time_ms = ms_since(th);
+  }
+  if (!std::isfinite(h2d.at(req.start.position()))) {
+    return finish(PlanStatus::kNoPath,
+                  "no corridor wide enough for the van connects the start to " +
+                      std::string(goals.size() == 1 ? "the goal" : "any goal") +
+                      (goal_problems.empty() ? "" : " (" + goal_problems + ")"));
+  }
+
+  const std::size_t n_keys = lattice.cells() * static_cast<std::size_t>(lattice.bins);
+  if (cell_node.size() != n_keys) {
+    cell_node.assign(n_keys, -1);
+    cell_stamp.assign(n_keys, 0);
+    stamp = 0;
+  }
+  if (++stamp == 0) {  // wrapped: clear
+    std::fill(cell_stamp.begin(), cell_stamp.end(), 0);
+    stamp = 1;
+  }
+  nodes.clear();
+  auto node_at = [&](std::uint32_t key) { return cell_stamp[key] == stamp ? cell_node[key] : -1; };
+  auto set_node = [&](std::uint32_t key, int idx) {
+    cell_stamp[key] = stamp;
+    cell_node[key] = idx;
+  };
+
+  std::priority_queue<HeapItem, std::vector<HeapItem>, std::greater<>> open;
+  {
+    Node s;
+    s.pose = req.start;
+    s.cell = cell_key(req.start);
+    const double h = heuristic(req.start, goals);
+    s.f = h;
+    nodes.push_back(s);
+    set_node(s.cell, 0);
+    open.push({s.f, h, 0});
+  }
+
+  const double budget_ms = req.max_time_ms >= 0.0 ? req.max_time_ms : config.max_time_ms;
+  const int dirs = config.allow_reverse ? 2 : 1;
+  std::int64_t since_shot = std::numeric_limits<std::int32_t>::max();
+  std::vector<ArcSegment> arcs, best_arcs;
+  std::vector<Pose2> sub(static_cast<std::size_t>(substeps));
+
+  while (!open.empty()) {
+    const HeapItem top = open.top();
+    open.pop();
+    Node& cur_ref = nodes[static_cast<std::size_t>(top.node)];
+    if (cur_ref.closed || top.f != cur_ref.f || node_at(cur_ref.cell) != top.node) continue;
+    cur_ref.closed = true;
+    const Node cur = cur_ref;  // nodes may reallocate below
+    ++out.stats.expansions;
+
+    if ((out.stats.expansions & 31) == 0) {
+      if (req.cancel && req.cancel()) return finish(PlanStatus::kCancelled, "cancelled by the caller");
+      if (ms_since(t0) > budget_ms) {
+        return finish(PlanStatus::kTimeout, "no path within the time budget of " + std::to_string(budget_ms) + " ms");
+      }
+    }
+    if (out.stats.expansions > config.max_expansions) {
+      return finish(PlanStatus::kTimeout, "no path within " + std::to_string(config.max_expansions) + " expansions");
+    }
+
+    // Analytic expansion, more often near the goal.
+    const double h_cur = top.h / config.heuristic_weight;
+    const std::int64_t interval = 1 + static_cast<std::int64_t>(h_cur / config.shot_distance_m);
+    if (++since_shot >= interval) {
+      since_shot = 0;
+      const double prev_k = cur.steer >= 0 ? kappas[static_cast<std::size_t>(cur.steer)] : 0.0;
+      // Goals in order of their Reeds-Shepp distance.
+      std::vector<std::pair<double, int>> order;
+      for (std::size_t i = 0; i < goals.size(); ++i) order.emplace_back(rs.distance(cur.pose, goals[i]), int(i));
+      std::sort(order.begin(), order.end());
+      for (const auto& [d, gi] : order) {
+        ++out.stats.shots_tried;
+        double cost = 0.0;
+        if (shot(cur.pose, goals[static_cast<std::size_t>(gi)], prev_k, cur.dir, arcs, cost,
+                 out.stats.collision_checks)) {
+          out.path = reconstruct(top.node, cur.pose, arcs);
+          out.goal_index = goal_ids[static_cast<std::size_t>(gi)];
+          out.cost = cur.g + cost;
+          finish(PlanStatus::kSolved, goal_problems.empty() ? "" : "unusable goals skipped: " + goal_problems);
+          return out;
+        }
+      }
+    }
+
+    // Motion primitives.
+    for (int di = 0; di < dirs; ++di) {
+      const int dir = di == 0 ? 1 : -1;
+      for (std::size_t j = 0; j < kappas.size(); ++j) {
+        const double k = kappas[j];
+        bool ok = true;
+        // Check the end pose first: it is the one most likely to collide.
+        for (int i = substeps; i >= 1 && ok; --i) {
+          const Pose2 q = drive_arc(cur.pose, k, dir * step * i / substeps);
+          ++out.stats.collision_checks;
+          if (i == substeps && !in_lattice(q)) ok = false;
+          else if (checker.in_collision(q)) ok = false;
+          sub[static_cast<std::size_t>(i - 1)] = q;
+        }
+        if (!ok) continue;
+        const Pose2& end = sub.back();
+        const std::uint32_t key = cell_key(end);
+        if (key == cur.cell) continue;
+        const int existing = node_at(key);
+        if (existing >= 0 && nodes[static_cast<std::size_t>(existing)].closed) continue;
+        const double prev_k = cur.steer >= 0 ? kappas[static_cast<std::size_t>(cur.steer)] : 0.0;
+        const double g = cur.g + motion_cost(step, k, dir, prev_k, cur.dir) + clearance_cost(end) * step;
+        if (existing >= 0 && nodes[static_cast<std::size_t>(existing)].g <= g) continue;
+        Node n;
+        n.pose = end;
+        n.g = g;
+        const double h = heuristic(end, goals);
+        if (!std::isfinite(h)) continue;
+        n.f = g + h;
+        n.parent = top.node;
+        n.cell = key;
+        n.steer = static_cast<std::int8_t>(j);
+        n.dir = static_cast<std::int8_t>(dir);
+        const int idx = static_cast<int>(nodes.size());
+        nodes.push_back(n);
+        set_node(key, idx);
+        open.push({n.f, h, idx});
+        ++out.stats.nodes_generated;
+        if (config.record_tree) out.tree.push_back({cur.pose.position(), end.position()});
+      }
+    }
+  }
+  return finish(PlanStatus::kNoPath, "the search space is exhausted: no collision-free path reaches " +
+                                         std::string(goals.size() == 1 ? "the goal" : "any goal"));
+}
+
+Path HybridAStar::Impl::reconstruct(int last, const Pose2& shot_from, const std::vector<ArcSegment>& shot_arcs) const {
+  std::vector<int> chain;
+  for (int i = last; i >= 0; i = nodes[static_cast<std::size_t>(i)].parent) chain.push_back(i);
+  std::reverse(chain.begin(), chain.end());
+
+  std::vector<PathPoint> pts;
+  auto emit = [&](const Pose2& p, double k, int dir) {
+    PathPoint q;
+    q.pose = p;
+    q.direction = dir < 0 ? Direction::kReverse : Direction::kForward;
+    q.curvature_1pm = dir * k;  // driven curvature
+    if (!pts.empty()) q.s_m = pts.back().s_m + distance(pts.back().pose, p);
+    pts.push_back(q);
+  };
+  // The start takes the direction and curvature of the first motion.
+  int first_dir = 1;
+  double first_k = 0.0;
+  if (chain.size() > 1) {
+    const Node& n1 = nodes[static_cast<std::size_t>(chain[1])];
+    first_dir = n1.dir;
+    first_k = kappas[static_cast<std::size_t>(n1.steer)];
+  } else if (!shot_arcs.empty()) {
+    first_dir = shot_arcs.front().length_m < 0.0 ? -1 : 1;
+    first_k = shot_arcs.front().steering_curvature_1pm;
+  }
+  emit(nodes[static_cast<std::size_t>(chain[0])].pose, first_k, first_dir);
+  for (std::size_t c = 1; c < chain.size(); ++c) {
+    const Node& n = nodes[static_cast<std::size_t>(chain[c])];
+    const Pose2& from = nodes[static_cast<std::size_t>(n.parent)].pose;
+    const double k = kappas[static_cast<std::size_t>(n.steer)];
+    for (int i = 1; i < substeps; ++i) emit(drive_arc(from, k, n.dir * step * i / substeps), k, n.dir);
+    emit(n.pose, k, n.dir);
+  }
+  Pose2 p = shot_from;
+  for (const ArcSegment& a : shot_arcs) {
+    const int dir = a.length_m < 0.0 ? -1 : 1;
+    const int n = std::max(1, static_cast<int>(std::ceil(std::abs(a.length_m) / config.path_spacing_m - 1e-9)));
+    for (int i = 1; i <= n; ++i) emit(drive_arc(p, a.steering_curvature_1pm, a.length_m * i / n), a.steering_curvature_1pm, dir);
+    p = drive_arc(p, a.steering_curvature_1pm, a.length_m);
+  }
+  return Path(std::move(pts));
+}
+
+// ---------------------------------------------------------------------------
+
+HybridAStar::HybridAStar(const PlannerConfig& config, const collision::Footprint& footprint,
+                         const map::OccupancyGrid& grid, const std::vector<map::Polygon>& polygons,
+                         const collision::CollisionOptions& collision) {
+  try {
+    config.validate();
+  } catch (const Error& e) {
+    throw e.within("PlannerConfig");
+  }
+  impl_ = std::make_unique<Impl>(config, footprint, grid, polygons, collision);
+}
+
+HybridAStar::~HybridAStar() = default;
+
+PlanResult HybridAStar::plan(const PlanRequest& request) {
+  return impl_->plan(request);
+}
+
+PlanResult HybridAStar::plan(const Pose2& start, const Pose2& goal) {
+  PlanRequest r;
+  r.start = start;
+  r.goals = {goal};
+  return impl_->plan(r);
+}
+
+void HybridAStar::update_grid(const map::OccupancyGrid& grid, const std::vector<map::CellIndex>& changed) {
+  if (!impl_->bounded) throw Error("HybridAStar::update_grid", "the planner was built without a grid");
+  const bool unknown_is_obstacle = true;
+  for (const map::CellIndex& c : changed) {
+    if (!grid.in_bounds(c.x, c.y)) continue;
+    const bool was = impl_->grid.is_obstacle(c.x, c.y, unknown_is_obstacle);
+    const bool now = grid.is_obstacle(c.x, c.y, unknown_is_obstacle);
+    if (was && !now) impl_->h2d_stale = true;  // a freed cell may shorten 2D paths
+  }
+  impl_->checker.update_grid(grid, changed);
+  impl_->grid = grid;
+}
+
+const PlannerConfig& HybridAStar::config() const noexcept {
+  return impl_->config;
+}
+const collision::FclCollisionChecker& HybridAStar::checker() const noexcept {
+  return impl_->checker;
+}
+double HybridAStar::rs_table_build_ms() const noexcept {
+  return impl_->rs_table.build_ms();
+}
+
+// ---------------------------------------------------------------------------
+
+std::vector<Pose2> parking_goals(const map::ParkingSpace& space, ParkingChoice choice,
+                                 const collision::Footprint& footprint) {
+  if (space.occupied) throw Error("parking space '" + space.id + "'", "is occupied");
+  const double d = footprint.rear_axle_to_center_m();
+  std::vector<Pose2> out;
+  if (choice != ParkingChoice::kReverseIn) out.push_back(map::parking_goal(space, map::ParkingDirection::kForwardIn, d));
+  if (choice != ParkingChoice::kForwardIn) out.push_back(map::parking_goal(space, map::ParkingDirection::kReverseIn, d));
+  return out;
+}
+
+PathCheck check_path(const Path& path, const collision::FclCollisionChecker& checker, bool exact) {
+  PathCheck r;
+  r.min_clearance_m = std::numeric_limits<double>::infinity();
+  for (std::size_t i = 0; i < path.size(); ++i) {
+    const Pose2& p = path[i].pose;
+    const bool hit = exact ? checker.in_collision_exact(p) : checker.in_collision(p);
+    if (hit && r.collision_free) {
+      r.collision_free = false;
+      r.first_collision = i;
+    }
+    r.min_clearance_m = std::min(r.min_clearance_m, checker.clearance_m(p));
+    r.max_curvature_1pm = std::max(r.max_curvature_1pm, std::abs(path[i].curvature_1pm));
+    if (i > 0) r.max_spacing_m = std::max(r.max_spacing_m, distance(path[i - 1].pose, p));
+  }
+  if (path.empty()) r.min_clearance_m = 0.0;
+  return r;
+}
+
+}  // namespace autodrive::planning
