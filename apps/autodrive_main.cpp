@@ -79,6 +79,10 @@ int run(int argc, char** argv) {
   bench_planner_cmd->add_option("--ompl-times", bench_planner.ompl_times_s, "RRT* time budgets [s] (0 = skip RRT*)");
   bench_planner_cmd->add_option("--repeat", bench_planner.repeat, "Runs per query (the median is reported)")
       ->check(CLI::Range(1, 50));
+  bench_planner_cmd->add_option("--lot-config", bench_planner.lot_config, "Planner config for the lot queries")
+      ->check(CLI::ExistingFile);
+  bench_planner_cmd->add_option("--tpcap-config", bench_planner.tpcap_config, "Planner config for the TPCAP cases")
+      ->check(CLI::ExistingFile);
   bench_planner_cmd->add_option("--only", bench_planner.only, "Run only queries whose name contains this");
 
   std::string tuning_source = ".";

@@ -109,7 +109,7 @@ int run_bench_planner(const BenchPlannerOptions& opt) {
   std::vector<std::unique_ptr<planning::HybridAStar>> planners;
   std::vector<Query> queries;
 
-  worlds.push_back(lot_world(src + "/maps/parking_lot.lot.yaml", src + "/config/evan.yaml", ""));
+  worlds.push_back(lot_world(src + "/maps/parking_lot.lot.yaml", src + "/config/evan.yaml", opt.lot_config));
   for (Query& q : lot_queries(worlds[0])) queries.push_back(q);
 
   std::vector<std::string> cases;
@@ -122,7 +122,7 @@ int run_bench_planner(const BenchPlannerOptions& opt) {
   });
   for (const std::string& file : cases) {
     map::TpcapCase tc;
-    worlds.push_back(tpcap_world(file, 0.7, "", tc));
+    worlds.push_back(tpcap_world(file, 0.7, opt.tpcap_config, tc));
     Query q;
     q.name = "tpcap/" + tc.name;
     q.tpcap = true;
@@ -136,16 +136,26 @@ int run_bench_planner(const BenchPlannerOptions& opt) {
                                  [&](const Query& q) { return q.name.find(opt.only) == std::string::npos; }),
                   queries.end());
   }
+  // Planners are built when first needed, so that the memory figure taken
+  // after the lot queries is of the lot's planner alone.
   double table_ms = 0.0;
-  for (const PlanningWorld& w : worlds) {
-    planners.push_back(std::make_unique<planning::HybridAStar>(w.config, w.footprint, w.grid, w.polygons));
-    table_ms = std::max(table_ms, planners.back()->rs_table_build_ms());
-  }
+  planners.resize(worlds.size());
+  auto planner_for = [&](int world) -> planning::HybridAStar& {
+    auto& p = planners[static_cast<std::size_t>(world)];
+    if (!p) {
+      const PlanningWorld& w = worlds[static_cast<std::size_t>(world)];
+      p = std::make_unique<planning::HybridAStar>(w.config, w.footprint, w.grid, w.polygons);
+      table_ms = std::max(table_ms, p->rs_table_build_ms());
+    }
+    return *p;
+  };
 
-  // Ours first (the memory figure is of our planner alone), then RRT*.
+  // Ours first, then RRT*.
   std::vector<Row> rows;
+  double lot_rss_mb = 0.0;
   for (const Query& q : queries) {
-    planning::HybridAStar& planner = *planners[static_cast<std::size_t>(q.world)];
+    if (q.tpcap && lot_rss_mb == 0.0) lot_rss_mb = peak_rss_mb();
+    planning::HybridAStar& planner = planner_for(q.world);
     Row row;
     row.q = q;
     std::vector<double> times;
@@ -174,6 +184,7 @@ int run_bench_planner(const BenchPlannerOptions& opt) {
                    row.solved && !row.collision_free ? " COLLIDES" : "");
     }
   }
+  if (lot_rss_mb == 0.0) lot_rss_mb = peak_rss_mb();
   const double rss_mb = peak_rss_mb();
 
   std::vector<double> budgets;
@@ -182,7 +193,7 @@ int run_bench_planner(const BenchPlannerOptions& opt) {
   }
   for (Row& row : rows) {
     const PlanningWorld& w = worlds[static_cast<std::size_t>(row.q.world)];
-    const planning::HybridAStar& planner = *planners[static_cast<std::size_t>(row.q.world)];
+    const planning::HybridAStar& planner = planner_for(row.q.world);
     for (double t : budgets) {
       row.ompl.push_back(run_rrtstar(planner.checker(), world_bounds(w, planner.checker()),
                                      w.config.min_turning_radius_m(), row.q.start, row.q.goal, t, 42));
@@ -222,7 +233,8 @@ int run_bench_planner(const BenchPlannerOptions& opt) {
       {"tpcap_total", tpcap_total},
       {"tpcap_median_ms", median(tpcap_ms)},
       {"tpcap_max_ms", tpcap_ms.empty() ? NAN : *std::max_element(tpcap_ms.begin(), tpcap_ms.end())},
-      {"peak_rss_mb", rss_mb},
+      {"peak_rss_mb", lot_rss_mb},  // the process after the lot queries
+      {"peak_rss_all_mb", rss_mb},  // after every query of ours
       {"rs_table_build_ms", table_ms},
       {"repeat", opt.repeat},
   };

@@ -13,6 +13,8 @@ struct BenchPlannerOptions {
   std::vector<double> ompl_times_s{1.0, 5.0};  ///< {} or {0} skips RRT*
   int repeat{3};
   std::string only;
+  std::string lot_config;    ///< planner config for the lot queries (default: built-in)
+  std::string tpcap_config;  ///< planner config for the TPCAP cases (default: tpcap_defaults())
 };
 
 int run_bench_planner(const BenchPlannerOptions& opt);

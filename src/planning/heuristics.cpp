@@ -5,7 +5,12 @@
 #include <cmath>
 #include <functional>
 #include <limits>
+#include <map>
+#include <memory>
+#include <mutex>
 #include <queue>
+#include <thread>
+#include <tuple>
 #include <utility>
 
 namespace autodrive::planning::detail {
@@ -27,20 +32,97 @@ int Lattice::heading_bin(double yaw) const noexcept {
 }
 
 // ---------------------------------------------------------------------------
-ReedsSheppTable::ReedsSheppTable(const ReedsShepp& rs, double radius_m, double spacing_m, int bins)
-    : radius_m_(radius_m), spacing_m_(spacing_m), bins_(bins) {
-  const auto t0 = std::chrono::steady_clock::now();
-  n_ = static_cast<int>(std::floor(radius_m / spacing_m)) + 1;
-  table_.resize(static_cast<std::size_t>(n_) * n_ * bins_);
-  const Pose2 goal{};
-  std::size_t k = 0;
-  for (int ix = 0; ix < n_; ++ix) {
-    for (int iy = 0; iy < n_; ++iy) {
-      for (int b = 0; b < bins_; ++b) {
-        const Pose2 p{ix * spacing_m_, iy * spacing_m_, 2.0 * M_PI * b / bins_};
-        table_[k++] = static_cast<float>(rs.distance(p, goal));
+void CellMap::clear() {
+  if (keys_.empty()) {
+    keys_.assign(std::size_t{1} << 14, kEmpty);
+    values_.assign(keys_.size(), -1);
+  } else {
+    std::fill(keys_.begin(), keys_.end(), kEmpty);
+  }
+  used_ = 0;
+}
+
+int CellMap::find(std::uint32_t key) const noexcept {
+  for (std::size_t i = slot(key);; i = (i + 1) & (keys_.size() - 1)) {
+    if (keys_[i] == key) return values_[i];
+    if (keys_[i] == kEmpty) return -1;
+  }
+}
+
+void CellMap::set(std::uint32_t key, int node) {
+  if (2 * (used_ + 1) > keys_.size()) grow();
+  for (std::size_t i = slot(key);; i = (i + 1) & (keys_.size() - 1)) {
+    if (keys_[i] == key) {
+      values_[i] = node;
+      return;
+    }
+    if (keys_[i] == kEmpty) {
+      keys_[i] = key;
+      values_[i] = node;
+      ++used_;
+      return;
+    }
+  }
+}
+
+void CellMap::grow() {
+  std::vector<std::uint32_t> keys(keys_.size() * 2, kEmpty);
+  std::vector<int> values(keys.size(), -1);
+  keys.swap(keys_);
+  values.swap(values_);
+  used_ = 0;
+  for (std::size_t i = 0; i < keys.size(); ++i) {
+    if (keys[i] != kEmpty) set(keys[i], values[i]);
+  }
+}
+
+// ---------------------------------------------------------------------------
+namespace {
+
+// Tables depend only on (turning radius, radius, spacing, bins): planners in
+// one process share them.
+struct TableKey {
+  double turning_radius, radius, spacing;
+  int bins;
+  bool operator<(const TableKey& o) const noexcept {
+    return std::tie(turning_radius, radius, spacing, bins) < std::tie(o.turning_radius, o.radius, o.spacing, o.bins);
+  }
+};
+
+std::shared_ptr<const std::vector<float>> build_table(const ReedsShepp& rs, int n, double spacing, int bins) {
+  auto table = std::make_shared<std::vector<float>>(static_cast<std::size_t>(n) * n * bins);
+  // Rows of x in two threads: OMPL's solver is the cost (a few microseconds each).
+  auto rows = [&](int first, int step) {
+    const Pose2 goal{};
+    for (int ix = first; ix < n; ix += step) {
+      for (int iy = 0; iy < n; ++iy) {
+        for (int b = 0; b < bins; ++b) {
+          const Pose2 p{ix * spacing, iy * spacing, 2.0 * M_PI * b / bins};
+          (*table)[(static_cast<std::size_t>(ix) * n + iy) * bins + b] = static_cast<float>(rs.distance(p, goal));
+        }
       }
     }
+  };
+  std::thread other(rows, 1, 2);
+  rows(0, 2);
+  other.join();
+  return table;
+}
+
+}  // namespace
+
+ReedsSheppTable::ReedsSheppTable(const ReedsShepp& rs, double radius_m, double spacing_m, int bins)
+    : radius_m_(radius_m), spacing_m_(spacing_m), bins_(bins) {
+  static std::mutex mutex;
+  static std::map<TableKey, std::weak_ptr<const std::vector<float>>> cache;
+  const auto t0 = std::chrono::steady_clock::now();
+  n_ = static_cast<int>(std::floor(radius_m / spacing_m)) + 1;
+  const TableKey key{rs.turning_radius_m(), radius_m, spacing_m, bins};
+  std::lock_guard<std::mutex> lock(mutex);
+  table_ = cache[key].lock();
+  if (!table_) {
+    table_ = build_table(rs, n_, spacing_m_, bins_);
+    cache[key] = table_;
   }
   build_ms_ = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
 }
@@ -58,13 +140,16 @@ double ReedsSheppTable::distance(const Pose2& p, const ReedsShepp& rs) const noe
   }
   const int ix = static_cast<int>(std::lround(x / spacing_m_));
   const int iy = static_cast<int>(std::lround(y / spacing_m_));
-  if (table_.empty() || ix >= n_ || iy >= n_) return rs.distance(p, Pose2{});
+  // Beyond the table the 2D heuristic dominates; the straight line is a
+  // lower bound of the Reeds-Shepp length at a fraction of OMPL's cost.
+  if (!table_) return rs.distance(p, Pose2{});
+  if (ix >= n_ || iy >= n_) return std::hypot(p.x_m, p.y_m);
   const double two_pi = 2.0 * M_PI;
   double a = std::fmod(yaw, two_pi);
   if (a < 0.0) a += two_pi;
   int b = static_cast<int>(std::lround(a / two_pi * bins_));
   if (b >= bins_) b -= bins_;
-  return table_[(static_cast<std::size_t>(ix) * n_ + iy) * bins_ + b];
+  return (*table_)[(static_cast<std::size_t>(ix) * n_ + iy) * bins_ + b];
 }
 
 // ---------------------------------------------------------------------------

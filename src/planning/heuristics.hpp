@@ -2,6 +2,7 @@
 // The two admissible parts of the hybrid A* heuristic (private to planning).
 
 #include <cstdint>
+#include <memory>
 #include <vector>
 
 #include "autodrive/collision/distance_field.hpp"
@@ -30,6 +31,26 @@ struct Lattice {
   std::size_t cells() const noexcept { return static_cast<std::size_t>(nx) * static_cast<std::size_t>(ny); }
 };
 
+/// Lattice cell key -> node index, open addressing; memory grows with the
+/// nodes a search creates, not with the lattice (a fine TPCAP lattice has
+/// millions of cells x headings).
+class CellMap {
+ public:
+  void clear();
+  int find(std::uint32_t key) const noexcept;  ///< -1 when absent
+  void set(std::uint32_t key, int node);
+
+ private:
+  static constexpr std::uint32_t kEmpty = 0xffffffffu;
+  std::size_t slot(std::uint32_t key) const noexcept {
+    return (key * 2654435761u) & (keys_.size() - 1);  // Knuth's multiplicative hash
+  }
+  void grow();
+  std::vector<std::uint32_t> keys_;
+  std::vector<int> values_;
+  std::size_t used_{0};
+};
+
 /// Reeds-Shepp distance to the goal from a pose in the goal's frame,
 /// tabulated on one quadrant (the distance is symmetric under
 /// (x, y, yaw) -> (x, -y, -yaw) and (-x, y, -yaw)) and computed exactly beyond
@@ -41,14 +62,14 @@ class ReedsSheppTable {
 
   /// Distance from `pose` to the goal at the origin with yaw 0.
   double distance(const Pose2& pose_in_goal_frame, const ReedsShepp& rs) const noexcept;
-  double build_ms() const noexcept { return build_ms_; }
+  double build_ms() const noexcept { return build_ms_; }  ///< 0-ish when another planner built it
 
  private:
   double radius_m_{0.0};
   double spacing_m_{1.0};
   int n_{0};
   int bins_{1};
-  std::vector<float> table_;
+  std::shared_ptr<const std::vector<float>> table_;  ///< shared by planners with the same parameters
   double build_ms_{0.0};
 };
 

@@ -121,7 +121,7 @@ struct HybridAStar::Impl {
     axle_clearance = std::min(fp.half_width_m(), fp.rear_overhang_m + fp.margin_m);
     if (bounded) lattice_for_grid();
     if (config.rs_table_radius_m > 0.0) {
-      rs_table = detail::ReedsSheppTable(rs, config.rs_table_radius_m, std::max(res, 0.25), config.heading_bins);
+      rs_table = detail::ReedsSheppTable(rs, config.rs_table_radius_m, std::max(res, 0.5), config.heading_bins);
     }
     circles = fp.covering_circles(co.covering_circles);
   }
@@ -145,9 +145,7 @@ struct HybridAStar::Impl {
   bool h2d_stale{false};
 
   // Per-query scratch, kept between queries to avoid reallocation.
-  std::vector<int> cell_node;
-  std::vector<std::uint32_t> cell_stamp;
-  std::uint32_t stamp{0};
+  detail::CellMap cell_node;
   std::vector<Node> nodes;
 
   void lattice_for_grid() {
@@ -229,6 +227,48 @@ struct HybridAStar::Impl {
     return config.heuristic_weight * std::max(h_rs, h2d.at(p.position()));
   }
 
+  /// How far [m] the rear axle can drive from `p` with steering curvature k
+  /// before any covering circle of the footprint can reach an obstacle: a body
+  /// point at distance b from the axle moves at most (1 + |k| b) per metre.
+  /// Not positive when the pre-check cannot prove p free.
+  double free_run(const Pose2& p, double k) const noexcept {
+    double run = std::numeric_limits<double>::infinity();
+    for (std::size_t i = 0; i < circles.size(); ++i) {
+      const double lb = checker.distance_field().lower_bound_m(p.transform(circles[i].center)) - circles[i].radius_m;
+      run = std::min(run, lb / circle_speed(i, k));
+    }
+    return run;
+  }
+  double circle_speed(std::size_t i, double k) const noexcept {
+    return 1.0 + std::abs(k) * std::hypot(circles[i].center.x_m, circles[i].center.y_m);
+  }
+
+  int samples_for(double length_m) const noexcept {
+    return std::max(1, static_cast<int>(std::ceil(std::abs(length_m) / config.path_spacing_m - 1e-9)));
+  }
+
+  /// True if every pose at length * i / n (i = 1..n) along the arc from
+  /// `from` is collision-free. Poses are proven free in runs by the distance
+  /// field (free_run) and checked exactly only near obstacles.
+  bool motion_free(const Pose2& from, double k, double length_m, int n, std::int64_t& checks) const noexcept {
+    const double total = std::abs(length_m), sign = length_m < 0.0 ? -1.0 : 1.0;
+    double proven = free_run(from, k);  // `from` itself is known to be free
+    for (int i = 1; i <= n; ++i) {
+      const double s = total * i / n;
+      if (s <= proven) continue;
+      const Pose2 q = drive_arc(from, k, sign * s);
+      const double run = free_run(q, k);
+      if (run > 0.0) {
+        proven = s + run;
+        continue;
+      }
+      ++checks;
+      if (checker.in_collision_exact(q)) return false;
+      proven = s;
+    }
+    return true;
+  }
+
   /// The shot from `from` to `goal`: its arcs and the cost after (prev_k, prev_dir);
   /// false if any sampled pose collides.
   bool shot(const Pose2& from, const Pose2& goal, double prev_k, int prev_dir, std::vector<ArcSegment>& arcs,
@@ -244,12 +284,7 @@ struct HybridAStar::Impl {
     }
     Pose2 p = from;
     for (const ArcSegment& a : arcs) {
-      const int n = std::max(1, static_cast<int>(std::ceil(std::abs(a.length_m) / config.path_spacing_m - 1e-9)));
-      for (int i = 1; i <= n; ++i) {
-        const Pose2 q = drive_arc(p, a.steering_curvature_1pm, a.length_m * i / n);
-        ++checks;
-        if ((!bounded && !in_lattice(q)) || checker.in_collision(q)) return false;
-      }
+      if (!motion_free(p, a.steering_curvature_1pm, a.length_m, samples_for(a.length_m), checks)) return false;
       p = drive_arc(p, a.steering_curvature_1pm, a.length_m);
     }
     return true;
@@ -288,12 +323,25 @@ PlanResult HybridAStar::Impl::plan(const PlanRequest& req) {
   }
   if (goals.empty()) return finish(PlanStatus::kInvalidGoal, goal_problems);
 
-  // 2D heuristic: reused for the same goals unless the map lost obstacles.
-  if (!h2d_stale && h2d.valid_for(lattice, goals)) {
+  if (static_cast<double>(lattice.cells()) * lattice.bins >= 4.0e9) {
+    return finish(PlanStatus::kInvalidStart, "the search lattice (" + std::to_string(lattice.nx) + " x " +
+                                                 std::to_string(lattice.ny) + " cells x " +
+                                                 std::to_string(lattice.bins) +
+                                                 " headings) is too large; use a coarser xy_resolution_m");
+  }
+
+  // 2D heuristic, on cells of at least 0.5 m (it only guides the search):
+  // reused for the same goals unless the map lost obstacles.
+  Lattice coarse = lattice;
+  coarse.res = std::max(lattice.res, 0.5);
+  coarse.nx = static_cast<int>(std::ceil(lattice.nx * lattice.res / coarse.res));
+  coarse.ny = static_cast<int>(std::ceil(lattice.ny * lattice.res / coarse.res));
+  coarse.bins = 1;
+  if (!h2d_stale && h2d.valid_for(coarse, goals)) {
     out.stats.heuristic_reused = true;
   } else {
     const auto th = Clock::now();
-    h2d.compute(lattice, goals, checker.distance_field(), axle_clearance, bounded);
+    h2d.compute(coarse, goals, checker.distance_field(), axle_clearance, bounded);
     h2d_stale = false;
     out.stats.heuristic_time_ms = ms_since(th);
   }
@@ -304,22 +352,10 @@ PlanResult HybridAStar::Impl::plan(const PlanRequest& req) {
                       (goal_problems.empty() ? "" : " (" + goal_problems + ")"));
   }
 
-  const std::size_t n_keys = lattice.cells() * static_cast<std::size_t>(lattice.bins);
-  if (cell_node.size() != n_keys) {
-    cell_node.assign(n_keys, -1);
-    cell_stamp.assign(n_keys, 0);
-    stamp = 0;
-  }
-  if (++stamp == 0) {  // wrapped: clear
-    std::fill(cell_stamp.begin(), cell_stamp.end(), 0);
-    stamp = 1;
-  }
+  cell_node.clear();
   nodes.clear();
-  auto node_at = [&](std::uint32_t key) { return cell_stamp[key] == stamp ? cell_node[key] : -1; };
-  auto set_node = [&](std::uint32_t key, int idx) {
-    cell_stamp[key] = stamp;
-    cell_node[key] = idx;
-  };
+  auto node_at = [&](std::uint32_t key) { return cell_node.find(key); };
+  auto set_node = [&](std::uint32_t key, int idx) { cell_node.set(key, idx); };
 
   std::priority_queue<HeapItem, std::vector<HeapItem>, std::greater<>> open;
   {
@@ -337,7 +373,6 @@ PlanResult HybridAStar::Impl::plan(const PlanRequest& req) {
   const int dirs = config.allow_reverse ? 2 : 1;
   std::int64_t since_shot = std::numeric_limits<std::int32_t>::max();
   std::vector<ArcSegment> arcs, best_arcs;
-  std::vector<Pose2> sub(static_cast<std::size_t>(substeps));
 
   while (!open.empty()) {
     const HeapItem top = open.top();
@@ -387,17 +422,8 @@ PlanResult HybridAStar::Impl::plan(const PlanRequest& req) {
       const int dir = di == 0 ? 1 : -1;
       for (std::size_t j = 0; j < kappas.size(); ++j) {
         const double k = kappas[j];
-        bool ok = true;
-        // Check the end pose first: it is the one most likely to collide.
-        for (int i = substeps; i >= 1 && ok; --i) {
-          const Pose2 q = drive_arc(cur.pose, k, dir * step * i / substeps);
-          ++out.stats.collision_checks;
-          if (i == substeps && !in_lattice(q)) ok = false;
-          else if (checker.in_collision(q)) ok = false;
-          sub[static_cast<std::size_t>(i - 1)] = q;
-        }
-        if (!ok) continue;
-        const Pose2& end = sub.back();
+        const Pose2 end = drive_arc(cur.pose, k, dir * step);
+        if (!in_lattice(end) || !motion_free(cur.pose, k, dir * step, substeps, out.stats.collision_checks)) continue;
         const std::uint32_t key = cell_key(end);
         if (key == cur.cell) continue;
         const int existing = node_at(key);
@@ -464,7 +490,7 @@ Path HybridAStar::Impl::reconstruct(int last, const Pose2& shot_from, const std:
   Pose2 p = shot_from;
   for (const ArcSegment& a : shot_arcs) {
     const int dir = a.length_m < 0.0 ? -1 : 1;
-    const int n = std::max(1, static_cast<int>(std::ceil(std::abs(a.length_m) / config.path_spacing_m - 1e-9)));
+    const int n = samples_for(a.length_m);
     for (int i = 1; i <= n; ++i) emit(drive_arc(p, a.steering_curvature_1pm, a.length_m * i / n), a.steering_curvature_1pm, dir);
     p = drive_arc(p, a.steering_curvature_1pm, a.length_m);
   }
