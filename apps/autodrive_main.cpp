@@ -43,7 +43,8 @@ int run(int argc, char** argv) {
   autodrive::apps::PlanOptions plan;
   CLI::App* plan_cmd = app.add_subcommand("plan", "Plan a path (hybrid A*) on a parking lot or a TPCAP case");
   plan_cmd->add_option("--lot", plan.lot_file, "Parking-lot file (its map is read from it)")->check(CLI::ExistingFile);
-  plan_cmd->add_option("--tpcap", plan.tpcap_file, "TPCAP case file (the benchmark's vehicle)")->check(CLI::ExistingFile);
+  plan_cmd->add_option("--tpcap", plan.tpcap_file, "TPCAP case file (the benchmark's vehicle)")
+      ->check(CLI::ExistingFile);
   plan_cmd->add_option("--vehicle", plan.vehicle_file, "Vehicle file (lot planning)")->check(CLI::ExistingFile);
   plan_cmd->add_option("--config", plan.config_file, "Planner config (default: built-in defaults)")
       ->check(CLI::ExistingFile);

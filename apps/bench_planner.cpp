@@ -1,7 +1,5 @@
 #include "bench_planner.hpp"
 
-#include <sys/resource.h>
-
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -9,8 +7,10 @@
 #include <memory>
 
 #include <nlohmann/json.hpp>
+#include <sys/resource.h>
 
 #include "autodrive/core/error.hpp"
+
 #include "ompl_baseline.hpp"
 #include "planning_setup.hpp"
 
@@ -64,12 +64,8 @@ double peak_rss_mb() {
 /// Lot queries: from the entrance and from aisle positions to free spaces,
 /// forward-in and reverse-in (forced), spread over the lot.
 std::vector<Query> lot_queries(const PlanningWorld& w) {
-  const std::vector<Pose2> starts = {w.lot.entrance,
-                                     {30.0, 9.5, 0.0},
-                                     {45.0, 27.5, M_PI},
-                                     {61.0, 20.0, M_PI / 2},
-                                     {20.0, 27.5, 0.0},
-                                     {10.0, 35.0, -M_PI / 2}};
+  const std::vector<Pose2> starts = {w.lot.entrance,         {30.0, 9.5, 0.0},  {45.0, 27.5, M_PI},
+                                     {61.0, 20.0, M_PI / 2}, {20.0, 27.5, 0.0}, {10.0, 35.0, -M_PI / 2}};
   const char* start_names[] = {"entrance", "aisle1_x30", "aisle2_x45", "east_y20", "aisle2_x20", "west_y35"};
   std::vector<const map::ParkingSpace*> free_spaces;
   for (const auto& s : w.lot.spaces) {
@@ -84,8 +80,8 @@ std::vector<Query> lot_queries(const PlanningWorld& w) {
     Query q;
     q.world = 0;
     q.start = starts[si];
-    q.goal = planning::parking_goals(s, reverse ? planning::ParkingChoice::kReverseIn : planning::ParkingChoice::kForwardIn,
-                                     w.footprint)
+    q.goal = planning::parking_goals(
+                 s, reverse ? planning::ParkingChoice::kReverseIn : planning::ParkingChoice::kForwardIn, w.footprint)
                  .front();
     q.name = std::string("lot/") + start_names[si] + "->" + s.id + (reverse ? "_rev" : "_fwd");
     out.push_back(q);
@@ -207,8 +203,8 @@ int run_bench_planner(const BenchPlannerOptions& opt) {
     if (r.q.tpcap) {
       ++tpcap_total;
       tpcap_ms.push_back(r.time_ms);
-      const bool ok = r.solved && r.collision_free && r.pos_err_m <= 0.05 && r.yaw_err_rad <= M_PI / 180.0 &&
-                      r.time_ms <= 1000.0;
+      const bool ok =
+          r.solved && r.collision_free && r.pos_err_m <= 0.05 && r.yaw_err_rad <= M_PI / 180.0 && r.time_ms <= 1000.0;
       tpcap_solved += ok ? 1 : 0;
     } else {
       lot_ms.push_back(r.time_ms);
@@ -248,10 +244,16 @@ int run_bench_planner(const BenchPlannerOptions& opt) {
   if (opt.json) {
     nlohmann::json qs = nlohmann::json::array();
     for (const Row& r : rows) {
-      nlohmann::json j = {{"name", r.q.name},          {"status", r.status},       {"solved", r.solved},
-                          {"time_ms", r.time_ms},      {"expansions", r.expansions}, {"length_m", r.length_m},
-                          {"cusps", r.cusps},          {"min_clearance_m", r.min_clearance_m},
-                          {"collision_free", r.collision_free}, {"final_position_error_m", r.pos_err_m},
+      nlohmann::json j = {{"name", r.q.name},
+                          {"status", r.status},
+                          {"solved", r.solved},
+                          {"time_ms", r.time_ms},
+                          {"expansions", r.expansions},
+                          {"length_m", r.length_m},
+                          {"cusps", r.cusps},
+                          {"min_clearance_m", r.min_clearance_m},
+                          {"collision_free", r.collision_free},
+                          {"final_position_error_m", r.pos_err_m},
                           {"final_yaw_error_rad", r.yaw_err_rad}};
       nlohmann::json om = nlohmann::json::array();
       for (std::size_t k = 0; k < r.ompl.size(); ++k) {

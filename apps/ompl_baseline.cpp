@@ -17,8 +17,8 @@ namespace autodrive::apps {
 namespace ob = ompl::base;
 namespace og = ompl::geometric;
 
-OmplRun run_rrtstar(const collision::CollisionChecker& checker, const map::BoundingBox& bounds,
-                    double turning_radius_m, const Pose2& start, const Pose2& goal, double time_s, unsigned seed) {
+OmplRun run_rrtstar(const collision::CollisionChecker& checker, const map::BoundingBox& bounds, double turning_radius_m,
+                    const Pose2& start, const Pose2& goal, double time_s, unsigned seed) {
   ompl::msg::setLogLevel(ompl::msg::LOG_NONE);
   ompl::RNG::setSeed(seed);
   auto space = std::make_shared<ob::ReedsSheppStateSpace>(turning_radius_m);

@@ -9,13 +9,13 @@
 namespace autodrive::apps {
 
 struct OmplRun {
-  bool solved{false};                ///< an exact solution (within 0.05 of the goal in the space's metric)
-  double first_solution_ms{-1.0};    ///< wall time until the first solution; -1 if none
-  double length_m{0.0};              ///< of the best path at the end of the budget
+  bool solved{false};              ///< an exact solution (within 0.05 of the goal in the space's metric)
+  double first_solution_ms{-1.0};  ///< wall time until the first solution; -1 if none
+  double length_m{0.0};            ///< of the best path at the end of the budget
 };
 
 /// Runs RRT* for `time_s`, with motions checked every ~0.1 m inside `bounds`.
-OmplRun run_rrtstar(const collision::CollisionChecker& checker, const map::BoundingBox& bounds,
-                    double turning_radius_m, const Pose2& start, const Pose2& goal, double time_s, unsigned seed);
+OmplRun run_rrtstar(const collision::CollisionChecker& checker, const map::BoundingBox& bounds, double turning_radius_m,
+                    const Pose2& start, const Pose2& goal, double time_s, unsigned seed);
 
 }  // namespace autodrive::apps

@@ -6,6 +6,7 @@
 #include <nlohmann/json.hpp>
 
 #include "autodrive/core/error.hpp"
+
 #include "plan_png.hpp"
 #include "planning_setup.hpp"
 
@@ -42,9 +43,9 @@ int run_plan(const PlanOptions& opt) {
     w = lot_world(opt.lot_file, opt.vehicle_file, opt.config_file);
     req.start = opt.start.empty() ? w.lot.entrance : pose_arg(opt.start, "start");
     if (!opt.space.empty() == !opt.goal.empty()) throw Error("autodrive plan", "give either --space or --goal");
-    req.goals = opt.space.empty() ? std::vector<Pose2>{pose_arg(opt.goal, "goal")}
-                                  : planning::parking_goals(w.lot.space(opt.space), choice_arg(opt.direction),
-                                                            w.footprint);
+    req.goals = opt.space.empty()
+                    ? std::vector<Pose2>{pose_arg(opt.goal, "goal")}
+                    : planning::parking_goals(w.lot.space(opt.space), choice_arg(opt.direction), w.footprint);
   }
   w.config.record_tree = !opt.png_file.empty();
   planning::HybridAStar planner(w.config, w.footprint, w.grid, w.polygons);
@@ -100,6 +101,8 @@ int run_plan(const PlanOptions& opt) {
     draw_plan_png(opt.png_file, w, planner.checker(), req, r);
     if (!opt.json) std::printf("  drawing: %s\n", opt.png_file.c_str());
   }
+  // Exit codes: 0 solved, 1 no path (or a budget ran out), 2 bad input.
+  if (r.status == planning::PlanStatus::kInvalidStart || r.status == planning::PlanStatus::kInvalidGoal) return 2;
   return r.solved() && check.collision_free ? 0 : 1;
 }
 

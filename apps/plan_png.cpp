@@ -44,7 +44,8 @@ class Canvas {
     }
   }
   void outline(const map::Polygon& p, Rgb c, int thick = 1) {
-    for (std::size_t i = 0; i < p.vertices.size(); ++i) line(p.vertices[i], p.vertices[(i + 1) % p.vertices.size()], c, thick);
+    for (std::size_t i = 0; i < p.vertices.size(); ++i)
+      line(p.vertices[i], p.vertices[(i + 1) % p.vertices.size()], c, thick);
   }
   void fill(const map::Polygon& p, Rgb c) {
     const map::BoundingBox b = p.bounds();
@@ -75,7 +76,8 @@ void draw_plan_png(const std::string& file, const PlanningWorld& world, const co
                    const planning::PlanRequest& request, const planning::PlanResult& result) {
   map::BoundingBox box;
   if (world.grid.width() > 0) {
-    box = {world.grid.origin(), {world.grid.origin().x_m + world.grid.width_m(), world.grid.origin().y_m + world.grid.height_m()}};
+    box = {world.grid.origin(),
+           {world.grid.origin().x_m + world.grid.width_m(), world.grid.origin().y_m + world.grid.height_m()}};
   } else {
     const auto& raster = checker.distance_field().obstacles();
     box = {raster.origin(), {raster.origin().x_m + raster.width_m(), raster.origin().y_m + raster.height_m()}};
@@ -109,7 +111,9 @@ void draw_plan_png(const std::string& file, const PlanningWorld& world, const co
       cv.outline(fp.polygon(pts[i].pose), body);
       next_body = pts[i].s_m + 2.0;
     }
-    if (i > 0) cv.line(pts[i - 1].pose.position(), pts[i].pose.position(), pts[i].direction == Direction::kForward ? fwd : rev, 2);
+    if (i > 0)
+      cv.line(pts[i - 1].pose.position(), pts[i].pose.position(), pts[i].direction == Direction::kForward ? fwd : rev,
+              2);
   }
   cv.save(file);
 }

@@ -5,6 +5,7 @@
 #include <string>
 
 #include "autodrive/planning/hybrid_astar.hpp"
+
 #include "planning_setup.hpp"
 
 namespace autodrive::apps {

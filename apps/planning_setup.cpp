@@ -13,7 +13,7 @@ PlanningWorld lot_world(const std::string& lot_file, const std::string& vehicle_
   w.grid = map::load_map(w.lot.map_file);
   const vehicle::VehicleParams p = vehicle::load_vehicle_params(vehicle_file);
   w.footprint = collision::Footprint::from_dimensions(p.geometry.wheelbase_m, p.geometry.front_overhang_m(),
-                                                     p.geometry.rear_overhang_m, p.geometry.width_m);
+                                                      p.geometry.rear_overhang_m, p.geometry.width_m);
   w.config = config_file.empty() ? planning::PlannerConfig{} : planning::load_planner_config(config_file);
   w.config.wheelbase_m = p.geometry.wheelbase_m;
   w.config.max_steering_rad = p.steering.max_angle_rad;
@@ -34,7 +34,8 @@ PlanningWorld tpcap_world(const std::string& case_file, double steering_limit_ra
   w.polygons = tc.obstacles;
   w.offset = tc.offset;
   using V = map::TpcapVehicle;
-  w.footprint = collision::Footprint::from_dimensions(V::kWheelbaseM, V::kFrontOverhangM, V::kRearOverhangM, V::kWidthM);
+  w.footprint =
+      collision::Footprint::from_dimensions(V::kWheelbaseM, V::kFrontOverhangM, V::kRearOverhangM, V::kWidthM);
   w.config = config_file.empty() ? tpcap_defaults() : planning::load_planner_config(config_file);
   w.config.wheelbase_m = V::kWheelbaseM;
   w.config.max_steering_rad = steering_limit_rad;

@@ -39,6 +39,8 @@ autodrive_add_test(control reference_test)
 autodrive_add_test(control pid_test)
 autodrive_add_test(control mpc_test)
 autodrive_add_test(control config_io_test)
+autodrive_add_test(planning reeds_shepp_test)
+autodrive_add_test(planning hybrid_astar_test)
 
 # The consumer project: installs this build into a scratch prefix and builds
 # test/consumer against it with find_package(autodrive), then runs it.
@@ -61,6 +63,29 @@ if(AUTODRIVE_BUILD_APPS)
     PASS_REGULAR_EXPRESSION "bad_vehicle_unit.yaml: inertia.mass_kg \\(line [0-9]+\\): expected unit 'kg', got 'lb'")
   add_test(NAME cli.check_vehicle COMMAND autodrive_cli check-vehicle ${PROJECT_SOURCE_DIR}/config/evan.yaml)
   set_tests_properties(cli.check_vehicle PROPERTIES PASS_REGULAR_EXPRESSION "min turning radius 3.61 m")
+
+  # autodrive plan: a reverse park on the lot (with a drawing), a TPCAP case far
+  # from the origin (poses in the input's coordinates), and bad input.
+  find_package(Python3 COMPONENTS Interpreter REQUIRED)
+  set(_check_plan ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/cli/check_plan_json.py $<TARGET_FILE:autodrive_cli>)
+  add_test(NAME cli.plan_lot_reverse
+    COMMAND ${_check_plan} plan --lot ${PROJECT_SOURCE_DIR}/maps/parking_lot.lot.yaml
+            --vehicle ${PROJECT_SOURCE_DIR}/config/evan.yaml --space B02 --direction reverse
+            --png ${PROJECT_BINARY_DIR}/cli_plan_lot.png)
+  add_test(NAME cli.plan_tpcap_far_from_origin
+    COMMAND ${_check_plan} plan --tpcap ${PROJECT_SOURCE_DIR}/maps/tpcap/Case14.csv
+            --tpcap-goal ${PROJECT_SOURCE_DIR}/maps/tpcap/Case14.csv)
+  add_test(NAME cli.plan_unknown_space
+    COMMAND autodrive_cli plan --lot ${PROJECT_SOURCE_DIR}/maps/parking_lot.lot.yaml
+            --vehicle ${PROJECT_SOURCE_DIR}/config/evan.yaml --space Z99)
+  set_tests_properties(cli.plan_unknown_space PROPERTIES PASS_REGULAR_EXPRESSION "unknown parking space 'Z99'")
+  add_test(NAME cli.plan_corrupt_tpcap
+    COMMAND autodrive_cli plan --tpcap ${CMAKE_CURRENT_SOURCE_DIR}/data/bad_tpcap.csv)
+  set_tests_properties(cli.plan_corrupt_tpcap PROPERTIES PASS_REGULAR_EXPRESSION "bad_tpcap.csv: value 5: expected a finite number")
+  add_test(NAME cli.plan_goal_in_obstacle
+    COMMAND autodrive_cli plan --lot ${PROJECT_SOURCE_DIR}/maps/parking_lot.lot.yaml
+            --vehicle ${PROJECT_SOURCE_DIR}/config/evan.yaml --goal 15.25 3.25 0)
+  set_tests_properties(cli.plan_goal_in_obstacle PROPERTIES PASS_REGULAR_EXPRESSION "invalid_goal.*collides")
 endif()
 
 # The code is formatted (.clang-format): fails on any file clang-format would change.
@@ -79,6 +104,11 @@ if(AUTODRIVE_BUILD_APPS)
   add_test(NAME cli.bench_mpc_json COMMAND autodrive_cli bench mpc --json --source ${PROJECT_SOURCE_DIR})
   set_tests_properties(cli.bench_mpc_json PROPERTIES LABELS "bench" TIMEOUT 300
     PASS_REGULAR_EXPRESSION "\"median_iterations\"")
+  # The planner benchmark runs end to end (one TPCAP case, a short RRT* budget).
+  add_test(NAME cli.bench_planner_json
+    COMMAND autodrive_cli bench planner --json --source ${PROJECT_SOURCE_DIR} --only Case4 --repeat 1 --ompl-times 0.2)
+  set_tests_properties(cli.bench_planner_json PROPERTIES LABELS "bench" TIMEOUT 300
+    PASS_REGULAR_EXPRESSION "\"tpcap_solved\": 1")
 endif()
 
 # The MPC against an independent CasADi formulation (scripts/casadi_crosscheck.py):

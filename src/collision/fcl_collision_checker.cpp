@@ -82,7 +82,10 @@ FclCollisionChecker::FclCollisionChecker(const Footprint& footprint, const map::
     : footprint_(footprint), options_(options), grid_(grid), polygons_(polygons), impl_(std::make_unique<Impl>()) {
   footprint_.validate();
   options_.validate();
-  for (std::size_t i = 0; i < polygons_.size(); ++i) polygons_[i].validate("obstacle " + std::to_string(i));
+  for (std::size_t i = 0; i < polygons_.size(); ++i) {
+    polygons_[i].validate("obstacle " + std::to_string(i));
+    polygon_boxes_.push_back(polygons_[i].bounds());
+  }
   circles_ = footprint_.covering_circles(options_.covering_circles);
   impl_->box_height = 0.5 * options_.obstacle_height_m;
 
@@ -161,8 +164,11 @@ bool FclCollisionChecker::in_collision_exact(const Pose2& rear_axle) const noexc
     }
   }
   // A footprint entirely inside an obstacle polygon crosses no mesh triangle.
-  for (const map::Polygon& p : polygons_) {
-    if (p.contains(poly.vertices.front())) return true;
+  const Point2 corner = poly.vertices.front();
+  for (std::size_t i = 0; i < polygons_.size(); ++i) {
+    const map::BoundingBox& b = polygon_boxes_[i];
+    if (corner.x_m < b.min.x_m || corner.y_m < b.min.y_m || corner.x_m > b.max.x_m || corner.y_m > b.max.y_m) continue;
+    if (polygons_[i].contains(corner)) return true;
   }
   const fcl::CollisionObjectd box = impl_->box_at(footprint_, rear_axle, options_.touch_tolerance_m);
   fcl::CollisionRequestd req;

@@ -1,6 +1,5 @@
 #include "autodrive/control/config_io.hpp"
 
-
 #include "autodrive/core/error.hpp"
 
 #include "util/yaml_fields.hpp"
@@ -23,55 +22,55 @@ MpcConfig load_mpc_config(const std::string& path) {
     MpcScales& s = c.scales;
     MpcSolverOptions& o = c.solver;
     const FieldTable weights = {{"w_et", set_number(w.w_et)},         {"w_epsi", set_number(w.w_epsi)},
-                                                   {"w_p", set_number(w.w_p)},           {"w_pdot", set_number(w.w_pdot)},
-                                                   {"w_delta", set_number(w.w_delta)},   {"w_ddelta", set_number(w.w_ddelta)},
-                                                   {"w_vdelta", set_number(w.w_vdelta)}, {"w_v", set_number(w.w_v)}};
+                                {"w_p", set_number(w.w_p)},           {"w_pdot", set_number(w.w_pdot)},
+                                {"w_delta", set_number(w.w_delta)},   {"w_ddelta", set_number(w.w_ddelta)},
+                                {"w_vdelta", set_number(w.w_vdelta)}, {"w_v", set_number(w.w_v)}};
     const FieldTable scales = {{"cross_track_m", set_number(s.cross_track_m)},
-                                                  {"heading_rad", set_number(s.heading_rad)},
-                                                  {"pedal_pct", set_number(s.pedal_pct)},
-                                                  {"pedal_step_pct", set_number(s.pedal_step_pct)},
-                                                  {"steering_rad", set_number(s.steering_rad)},
-                                                  {"steering_step_rad", set_number(s.steering_step_rad)},
-                                                  {"speed_steering_mps_rad", set_number(s.speed_steering_mps_rad)},
-                                                  {"speed_mps", set_number(s.speed_mps)}};
+                               {"heading_rad", set_number(s.heading_rad)},
+                               {"pedal_pct", set_number(s.pedal_pct)},
+                               {"pedal_step_pct", set_number(s.pedal_step_pct)},
+                               {"steering_rad", set_number(s.steering_rad)},
+                               {"steering_step_rad", set_number(s.steering_step_rad)},
+                               {"speed_steering_mps_rad", set_number(s.speed_steering_mps_rad)},
+                               {"speed_mps", set_number(s.speed_mps)}};
     const FieldTable solver = {{"max_iterations", set_int(o.max_iterations)},
-                                                  {"max_cpu_time_s", set_number(o.max_cpu_time_s)},
-                                                  {"tolerance", set_number(o.tolerance)},
-                                                  {"mu_init", set_number(o.mu_init)},
-                                                  {"warm_start", set_bool(o.warm_start)},
-                                                  {"max_consecutive_failures", set_int(o.max_consecutive_failures)},
-                                                  {"stop_decel_mps2", set_number(o.stop_decel_mps2)},
-                                                  {"mumps_mem_percent", set_int(o.mumps_mem_percent)},
-                                                  {"print_level", set_int(o.print_level)},
-                                                  {"mehrotra", set_bool(o.mehrotra)}};
-    const FieldTable top = {
-        {"name", ignore_field()},
-        {"description", ignore_field()},
-        {"weights", nested(weights)},
-        {"scales", nested(scales)},
-        {"solver", nested(solver)},
-        {"model",
-         [&](const YAML::Node& n, const std::string& wh) {
-           const std::string m = util::as_string(n, wh);
-           if (m == "kinematic") {
-             c.model = PredictionModel::kKinematic;
-           } else if (m == "dynamic") {
-             c.model = PredictionModel::kDynamic;
-           } else if (m == "auto") {
-             c.model = PredictionModel::kAuto;
-           } else {
-             throw Error(wh + util::yaml_line(n), "expected kinematic, dynamic or auto, got '" + m + "'");
-           }
-         }},
-        {"switch_speed_mps", set_number(c.switch_speed_mps)},
-        {"horizon", set_int(c.horizon)},
-        {"dt_s", set_number(c.dt_s)},
-        {"max_steering_rad", set_number(c.max_steering_rad)},
-        {"max_steering_rate_radps", set_number(c.max_steering_rate_radps)},
-        {"max_pedal_rate_pctps", set_number(c.max_pedal_rate_pctps)},
-        {"lane_half_width_m", set_number(c.lane_half_width_m)},
-        {"slack_weight", set_number(c.slack_weight)},
-        {"slack_linear_weight", set_number(c.slack_linear_weight)}};
+                               {"max_cpu_time_s", set_number(o.max_cpu_time_s)},
+                               {"tolerance", set_number(o.tolerance)},
+                               {"mu_init", set_number(o.mu_init)},
+                               {"warm_start", set_bool(o.warm_start)},
+                               {"max_consecutive_failures", set_int(o.max_consecutive_failures)},
+                               {"stop_decel_mps2", set_number(o.stop_decel_mps2)},
+                               {"mumps_mem_percent", set_int(o.mumps_mem_percent)},
+                               {"print_level", set_int(o.print_level)},
+                               {"mehrotra", set_bool(o.mehrotra)}};
+    const FieldTable top = {{"name", ignore_field()},
+                            {"description", ignore_field()},
+                            {"weights", nested(weights)},
+                            {"scales", nested(scales)},
+                            {"solver", nested(solver)},
+                            {"model",
+                             [&](const YAML::Node& n, const std::string& wh) {
+                               const std::string m = util::as_string(n, wh);
+                               if (m == "kinematic") {
+                                 c.model = PredictionModel::kKinematic;
+                               } else if (m == "dynamic") {
+                                 c.model = PredictionModel::kDynamic;
+                               } else if (m == "auto") {
+                                 c.model = PredictionModel::kAuto;
+                               } else {
+                                 throw Error(wh + util::yaml_line(n),
+                                             "expected kinematic, dynamic or auto, got '" + m + "'");
+                               }
+                             }},
+                            {"switch_speed_mps", set_number(c.switch_speed_mps)},
+                            {"horizon", set_int(c.horizon)},
+                            {"dt_s", set_number(c.dt_s)},
+                            {"max_steering_rad", set_number(c.max_steering_rad)},
+                            {"max_steering_rate_radps", set_number(c.max_steering_rate_radps)},
+                            {"max_pedal_rate_pctps", set_number(c.max_pedal_rate_pctps)},
+                            {"lane_half_width_m", set_number(c.lane_half_width_m)},
+                            {"slack_weight", set_number(c.slack_weight)},
+                            {"slack_linear_weight", set_number(c.slack_linear_weight)}};
     util::apply_fields(root, "", top);
     c.validate();
   } catch (const Error& e) {
@@ -85,20 +84,20 @@ PidConfig load_pid_config(const std::string& path) {
   PidConfig c;
   try {
     const FieldTable top = {{"name", ignore_field()},
-                                               {"description", ignore_field()},
-                                               {"tuning", ignore_field()},
-                                               {"lateral_kp", set_number(c.lateral_kp)},
-                                               {"lateral_ki", set_number(c.lateral_ki)},
-                                               {"lateral_kd", set_number(c.lateral_kd)},
-                                               {"lateral_integral_limit_ms", set_number(c.lateral_integral_limit_ms)},
-                                               {"min_schedule_speed_mps", set_number(c.min_schedule_speed_mps)},
-                                               {"speed_kp", set_number(c.speed_kp)},
-                                               {"speed_ki", set_number(c.speed_ki)},
-                                               {"speed_integral_limit_pct", set_number(c.speed_integral_limit_pct)},
-                                               {"max_steering_rad", set_number(c.max_steering_rad)},
-                                               {"max_steering_rate_radps", set_number(c.max_steering_rate_radps)},
-                                               {"max_pedal_rate_pctps", set_number(c.max_pedal_rate_pctps)},
-                                               {"dt_s", set_number(c.dt_s)}};
+                            {"description", ignore_field()},
+                            {"tuning", ignore_field()},
+                            {"lateral_kp", set_number(c.lateral_kp)},
+                            {"lateral_ki", set_number(c.lateral_ki)},
+                            {"lateral_kd", set_number(c.lateral_kd)},
+                            {"lateral_integral_limit_ms", set_number(c.lateral_integral_limit_ms)},
+                            {"min_schedule_speed_mps", set_number(c.min_schedule_speed_mps)},
+                            {"speed_kp", set_number(c.speed_kp)},
+                            {"speed_ki", set_number(c.speed_ki)},
+                            {"speed_integral_limit_pct", set_number(c.speed_integral_limit_pct)},
+                            {"max_steering_rad", set_number(c.max_steering_rad)},
+                            {"max_steering_rate_radps", set_number(c.max_steering_rate_radps)},
+                            {"max_pedal_rate_pctps", set_number(c.max_pedal_rate_pctps)},
+                            {"dt_s", set_number(c.dt_s)}};
     util::apply_fields(root, "", top);
     c.validate();
   } catch (const Error& e) {

@@ -14,12 +14,10 @@ PlannerConfig from_yaml(const YAML::Node& root, const std::string& origin) {
   PlannerConfig c;
   try {
     PlannerCosts& k = c.costs;
-    const util::FieldTable costs = {{"reverse_factor", set_number(k.reverse_factor)},
-                                    {"gear_switch_m", set_number(k.gear_switch_m)},
-                                    {"steering_factor", set_number(k.steering_factor)},
-                                    {"steering_change_m", set_number(k.steering_change_m)},
-                                    {"clearance_factor", set_number(k.clearance_factor)},
-                                    {"clearance_ref_m", set_number(k.clearance_ref_m)}};
+    const util::FieldTable costs = {
+        {"reverse_factor", set_number(k.reverse_factor)},     {"gear_switch_m", set_number(k.gear_switch_m)},
+        {"steering_factor", set_number(k.steering_factor)},   {"steering_change_m", set_number(k.steering_change_m)},
+        {"clearance_factor", set_number(k.clearance_factor)}, {"clearance_ref_m", set_number(k.clearance_ref_m)}};
     const util::FieldTable top = {{"name", util::ignore_field()},
                                   {"description", util::ignore_field()},
                                   {"wheelbase_m", set_number(c.wheelbase_m)},

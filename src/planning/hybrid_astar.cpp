@@ -58,12 +58,18 @@ void PlannerConfig::validate() const {
 
 const char* to_string(PlanStatus s) noexcept {
   switch (s) {
-    case PlanStatus::kSolved: return "solved";
-    case PlanStatus::kNoPath: return "no_path";
-    case PlanStatus::kTimeout: return "timeout";
-    case PlanStatus::kCancelled: return "cancelled";
-    case PlanStatus::kInvalidStart: return "invalid_start";
-    case PlanStatus::kInvalidGoal: return "invalid_goal";
+    case PlanStatus::kSolved:
+      return "solved";
+    case PlanStatus::kNoPath:
+      return "no_path";
+    case PlanStatus::kTimeout:
+      return "timeout";
+    case PlanStatus::kCancelled:
+      return "cancelled";
+    case PlanStatus::kInvalidStart:
+      return "invalid_start";
+    case PlanStatus::kInvalidGoal:
+      return "invalid_goal";
   }
   return "unknown";
 }
@@ -346,10 +352,9 @@ PlanResult HybridAStar::Impl::plan(const PlanRequest& req) {
     out.stats.heuristic_time_ms = ms_since(th);
   }
   if (!std::isfinite(h2d.at(req.start.position()))) {
-    return finish(PlanStatus::kNoPath,
-                  "no corridor wide enough for the van connects the start to " +
-                      std::string(goals.size() == 1 ? "the goal" : "any goal") +
-                      (goal_problems.empty() ? "" : " (" + goal_problems + ")"));
+    return finish(PlanStatus::kNoPath, "no corridor wide enough for the van connects the start to " +
+                                           std::string(goals.size() == 1 ? "the goal" : "any goal") +
+                                           (goal_problems.empty() ? "" : " (" + goal_problems + ")"));
   }
 
   cell_node.clear();
@@ -459,13 +464,14 @@ Path HybridAStar::Impl::reconstruct(int last, const Pose2& shot_from, const std:
   for (int i = last; i >= 0; i = nodes[static_cast<std::size_t>(i)].parent) chain.push_back(i);
   std::reverse(chain.begin(), chain.end());
 
+  // Arc length is accumulated exactly (ds per sample), not from chords.
   std::vector<PathPoint> pts;
-  auto emit = [&](const Pose2& p, double k, int dir) {
+  auto emit = [&](const Pose2& p, double k, int dir, double ds) {
     PathPoint q;
     q.pose = p;
     q.direction = dir < 0 ? Direction::kReverse : Direction::kForward;
     q.curvature_1pm = dir * k;  // driven curvature
-    if (!pts.empty()) q.s_m = pts.back().s_m + distance(pts.back().pose, p);
+    if (!pts.empty()) q.s_m = pts.back().s_m + ds;
     pts.push_back(q);
   };
   // The start takes the direction and curvature of the first motion.
@@ -479,19 +485,23 @@ Path HybridAStar::Impl::reconstruct(int last, const Pose2& shot_from, const std:
     first_dir = shot_arcs.front().length_m < 0.0 ? -1 : 1;
     first_k = shot_arcs.front().steering_curvature_1pm;
   }
-  emit(nodes[static_cast<std::size_t>(chain[0])].pose, first_k, first_dir);
+  emit(nodes[static_cast<std::size_t>(chain[0])].pose, first_k, first_dir, 0.0);
+  const double ds = step / substeps;
   for (std::size_t c = 1; c < chain.size(); ++c) {
     const Node& n = nodes[static_cast<std::size_t>(chain[c])];
     const Pose2& from = nodes[static_cast<std::size_t>(n.parent)].pose;
     const double k = kappas[static_cast<std::size_t>(n.steer)];
-    for (int i = 1; i < substeps; ++i) emit(drive_arc(from, k, n.dir * step * i / substeps), k, n.dir);
-    emit(n.pose, k, n.dir);
+    for (int i = 1; i < substeps; ++i) emit(drive_arc(from, k, n.dir * ds * i), k, n.dir, ds);
+    emit(n.pose, k, n.dir, ds);
   }
   Pose2 p = shot_from;
   for (const ArcSegment& a : shot_arcs) {
     const int dir = a.length_m < 0.0 ? -1 : 1;
     const int n = samples_for(a.length_m);
-    for (int i = 1; i <= n; ++i) emit(drive_arc(p, a.steering_curvature_1pm, a.length_m * i / n), a.steering_curvature_1pm, dir);
+    for (int i = 1; i <= n; ++i) {
+      emit(drive_arc(p, a.steering_curvature_1pm, a.length_m * i / n), a.steering_curvature_1pm, dir,
+           std::abs(a.length_m) / n);
+    }
     p = drive_arc(p, a.steering_curvature_1pm, a.length_m);
   }
   return Path(std::move(pts));
@@ -553,8 +563,10 @@ std::vector<Pose2> parking_goals(const map::ParkingSpace& space, ParkingChoice c
   if (space.occupied) throw Error("parking space '" + space.id + "'", "is occupied");
   const double d = footprint.rear_axle_to_center_m();
   std::vector<Pose2> out;
-  if (choice != ParkingChoice::kReverseIn) out.push_back(map::parking_goal(space, map::ParkingDirection::kForwardIn, d));
-  if (choice != ParkingChoice::kForwardIn) out.push_back(map::parking_goal(space, map::ParkingDirection::kReverseIn, d));
+  if (choice != ParkingChoice::kReverseIn)
+    out.push_back(map::parking_goal(space, map::ParkingDirection::kForwardIn, d));
+  if (choice != ParkingChoice::kForwardIn)
+    out.push_back(map::parking_goal(space, map::ParkingDirection::kReverseIn, d));
   return out;
 }
 

@@ -1,6 +1,7 @@
 #include "autodrive/planning/reeds_shepp.hpp"
 
 #include <cmath>
+
 #include <ompl/base/spaces/ReedsSheppStateSpace.h>
 
 #include "autodrive/core/error.hpp"

@@ -5,8 +5,8 @@
 #include <cmath>
 #include <filesystem>
 #include <functional>
-#include <map>
 #include <limits>
+#include <map>
 #include <string>
 
 #include <yaml-cpp/yaml.h>

@@ -1,10 +1,12 @@
-// Links libautodrive from an installed package, loads the e-van and drives
-// the kinematic model for a second. Exit code 0 when the numbers make sense.
+// Links libautodrive from an installed package, loads the e-van, drives the
+// plant for a second and plans a path on an empty map (the planner pulls in
+// OMPL). Exit code 0 when the numbers make sense.
 
 #include <cmath>
 #include <cstdio>
 
 #include <autodrive/core/types.hpp>
+#include <autodrive/planning/hybrid_astar.hpp>
 #include <autodrive/vehicle/kinematic_bicycle.hpp>
 #include <autodrive/vehicle/params.hpp>
 #include <autodrive/vehicle/plant.hpp>
@@ -20,7 +22,15 @@ int main(int argc, char** argv) {
     for (int i = 0; i < 500; ++i) plant.step(autodrive::Command{0.0, 50.0, 0.0, autodrive::Gear::kDrive}, 0.002);
     const double v = plant.snapshot().state.vx_mps;
     std::printf("consumer: mass %.0f kg, speed after 1 s at 50%% pedal %.2f m/s\n", params.inertia.mass_kg, v);
-    return (v > 0.5 && v < 5.0) ? 0 : 1;
+    autodrive::planning::PlannerConfig pc;
+    pc.wheelbase_m = params.geometry.wheelbase_m;
+    pc.max_steering_rad = params.steering.max_angle_rad;
+    const autodrive::collision::Footprint fp{params.geometry.length_m, params.geometry.width_m,
+                                             params.geometry.rear_overhang_m, 0.0};
+    autodrive::planning::HybridAStar planner(pc, fp, autodrive::map::OccupancyGrid(60, 60, 0.5, {0.0, 0.0}));
+    const auto r = planner.plan({5.0, 15.0, 0.0}, {20.0, 20.0, 1.5});
+    std::printf("consumer: planned %s, %.2f m\n", autodrive::planning::to_string(r.status), r.path.length_m());
+    return (v > 0.5 && v < 5.0 && r.solved()) ? 0 : 1;
   } catch (const autodrive::Error& e) {
     std::fprintf(stderr, "consumer: %s\n", e.what());
     return 1;

@@ -83,6 +83,7 @@ class FclCollisionChecker final : public CollisionChecker {
   CollisionOptions options_;
   map::OccupancyGrid grid_;
   std::vector<map::Polygon> polygons_;
+  std::vector<map::BoundingBox> polygon_boxes_;
   DistanceField field_;
   std::vector<Circle> circles_;
   std::unique_ptr<Impl> impl_;

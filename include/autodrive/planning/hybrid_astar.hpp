@@ -39,8 +39,8 @@ struct PlannerConfig {
   /// Lattice cell size; 0 uses the map's resolution (or 0.25 m without a map).
   double xy_resolution_m{0.0};
   int heading_bins{72};
-  int steering_samples{3};   ///< odd, >= 3: full left .. straight .. full right
-  double step_length_m{0};   ///< length of a motion primitive; 0 = sqrt(2) x cell size
+  int steering_samples{3};     ///< odd, >= 3: full left .. straight .. full right
+  double step_length_m{0};     ///< length of a motion primitive; 0 = sqrt(2) x cell size
   double path_spacing_m{0.1};  ///< output spacing; every output pose is collision-checked
   bool allow_reverse{true};
   PlannerCosts costs;
@@ -84,7 +84,7 @@ struct TreeEdge {
 struct PlanResult {
   PlanStatus status{PlanStatus::kNoPath};
   std::string message;
-  Path path;          ///< rear-axle poses at path_spacing_m, with direction, curvature and arc length
+  Path path;           ///< rear-axle poses at path_spacing_m, with direction, curvature and arc length
   int goal_index{-1};  ///< which of the candidate goals was reached
   double cost{0.0};
   SearchStats stats;
@@ -97,9 +97,9 @@ struct PlanResult {
 
 struct PlanRequest {
   Pose2 start;
-  std::vector<Pose2> goals;       ///< one or more candidates; the search reaches one of them exactly
-  std::function<bool()> cancel;   ///< polled during the search; true stops it
-  double max_time_ms{-1.0};       ///< overrides the config's budget when >= 0
+  std::vector<Pose2> goals;      ///< one or more candidates; the search reaches one of them exactly
+  std::function<bool()> cancel;  ///< polled during the search; true stops it
+  double max_time_ms{-1.0};      ///< overrides the config's budget when >= 0
 };
 
 class HybridAStar {
