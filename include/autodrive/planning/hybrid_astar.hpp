@@ -44,8 +44,9 @@ struct PlannerConfig {
   double path_spacing_m{0.1};  ///< output spacing; every output pose is collision-checked
   bool allow_reverse{true};
   PlannerCosts costs;
-  /// Weighted A*: > 1 trades path cost for search speed (the lot's queries:
-  /// 2.0 is 3 % longer than 1.0 on the worst query and 10x faster in the median).
+  /// Weighted A*: > 1 trades path cost for search speed. On the 24 lot
+  /// queries of `autodrive bench planner`, 2.0 against 1.0: paths 2.1 % longer
+  /// in the median (12.8 % at most), planning 8.5x faster in the median.
   double heuristic_weight{2.0};
   /// Analytic expansion: a Reeds-Shepp shot is tried every k-th expansion with
   /// k = 1 + floor(h / shot_distance_m), so every expansion near the goal.
