@@ -36,6 +36,7 @@ find_package(fcl 0.7 REQUIRED)
 find_package(octomap REQUIRED)
 pkg_check_modules(IPOPT REQUIRED IMPORTED_TARGET ipopt)
 find_package(ompl REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
 # OMPL 1.5's package config gives variables, not a target: wrap them in one
 # (exported, so that static builds carry the libraries into consumers).
 add_library(autodrive_ompl INTERFACE)
@@ -102,13 +103,24 @@ autodrive_add_module(planning
     src/planning/heuristics.cpp
     src/planning/hybrid_astar.cpp
     src/planning/config_io.cpp
+    src/planning/smoother.cpp
   PUBLIC_DEPS autodrive::collision
   PRIVATE_DEPS autodrive_ompl yaml-cpp)
+
+autodrive_add_module(sim
+  SOURCES
+    src/sim/world.cpp
+    src/sim/sensors.cpp
+    src/sim/scenario.cpp
+    src/sim/runner.cpp
+  PUBLIC_DEPS autodrive::planning autodrive::control
+  PRIVATE_DEPS yaml-cpp nlohmann_json::nlohmann_json)
 
 target_include_directories(autodrive_map PRIVATE ${PROJECT_SOURCE_DIR}/src)
 target_include_directories(autodrive_vehicle PRIVATE ${PROJECT_SOURCE_DIR}/src)
 target_include_directories(autodrive_control PRIVATE ${PROJECT_SOURCE_DIR}/src)
 target_include_directories(autodrive_planning PRIVATE ${PROJECT_SOURCE_DIR}/src)
+target_include_directories(autodrive_sim PRIVATE ${PROJECT_SOURCE_DIR}/src)
 
 # Umbrella target: links every module.
 add_library(autodrive_all INTERFACE)

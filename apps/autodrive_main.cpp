@@ -14,6 +14,7 @@
 #include "bench_planner.hpp"
 #include "demo.hpp"
 #include "plan.hpp"
+#include "run.hpp"
 #include "tune_pid.hpp"
 
 namespace {
@@ -59,6 +60,15 @@ int run(int argc, char** argv) {
   plan_cmd->add_flag("--json", plan.json, "Print one JSON object");
   plan_cmd->add_option("--png", plan.png_file, "Draw the map, search tree and path into this PNG");
 
+  autodrive::apps::RunCommandOptions run_opt;
+  CLI::App* run_cmd = app.add_subcommand("run", "Run a scenario closed loop into a run folder");
+  run_cmd->add_option("scenario", run_opt.scenario_file, "Scenario file")->required()->check(CLI::ExistingFile);
+  run_cmd->add_option("--out", run_opt.out_dir, "Run folder (run.csv, paths.csv, summary.json, plots)")->required();
+  run_cmd->add_flag("--deterministic", run_opt.deterministic,
+                    "Write wall-clock times as 0, so the same seed gives a byte-identical run.csv");
+  run_cmd->add_flag("--check", run_opt.check, "Exit 1 when one of the scenario's KPI checks fails");
+  run_cmd->add_flag("!--no-plots", run_opt.plots, "Do not draw the plots");
+
   autodrive::apps::BenchMpcOptions bench_mpc;
   CLI::App* bench_cmd = app.add_subcommand("bench", "Benchmarks");
   CLI::App* bench_mpc_cmd = bench_cmd->add_subcommand("mpc", "Closed-loop MPC solve times at N = 20, 30, 40");
@@ -99,6 +109,7 @@ int run(int argc, char** argv) {
 
   try {
     if (*demo_cmd) return autodrive::apps::run_demo(demo);
+    if (*run_cmd) return autodrive::apps::run_scenario_command(run_opt);
     if (*plan_cmd) return autodrive::apps::run_plan(plan);
     if (*bench_planner_cmd) return autodrive::apps::run_bench_planner(bench_planner);
     if (*bench_mpc_cmd) return autodrive::apps::run_bench_mpc(bench_mpc);

@@ -68,6 +68,9 @@ int run_plan(const PlanOptions& opt) {
     j["nodes_generated"] = r.stats.nodes_generated;
     j["collision_checks"] = r.stats.collision_checks;
     j["shots_tried"] = r.stats.shots_tried;
+    j["segments"] = r.stats.segments;
+    j["smoothed_segments"] = r.stats.smoothed_segments;
+    j["raw_path_length_m"] = r.raw_path.length_m();
     j["heuristic_time_ms"] = r.stats.heuristic_time_ms;
     j["rs_table_build_ms"] = planner.rs_table_build_ms();
     j["path_length_m"] = r.path.length_m();

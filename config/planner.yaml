@@ -25,3 +25,5 @@ free_space_margin_m: 6.0  # without a map: lattice = obstacles, start, goals + t
 max_time_ms: 1000.0
 max_expansions: 500000
 record_tree: false
+smooth: true              # splines per segment, re-checked for collision and curvature
+smooth_waypoint_spacing_m: 2.0

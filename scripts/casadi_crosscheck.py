@@ -44,7 +44,7 @@ def solve(problem, repeats):
         delta, pedal = U[0, k], U[1, k]
         delta_prev = problem["steering_prev_rad"] if k == 0 else U[0, k - 1]
         pedal_prev = problem["pedal_prev_pct"] if k == 0 else U[1, k - 1]
-        v_delta = r["v"] * delta + r["steering_ref"] * v - r["v"] * r["steering_ref"]  # v*delta linearised
+        v_delta = r["v"] * delta  # v*delta at the reference speed (see src/control/mpc_qp.cpp)
         terms = [
             (w["w_et"], e_t, sc["cross_track_m"]),
             (w["w_epsi"], e_psi, sc["heading_rad"]),

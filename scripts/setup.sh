@@ -22,6 +22,8 @@ PACKAGES=(
   clang-format clang-tidy
   # the CasADi cross-check of the MPC runs in a virtual environment
   python3 python3-venv
+  # plots of scenario runs (scripts/plot_run.py)
+  python3-matplotlib python3-yaml
 )
 
 # CasADi (PyPI) for scripts/casadi_crosscheck.py, in a venv outside the clone so

@@ -18,6 +18,8 @@ void SpeedProfileConfig::validate() const {
   require::in_range(min_speed_mps, 0.0, max_speed_mps, "speed_profile.min_speed_mps");
   require::positive(stop_tolerance_m, "speed_profile.stop_tolerance_m");
   require::positive(stopped_speed_mps, "speed_profile.stopped_speed_mps");
+  require::non_negative(max_steering_rate_radps, "speed_profile.max_steering_rate_radps");
+  require::positive(wheelbase_m, "speed_profile.wheelbase_m");
 }
 
 ReferenceTrajectory::ReferenceTrajectory(Path path, const SpeedProfileConfig& config)
@@ -48,6 +50,32 @@ ReferenceTrajectory::ReferenceTrajectory(Path path, const SpeedProfileConfig& co
       const double v0 = config_.min_speed_mps;
       speed_[i] = std::min(speed_[i], std::sqrt(v0 * v0 + 2.0 * config_.max_accel_mps2 * from_start));
       if (stop_here) speed_[i] = std::min(speed_[i], std::sqrt(2.0 * config_.max_decel_mps2 * to_end));
+    }
+    if (config_.max_steering_rate_radps > 0.0) {
+      // Steering change over +-0.5 m around each point.
+      constexpr double kHalf = 0.5;
+      auto delta = [&](std::size_t i) { return std::atan(config_.wheelbase_m * pts[i].steering_curvature_1pm()); };
+      std::size_t lo = seg.begin, hi = seg.begin;
+      for (std::size_t i = seg.begin; i <= seg.end; ++i) {
+        while (pts[i].s_m - pts[lo].s_m > kHalf) ++lo;
+        while (hi < seg.end && pts[hi + 1].s_m - pts[i].s_m <= kHalf) ++hi;
+        double dmin = delta(i), dmax = dmin;
+        for (std::size_t k = lo; k <= hi; ++k) {
+          dmin = std::min(dmin, delta(k));
+          dmax = std::max(dmax, delta(k));
+        }
+        const double change = dmax - dmin;  // over about 2 kHalf metres
+        if (change > 1e-6) speed_[i] = std::min(speed_[i], 2.0 * kHalf * config_.max_steering_rate_radps / change);
+      }
+      // The ramps between the limits: forward (acceleration), backward (braking).
+      for (std::size_t i = seg.begin + 1; i <= seg.end; ++i) {
+        const double ds = pts[i].s_m - pts[i - 1].s_m;
+        speed_[i] = std::min(speed_[i], std::sqrt(speed_[i - 1] * speed_[i - 1] + 2.0 * config_.max_accel_mps2 * ds));
+      }
+      for (std::size_t i = seg.end; i-- > seg.begin;) {
+        const double ds = pts[i + 1].s_m - pts[i].s_m;
+        speed_[i] = std::min(speed_[i], std::sqrt(speed_[i + 1] * speed_[i + 1] + 2.0 * config_.max_decel_mps2 * ds));
+      }
     }
   }
 }

@@ -35,7 +35,9 @@ PlannerConfig from_yaml(const YAML::Node& root, const std::string& origin) {
                                   {"free_space_margin_m", set_number(c.free_space_margin_m)},
                                   {"max_time_ms", set_number(c.max_time_ms)},
                                   {"max_expansions", set_int(c.max_expansions)},
-                                  {"record_tree", set_bool(c.record_tree)}};
+                                  {"record_tree", set_bool(c.record_tree)},
+                                  {"smooth", set_bool(c.smooth)},
+                                  {"smooth_waypoint_spacing_m", set_number(c.smooth_waypoint_spacing_m)}};
     util::apply_fields(root, "", top);
     c.validate();
   } catch (const Error& e) {

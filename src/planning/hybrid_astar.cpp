@@ -13,6 +13,7 @@
 #include "autodrive/planning/reeds_shepp.hpp"
 
 #include "heuristics.hpp"
+#include "smoother.hpp"
 
 namespace autodrive::planning {
 
@@ -52,6 +53,7 @@ void PlannerConfig::validate() const {
   require::positive(shot_distance_m, "shot_distance_m");
   require::non_negative(rs_table_radius_m, "rs_table_radius_m");
   require::non_negative(free_space_margin_m, "free_space_margin_m");
+  require::in_range(smooth_waypoint_spacing_m, 0.2, 20.0, "smooth_waypoint_spacing_m");
   require::positive(max_time_ms, "max_time_ms");
   if (max_expansions < 1) throw Error("max_expansions", "must be at least 1");
 }
@@ -413,7 +415,19 @@ PlanResult HybridAStar::Impl::plan(const PlanRequest& req) {
         double cost = 0.0;
         if (shot(cur.pose, goals[static_cast<std::size_t>(gi)], prev_k, cur.dir, arcs, cost,
                  out.stats.collision_checks)) {
-          out.path = reconstruct(top.node, cur.pose, arcs);
+          out.raw_path = reconstruct(top.node, cur.pose, arcs);
+          out.path = out.raw_path;
+          out.stats.segments = static_cast<int>(out.path.cusp_count()) + 1;
+          if (config.smooth) {
+            detail::SmoothingLimits lim;
+            lim.max_curvature_1pm = kappa_max;
+            lim.spacing_m = config.path_spacing_m;
+            lim.waypoint_spacings_m = {config.smooth_waypoint_spacing_m, 0.5 * config.smooth_waypoint_spacing_m};
+            lim.in_collision = [this](const Pose2& q) {
+              return (!bounded && !in_lattice(q)) || checker.in_collision(q);
+            };
+            out.stats.smoothed_segments = detail::smooth_path(out.path, lim);
+          }
           out.goal_index = goal_ids[static_cast<std::size_t>(gi)];
           out.cost = cur.g + cost;
           finish(PlanStatus::kSolved, goal_problems.empty() ? "" : "unusable goals skipped: " + goal_problems);

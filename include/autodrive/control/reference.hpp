@@ -21,6 +21,12 @@ struct SpeedProfileConfig {
   double stop_tolerance_m{0.25};  ///< a segment is done when this close to its end and nearly stopped
   double stopped_speed_mps{0.1};
   bool stop_at_end{true};  ///< false: hold the speed to the end (route tracking, lane change)
+  /// Steering-rate limit: where the path's steering angle atan(L kappa)
+  /// changes by d over a metre, v <= rate / d, so that the EPS can follow
+  /// (a planner's path may switch from full left to full right within
+  /// centimetres; a driver slows down there too). 0 = off.
+  double max_steering_rate_radps{0.0};
+  double wheelbase_m{2.472};  ///< for the steering angle of the rate limit
 
   void validate() const;
 };

@@ -59,6 +59,12 @@ struct PlannerConfig {
   double max_time_ms{1000.0};
   int max_expansions{500000};
   bool record_tree{false};  ///< keep the search tree in the result (for drawings)
+  /// Smoothing: each single-direction segment becomes a cubic spline through
+  /// its points every `smooth_waypoint_spacing_m` (then half that), ends and
+  /// end headings kept, accepted only if every pose is collision-free and
+  /// within the curvature limit; otherwise the segment stays as searched.
+  bool smooth{true};
+  double smooth_waypoint_spacing_m{2.0};
 
   double min_turning_radius_m() const noexcept;
   void validate() const;
@@ -75,6 +81,8 @@ struct SearchStats {
   double time_ms{0.0};            ///< the whole plan() call
   double heuristic_time_ms{0.0};  ///< of which the 2D heuristic (0 when reused)
   bool heuristic_reused{false};
+  int segments{0};           ///< single-direction segments of the path
+  int smoothed_segments{0};  ///< of which the smoother replaced
 };
 
 struct TreeEdge {
@@ -86,6 +94,7 @@ struct PlanResult {
   PlanStatus status{PlanStatus::kNoPath};
   std::string message;
   Path path;           ///< rear-axle poses at path_spacing_m, with direction, curvature and arc length
+  Path raw_path;       ///< the path as searched, before smoothing
   int goal_index{-1};  ///< which of the candidate goals was reached
   double cost{0.0};
   SearchStats stats;

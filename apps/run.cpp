@@ -1,0 +1,61 @@
+#include "run.hpp"
+
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+
+#include <unistd.h>
+
+#include "autodrive/core/error.hpp"
+#include "autodrive/sim/runner.hpp"
+
+namespace autodrive::apps {
+
+int run_scenario_command(const RunCommandOptions& opt) {
+  const sim::Scenario sc = sim::load_scenario(opt.scenario_file);
+  sim::RunOptions ro;
+  ro.out_dir = opt.out_dir;
+  ro.deterministic = opt.deterministic;
+  const bool tty = isatty(fileno(stderr)) != 0;
+  if (tty) {
+    ro.progress = [](double t, double total) {
+      const int width = 30, done = static_cast<int>(width * std::min(1.0, t / total));
+      std::fprintf(stderr, "\r  [%.*s%*s] %5.0f / %.0f s simulated", done, "##############################",
+                   width - done, "", t, total);
+    };
+  }
+  const sim::RunSummary s = sim::run_scenario(sc, ro);
+  if (tty) std::fprintf(stderr, "\r%*s\r", 70, "");
+
+  std::printf("%s: %s, final error %.3f m / %.2f deg, %d emergency stops, %d replans, %d collisions\n",
+              s.scenario.c_str(), s.end_reason.c_str(), s.final_position_error_m, s.final_yaw_error_rad * 180.0 / M_PI,
+              s.emergency_stops, s.replans, s.collisions);
+  std::printf(
+      "  %.1f s simulated in %.2f s (%.0fx real time); cross-track max %.3f m, rms %.3f m; min clearance %.2f m\n",
+      s.sim_time_s, s.wall_time_s, s.real_time_factor, s.max_cross_track_m, s.rms_cross_track_m, s.min_clearance_m);
+  std::printf("  run folder: %s (run.csv, paths.csv, summary.json)\n", opt.out_dir.c_str());
+
+  if (opt.plots) {
+    std::string script = opt.plot_script;
+    if (script.empty()) {
+      // The repository's script: scenarios live in <repo>/config/scenarios/.
+      const auto repo = std::filesystem::path(opt.scenario_file).parent_path() / ".." / "..";
+      script = (repo / "scripts" / "plot_run.py").string();
+    }
+    if (std::filesystem::exists(script)) {
+      const std::string cmd = "python3 '" + script + "' '" + opt.out_dir + "' '" + sc.lot_file + "'";
+      if (std::system(cmd.c_str()) != 0)
+        std::fprintf(stderr, "autodrive: warning: plotting failed (%s)\n", cmd.c_str());
+    }
+  }
+
+  if (opt.check) {
+    const auto failed = s.failed_checks(sc.checks);
+    for (const auto& f : failed) std::printf("  CHECK FAILED: %s\n", f.c_str());
+    if (!failed.empty()) return 1;
+    std::printf("  all checks passed\n");
+  }
+  return 0;
+}
+
+}  // namespace autodrive::apps

@@ -1,0 +1,19 @@
+#pragma once
+// `autodrive run`: one scenario, closed loop, into a run folder.
+
+#include <string>
+
+namespace autodrive::apps {
+
+struct RunCommandOptions {
+  std::string scenario_file;
+  std::string out_dir;
+  bool deterministic{false};
+  bool check{false};        ///< exit 1 when a KPI check of the scenario fails
+  bool plots{true};         ///< run scripts/plot_run.py when python3 with matplotlib is there
+  std::string plot_script;  ///< default: beside the scenario's repository (scripts/plot_run.py)
+};
+
+int run_scenario_command(const RunCommandOptions& opt);
+
+}  // namespace autodrive::apps

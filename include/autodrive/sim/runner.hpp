@@ -1,0 +1,65 @@
+#pragma once
+// The closed-loop scenario runner: plant + sensors + obstacle layer + planner
+// + controller + supervisor (AUTO, EMERGENCY_STOP, PARKED), stepped on a
+// simulated clock; the run folder (run.csv, paths.csv, summary.json).
+
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "autodrive/sim/scenario.hpp"
+
+namespace autodrive::sim {
+
+enum class Mode { kManual, kAuto, kEmergencyStop, kParked };
+const char* to_string(Mode m) noexcept;
+
+struct RunEvent {
+  double t_s{0.0};
+  std::string type;  ///< plan, obstacle_appeared, obstacle_detected, emergency_stop, replan, parked, collision, ...
+  std::string detail;
+};
+
+struct RunSummary {
+  std::string scenario;
+  bool parked{false};
+  std::string end_reason;  ///< parked, timeout, collision, no_path, finished_off_target
+  double final_position_error_m{0.0};
+  double final_yaw_error_rad{0.0};
+  double max_cross_track_m{0.0};
+  double rms_cross_track_m{0.0};
+  double max_heading_error_rad{0.0};
+  double max_lat_accel_mps2{0.0};
+  double max_lat_jerk_mps3{0.0};
+  double min_clearance_m{0.0};
+  int collisions{0};
+  int emergency_stops{0};
+  int replans{0};
+  std::vector<double> planning_time_ms;
+  double solve_median_ms{0.0}, solve_p99_ms{0.0}, solve_max_ms{0.0};
+  double energy_pedal_q{0.0};  ///< eq. (32) in units of Q: sum of accelerator % at 10 Hz / 3600
+  double energy_wh{0.0};       ///< from the battery's power
+  double sim_time_s{0.0};
+  double wall_time_s{0.0};
+  double real_time_factor{0.0};
+  std::vector<RunEvent> events;
+
+  /// The scenario's KPI checks that fail, as messages (empty: all pass).
+  std::vector<std::string> failed_checks(const KpiChecks& checks) const;
+};
+
+struct RunOptions {
+  std::string out_dir;        ///< empty: no files
+  bool deterministic{false};  ///< write wall-clock columns as 0, so run.csv is byte-identical per seed
+  std::function<void(double sim_s, double duration_s)> progress;  ///< called about once per simulated second
+};
+
+/// Runs a scenario. Throws autodrive::Error when its files cannot be loaded
+/// or the run folder cannot be written; everything that happens during the
+/// run (no path, collision, timeout) is in the summary.
+RunSummary run_scenario(const Scenario& scenario, const RunOptions& options = {});
+
+/// summary.json's text.
+std::string summary_json(const RunSummary& s);
+
+}  // namespace autodrive::sim

@@ -1,0 +1,455 @@
+#include "autodrive/sim/runner.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <memory>
+
+#include <nlohmann/json.hpp>
+
+#include "autodrive/collision/distance_field.hpp"
+#include "autodrive/collision/obstacle_layer.hpp"
+#include "autodrive/control/config_io.hpp"
+#include "autodrive/control/mpc.hpp"
+#include "autodrive/control/pid.hpp"
+#include "autodrive/core/error.hpp"
+#include "autodrive/map/map_io.hpp"
+#include "autodrive/map/parking_lot.hpp"
+#include "autodrive/planning/config_io.hpp"
+#include "autodrive/vehicle/params.hpp"
+
+namespace autodrive::sim {
+
+const char* to_string(Mode m) noexcept {
+  switch (m) {
+    case Mode::kManual:
+      return "MANUAL";
+    case Mode::kAuto:
+      return "AUTO";
+    case Mode::kEmergencyStop:
+      return "EMERGENCY_STOP";
+    case Mode::kParked:
+      return "PARKED";
+  }
+  return "?";
+}
+
+std::vector<std::string> RunSummary::failed_checks(const KpiChecks& c) const {
+  std::vector<std::string> out;
+  char buf[200];
+  if (c.parked && *c.parked != parked) {
+    std::snprintf(buf, sizeof buf, "parked is %s, expected %s (end: %s)", parked ? "true" : "false",
+                  *c.parked ? "true" : "false", end_reason.c_str());
+    out.emplace_back(buf);
+  }
+  auto count = [&](const std::optional<int>& want, int got, const char* what) {
+    if (want && *want != got) {
+      std::snprintf(buf, sizeof buf, "%s is %d, expected %d", what, got, *want);
+      out.emplace_back(buf);
+    }
+  };
+  count(c.emergency_stops, emergency_stops, "emergency_stops");
+  count(c.replans, replans, "replans");
+  count(c.collisions, collisions, "collisions");
+  if (c.max_cross_track_m && max_cross_track_m > *c.max_cross_track_m) {
+    std::snprintf(buf, sizeof buf, "max_cross_track_m is %.3f, allowed %.3f", max_cross_track_m, *c.max_cross_track_m);
+    out.emplace_back(buf);
+  }
+  if (c.min_clearance_m && min_clearance_m < *c.min_clearance_m) {
+    std::snprintf(buf, sizeof buf, "min_clearance_m is %.3f, required %.3f", min_clearance_m, *c.min_clearance_m);
+    out.emplace_back(buf);
+  }
+  return out;
+}
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double percentile(std::vector<double> v, double p) {
+  if (v.empty()) return 0.0;
+  std::sort(v.begin(), v.end());
+  const double idx = p / 100.0 * static_cast<double>(v.size() - 1);
+  const std::size_t lo = static_cast<std::size_t>(std::floor(idx)), hi = static_cast<std::size_t>(std::ceil(idx));
+  return v[lo] + (idx - static_cast<double>(lo)) * (v[hi] - v[lo]);
+}
+
+/// Pose estimate: the last GPS fix, dead-reckoned with odometry between fixes.
+struct Estimator {
+  Pose2 pose;
+  void predict(double speed_mps, double yaw_rate_radps, double dt_s) noexcept {
+    const double mid = pose.yaw_rad + 0.5 * yaw_rate_radps * dt_s;
+    pose.x_m += speed_mps * std::cos(mid) * dt_s;
+    pose.y_m += speed_mps * std::sin(mid) * dt_s;
+    pose.yaw_rad = wrap_angle(pose.yaw_rad + yaw_rate_radps * dt_s);
+  }
+};
+
+/// Sensor returns that the static map explains (within `explained_m` of one
+/// of its obstacles, or outside it) are dropped: the layer is for what the map
+/// does not know. Without this, returns on a parked car's face fall into the
+/// free cell in front of it as often as into the car's own cell.
+std::vector<Point2> unexplained(const Scan& scan, const collision::DistanceField& static_field, double explained_m) {
+  std::vector<Point2> out;
+  for (const Point2& h : scan.hits) {
+    if (static_field.distance_m(h) > explained_m) out.push_back(h);
+  }
+  return out;
+}
+
+}  // namespace
+
+std::string summary_json(const RunSummary& s) {
+  nlohmann::json events = nlohmann::json::array();
+  for (const RunEvent& e : s.events) events.push_back({{"t", e.t_s}, {"type", e.type}, {"detail", e.detail}});
+  const nlohmann::json j = {
+      {"scenario", s.scenario},
+      {"parked", s.parked},
+      {"end_reason", s.end_reason},
+      {"final_position_error_m", s.final_position_error_m},
+      {"final_yaw_error_rad", s.final_yaw_error_rad},
+      {"max_cross_track_m", s.max_cross_track_m},
+      {"rms_cross_track_m", s.rms_cross_track_m},
+      {"max_heading_error_rad", s.max_heading_error_rad},
+      {"max_lat_accel_mps2", s.max_lat_accel_mps2},
+      {"max_lat_jerk_mps3", s.max_lat_jerk_mps3},
+      {"min_clearance_m", s.min_clearance_m},
+      {"collisions", s.collisions},
+      {"emergency_stops", s.emergency_stops},
+      {"replans", s.replans},
+      {"planning_time_ms", s.planning_time_ms},
+      {"solve_time_ms", {{"median", s.solve_median_ms}, {"p99", s.solve_p99_ms}, {"max", s.solve_max_ms}}},
+      {"energy_pedal_q", s.energy_pedal_q},
+      {"energy_wh", s.energy_wh},
+      {"sim_time_s", s.sim_time_s},
+      {"wall_time_s", s.wall_time_s},
+      {"real_time_factor", s.real_time_factor},
+      {"events", events}};
+  return j.dump(1) + "\n";
+}
+
+RunSummary run_scenario(const Scenario& sc, const RunOptions& opt) {
+  const auto wall0 = Clock::now();
+  sc.validate();
+  const map::ParkingLot lot = map::load_parking_lot(sc.lot_file);
+  const map::OccupancyGrid static_map = map::load_map(lot.map_file);
+  const vehicle::VehicleParams params = vehicle::load_vehicle_params(sc.vehicle_file);
+  const auto& geo = params.geometry;
+  const collision::Footprint footprint =
+      collision::Footprint::from_dimensions(geo.wheelbase_m, geo.front_overhang_m(), geo.rear_overhang_m, geo.width_m);
+
+  planning::PlannerConfig pcfg =
+      sc.planner_file.empty() ? planning::PlannerConfig{} : planning::load_planner_config(sc.planner_file);
+  pcfg.wheelbase_m = geo.wheelbase_m;
+  pcfg.max_steering_rad = params.steering.max_angle_rad;
+  collision::Footprint planning_footprint = footprint;
+  planning_footprint.margin_m = sc.safety.planning_margin_m;
+  planning::HybridAStar planner(pcfg, planning_footprint, static_map);
+
+  std::unique_ptr<control::Controller> controller;
+  if (sc.controller == ControllerType::kMpc) {
+    controller = std::make_unique<control::MpcController>(params, control::load_mpc_config(sc.controller_file));
+  } else {
+    controller = std::make_unique<control::PidController>(params, control::load_pid_config(sc.controller_file));
+  }
+
+  std::vector<Pose2> goals;
+  if (sc.target_pose) {
+    goals = {*sc.target_pose};
+  } else {
+    goals = planning::parking_goals(lot.space(sc.target_space), sc.target_direction, planning_footprint);
+  }
+  control::SpeedProfileConfig speed = sc.speed;
+  if (speed.max_steering_rate_radps == 0.0) {
+    speed.max_steering_rate_radps = 0.8 * params.steering.max_rate_radps;  // with a fifth in reserve for corrections
+    speed.wheelbase_m = geo.wheelbase_m;
+  }
+  const Pose2 start = sc.start ? *sc.start : lot.entrance;
+  VehicleState init;
+  init.pose = start;
+  vehicle::VehiclePlant plant(params, sc.plant, init);
+  World world(static_map, sc.obstacles);
+  const RangeSensorConfig radar = sc.radar ? *sc.radar : default_radar(geo.length_m - geo.rear_overhang_m);
+  Sensors sensors(sc.gps, sc.odometry, radar, sc.lidar, sc.seed);
+  collision::ObstacleLayer layer(static_map);
+  // At about 0.1 m, so that a return's distance to the map's obstacles is
+  // measured, not its cell's: 1.5 field cells plus four sigma of range noise.
+  const int upsample = std::max(1, static_cast<int>(std::lround(static_map.resolution_m() / 0.1)));
+  const collision::DistanceField static_field(static_map, upsample);
+  const double explained_m =
+      1.5 * static_field.resolution_m() + 4.0 * std::max(sc.lidar.range_noise_m, radar.range_noise_m);
+  map::OccupancyGrid perceived = static_map;
+
+  std::ofstream csv, paths;
+  if (!opt.out_dir.empty()) {
+    std::filesystem::create_directories(opt.out_dir);
+    csv.open(opt.out_dir + "/run.csv");
+    paths.open(opt.out_dir + "/paths.csv");
+    if (!csv || !paths) throw Error(opt.out_dir, "cannot write the run folder");
+    csv << "t,x,y,yaw,v,steering_rad,steering_cmd_rad,pedal_pct,brake_pct,gear,mode,ref_x,ref_y,ref_yaw,ref_v,"
+           "cross_track_m,heading_error_rad,lat_accel_mps2,yaw_rate_radps,solve_time_ms,energy_wh,clearance_m,"
+           "controller_status\n";
+    paths << "plan,i,x,y,yaw,direction\n";
+  }
+
+  RunSummary sum;
+  sum.scenario = sc.name;
+  auto event = [&](double t, std::string type, std::string detail) {
+    sum.events.push_back({t, std::move(type), std::move(detail)});
+  };
+
+  // Planning: from the current estimate to the goals; the path goes into paths.csv.
+  control::ReferenceTrajectory reference;
+  int plan_count = 0;
+  auto plan_from = [&](const Pose2& from, double t) {
+    planning::PlanRequest req;
+    req.start = from;
+    req.goals = goals;
+    const planning::PlanResult r = planner.plan(req);
+    sum.planning_time_ms.push_back(opt.deterministic ? 0.0 : r.stats.time_ms);
+    char buf[160];
+    std::snprintf(buf, sizeof buf, "%s: %.1f m, %zu cusps, %lld expansions", planning::to_string(r.status),
+                  r.path.length_m(), r.path.cusp_count(), static_cast<long long>(r.stats.expansions));
+    event(t, plan_count == 0 ? "plan" : "replan", std::string(buf) + (r.solved() ? "" : ": " + r.message));
+    if (!r.solved()) return false;
+    if (paths.is_open()) {
+      for (std::size_t i = 0; i < r.path.size(); ++i) {
+        const PathPoint& p = r.path[i];
+        paths << plan_count << ',' << i << ',' << p.pose.x_m << ',' << p.pose.y_m << ',' << p.pose.yaw_rad << ','
+              << (p.direction == Direction::kForward ? 1 : -1) << '\n';
+      }
+    }
+    ++plan_count;
+    reference = control::ReferenceTrajectory(r.path, speed);
+    controller->reset();
+    return true;
+  };
+
+  Estimator est{start};
+  Mode mode = Mode::kAuto;
+  event(0.0, "mode", to_string(mode));
+  bool have_plan = plan_from(start, 0.0);
+  if (!have_plan) sum.end_reason = "no_path";
+
+  const double dt = sc.control_dt_s;
+  const int substeps = static_cast<int>(std::lround(dt / sc.plant_dt_s));
+  std::vector<double> cross, solve_ms;
+  double prev_lat = 0.0, stopped_since = -1.0, next_retry = 0.0, last_progress = 0.0;
+  sum.min_clearance_m = std::numeric_limits<double>::infinity();
+  Command cmd;
+  cmd.gear = Gear::kDrive;
+  bool detected_reported = false;
+  std::size_t step = 0;
+
+  for (; have_plan || mode == Mode::kEmergencyStop; ++step) {
+    const double t = static_cast<double>(step) * dt;
+    if (t > sc.duration_s + 1e-9) {
+      sum.end_reason = "timeout";
+      break;
+    }
+    if (opt.progress && t - last_progress >= 1.0) {
+      opt.progress(t, sc.duration_s);
+      last_progress = t;
+    }
+    const vehicle::PlantSnapshot snap = plant.snapshot();
+    const VehicleState& truth = snap.state;
+
+    // World and sensors.
+    for (const std::string& id : world.update(t, truth.pose.position())) event(t, "obstacle_appeared", id);
+    Pose2 fix;
+    double odo_v = 0.0, odo_r = 0.0;
+    sensors.odometry(truth, odo_v, odo_r);
+    if (step > 0) est.predict(odo_v, odo_r, dt);
+    if (sensors.gps(t, truth.pose, fix)) est.pose = fix;
+    Scan scan;
+    bool scanned = false;
+    if (sensors.lidar(t, truth.pose, world, scan)) {
+      layer.insert_scan(scan.origin, unexplained(scan, static_field, explained_m), t);
+      scanned = true;
+    }
+    if (sensors.radar(t, truth.pose, world, scan)) {
+      layer.insert_scan(scan.origin, unexplained(scan, static_field, explained_m), t);
+      scanned = true;
+    }
+    if (scanned) {
+      const std::vector<map::CellIndex> changed = layer.project(static_map, &perceived);
+      if (!changed.empty()) {
+        planner.update_grid(perceived, changed);
+        if (!detected_reported) {
+          std::string cells;
+          for (std::size_t i = 0; i < std::min<std::size_t>(changed.size(), 4); ++i) {
+            const Point2 c = static_map.cell_center(changed[i].x, changed[i].y);
+            char b[48];
+            std::snprintf(b, sizeof b, " (%.2f, %.2f)", c.x_m, c.y_m);
+            cells += b;
+          }
+          event(t, "obstacle_detected", std::to_string(changed.size()) + " cells:" + cells);
+          detected_reported = true;
+        }
+      }
+    }
+
+    VehicleState estimate = truth;
+    estimate.pose = est.pose;
+    estimate.vx_mps = odo_v;
+
+    control::ControlOutput out;
+    if (mode == Mode::kAuto && have_plan) {
+      out = controller->step(estimate, reference, t);
+      cmd = out.command;
+      // The path ahead against what the sensors saw.
+      const control::Tracking& tr = out.tracking;
+      const Path& path = reference.path();
+      double blocked_at = -1.0;
+      for (std::size_t i = tr.index; i < path.size(); i += 3) {
+        const double ahead = path[i].s_m - tr.s_m;
+        if (ahead > sc.safety.lookahead_m) break;
+        if (planner.checker().in_collision(path[i].pose)) {
+          blocked_at = std::max(0.0, ahead);
+          break;
+        }
+      }
+      if (blocked_at >= 0.0) {
+        const double v = std::abs(truth.vx_mps);
+        const double stop = v * v / (2.0 * sc.safety.emergency_decel_mps2) + sc.safety.stop_margin_m;
+        char buf[120];
+        std::snprintf(buf, sizeof buf, "path blocked %.1f m ahead at %.2f m/s", blocked_at, v);
+        if (blocked_at <= stop) {
+          mode = Mode::kEmergencyStop;
+          ++sum.emergency_stops;
+          event(t, "emergency_stop", buf);
+          event(t, "mode", to_string(mode));
+          stopped_since = -1.0;
+        } else {
+          ++sum.replans;
+          have_plan = plan_from(est.pose, t);
+          if (!have_plan) {
+            mode = Mode::kEmergencyStop;
+            next_retry = t + 1.0;
+          }
+        }
+      }
+      if (out.status == control::ControlStatus::kFinished) {
+        double best_pos = 1e9, best_yaw = 0.0;
+        for (const Pose2& g : goals) {
+          const double d = distance(truth.pose, g);
+          if (d < best_pos) {
+            best_pos = d;
+            best_yaw = std::abs(angle_diff(truth.pose.yaw_rad, g.yaw_rad));
+          }
+        }
+        sum.final_position_error_m = best_pos;
+        sum.final_yaw_error_rad = best_yaw;
+        if (best_pos <= sc.parked.position_m && best_yaw <= sc.parked.yaw_rad &&
+            std::abs(truth.vx_mps) <= sc.parked.speed_mps) {
+          sum.parked = true;
+          sum.end_reason = "parked";
+          mode = Mode::kParked;
+          event(t, "parked", "");
+          event(t, "mode", to_string(mode));
+        } else if (std::abs(truth.vx_mps) <= sc.parked.speed_mps) {
+          sum.end_reason = "finished_off_target";
+        }
+      }
+    }
+    if (mode == Mode::kEmergencyStop) {
+      const double decel_pct = std::min(100.0, 100.0 * sc.safety.emergency_decel_mps2 / params.brakes.max_decel_mps2);
+      cmd = Command{truth.steering_rad, 0.0, decel_pct, cmd.gear};
+      if (std::abs(truth.vx_mps) < 0.05) {
+        if (stopped_since < 0.0) stopped_since = t;
+        if (t - stopped_since >= sc.safety.resume_delay_s && t >= next_retry) {
+          ++sum.replans;
+          have_plan = plan_from(est.pose, t);
+          if (have_plan) {
+            mode = Mode::kAuto;
+            event(t, "mode", to_string(mode));
+          } else {
+            next_retry = t + 1.0;
+          }
+        }
+      }
+    }
+
+    // Record this step.
+    const map::Polygon body = footprint.polygon(truth.pose);
+    const double clearance = world.clearance_m(body);
+    sum.min_clearance_m = std::min(sum.min_clearance_m, clearance);
+    const double lat = snap.lat_accel_mps2;
+    if (step > 0) sum.max_lat_jerk_mps3 = std::max(sum.max_lat_jerk_mps3, std::abs(lat - prev_lat) / dt);
+    prev_lat = lat;
+    sum.max_lat_accel_mps2 = std::max(sum.max_lat_accel_mps2, std::abs(lat));
+    sum.energy_pedal_q += std::max(0.0, cmd.pedal_pct) / 3600.0 * (dt / 0.1);  // eq. (32), samples at 10 Hz
+    const bool tracking = mode == Mode::kAuto && have_plan;
+    if (tracking) {
+      cross.push_back(out.tracking.cross_track_m);
+      sum.max_heading_error_rad = std::max(sum.max_heading_error_rad, std::abs(out.tracking.heading_error_rad));
+      solve_ms.push_back(out.compute_time_ms);
+    }
+    if (csv.is_open()) {
+      control::ReferencePoint rp;
+      if (tracking) rp = reference.window(out.tracking, 1, dt).front();
+      char row[640];
+      std::snprintf(row, sizeof row,
+                    "%.2f,%.4f,%.4f,%.5f,%.4f,%.5f,%.5f,%.2f,%.2f,%d,%s,%.4f,%.4f,%.5f,%.4f,%.4f,%.5f,%.4f,%.5f,%.3f,"
+                    "%.4f,%.3f,%s\n",
+                    t, truth.pose.x_m, truth.pose.y_m, truth.pose.yaw_rad, truth.vx_mps, truth.steering_rad,
+                    cmd.steering_rad, cmd.pedal_pct, cmd.brake_pct, static_cast<int>(cmd.gear), to_string(mode),
+                    rp.pose.x_m, rp.pose.y_m, rp.pose.yaw_rad, rp.v_mps, tracking ? out.tracking.cross_track_m : 0.0,
+                    tracking ? out.tracking.heading_error_rad : 0.0, lat, truth.yaw_rate_radps,
+                    opt.deterministic ? 0.0 : out.compute_time_ms, snap.energy_used_wh, clearance,
+                    tracking ? control::to_string(out.status) : "-");
+      csv << row;
+    }
+    if (world.collides(body)) {
+      ++sum.collisions;
+      sum.end_reason = "collision";
+      event(t, "collision", "");
+      break;
+    }
+    if (mode == Mode::kParked || !sum.end_reason.empty()) break;
+
+    for (int i = 0; i < substeps; ++i) plant.step(cmd, sc.plant_dt_s);
+  }
+
+  const vehicle::PlantSnapshot last = plant.snapshot();
+  sum.sim_time_s = static_cast<double>(step) * dt;
+  sum.energy_wh = last.energy_used_wh;
+  if (!sum.parked && sum.end_reason != "collision") {
+    double best = 1e9;
+    for (const Pose2& g : goals) {
+      const double d = distance(last.state.pose, g);
+      if (d < best) {
+        best = d;
+        sum.final_position_error_m = d;
+        sum.final_yaw_error_rad = std::abs(angle_diff(last.state.pose.yaw_rad, g.yaw_rad));
+      }
+    }
+  }
+  if (!cross.empty()) {
+    double s2 = 0.0;
+    for (double c : cross) {
+      sum.max_cross_track_m = std::max(sum.max_cross_track_m, std::abs(c));
+      s2 += c * c;
+    }
+    sum.rms_cross_track_m = std::sqrt(s2 / static_cast<double>(cross.size()));
+  }
+  if (!std::isfinite(sum.min_clearance_m)) sum.min_clearance_m = 0.0;
+  if (!opt.deterministic) {
+    sum.solve_median_ms = percentile(solve_ms, 50.0);
+    sum.solve_p99_ms = percentile(solve_ms, 99.0);
+    sum.solve_max_ms = solve_ms.empty() ? 0.0 : *std::max_element(solve_ms.begin(), solve_ms.end());
+  }
+  sum.wall_time_s = std::chrono::duration<double>(Clock::now() - wall0).count();
+  sum.real_time_factor = sum.wall_time_s > 0.0 ? sum.sim_time_s / sum.wall_time_s : 0.0;
+  if (!opt.out_dir.empty()) {
+    std::ofstream js(opt.out_dir + "/summary.json");
+    js << summary_json(sum);
+    if (!js) throw Error(opt.out_dir + "/summary.json", "cannot write");
+  }
+  return sum;
+}
+
+}  // namespace autodrive::sim

@@ -1,0 +1,247 @@
+#include "autodrive/sim/scenario.hpp"
+
+#include "autodrive/core/error.hpp"
+#include "autodrive/core/validate.hpp"
+
+#include "util/yaml_fields.hpp"
+
+namespace autodrive::sim {
+
+void SafetyConfig::validate() const {
+  require::in_range(emergency_decel_mps2, 0.5, 10.0, "safety.emergency_decel_mps2");
+  require::non_negative(stop_margin_m, "safety.stop_margin_m");
+  require::positive(lookahead_m, "safety.lookahead_m");
+  require::non_negative(resume_delay_s, "safety.resume_delay_s");
+  require::in_range(planning_margin_m, 0.0, 2.0, "safety.planning_margin_m");
+}
+
+void Scenario::validate() const {
+  if (lot_file.empty()) throw Error("map", "missing field");
+  if (vehicle_file.empty()) throw Error("vehicle", "missing field");
+  if (controller_file.empty()) throw Error("controller.config", "missing field");
+  if (target_space.empty() == !target_pose.has_value()) {
+    throw Error("target", "give exactly one of space or pose");
+  }
+  if (start && !start->is_finite()) throw Error("start", "not finite");
+  speed.validate();
+  require::in_range(duration_s, 0.1, 36000.0, "duration_s");
+  require::in_range(plant_dt_s, 1e-4, 0.02, "sim.plant_dt_s");
+  require::in_range(control_dt_s, 0.01, 1.0, "sim.control_dt_s");
+  const double ratio = control_dt_s / plant_dt_s;
+  if (std::abs(ratio - std::round(ratio)) > 1e-6) {
+    throw Error("sim.control_dt_s", "must be a whole multiple of sim.plant_dt_s");
+  }
+  gps.validate();
+  odometry.validate();
+  if (radar) radar->validate("sensors.radar");
+  lidar.validate("sensors.lidar");
+  for (std::size_t i = 0; i < obstacles.size(); ++i) obstacles[i].validate("obstacles[" + std::to_string(i) + "]");
+  safety.validate();
+  require::positive(parked.position_m, "parked.position_m");
+  require::positive(parked.yaw_rad, "parked.yaw_deg");
+  require::positive(parked.speed_mps, "parked.speed_mps");
+}
+
+namespace {
+
+using util::FieldSetter;
+using util::FieldTable;
+using util::set_bool;
+using util::set_int;
+using util::set_number;
+
+Pose2 as_pose(const YAML::Node& n, const std::string& where) {
+  Pose2 p;
+  const FieldTable t = {{"x", set_number(p.x_m)}, {"y", set_number(p.y_m)}, {"yaw", set_number(p.yaw_rad)}};
+  for (const char* k : {"x", "y", "yaw"}) util::require_field(n, k, where);
+  util::apply_fields(n, where, t);
+  return p;
+}
+
+FieldSetter set_pose(std::optional<Pose2>& target) {
+  return [&target](const YAML::Node& n, const std::string& w) { target = as_pose(n, w); };
+}
+FieldSetter set_pose(Pose2& target) {
+  return [&target](const YAML::Node& n, const std::string& w) { target = as_pose(n, w); };
+}
+FieldSetter set_path(std::string& target, const std::string& file) {
+  return [&target, file](const YAML::Node& n, const std::string& w) {
+    target = util::resolve_beside(file, util::as_string(n, w));
+  };
+}
+FieldSetter set_optional(std::optional<double>& target) {
+  return [&target](const YAML::Node& n, const std::string& w) { target = util::as_finite(n, w); };
+}
+FieldSetter set_optional(std::optional<int>& target) {
+  return [&target](const YAML::Node& n, const std::string& w) { target = util::as_int(n, w); };
+}
+FieldSetter set_optional(std::optional<bool>& target) {
+  return [&target](const YAML::Node& n, const std::string& w) { target = util::as_bool(n, w); };
+}
+FieldSetter set_u32(std::uint32_t& target) {
+  return [&target](const YAML::Node& n, const std::string& w) {
+    const int v = util::as_int(n, w);
+    if (v < 0) throw Error(w + util::yaml_line(n), "expected a non-negative integer");
+    target = static_cast<std::uint32_t>(v);
+  };
+}
+
+FieldTable range_sensor_table(RangeSensorConfig& c) {
+  return {{"enabled", set_bool(c.enabled)},   {"rate_hz", set_number(c.rate_hz)},
+          {"range_m", set_number(c.range_m)}, {"fov_rad", set_number(c.fov_rad)},
+          {"beams", set_int(c.beams)},        {"range_noise_m", set_number(c.range_noise_m)},
+          {"mount", set_pose(c.mount)}};
+}
+
+ScriptedObstacle parse_obstacle(const YAML::Node& n, const std::string& where) {
+  ScriptedObstacle o;
+  Pose2 trigger_pose;
+  bool has_trigger = false;
+  double trigger_radius = o.trigger_radius_m;
+  const FieldTable trigger = {{"x", set_number(trigger_pose.x_m)},
+                              {"y", set_number(trigger_pose.y_m)},
+                              {"radius_m", set_number(trigger_radius)}};
+  const FieldTable t = {{"id", [&o](const YAML::Node& v, const std::string& w) { o.id = util::as_string(v, w); }},
+                        {"pose", set_pose(o.pose)},
+                        {"length_m", set_number(o.length_m)},
+                        {"width_m", set_number(o.width_m)},
+                        {"appear_at_s", set_number(o.appear_at_s)},
+                        {"trigger",
+                         [&](const YAML::Node& v, const std::string& w) {
+                           for (const char* k : {"x", "y"}) util::require_field(v, k, w);
+                           util::apply_fields(v, w, trigger);
+                           has_trigger = true;
+                         }},
+                        {"vx_mps", set_number(o.vx_mps)},
+                        {"vy_mps", set_number(o.vy_mps)},
+                        {"move_for_s", set_number(o.move_for_s)}};
+  util::require_field(n, "pose", where);
+  util::apply_fields(n, where, t);
+  if (has_trigger) {
+    o.trigger_point = trigger_pose.position();
+    o.trigger_radius_m = trigger_radius;
+  }
+  if (o.id.empty()) o.id = where;
+  return o;
+}
+
+}  // namespace
+
+Scenario load_scenario(const std::string& path) {
+  const YAML::Node root = util::load_yaml_file(path, "scenario");
+  Scenario s;
+  s.file = path;
+  try {
+    std::string controller_type = "mpc", plant = "four_wheel", direction = "auto";
+    RangeSensorConfig radar = default_radar(0.0);
+    bool radar_given = false;
+    double yaw_deg = 3.0;
+    const FieldTable controller = {
+        {"type", [&](const YAML::Node& n, const std::string& w) { controller_type = util::as_string(n, w); }},
+        {"config", set_path(s.controller_file, path)}};
+    const FieldTable target = {
+        {"space", [&](const YAML::Node& n, const std::string& w) { s.target_space = util::as_string(n, w); }},
+        {"direction", [&](const YAML::Node& n, const std::string& w) { direction = util::as_string(n, w); }},
+        {"pose", set_pose(s.target_pose)}};
+    control::SpeedProfileConfig& sp = s.speed;
+    const FieldTable speed = {{"max_speed_mps", set_number(sp.max_speed_mps)},
+                              {"max_lat_accel_mps2", set_number(sp.max_lat_accel_mps2)},
+                              {"max_accel_mps2", set_number(sp.max_accel_mps2)},
+                              {"max_decel_mps2", set_number(sp.max_decel_mps2)},
+                              {"min_speed_mps", set_number(sp.min_speed_mps)},
+                              {"stop_tolerance_m", set_number(sp.stop_tolerance_m)},
+                              {"max_steering_rate_radps", set_number(sp.max_steering_rate_radps)}};
+    const FieldTable sim = {
+        {"plant_dt_s", set_number(s.plant_dt_s)},
+        {"control_dt_s", set_number(s.control_dt_s)},
+        {"seed", set_u32(s.seed)},
+        {"plant", [&](const YAML::Node& n, const std::string& w) { plant = util::as_string(n, w); }}};
+    const FieldTable gps = {{"rate_hz", set_number(s.gps.rate_hz)},
+                            {"position_noise_m", set_number(s.gps.position_noise_m)},
+                            {"yaw_noise_rad", set_number(s.gps.yaw_noise_rad)}};
+    const FieldTable odom = {{"speed_noise_mps", set_number(s.odometry.speed_noise_mps)},
+                             {"yaw_rate_noise_radps", set_number(s.odometry.yaw_rate_noise_radps)}};
+    const FieldTable radar_t = range_sensor_table(radar);
+    const FieldTable lidar_t = range_sensor_table(s.lidar);
+    const FieldTable sensors = {{"gps", util::nested(gps)},
+                                {"odometry", util::nested(odom)},
+                                {"radar",
+                                 [&](const YAML::Node& n, const std::string& w) {
+                                   util::apply_fields(n, w, radar_t);
+                                   radar_given = true;
+                                 }},
+                                {"lidar", util::nested(lidar_t)}};
+    const FieldTable safety = {{"emergency_decel_mps2", set_number(s.safety.emergency_decel_mps2)},
+                               {"stop_margin_m", set_number(s.safety.stop_margin_m)},
+                               {"lookahead_m", set_number(s.safety.lookahead_m)},
+                               {"resume_delay_s", set_number(s.safety.resume_delay_s)},
+                               {"planning_margin_m", set_number(s.safety.planning_margin_m)}};
+    const FieldTable parked = {{"position_m", set_number(s.parked.position_m)},
+                               {"yaw_deg", set_number(yaw_deg)},
+                               {"speed_mps", set_number(s.parked.speed_mps)}};
+    const FieldTable checks = {{"parked", set_optional(s.checks.parked)},
+                               {"emergency_stops", set_optional(s.checks.emergency_stops)},
+                               {"replans", set_optional(s.checks.replans)},
+                               {"collisions", set_optional(s.checks.collisions)},
+                               {"max_cross_track_m", set_optional(s.checks.max_cross_track_m)},
+                               {"min_clearance_m", set_optional(s.checks.min_clearance_m)}};
+    const FieldTable top = {
+        {"name", [&](const YAML::Node& n, const std::string& w) { s.name = util::as_string(n, w); }},
+        {"description", util::ignore_field()},
+        {"map", set_path(s.lot_file, path)},
+        {"vehicle", set_path(s.vehicle_file, path)},
+        {"planner", set_path(s.planner_file, path)},
+        {"controller", util::nested(controller)},
+        {"start", set_pose(s.start)},
+        {"target", util::nested(target)},
+        {"speed", util::nested(speed)},
+        {"duration_s", set_number(s.duration_s)},
+        {"sim", util::nested(sim)},
+        {"sensors", util::nested(sensors)},
+        {"obstacles",
+         [&](const YAML::Node& n, const std::string& w) {
+           if (!n.IsSequence()) throw Error(w + util::yaml_line(n), "expected a list");
+           for (std::size_t i = 0; i < n.size(); ++i) {
+             s.obstacles.push_back(parse_obstacle(n[i], w + "[" + std::to_string(i) + "]"));
+           }
+         }},
+        {"safety", util::nested(safety)},
+        {"parked", util::nested(parked)},
+        {"checks", util::nested(checks)}};
+    for (const char* k : {"map", "vehicle", "controller", "target"}) util::require_field(root, k, "");
+    util::apply_fields(root, "", top);
+
+    if (controller_type == "mpc") {
+      s.controller = ControllerType::kMpc;
+    } else if (controller_type == "pid") {
+      s.controller = ControllerType::kPid;
+    } else {
+      throw Error("controller.type", "expected mpc or pid, got '" + controller_type + "'");
+    }
+    if (plant == "four_wheel") {
+      s.plant = vehicle::BodyModel::kFourWheel;
+    } else if (plant == "dynamic_bicycle") {
+      s.plant = vehicle::BodyModel::kDynamicBicycle;
+    } else {
+      throw Error("sim.plant", "expected four_wheel or dynamic_bicycle, got '" + plant + "'");
+    }
+    if (direction == "auto") {
+      s.target_direction = planning::ParkingChoice::kAuto;
+    } else if (direction == "forward") {
+      s.target_direction = planning::ParkingChoice::kForwardIn;
+    } else if (direction == "reverse") {
+      s.target_direction = planning::ParkingChoice::kReverseIn;
+    } else {
+      throw Error("target.direction", "expected auto, forward or reverse, got '" + direction + "'");
+    }
+    if (radar_given) s.radar = radar;
+    s.parked.yaw_rad = yaw_deg * M_PI / 180.0;
+    if (s.name.empty()) s.name = std::filesystem::path(path).stem().string();
+    s.validate();
+  } catch (const Error& e) {
+    throw e.within(path);
+  }
+  return s;
+}
+
+}  // namespace autodrive::sim
