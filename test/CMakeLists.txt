@@ -41,6 +41,9 @@ autodrive_add_test(control mpc_test)
 autodrive_add_test(control config_io_test)
 autodrive_add_test(planning reeds_shepp_test)
 autodrive_add_test(planning hybrid_astar_test)
+autodrive_add_test(sim world_test)
+autodrive_add_test(sim scenario_test)
+autodrive_add_test(sim runner_test)
 
 # The consumer project: installs this build into a scratch prefix and builds
 # test/consumer against it with find_package(autodrive), then runs it.
@@ -86,6 +89,11 @@ if(AUTODRIVE_BUILD_APPS)
     COMMAND autodrive_cli plan --lot ${PROJECT_SOURCE_DIR}/maps/parking_lot.lot.yaml
             --vehicle ${PROJECT_SOURCE_DIR}/config/evan.yaml --goal 15.25 3.25 0)
   set_tests_properties(cli.plan_goal_in_obstacle PROPERTIES PASS_REGULAR_EXPRESSION "invalid_goal.*collides")
+  # autodrive run: the scenario's own KPI checks decide the exit code.
+  add_test(NAME cli.run_aisle_obstacle
+    COMMAND autodrive_cli run ${PROJECT_SOURCE_DIR}/config/scenarios/aisle_obstacle.yaml
+            --out ${PROJECT_BINARY_DIR}/cli_run_aisle_obstacle --check)
+  set_tests_properties(cli.run_aisle_obstacle PROPERTIES LABELS "scenario" TIMEOUT 600)
 endif()
 
 # The code is formatted (.clang-format): fails on any file clang-format would change.

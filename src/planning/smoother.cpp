@@ -83,7 +83,9 @@ std::vector<PathPoint> spline_candidate(const std::vector<PathPoint>& seg, doubl
   const Spline sy(u, ys, dir * std::sin(h0), dir * std::sin(h1));
 
   const double total = u.back();
-  const int n = std::max(1, static_cast<int>(std::ceil(total / lim.spacing_m - 1e-9)));
+  // The spline's parameter is the chord length between waypoints; its arc is
+  // a little longer, so sample 15 % denser and check the spacing below.
+  const int n = std::max(1, static_cast<int>(std::ceil(1.15 * total / lim.spacing_m)));
   std::vector<PathPoint> out;
   out.reserve(static_cast<std::size_t>(n) + 1);
   for (int i = 0; i <= n; ++i) {
@@ -104,7 +106,7 @@ std::vector<PathPoint> spline_candidate(const std::vector<PathPoint>& seg, doubl
     if (lim.in_collision(q.pose)) return {};
     if (!out.empty()) {
       const double ds = distance(out.back().pose, q.pose);
-      if (ds > 2.0 * lim.spacing_m) return {};
+      if (ds > lim.spacing_m) return {};
       q.s_m = out.back().s_m + ds;
     }
     out.push_back(q);

@@ -60,6 +60,7 @@ TEST(HybridAStar, OnAnEmptyMapThePathIsTheReedsSheppOptimum) {
   PlannerConfig c = van_config();
   c.costs = {1.0, 0.0, 0.0, 0.0, 0.0, 1.0};  // pure length, as Reeds-Shepp
   c.heuristic_weight = 1.0;
+  c.smooth = false;  // the search's own result
   HybridAStar planner(c, kVan, open_grid());
   const ReedsShepp rs(c.min_turning_radius_m());
   const std::vector<std::pair<Pose2, Pose2>> queries = {
@@ -90,6 +91,28 @@ TEST(HybridAStar, ParksReverseInWhenForcedAndEndsReversing) {
   const auto segs = r.segments();
   EXPECT_EQ(segs.size(), r.path.cusp_count() + 1);
   for (std::size_t i = 1; i < segs.size(); ++i) EXPECT_NE(segs[i].front().direction, segs[i - 1].front().direction);
+}
+
+TEST(HybridAStar, SmoothingKeepsEndsCuspsAndLimits) {
+  Lot l;
+  HybridAStar planner(van_config(), kVan, l.grid);
+  PlanRequest req;
+  req.start = l.lot.entrance;
+  req.goals = parking_goals(first_free(l.lot, 'B'), ParkingChoice::kReverseIn, kVan);
+  const PlanResult r = planner.plan(req);
+  expect_usable(r, req.goals[0], planner);  // collision-free, curvature and spacing within limits
+  ASSERT_GE(r.stats.smoothed_segments, 1);
+  EXPECT_EQ(r.path.cusp_count(), r.raw_path.cusp_count());
+  EXPECT_EQ(distance(r.path.front().pose, r.raw_path.front().pose), 0.0);
+  EXPECT_EQ(distance(r.path.back().pose, r.raw_path.back().pose), 0.0);
+  // The search's path switches between full lock and straight; the smoothed
+  // one changes its steering less in total.
+  auto total_steering_change = [](const Path& p) {
+    double t = 0.0;
+    for (std::size_t i = 1; i < p.size(); ++i) t += std::abs(p[i].curvature_1pm - p[i - 1].curvature_1pm);
+    return t;
+  };
+  EXPECT_LT(total_steering_change(r.path), total_steering_change(r.raw_path));
 }
 
 TEST(HybridAStar, AutoParkingPicksOneOfBothDirections) {

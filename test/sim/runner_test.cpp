@@ -1,0 +1,96 @@
+#include "autodrive/sim/runner.hpp"
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+#include <gtest/gtest.h>
+
+namespace autodrive::sim {
+namespace {
+
+const std::string kScenarios = std::string(AUTODRIVE_SOURCE_DIR) + "/config/scenarios";
+
+std::string read(const std::string& path) {
+  std::ifstream f(path);
+  std::stringstream ss;
+  ss << f.rdbuf();
+  return ss.str();
+}
+
+// The paper's sec. 5.2 on an aisle: an obstacle appears in front of the van;
+// it is seen, the van stops, re-plans around it and drives on.
+TEST(Runner, EmergencyStopAndReplanAroundAnObstacleThatAppears) {
+  const Scenario sc = load_scenario(kScenarios + "/aisle_obstacle.yaml");
+  const RunSummary s = run_scenario(sc);
+  EXPECT_EQ(s.collisions, 0) << s.end_reason;
+  EXPECT_EQ(s.emergency_stops, 1);
+  EXPECT_GE(s.replans, 1);
+  EXPECT_GT(s.min_clearance_m, 0.2);
+  EXPECT_LT(s.final_position_error_m, 0.3) << s.end_reason;
+  EXPECT_TRUE(s.failed_checks(sc.checks).empty());
+  // The order of what happened.
+  std::vector<std::string> order;
+  for (const RunEvent& e : s.events) {
+    if (e.type == "obstacle_appeared" || e.type == "obstacle_detected" || e.type == "emergency_stop") {
+      order.push_back(e.type);
+    }
+  }
+  EXPECT_EQ(order, (std::vector<std::string>{"obstacle_appeared", "obstacle_detected", "emergency_stop"}));
+  EXPECT_EQ(s.planning_time_ms.size(), static_cast<std::size_t>(s.replans) + 1);
+}
+
+TEST(Runner, SameScenarioAndSeedGiveAByteIdenticalRunCsv) {
+  Scenario sc = load_scenario(kScenarios + "/aisle_obstacle.yaml");
+  sc.duration_s = 8.0;  // through the emergency stop
+  const auto dir = std::filesystem::temp_directory_path() / "autodrive_runner_test";
+  RunOptions o;
+  o.deterministic = true;
+  o.out_dir = (dir / "a").string();
+  run_scenario(sc, o);
+  o.out_dir = (dir / "b").string();
+  run_scenario(sc, o);
+  const std::string a = read((dir / "a" / "run.csv").string()), b = read((dir / "b" / "run.csv").string());
+  EXPECT_GT(a.size(), 1000u);
+  EXPECT_EQ(a, b);
+  EXPECT_EQ(read((dir / "a" / "paths.csv").string()), read((dir / "b" / "paths.csv").string()));
+  // Another seed: other sensor noise, another file.
+  sc.seed += 1;
+  o.out_dir = (dir / "c").string();
+  run_scenario(sc, o);
+  EXPECT_NE(read((dir / "c" / "run.csv").string()), a);
+  // The documented columns and summary keys are there.
+  const std::string header = a.substr(0, a.find('\n'));
+  for (const char* col : {"t",
+                          "x",
+                          "y",
+                          "yaw",
+                          "v",
+                          "steering_rad",
+                          "pedal_pct",
+                          "brake_pct",
+                          "gear",
+                          "mode",
+                          "ref_x",
+                          "ref_y",
+                          "ref_yaw",
+                          "ref_v",
+                          "cross_track_m",
+                          "heading_error_rad",
+                          "lat_accel_mps2",
+                          "yaw_rate_radps",
+                          "solve_time_ms",
+                          "energy_wh"}) {
+    EXPECT_NE(("," + header + ",").find(std::string(",") + col + ","), std::string::npos) << col;
+  }
+  const std::string summary = read((dir / "a" / "summary.json").string());
+  for (const char* key : {"parked", "end_reason", "final_position_error_m", "max_cross_track_m", "min_clearance_m",
+                          "collisions", "emergency_stops", "replans", "planning_time_ms", "solve_time_ms",
+                          "energy_pedal_q", "energy_wh", "real_time_factor", "events"}) {
+    EXPECT_NE(summary.find(std::string("\"") + key + "\""), std::string::npos) << key;
+  }
+}
+
+}  // namespace
+}  // namespace autodrive::sim
