@@ -537,6 +537,18 @@ struct MpcController::Impl {
       warm_lambda = nlp->lambda;
       have_warm = true;
       warm_dynamic = dynamic;
+    } else if ((out.status == MpcStatus::kTimeout || out.status == MpcStatus::kMaxIterations) &&
+               static_cast<int>(nlp->x.size()) == qp.n &&
+               std::all_of(nlp->x.begin(), nlp->x.end(), [](double v) { return std::isfinite(v); })) {
+      // An unfinished solve still moved towards the optimum: the next one
+      // starts from its iterate (the solve continues across control steps)
+      // instead of from scratch, which would time out again.
+      warm_x = nlp->x;
+      warm_zl = nlp->zl;
+      warm_zu = nlp->zu;
+      warm_lambda = nlp->lambda;
+      have_warm = true;
+      warm_dynamic = dynamic;
     } else {
       have_warm = false;
     }

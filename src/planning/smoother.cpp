@@ -117,29 +117,14 @@ std::vector<PathPoint> spline_candidate(const std::vector<PathPoint>& seg, doubl
 
 }  // namespace
 
-std::vector<PathPoint> smooth_segment(const std::vector<PathPoint>& seg, const SmoothingLimits& limits,
-                                      bool& smoothed) {
-  smoothed = false;
-  if (seg.size() < 3) return seg;
-  // Kept as searched: the first and last metre (the start, the cusps and the
-  // goal with their headings) and stretches at full lock (a spline through an
-  // arc of the minimum radius overshoots the curvature limit). The stretches
-  // between are replaced by splines.
+namespace {
+
+// Splines over the stretches between fixed points; a stretch keeps its
+// searched points when no spline passes.
+std::vector<PathPoint> smooth_free_runs(const std::vector<PathPoint>& seg, const std::vector<bool>& fixed,
+                                        const SmoothingLimits& limits, const std::vector<double>& spacings,
+                                        bool& smoothed) {
   const std::size_t n = seg.size();
-  const double end_zone = 1.0, lock_run = 1.5, total = seg.back().s_m - seg.front().s_m;
-  std::vector<bool> fixed(n, false);
-  for (std::size_t i = 0; i < n; ++i) {
-    const double s = seg[i].s_m - seg.front().s_m;
-    fixed[i] = s <= end_zone || total - s <= end_zone;
-  }
-  for (std::size_t i = 0; i < n;) {
-    std::size_t j = i;
-    while (j < n && std::abs(seg[j].curvature_1pm) >= 0.95 * limits.max_curvature_1pm) ++j;
-    if (j > i && seg[j - 1].s_m - seg[i].s_m >= lock_run) {
-      for (std::size_t k = i; k < j; ++k) fixed[k] = true;
-    }
-    i = std::max(j, i + 1);
-  }
   std::vector<PathPoint> out{seg.front()};
   for (std::size_t i = 1; i < n;) {
     if (fixed[i]) {
@@ -153,7 +138,7 @@ std::vector<PathPoint> smooth_segment(const std::vector<PathPoint>& seg, const S
     const std::vector<PathPoint> run(seg.begin() + static_cast<std::ptrdiff_t>(a),
                                      seg.begin() + static_cast<std::ptrdiff_t>(b) + 1);
     std::vector<PathPoint> repl;
-    for (double spacing : limits.waypoint_spacings_m) {
+    for (double spacing : spacings) {
       bool ok = false;
       repl = spline_candidate(run, spacing, limits, ok);
       if (ok) break;
@@ -168,6 +153,45 @@ std::vector<PathPoint> smooth_segment(const std::vector<PathPoint>& seg, const S
     i = b + 1;
   }
   return out;
+}
+
+}  // namespace
+
+std::vector<PathPoint> smooth_segment(const std::vector<PathPoint>& seg, const SmoothingLimits& limits,
+                                      bool& smoothed) {
+  smoothed = false;
+  if (seg.size() < 3) return seg;
+  // Kept as searched: the first and last metre (the start, the cusps and the
+  // goal with their headings).
+  const std::size_t n = seg.size();
+  const double end_zone = 1.0, lock_run = 1.5, total = seg.back().s_m - seg.front().s_m;
+  std::vector<bool> fixed(n, false);
+  for (std::size_t i = 0; i < n; ++i) {
+    const double s = seg[i].s_m - seg.front().s_m;
+    fixed[i] = s <= end_zone || total - s <= end_zone;
+  }
+  // First the whole stretch between the ends with coarse waypoints: this
+  // straightens the search's S-bends (full lock left, then right) where the
+  // space allows.
+  std::vector<double> coarse;
+  for (double sp : limits.waypoint_spacings_m) coarse.push_back(2.0 * sp);
+  bool whole = false;
+  std::vector<PathPoint> out = smooth_free_runs(seg, fixed, limits, {coarse.front()}, whole);
+  if (whole) {
+    smoothed = true;
+    return out;
+  }
+  // Else also keep stretches at full lock (a spline through an arc of the
+  // minimum radius overshoots the curvature limit) and spline between them.
+  for (std::size_t i = 0; i < n;) {
+    std::size_t j = i;
+    while (j < n && std::abs(seg[j].curvature_1pm) >= 0.95 * limits.max_curvature_1pm) ++j;
+    if (j > i && seg[j - 1].s_m - seg[i].s_m >= lock_run) {
+      for (std::size_t k = i; k < j; ++k) fixed[k] = true;
+    }
+    i = std::max(j, i + 1);
+  }
+  return smooth_free_runs(seg, fixed, limits, limits.waypoint_spacings_m, smoothed);
 }
 
 int smooth_path(Path& path, const SmoothingLimits& limits) {

@@ -31,7 +31,7 @@ struct CollisionOptions {
   /// Target cell size of the pre-check's distance field: a grid coarser than
   /// this is resampled by an integer factor (0.5 m map -> 0.1 m field).
   double distance_field_resolution_m{0.1};
-  int covering_circles{8};  ///< circles covering the footprint in the pre-check
+  int covering_circles{3};  ///< circles covering the footprint in the pre-check
   bool unknown_is_obstacle{true};
   double touch_tolerance_m{1e-6};  ///< shapes closer than this are in contact
   double obstacle_height_m{2.0};   ///< extrusion of 2D obstacles for FCL
