@@ -94,6 +94,11 @@ if(AUTODRIVE_BUILD_APPS)
     COMMAND autodrive_cli run ${PROJECT_SOURCE_DIR}/config/scenarios/aisle_obstacle.yaml
             --out ${PROJECT_BINARY_DIR}/cli_run_aisle_obstacle --check)
   set_tests_properties(cli.run_aisle_obstacle PROPERTIES LABELS "scenario" TIMEOUT 600)
+  # Reverse parking with the MPC: parked within 0.15 m and 3 deg, no collision.
+  add_test(NAME cli.run_park_reverse
+    COMMAND autodrive_cli run ${PROJECT_SOURCE_DIR}/config/scenarios/park_reverse.yaml
+            --out ${PROJECT_BINARY_DIR}/cli_run_park_reverse --check --no-plots)
+  set_tests_properties(cli.run_park_reverse PROPERTIES LABELS "scenario" TIMEOUT 900)
 endif()
 
 # The code is formatted (.clang-format): fails on any file clang-format would change.

@@ -6,7 +6,7 @@ description: "entrance -> A15 reverse-in; a 1 x 2 m box appears on aisle 1 in fr
 map: ../../maps/parking_lot.lot.yaml
 vehicle: ../evan.yaml
 planner: ../planner.yaml
-controller: {type: mpc, config: ../mpc_setting1.yaml}
+controller: {type: mpc, config: ../mpc_setting1_parking.yaml}
 target: {space: A15, direction: reverse}
 speed: {max_speed_mps: 2.0, max_lat_accel_mps2: 1.0}
 duration_s: 150

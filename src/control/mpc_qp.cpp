@@ -144,9 +144,9 @@ Qp assemble(const MpcProblem& p) {
     residual(4, weight(w.w_delta, sc.steering_rad), {{id, 1.0}}, 0.0);
     // v * delta at the reference speed: v_r delta. The full linearisation
     // v_r delta + delta_r v - v_r delta_r vanishes at v = v_r (1 - delta / delta_r),
-    // so it rewards speeding up whenever the steering opposes the reference's
-    // (seen: 4 m/s on a 2 m/s parking reference); this form only asks for less
-    // steering at speed, which is what the weight is for.
+    // so it rewards speeding up whenever the steering opposes the reference's;
+    // this form only asks for less steering at speed, which is what the weight
+    // is for.
     const double vr = r.v_mps;
     residual(6, weight(w.w_vdelta, sc.speed_steering_mps_rad), {{id, vr}}, 0.0);
     residual(7, weight(w.w_v, sc.speed_mps), {{iv, 1.0}}, vr);

@@ -1,0 +1,39 @@
+# MPC, Setting 1 (safety) of the seed paper's Table 1 -- the same weights as
+# mpc_setting1.yaml -- with scales for parking speeds (<= 2 m/s). With the route
+# scales (heading 0.1 rad, speed 1 m/s) the heading term dominates when a
+# planner's path switches from full lock one way to the other faster than the
+# EPS can follow: the MPC then drives faster than the reference to turn the van
+# sooner and leaves the path. Trials on config/scenarios/park_reverse.yaml
+# (autodrive run): heading 0.1 collides at every speed scale; heading 0.3 with
+# speed 0.3 or 0.2 parks (0.2: within 0.03 m and 0.15 deg over seeds 1-6);
+# heading 0.5 parks but collides in obstacle_replan; cross-track 0.25 collides.
+name: mpc_setting1_parking
+weights: {w_et: 27.5, w_epsi: 27.5, w_v: 20.0, w_vdelta: 10.0, w_p: 5.0, w_pdot: 5.0, w_delta: 2.5, w_ddelta: 2.5}
+scales:
+  cross_track_m: 0.35            # closed-loop trials: 1 m sluggish, 0.25 m overshoots, 0.35 m none
+  heading_rad: 0.3              # parking trials, see above
+  pedal_pct: 100.0
+  pedal_step_pct: 10.0
+  steering_rad: 0.6              # full lock
+  steering_step_rad: 0.06        # EPS rate 0.6 rad/s x 0.1 s
+  speed_steering_mps_rad: 1.0
+  speed_mps: 0.2                # parking trials, see above
+model: auto                      # kinematic below switch_speed_mps, dynamic above
+switch_speed_mps: 5.0
+horizon: 30                      # the paper uses 20-40 waypoints
+dt_s: 0.1                        # 10 Hz (paper sec. 5)
+max_steering_rad: 0.6
+max_steering_rate_radps: 0.6
+max_pedal_rate_pctps: 200.0
+lane_half_width_m: 1.0           # soft bound on |cross-track error| (eq. 31)
+slack_weight: 1000.0
+slack_linear_weight: 100.0
+solver:
+  max_iterations: 100
+  max_cpu_time_s: 0.05           # wall clock, half the control period
+  tolerance: 1.0e-8
+  mu_init: 1.0e-4                # warm starts
+  warm_start: true
+  max_consecutive_failures: 3
+  stop_decel_mps2: 2.5
+  mumps_mem_percent: 10
