@@ -531,26 +531,21 @@ struct MpcController::Impl {
                                        wrap_angle(z[qp.x_index(k + 1, problem.layout.yaw)])});
         out.predicted_speed_mps.push_back(z[qp.x_index(k + 1, problem.layout.v)]);
       }
+    }
+    // The next solve starts from this one's iterate: after a solution, and
+    // also after a solve the time cap cut short, which still moved towards the
+    // optimum (the solve continues across control steps; from scratch it would
+    // time out again, as it did at standstill after a reset).
+    const bool unfinished = out.status == MpcStatus::kTimeout || out.status == MpcStatus::kMaxIterations;
+    const bool usable = static_cast<int>(nlp->x.size()) == qp.n &&
+                        std::all_of(nlp->x.begin(), nlp->x.end(), [](double v) { return std::isfinite(v); });
+    have_warm = (out.status == MpcStatus::kSolved || unfinished) && usable;
+    if (have_warm) {
       warm_x = nlp->x;
       warm_zl = nlp->zl;
       warm_zu = nlp->zu;
       warm_lambda = nlp->lambda;
-      have_warm = true;
       warm_dynamic = dynamic;
-    } else if ((out.status == MpcStatus::kTimeout || out.status == MpcStatus::kMaxIterations) &&
-               static_cast<int>(nlp->x.size()) == qp.n &&
-               std::all_of(nlp->x.begin(), nlp->x.end(), [](double v) { return std::isfinite(v); })) {
-      // An unfinished solve still moved towards the optimum: the next one
-      // starts from its iterate (the solve continues across control steps)
-      // instead of from scratch, which would time out again.
-      warm_x = nlp->x;
-      warm_zl = nlp->zl;
-      warm_zu = nlp->zu;
-      warm_lambda = nlp->lambda;
-      have_warm = true;
-      warm_dynamic = dynamic;
-    } else {
-      have_warm = false;
     }
     nlp->qp = nullptr;
     return out;
