@@ -43,7 +43,12 @@ int run_scenario_command(const RunCommandOptions& opt) {
       script = (repo / "scripts" / "plot_run.py").string();
     }
     if (std::filesystem::exists(script)) {
-      const std::string cmd = "python3 '" + script + "' '" + opt.out_dir + "' '" + sc.lot_file + "'";
+      auto quoted = [](const std::string& a) {  // for the shell: '...' with ' as '\''
+        std::string q = "'";
+        for (char c : a) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
+        return q + "'";
+      };
+      const std::string cmd = "python3 " + quoted(script) + " " + quoted(opt.out_dir) + " " + quoted(sc.lot_file);
       if (std::system(cmd.c_str()) != 0)
         std::fprintf(stderr, "autodrive: warning: plotting failed (%s)\n", cmd.c_str());
     }
