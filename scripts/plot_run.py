@@ -2,7 +2,8 @@
 """Plots of an `autodrive run` folder, like the paper's figures.
 
 Usage: plot_run.py RUN_DIR LOT_FILE
-Writes RUN_DIR/map.png (the lot, the planned paths, the driven track) and
+Writes RUN_DIR/map.png (the lot, the scripted obstacles, the planned paths, the
+driven track) and
 RUN_DIR/signals.png (steering, yaw rate, pedal and brake, speed, tracking
 errors over time, with the emergency stops marked).
 """
@@ -73,6 +74,15 @@ def main():
         ax.imshow(img, cmap="gray", vmin=0, vmax=255, extent=extent, origin="upper")
     except Exception as e:  # the map is context only; the track is still drawn
         print(f"plot_run: map not drawn: {e}", file=sys.stderr)
+    obstacles = {}
+    obstacles_csv = os.path.join(run_dir, "obstacles.csv")
+    if os.path.exists(obstacles_csv):
+        with open(obstacles_csv) as f:
+            for r in csv.DictReader(f):
+                obstacles.setdefault(r["id"], []).append((float(r["x"]), float(r["y"])))
+    for i, (name, verts) in enumerate(sorted(obstacles.items())):
+        ax.fill([v[0] for v in verts], [v[1] for v in verts], color="orange", alpha=0.8,
+                label="scripted obstacle" if i == 0 else None)
     for k, pts in sorted(plans.items()):
         ax.plot([p[0] for p in pts], [p[1] for p in pts], "--", lw=1.2,
                 label="planned path" if k == 0 else f"re-planned path {k}")

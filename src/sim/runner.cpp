@@ -445,6 +445,15 @@ RunSummary run_scenario(const Scenario& sc, const RunOptions& opt) {
   sum.wall_time_s = std::chrono::duration<double>(Clock::now() - wall0).count();
   sum.real_time_factor = sum.wall_time_s > 0.0 ? sum.sim_time_s / sum.wall_time_s : 0.0;
   if (!opt.out_dir.empty()) {
+    // The scripted obstacles as they stand at the end, for the plots.
+    std::ofstream ob(opt.out_dir + "/obstacles.csv");
+    ob << "id,vertex,x,y\n";
+    for (std::size_t i = 0; i < world.active_obstacles().size(); ++i) {
+      const auto& verts = world.active_obstacles()[i].vertices;
+      for (std::size_t k = 0; k < verts.size(); ++k) {
+        ob << world.active_ids()[i] << ',' << k << ',' << verts[k].x_m << ',' << verts[k].y_m << '\n';
+      }
+    }
     std::ofstream js(opt.out_dir + "/summary.json");
     js << summary_json(sum);
     if (!js) throw Error(opt.out_dir + "/summary.json", "cannot write");

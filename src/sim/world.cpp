@@ -34,6 +34,7 @@ World::World(map::OccupancyGrid static_map, std::vector<ScriptedObstacle> obstac
 std::vector<std::string> World::update(double t_s, Point2 van) {
   std::vector<std::string> appeared;
   active_polygons_.clear();
+  active_ids_.clear();
   for (std::size_t i = 0; i < scripts_.size(); ++i) {
     const ScriptedObstacle& o = scripts_[i];
     if (!appeared_[i]) {
@@ -47,6 +48,7 @@ std::vector<std::string> World::update(double t_s, Point2 van) {
     if (o.move_for_s > 0.0) moving = std::min(moving, o.move_for_s);
     const Pose2 c{o.pose.x_m + o.vx_mps * moving, o.pose.y_m + o.vy_mps * moving, o.pose.yaw_rad};
     active_polygons_.push_back(map::Polygon::rectangle(c, o.length_m, o.width_m));
+    active_ids_.push_back(o.id);
   }
   return appeared;
 }

@@ -44,6 +44,7 @@ class World {
 
   /// The obstacles present now, as polygons.
   const std::vector<map::Polygon>& active_obstacles() const noexcept { return active_polygons_; }
+  const std::vector<std::string>& active_ids() const noexcept { return active_ids_; }  ///< same order
   const map::OccupancyGrid& static_map() const noexcept { return static_map_; }
 
   /// The first obstacle (map cell or active obstacle) along a ray, up to max_range_m.
@@ -61,6 +62,7 @@ class World {
   std::vector<bool> appeared_;
   std::vector<double> appeared_at_;
   std::vector<map::Polygon> active_polygons_;
+  std::vector<std::string> active_ids_;
 };
 
 }  // namespace autodrive::sim
