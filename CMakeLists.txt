@@ -116,11 +116,19 @@ autodrive_add_module(sim
   PUBLIC_DEPS autodrive::planning autodrive::control
   PRIVATE_DEPS yaml-cpp nlohmann_json::nlohmann_json)
 
+autodrive_add_module(hil
+  SOURCES
+    src/hil/dbc.cpp
+    src/hil/protocol.cpp
+    src/hil/gate.cpp
+  PUBLIC_DEPS autodrive::core)
+
 target_include_directories(autodrive_map PRIVATE ${PROJECT_SOURCE_DIR}/src)
 target_include_directories(autodrive_vehicle PRIVATE ${PROJECT_SOURCE_DIR}/src)
 target_include_directories(autodrive_control PRIVATE ${PROJECT_SOURCE_DIR}/src)
 target_include_directories(autodrive_planning PRIVATE ${PROJECT_SOURCE_DIR}/src)
 target_include_directories(autodrive_sim PRIVATE ${PROJECT_SOURCE_DIR}/src)
+target_include_directories(autodrive_hil PRIVATE ${PROJECT_SOURCE_DIR}/src)
 
 # Umbrella target: links every module.
 add_library(autodrive_all INTERFACE)

@@ -68,6 +68,10 @@ int run(int argc, char** argv) {
                     "Write wall-clock times as 0, so the same seed gives a byte-identical run.csv");
   run_cmd->add_flag("--check", run_opt.check, "Exit 1 when one of the scenario's KPI checks fails");
   run_cmd->add_flag("!--no-plots", run_opt.plots, "Do not draw the plots");
+  run_cmd
+      ->add_option("--mpc-time-cap", run_opt.mpc_time_cap_s,
+                   "Replace the MPC's wall-clock cap per solve [s] (tests on slow builds)")
+      ->check(CLI::Range(0.001, 60.0));
 
   autodrive::apps::BenchMpcOptions bench_mpc;
   CLI::App* bench_cmd = app.add_subcommand("bench", "Benchmarks");

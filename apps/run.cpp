@@ -16,6 +16,7 @@ int run_scenario_command(const RunCommandOptions& opt) {
   sim::RunOptions ro;
   ro.out_dir = opt.out_dir;
   ro.deterministic = opt.deterministic;
+  ro.mpc_time_cap_s = opt.mpc_time_cap_s;
   const bool tty = isatty(fileno(stderr)) != 0;
   if (tty) {
     ro.progress = [](double t, double total) {

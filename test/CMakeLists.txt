@@ -44,6 +44,8 @@ autodrive_add_test(planning hybrid_astar_test)
 autodrive_add_test(sim world_test)
 autodrive_add_test(sim scenario_test)
 autodrive_add_test(sim runner_test)
+autodrive_add_test(hil dbc_test)
+autodrive_add_test(hil gate_test)
 
 # The consumer project: installs this build into a scratch prefix and builds
 # test/consumer against it with find_package(autodrive), then runs it.
@@ -97,7 +99,7 @@ if(AUTODRIVE_BUILD_APPS)
   # Reverse parking with the MPC: parked within 0.15 m and 3 deg, no collision.
   add_test(NAME cli.run_park_reverse
     COMMAND autodrive_cli run ${PROJECT_SOURCE_DIR}/config/scenarios/park_reverse.yaml
-            --out ${PROJECT_BINARY_DIR}/cli_run_park_reverse --check --no-plots)
+            --out ${PROJECT_BINARY_DIR}/cli_run_park_reverse --check --no-plots --mpc-time-cap 2)
   set_tests_properties(cli.run_park_reverse PROPERTIES LABELS "scenario" TIMEOUT 900)
 endif()
 

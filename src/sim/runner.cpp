@@ -151,7 +151,9 @@ RunSummary run_scenario(const Scenario& sc, const RunOptions& opt) {
 
   std::unique_ptr<control::Controller> controller;
   if (sc.controller == ControllerType::kMpc) {
-    controller = std::make_unique<control::MpcController>(params, control::load_mpc_config(sc.controller_file));
+    control::MpcConfig mc = control::load_mpc_config(sc.controller_file);
+    if (opt.mpc_time_cap_s > 0.0) mc.solver.max_cpu_time_s = opt.mpc_time_cap_s;
+    controller = std::make_unique<control::MpcController>(params, mc);
   } else {
     controller = std::make_unique<control::PidController>(params, control::load_pid_config(sc.controller_file));
   }

@@ -51,6 +51,9 @@ struct RunSummary {
 struct RunOptions {
   std::string out_dir;        ///< empty: no files
   bool deterministic{false};  ///< write wall-clock columns as 0, so run.csv is byte-identical per seed
+  /// > 0: replaces the MPC's wall-clock cap per solve, so that a test's
+  /// outcome does not depend on the machine's speed (sanitizer builds).
+  double mpc_time_cap_s{0.0};
   std::function<void(double sim_s, double duration_s)> progress;  ///< called about once per simulated second
 };
 
