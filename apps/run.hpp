@@ -9,10 +9,10 @@ struct RunCommandOptions {
   std::string scenario_file;
   std::string out_dir;
   bool deterministic{false};
-  bool check{false};        ///< exit 1 when a KPI check of the scenario fails
-  bool plots{true};         ///< run scripts/plot_run.py when python3 with matplotlib is there
+  bool check{false};           ///< exit 1 when a KPI check of the scenario fails
+  bool plots{true};            ///< run scripts/plot_run.py when python3 with matplotlib is there
   double mpc_time_cap_s{0.0};  ///< > 0: the MPC's wall-clock cap per solve
-  std::string plot_script;  ///< default: beside the scenario's repository (scripts/plot_run.py)
+  std::string plot_script;     ///< default: beside the scenario's repository (scripts/plot_run.py)
 };
 
 int run_scenario_command(const RunCommandOptions& opt);
