@@ -121,6 +121,7 @@ autodrive_add_module(hil
     src/hil/dbc.cpp
     src/hil/protocol.cpp
     src/hil/gate.cpp
+    src/hil/candump.cpp
   PUBLIC_DEPS autodrive::core)
 
 target_include_directories(autodrive_map PRIVATE ${PROJECT_SOURCE_DIR}/src)

@@ -12,6 +12,7 @@
 
 #include "bench_mpc.hpp"
 #include "bench_planner.hpp"
+#include "can_vectors.hpp"
 #include "demo.hpp"
 #include "plan.hpp"
 #include "run.hpp"
@@ -73,6 +74,18 @@ int run(int argc, char** argv) {
                    "Replace the MPC's wall-clock cap per solve [s] (tests on slow builds)")
       ->check(CLI::Range(0.001, 60.0));
 
+  std::string can_dbc = "config/evan.dbc", can_out;
+  int can_count = 50;
+  unsigned can_seed = 1;
+  CLI::App* can_cmd = app.add_subcommand("can", "CAN protocol tools");
+  can_cmd->require_subcommand(1);
+  CLI::App* can_vectors_cmd = can_cmd->add_subcommand(
+      "vectors", "Frames of every message with random values (for scripts/cantools_crosscheck.py)");
+  can_vectors_cmd->add_option("--dbc", can_dbc, "DBC file")->check(CLI::ExistingFile);
+  can_vectors_cmd->add_option("--out", can_out, "Output folder (vectors.jsonl, can.log)")->required();
+  can_vectors_cmd->add_option("--count", can_count, "Frames per message")->check(CLI::Range(1, 100000));
+  can_vectors_cmd->add_option("--seed", can_seed, "Random seed");
+
   autodrive::apps::BenchMpcOptions bench_mpc;
   CLI::App* bench_cmd = app.add_subcommand("bench", "Benchmarks");
   CLI::App* bench_mpc_cmd = bench_cmd->add_subcommand("mpc", "Closed-loop MPC solve times at N = 20, 30, 40");
@@ -113,6 +126,7 @@ int run(int argc, char** argv) {
 
   try {
     if (*demo_cmd) return autodrive::apps::run_demo(demo);
+    if (*can_vectors_cmd) return autodrive::apps::run_can_vectors(can_dbc, can_out, can_count, can_seed);
     if (*run_cmd) return autodrive::apps::run_scenario_command(run_opt);
     if (*plan_cmd) return autodrive::apps::run_plan(plan);
     if (*bench_planner_cmd) return autodrive::apps::run_bench_planner(bench_planner);

@@ -26,17 +26,18 @@ PACKAGES=(
   python3-matplotlib python3-yaml
 )
 
-# CasADi (PyPI) for scripts/casadi_crosscheck.py, in a venv outside the clone so
+# CasADi, cantools and python-can (PyPI) for the cross-checks against independent
+# implementations (scripts/casadi_crosscheck.py, scripts/cantools_crosscheck.py), in a venv outside the clone so
 # that repeated runs on one machine reuse it. AUTODRIVE_VENV overrides the place.
 VENV="${AUTODRIVE_VENV:-$HOME/.cache/autodrive/venv}"
 setup_venv() {
-  if [[ -x "$VENV/bin/python" ]] && "$VENV/bin/python" -c "import casadi" 2>/dev/null; then
-    echo "setup: CasADi venv ready at $VENV"
+  if [[ -x "$VENV/bin/python" ]] && "$VENV/bin/python" -c "import casadi, cantools, can" 2>/dev/null; then
+    echo "setup: cross-check venv ready at $VENV"
     return
   fi
-  echo "setup: creating the CasADi venv at $VENV"
+  echo "setup: creating the cross-check venv at $VENV"
   python3 -m venv "$VENV"
-  "$VENV/bin/python" -m pip install -q "casadi==3.8.2"
+  "$VENV/bin/python" -m pip install -q "casadi==3.8.2" "cantools==39.4.5" "python-can==4.6.1"
 }
 
 SUDO=""

@@ -135,4 +135,9 @@ if(AUTODRIVE_BUILD_APPS AND AUTODRIVE_CROSSCHECK_PYTHON)
     COMMAND ${CMAKE_COMMAND} -E env
       sh -c "\"$<TARGET_FILE:autodrive_cli>\" bench mpc --source \"${PROJECT_SOURCE_DIR}\" --export-problems \"${PROJECT_BINARY_DIR}/mpc_problems\" && \"${AUTODRIVE_CROSSCHECK_PYTHON}\" \"${PROJECT_SOURCE_DIR}/scripts/casadi_crosscheck.py\" \"${PROJECT_BINARY_DIR}/mpc_problems\" --repeats 1")
   set_tests_properties(control.casadi_crosscheck PROPERTIES LABELS "crosscheck" TIMEOUT 600)
+  # The CAN codec against cantools, both ways, and the candump log.
+  add_test(NAME hil.cantools_crosscheck
+    COMMAND ${CMAKE_COMMAND} -E env
+      sh -c "\"$<TARGET_FILE:autodrive_cli>\" can vectors --dbc \"${PROJECT_SOURCE_DIR}/config/evan.dbc\" --out \"${PROJECT_BINARY_DIR}/can_vectors\" --count 200 && \"${AUTODRIVE_CROSSCHECK_PYTHON}\" \"${PROJECT_SOURCE_DIR}/scripts/cantools_crosscheck.py\" \"${PROJECT_SOURCE_DIR}/config/evan.dbc\" \"${PROJECT_BINARY_DIR}/can_vectors\"")
+  set_tests_properties(hil.cantools_crosscheck PROPERTIES LABELS "crosscheck" TIMEOUT 300)
 endif()

@@ -1,0 +1,42 @@
+#include "autodrive/hil/candump.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <regex>
+
+#include "autodrive/core/error.hpp"
+
+namespace autodrive::hil {
+
+std::string candump_line(double t_s, const std::string& iface, const CanFrame& f) {
+  const long long usec_total = std::llround(t_s * 1e6);
+  char buf[96];
+  int n = std::snprintf(buf, sizeof buf, "(%lld.%06lld) %s %03X#", usec_total / 1000000, usec_total % 1000000,
+                        iface.c_str(), static_cast<unsigned>(f.id));
+  std::string out(buf, static_cast<std::size_t>(n));
+  for (int i = 0; i < f.dlc; ++i) {
+    n = std::snprintf(buf, sizeof buf, "%02X", f.data[static_cast<std::size_t>(i)]);
+    out.append(buf, static_cast<std::size_t>(n));
+  }
+  return out;
+}
+
+LoggedFrame parse_candump_line(const std::string& line, const std::string& where) {
+  static const std::regex re(R"(^\s*\((\d+)\.(\d{6})\)\s+(\S+)\s+([0-9A-Fa-f]{1,3})#([0-9A-Fa-f]*)\s*$)");
+  std::smatch m;
+  if (!std::regex_match(line, m, re)) throw Error(where, "not a candump line: '" + line + "'");
+  const std::string hex = m[5];
+  if (hex.size() % 2 != 0 || hex.size() > 16)
+    throw Error(where, "payload of " + std::to_string(hex.size()) + " hex digits");
+  LoggedFrame lf;
+  lf.t_s = std::stod(m[1].str()) + std::stod(m[2].str()) * 1e-6;
+  lf.iface = m[3];
+  lf.frame.id = static_cast<std::uint32_t>(std::stoul(m[4], nullptr, 16));
+  lf.frame.dlc = static_cast<std::uint8_t>(hex.size() / 2);
+  for (std::size_t i = 0; i < hex.size() / 2; ++i) {
+    lf.frame.data[i] = static_cast<std::uint8_t>(std::stoul(hex.substr(2 * i, 2), nullptr, 16));
+  }
+  return lf;
+}
+
+}  // namespace autodrive::hil
