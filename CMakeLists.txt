@@ -122,6 +122,7 @@ autodrive_add_module(hil
     src/hil/protocol.cpp
     src/hil/gate.cpp
     src/hil/candump.cpp
+    src/hil/transport.cpp
   PUBLIC_DEPS autodrive::core)
 
 target_include_directories(autodrive_map PRIVATE ${PROJECT_SOURCE_DIR}/src)

@@ -86,6 +86,23 @@ int run(int argc, char** argv) {
   can_vectors_cmd->add_option("--count", can_count, "Frames per message")->check(CLI::Range(1, 100000));
   can_vectors_cmd->add_option("--seed", can_seed, "Random seed");
 
+  std::string hub_host = "127.0.0.1", hub_bus = "can0";
+  int hub_port = 29536;
+  double hub_seconds = 0.0;
+  CLI::App* hub_cmd = app.add_subcommand("canhub", "A socketcand-protocol CAN bus over TCP (where there is no vcan)");
+  hub_cmd->add_option("--host", hub_host, "Address to listen on");
+  hub_cmd->add_option("--port", hub_port, "TCP port (0: any free one)")->check(CLI::Range(0, 65535));
+  hub_cmd->add_option("--bus", hub_bus, "Bus name clients open");
+  hub_cmd->add_option("--seconds", hub_seconds, "Stop after this long (0: until SIGINT/SIGTERM)");
+  int echo_frames = 10;
+  double echo_timeout = 5.0;
+  CLI::App* echo_cmd = can_cmd->add_subcommand("echo", "Answer STEER_CMD frames with EPS_STATUS on a socketcand bus");
+  echo_cmd->add_option("--dbc", can_dbc, "DBC file")->check(CLI::ExistingFile);
+  echo_cmd->add_option("--host", hub_host, "Bus server address");
+  echo_cmd->add_option("--port", hub_port, "Bus server port")->check(CLI::Range(1, 65535));
+  echo_cmd->add_option("--frames", echo_frames, "Answer this many, then exit")->check(CLI::Range(1, 1000000));
+  echo_cmd->add_option("--timeout", echo_timeout, "Give up after this long without a frame [s]");
+
   autodrive::apps::BenchMpcOptions bench_mpc;
   CLI::App* bench_cmd = app.add_subcommand("bench", "Benchmarks");
   CLI::App* bench_mpc_cmd = bench_cmd->add_subcommand("mpc", "Closed-loop MPC solve times at N = 20, 30, 40");
@@ -126,6 +143,8 @@ int run(int argc, char** argv) {
 
   try {
     if (*demo_cmd) return autodrive::apps::run_demo(demo);
+    if (*hub_cmd) return autodrive::apps::run_canhub(hub_host, hub_port, hub_bus, hub_seconds);
+    if (*echo_cmd) return autodrive::apps::run_can_echo(can_dbc, hub_host, hub_port, echo_frames, echo_timeout);
     if (*can_vectors_cmd) return autodrive::apps::run_can_vectors(can_dbc, can_out, can_count, can_seed);
     if (*run_cmd) return autodrive::apps::run_scenario_command(run_opt);
     if (*plan_cmd) return autodrive::apps::run_plan(plan);

@@ -46,3 +46,55 @@ int run_can_vectors(const std::string& dbc_file, const std::string& out_dir, int
 }
 
 }  // namespace autodrive::apps
+
+#include <csignal>
+#include <thread>
+
+#include "autodrive/hil/protocol.hpp"
+#include "autodrive/hil/transport.hpp"
+
+namespace autodrive::apps {
+namespace {
+volatile std::sig_atomic_t g_stop = 0;
+void on_signal(int) {
+  g_stop = 1;
+}
+}  // namespace
+
+int run_canhub(const std::string& host, int port, const std::string& bus, double seconds) {
+  hil::CanHub hub(host, port, bus);
+  std::printf("canhub: socketcand bus '%s' on %s:%d\n", bus.c_str(), host.c_str(), hub.port());
+  std::fflush(stdout);
+  std::signal(SIGINT, on_signal);
+  std::signal(SIGTERM, on_signal);
+  const auto t0 = std::chrono::steady_clock::now();
+  while (g_stop == 0) {
+    if (seconds > 0.0 && std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() > seconds) break;
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  }
+  std::printf("canhub: relayed %llu frames\n", static_cast<unsigned long long>(hub.frames_relayed()));
+  return 0;
+}
+
+int run_can_echo(const std::string& dbc_file, const std::string& host, int port, int frames, double timeout_s) {
+  hil::Protocol protocol(hil::DbcDatabase::load(dbc_file));
+  auto bus = hil::open_socketcand(host, port, "can0");
+  int answered = 0, rejected = 0;
+  hil::CanFrame f;
+  while (answered < frames && bus->receive(f, timeout_s)) {
+    if (f.id != hil::Protocol::kSteerCmd) continue;
+    const hil::FrameCheck c = protocol.check(f);
+    if (c != hil::FrameCheck::kOk) {
+      std::fprintf(stderr, "can echo: rejected a STEER_CMD: %s\n", hil::to_string(c));
+      ++rejected;
+      continue;
+    }
+    const hil::SteerCommand cmd = protocol.steer_command(f);
+    bus->send(protocol.encode(hil::EpsStatus{cmd.angle_rad, 0.0, 0.0, false, 0}));
+    ++answered;
+  }
+  std::printf("can echo: answered %d, rejected %d\n", answered, rejected);
+  return answered == frames ? 0 : 1;
+}
+
+}  // namespace autodrive::apps

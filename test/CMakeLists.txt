@@ -46,6 +46,7 @@ autodrive_add_test(sim scenario_test)
 autodrive_add_test(sim runner_test)
 autodrive_add_test(hil dbc_test)
 autodrive_add_test(hil gate_test)
+autodrive_add_test(hil transport_test)
 
 # The consumer project: installs this build into a scratch prefix and builds
 # test/consumer against it with find_package(autodrive), then runs it.
@@ -140,4 +141,9 @@ if(AUTODRIVE_BUILD_APPS AND AUTODRIVE_CROSSCHECK_PYTHON)
     COMMAND ${CMAKE_COMMAND} -E env
       sh -c "\"$<TARGET_FILE:autodrive_cli>\" can vectors --dbc \"${PROJECT_SOURCE_DIR}/config/evan.dbc\" --out \"${PROJECT_BINARY_DIR}/can_vectors\" --count 200 && \"${AUTODRIVE_CROSSCHECK_PYTHON}\" \"${PROJECT_SOURCE_DIR}/scripts/cantools_crosscheck.py\" \"${PROJECT_SOURCE_DIR}/config/evan.dbc\" \"${PROJECT_BINARY_DIR}/can_vectors\"")
   set_tests_properties(hil.cantools_crosscheck PROPERTIES LABELS "crosscheck" TIMEOUT 300)
+  # python-can's socketcand client joins `autodrive canhub` and talks to the rig's side.
+  add_test(NAME hil.python_can_joins_canhub
+    COMMAND ${AUTODRIVE_CROSSCHECK_PYTHON} ${PROJECT_SOURCE_DIR}/scripts/python_can_check.py
+            $<TARGET_FILE:autodrive_cli> ${PROJECT_SOURCE_DIR}/config/evan.dbc)
+  set_tests_properties(hil.python_can_joins_canhub PROPERTIES LABELS "crosscheck" TIMEOUT 120)
 endif()

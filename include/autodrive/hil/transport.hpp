@@ -1,0 +1,74 @@
+#pragma once
+// Ways to put CAN frames on a bus, behind one interface: SocketCAN (raw
+// AF_CAN socket), socketcand (CAN over TCP, ASCII protocol) with a small hub
+// server that relays among its clients, and an in-process loopback.
+
+#include <atomic>
+#include <cstdint>
+#include <deque>
+#include <memory>
+#include <mutex>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "autodrive/hil/dbc.hpp"
+
+namespace autodrive::hil {
+
+class CanTransport {
+ public:
+  virtual ~CanTransport() = default;
+  /// Throws autodrive::Error when the bus is gone.
+  virtual void send(const CanFrame& f) = 0;
+  /// Waits up to timeout_s for a frame; false on timeout. Throws when the bus is gone.
+  virtual bool receive(CanFrame& f, double timeout_s) = 0;
+};
+
+/// In-process bus: every frame one endpoint sends reaches all the others.
+class LoopbackBus : public std::enable_shared_from_this<LoopbackBus> {
+ public:
+  std::unique_ptr<CanTransport> endpoint();
+
+ private:
+  friend class LoopbackEndpoint;
+  std::mutex mutex_;
+  std::vector<class LoopbackEndpoint*> endpoints_;
+};
+
+/// A raw SocketCAN socket bound to `iface` (e.g. "can0", "vcan0"). Throws
+/// autodrive::Error saying why when the kernel has no AF_CAN or no such interface.
+std::unique_ptr<CanTransport> open_socketcan(const std::string& iface);
+
+/// A socketcand client: connects, opens `bus`, switches to raw mode.
+std::unique_ptr<CanTransport> open_socketcand(const std::string& host, int port, const std::string& bus,
+                                              double timeout_s = 2.0);
+
+/// A socketcand-protocol hub: accepts clients on host:port, answers
+/// `< open bus >` and `< rawmode >`, and relays every `< send ... >` to all
+/// other clients as `< frame ... >`. Runs in its own thread until destroyed.
+class CanHub {
+ public:
+  /// port 0 picks a free port (see port()). Throws autodrive::Error if it cannot listen.
+  CanHub(const std::string& host, int port, const std::string& bus = "can0");
+  ~CanHub();
+  CanHub(const CanHub&) = delete;
+  CanHub& operator=(const CanHub&) = delete;
+  int port() const noexcept { return port_; }
+  std::uint64_t frames_relayed() const noexcept { return relayed_; }
+
+ private:
+  void loop();
+  int listen_fd_{-1};
+  int port_{0};
+  std::string bus_;
+  std::atomic<bool> stop_{false};
+  std::atomic<std::uint64_t> relayed_{0};
+  std::thread thread_;
+};
+
+/// "< send 101 8 c fe e2 4 6 ff 75 0 >" -> frame; throws autodrive::Error.
+CanFrame parse_socketcand_send(const std::string& msg);
+std::string socketcand_frame(const CanFrame& f, double t_s);
+
+}  // namespace autodrive::hil
