@@ -1,12 +1,14 @@
 #!/usr/bin/env bash
-# The main job on a fresh Debian 12 machine: set up, build, and run the best
-# available end-to-end demo. Until the scenario runner exists this is the
-# vehicle demo (full-pedal launch, steady circle, regenerative stop) of the
-# four-wheel e-van plant; results land in runs/demo/.
+# The main job on a fresh Debian 12 machine: set up, build, and run the
+# end-to-end scenarios that work today: reverse parking with the MPC (plan,
+# track, park) and an emergency stop with re-planning; plus the vehicle demo.
+# Run folders (run.csv, summary.json, plots) land in runs/ (or $1).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
 scripts/setup.sh
 scripts/build.sh release
-out="${1:-runs/demo}"
-./build/apps/autodrive demo --vehicle config/evan.yaml --out "$out"
+out="${1:-runs}"
+./build/apps/autodrive run config/scenarios/park_reverse.yaml --out "$out/park_reverse" --check
+./build/apps/autodrive run config/scenarios/aisle_obstacle.yaml --out "$out/aisle_obstacle" --check
+./build/apps/autodrive demo --vehicle config/evan.yaml --out "$out/demo"
