@@ -107,15 +107,6 @@ autodrive_add_module(planning
   PUBLIC_DEPS autodrive::collision
   PRIVATE_DEPS autodrive_ompl yaml-cpp)
 
-autodrive_add_module(sim
-  SOURCES
-    src/sim/world.cpp
-    src/sim/sensors.cpp
-    src/sim/scenario.cpp
-    src/sim/runner.cpp
-  PUBLIC_DEPS autodrive::planning autodrive::control
-  PRIVATE_DEPS yaml-cpp nlohmann_json::nlohmann_json)
-
 autodrive_add_module(hil
   SOURCES
     src/hil/dbc.cpp
@@ -123,7 +114,17 @@ autodrive_add_module(hil
     src/hil/gate.cpp
     src/hil/candump.cpp
     src/hil/transport.cpp
+    src/hil/can_loop.cpp
   PUBLIC_DEPS autodrive::core)
+
+autodrive_add_module(sim
+  SOURCES
+    src/sim/world.cpp
+    src/sim/sensors.cpp
+    src/sim/scenario.cpp
+    src/sim/runner.cpp
+  PUBLIC_DEPS autodrive::planning autodrive::control autodrive::hil
+  PRIVATE_DEPS yaml-cpp nlohmann_json::nlohmann_json)
 
 target_include_directories(autodrive_map PRIVATE ${PROJECT_SOURCE_DIR}/src)
 target_include_directories(autodrive_vehicle PRIVATE ${PROJECT_SOURCE_DIR}/src)

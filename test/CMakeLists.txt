@@ -102,6 +102,10 @@ if(AUTODRIVE_BUILD_APPS)
     COMMAND autodrive_cli run ${PROJECT_SOURCE_DIR}/config/scenarios/park_reverse.yaml
             --out ${PROJECT_BINARY_DIR}/cli_run_park_reverse --check --no-plots --mpc-time-cap 2)
   set_tests_properties(cli.run_park_reverse PROPERTIES LABELS "scenario" TIMEOUT 900)
+  add_test(NAME cli.run_park_reverse_can
+    COMMAND autodrive_cli run ${PROJECT_SOURCE_DIR}/config/scenarios/park_reverse_can.yaml
+            --out ${PROJECT_BINARY_DIR}/cli_run_park_reverse_can --check --no-plots --mpc-time-cap 2)
+  set_tests_properties(cli.run_park_reverse_can PROPERTIES LABELS "scenario" TIMEOUT 900)
 endif()
 
 # The code is formatted (.clang-format): fails on any file clang-format would change.

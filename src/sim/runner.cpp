@@ -16,6 +16,7 @@
 #include "autodrive/control/mpc.hpp"
 #include "autodrive/control/pid.hpp"
 #include "autodrive/core/error.hpp"
+#include "autodrive/hil/can_loop.hpp"
 #include "autodrive/map/map_io.hpp"
 #include "autodrive/map/parking_lot.hpp"
 #include "autodrive/planning/config_io.hpp"
@@ -243,6 +244,27 @@ RunSummary run_scenario(const Scenario& sc, const RunOptions& opt) {
   sum.min_clearance_m = std::numeric_limits<double>::infinity();
   Command cmd;
   cmd.gear = Gear::kDrive;
+
+  // Optionally through CAN: controller -> gate -> bus -> rig emulator -> plant.
+  std::unique_ptr<hil::CanLoop> can;
+  hil::GateMode gate_mode = hil::GateMode::kManual;
+  if (!sc.can_dbc.empty()) {
+    hil::GateConfig gc;
+    gc.max_steer_rad = params.steering.max_angle_rad;
+    gc.max_steer_rate_radps = params.steering.max_rate_radps;
+    gc.command_timeout_s = 1.5 * sc.control_dt_s;  // one missed control step disengages
+    can = std::make_unique<hil::CanLoop>(hil::DbcDatabase::load(sc.can_dbc), gc,
+                                         opt.out_dir.empty() ? "" : opt.out_dir + "/can.log");
+    hil::RigState rig;
+    rig.steering_rad = plant.snapshot().state.steering_rad;
+    if (!can->engage(rig, 0.0)) {
+      event(0.0, "gate", can->gate().reason());
+      sum.end_reason = "gate_refused";
+      have_plan = false;
+    }
+    gate_mode = can->gate().mode();
+    event(0.0, "gate", hil::to_string(gate_mode));
+  }
   bool detected_reported = false;
   std::size_t step = 0;
 
@@ -413,7 +435,17 @@ RunSummary run_scenario(const Scenario& sc, const RunOptions& opt) {
     }
     if (mode == Mode::kParked || !sum.end_reason.empty()) break;
 
-    for (int i = 0; i < substeps; ++i) plant.step(cmd, sc.plant_dt_s);
+    Command applied = cmd;
+    if (can) {
+      hil::RigState rig;
+      rig.steering_rad = truth.steering_rad;
+      applied = can->step(cmd, rig, t);
+      if (can->gate().mode() != gate_mode) {
+        gate_mode = can->gate().mode();
+        event(t, "gate", std::string(hil::to_string(gate_mode)) + ": " + can->gate().reason());
+      }
+    }
+    for (int i = 0; i < substeps; ++i) plant.step(applied, sc.plant_dt_s);
   }
 
   const vehicle::PlantSnapshot last = plant.snapshot();

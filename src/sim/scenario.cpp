@@ -176,6 +176,7 @@ Scenario load_scenario(const std::string& path) {
                                {"lookahead_m", set_number(s.safety.lookahead_m)},
                                {"resume_delay_s", set_number(s.safety.resume_delay_s)},
                                {"planning_margin_m", set_number(s.safety.planning_margin_m)}};
+    const FieldTable can = {{"dbc", set_path(s.can_dbc, path)}};
     const FieldTable parked = {{"position_m", set_number(s.parked.position_m)},
                                {"yaw_deg", set_number(yaw_deg)},
                                {"speed_mps", set_number(s.parked.speed_mps)}};
@@ -206,6 +207,7 @@ Scenario load_scenario(const std::string& path) {
            }
          }},
         {"safety", util::nested(safety)},
+        {"can", util::nested(can)},
         {"parked", util::nested(parked)},
         {"checks", util::nested(checks)}};
     for (const char* k : {"map", "vehicle", "controller", "target"}) util::require_field(root, k, "");

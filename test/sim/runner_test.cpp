@@ -1,5 +1,6 @@
 #include "autodrive/sim/runner.hpp"
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -89,6 +90,38 @@ TEST(Runner, SameScenarioAndSeedGiveAByteIdenticalRunCsv) {
                           "collisions", "emergency_stops", "replans", "planning_time_ms", "solve_time_ms",
                           "energy_pedal_q", "energy_wh", "real_time_factor", "events"}) {
     EXPECT_NE(summary.find(std::string("\"") + key + "\""), std::string::npos) << key;
+  }
+}
+
+}  // namespace
+}  // namespace autodrive::sim
+
+namespace autodrive::sim {
+namespace {
+
+// The same parking run with the commands through the gate, the CAN bus and
+// the rig emulator gives the same KPIs within the bus's quantisation.
+TEST(Runner, ParkingThroughTheCanLoopMatchesTheDirectRun) {
+  RunOptions o;
+  o.mpc_time_cap_s = 2.0;  // the outcome must not depend on the build's speed
+  const Scenario direct = load_scenario(kScenarios + "/park_reverse.yaml");
+  const Scenario via_can = load_scenario(kScenarios + "/park_reverse_can.yaml");
+  ASSERT_FALSE(via_can.can_dbc.empty());
+  const RunSummary a = run_scenario(direct, o);
+  o.out_dir = (std::filesystem::temp_directory_path() / "autodrive_can_loop_test").string();
+  const RunSummary b = run_scenario(via_can, o);
+  ASSERT_TRUE(a.parked) << a.end_reason;
+  ASSERT_TRUE(b.parked) << b.end_reason;
+  EXPECT_EQ(b.collisions, 0);
+  EXPECT_NEAR(b.final_position_error_m, a.final_position_error_m, 0.05);
+  EXPECT_NEAR(b.max_cross_track_m, a.max_cross_track_m, 0.1);
+  EXPECT_NEAR(b.sim_time_s, a.sim_time_s, 2.0);
+  const std::string log = read(o.out_dir + "/can.log");
+  EXPECT_GT(std::count(log.begin(), log.end(), '\n'), 1000);  // 5 frames per control step
+  for (const RunEvent& e : b.events) {
+    if (e.type == "gate") {
+      EXPECT_EQ(e.detail, "AUTO");  // never disengaged
+    }
   }
 }
 

@@ -67,6 +67,9 @@ struct Scenario {
   RangeSensorConfig lidar{default_lidar()};
   std::vector<ScriptedObstacle> obstacles;
   SafetyConfig safety;
+  /// Non-empty: commands go through the drive-by-wire gate and a CAN bus
+  /// (this DBC) to an emulator of the rig; the run folder gets can.log.
+  std::string can_dbc;
   ParkedTolerance parked;
   KpiChecks checks;
 

@@ -1,0 +1,60 @@
+#pragma once
+// The closed loop through CAN: the controller's command goes through the
+// drive-by-wire gate, is encoded as STEER_CMD / PEDAL_CMD / MODE_HEARTBEAT
+// frames, crosses a transport to an emulator of the rig (EPS and pedal box),
+// which decodes them into the command the plant receives and answers with
+// EPS_STATUS / PEDAL_STATUS frames from the plant's actual state. Every frame
+// is written to a candump log.
+
+#include <fstream>
+#include <memory>
+#include <string>
+
+#include "autodrive/core/command.hpp"
+#include "autodrive/hil/gate.hpp"
+#include "autodrive/hil/transport.hpp"
+
+namespace autodrive::hil {
+
+struct RigState {
+  double steering_rad{0.0};  ///< the EPS's measured angle (the plant's)
+  double steering_rate_radps{0.0};
+  double driver_torque_nm{0.0};
+  double driver_accel_pct{0.0};
+  double driver_brake_pct{0.0};
+};
+
+class CanLoop {
+ public:
+  /// `log_file` may be empty (no log). Throws autodrive::Error.
+  CanLoop(const DbcDatabase& db, const GateConfig& gate, const std::string& log_file);
+
+  /// Asks the gate for AUTO after the rig reported once; false with gate().reason().
+  bool engage(const RigState& rig, double t_s);
+
+  /// One control step: `cmd` from the controller at t_s, the rig's state; returns
+  /// the command the rig applies (what the emulator decoded from the bus). The
+  /// gear does not travel on this bus (no gear message): it is passed through.
+  Command step(const Command& cmd, const RigState& rig, double t_s);
+
+  const DriveByWireGate& gate() const noexcept { return gate_; }
+  std::uint64_t frames() const noexcept { return frames_; }
+  int rejected_by_rig() const noexcept { return rig_rejected_; }
+
+ private:
+  void send(CanTransport& from, const CanFrame& f, double t_s);
+  void rig_report(const RigState& rig, double t_s);
+  void deliver_to_gate(double t_s);
+
+  std::shared_ptr<LoopbackBus> bus_;
+  std::unique_ptr<CanTransport> computer_, rig_;
+  DriveByWireGate gate_;
+  Protocol computer_tx_, rig_protocol_;
+  std::ofstream log_;
+  std::uint64_t frames_{0};
+  int rig_rejected_{0};
+  int heartbeat_{0};
+  Command applied_{};
+};
+
+}  // namespace autodrive::hil
