@@ -49,7 +49,7 @@ target_link_libraries(autodrive_ompl INTERFACE ${AUTODRIVE_OMPL_LIBRARY})
 install(TARGETS autodrive_ompl EXPORT autodriveTargets)
 
 # ---------------------------------------------------------------------------
-# Modules: dependencies point inward (see README "Architecture")
+# Modules: dependencies point inward (see README "Layout")
 autodrive_add_module(core
   SOURCES src/core/error.cpp src/core/path.cpp
   PUBLIC_DEPS Eigen3::Eigen)
