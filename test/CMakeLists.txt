@@ -106,6 +106,11 @@ if(AUTODRIVE_BUILD_APPS)
     COMMAND autodrive_cli run ${PROJECT_SOURCE_DIR}/config/scenarios/park_reverse_can.yaml
             --out ${PROJECT_BINARY_DIR}/cli_run_park_reverse_can --check --no-plots --mpc-time-cap 2)
   set_tests_properties(cli.run_park_reverse_can PROPERTIES LABELS "scenario" TIMEOUT 900)
+  # The integral test without its obstacle: MANUAL to the entrance, AUTO, park.
+  add_test(NAME cli.run_integral_manual_park
+    COMMAND autodrive_cli run ${PROJECT_SOURCE_DIR}/config/scenarios/integral_manual_park.yaml
+            --out ${PROJECT_BINARY_DIR}/cli_run_integral_manual_park --check --no-plots --mpc-time-cap 2)
+  set_tests_properties(cli.run_integral_manual_park PROPERTIES LABELS "scenario" TIMEOUT 900)
 endif()
 
 # The code is formatted (.clang-format): fails on any file clang-format would change.

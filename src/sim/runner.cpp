@@ -232,14 +232,21 @@ RunSummary run_scenario(const Scenario& sc, const RunOptions& opt) {
   };
 
   Estimator est{start};
-  Mode mode = Mode::kAuto;
+  // MANUAL first when the scenario has a route for the driver, else AUTO.
+  std::unique_ptr<DriverModel> driver;
+  if (!sc.manual_route.empty()) {
+    driver = std::make_unique<DriverModel>(sc.manual_route, geo.wheelbase_m, params.steering.max_angle_rad, sc.driver);
+  }
+  Mode mode = driver ? Mode::kManual : Mode::kAuto;
   event(0.0, "mode", to_string(mode));
-  bool have_plan = plan_from(start, 0.0);
-  if (!have_plan) sum.end_reason = "no_path";
+  bool have_plan = driver ? false : plan_from(start, 0.0);
+  if (!driver && !have_plan) sum.end_reason = "no_path";
 
   const double dt = sc.control_dt_s;
   const int substeps = static_cast<int>(std::lround(dt / sc.plant_dt_s));
   std::vector<double> cross, solve_ms;
+  double stalled_since = -1.0;  // AUTO, not finished, standing still
+  int stall_replans = 0;
   double prev_lat = 0.0, stopped_since = -1.0, next_retry = 0.0, last_progress = 0.0;
   sum.min_clearance_m = std::numeric_limits<double>::infinity();
   Command cmd;
@@ -268,7 +275,7 @@ RunSummary run_scenario(const Scenario& sc, const RunOptions& opt) {
   bool detected_reported = false;
   std::size_t step = 0;
 
-  for (; have_plan || mode == Mode::kEmergencyStop; ++step) {
+  for (; have_plan || mode == Mode::kEmergencyStop || mode == Mode::kManual; ++step) {
     const double t = static_cast<double>(step) * dt;
     if (t > sc.duration_s + 1e-9) {
       sum.end_reason = "timeout";
@@ -321,6 +328,17 @@ RunSummary run_scenario(const Scenario& sc, const RunOptions& opt) {
     estimate.vx_mps = odo_v;
 
     control::ControlOutput out;
+    if (mode == Mode::kManual) {
+      cmd = driver->step(truth, dt);
+      if (driver->arrived(truth)) {
+        // The driver stopped at the entrance and hands over: the space was picked.
+        event(t, "handover", "driver stopped at the end of the manual route");
+        mode = Mode::kAuto;
+        event(t, "mode", to_string(mode));
+        have_plan = plan_from(est.pose, t);
+        if (!have_plan) sum.end_reason = "no_path";
+      }
+    }
     if (mode == Mode::kAuto && have_plan) {
       out = controller->step(estimate, reference, t);
       cmd = out.command;
@@ -355,6 +373,25 @@ RunSummary run_scenario(const Scenario& sc, const RunOptions& opt) {
             next_retry = t + 1.0;
           }
         }
+      }
+      // Stalled: standing still for 3 s without finishing (e.g. stopped beside
+      // the goal with a lateral offset the tracker cannot remove): a new plan
+      // from here, at most three times.
+      if (out.status != control::ControlStatus::kFinished && std::abs(truth.vx_mps) < 0.05) {
+        if (stalled_since < 0.0) stalled_since = t;
+        if (t - stalled_since >= 3.0 && stall_replans < 3) {
+          ++stall_replans;
+          ++sum.replans;
+          event(t, "stalled", "standing still for 3 s without arriving");
+          have_plan = plan_from(est.pose, t);
+          stalled_since = -1.0;
+          if (!have_plan) {
+            mode = Mode::kEmergencyStop;
+            next_retry = t + 1.0;
+          }
+        }
+      } else {
+        stalled_since = -1.0;
       }
       if (out.status == control::ControlStatus::kFinished) {
         double best_pos = 1e9, best_yaw = 0.0;

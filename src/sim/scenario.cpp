@@ -37,6 +37,10 @@ void Scenario::validate() const {
   lidar.validate("sensors.lidar");
   for (std::size_t i = 0; i < obstacles.size(); ++i) obstacles[i].validate("obstacles[" + std::to_string(i) + "]");
   safety.validate();
+  if (!manual_route.empty()) {
+    if (manual_route.size() < 2) throw Error("manual.route", "needs at least 2 points");
+    driver.validate();
+  }
   require::positive(parked.position_m, "parked.position_m");
   require::positive(parked.yaw_rad, "parked.yaw_deg");
   require::positive(parked.speed_mps, "parked.speed_mps");
@@ -177,6 +181,20 @@ Scenario load_scenario(const std::string& path) {
                                {"resume_delay_s", set_number(s.safety.resume_delay_s)},
                                {"planning_margin_m", set_number(s.safety.planning_margin_m)}};
     const FieldTable can = {{"dbc", set_path(s.can_dbc, path)}};
+    DriverModelConfig& d = s.driver;
+    const FieldTable driver = {{"cruise_speed_mps", set_number(d.cruise_speed_mps)},
+                               {"lookahead_m", set_number(d.lookahead_m)},
+                               {"reaction_time_s", set_number(d.reaction_time_s)},
+                               {"steering_smoothing_s", set_number(d.steering_smoothing_s)},
+                               {"stop_decel_mps2", set_number(d.stop_decel_mps2)}};
+    const FieldTable manual = {{"route",
+                                [&](const YAML::Node& n, const std::string& w) {
+                                  if (!n.IsSequence()) throw Error(w + util::yaml_line(n), "expected a list of [x, y]");
+                                  for (std::size_t i = 0; i < n.size(); ++i) {
+                                    s.manual_route.push_back(util::as_point(n[i], w + "[" + std::to_string(i) + "]"));
+                                  }
+                                }},
+                               {"driver", util::nested(driver)}};
     const FieldTable parked = {{"position_m", set_number(s.parked.position_m)},
                                {"yaw_deg", set_number(yaw_deg)},
                                {"speed_mps", set_number(s.parked.speed_mps)}};
@@ -208,6 +226,7 @@ Scenario load_scenario(const std::string& path) {
          }},
         {"safety", util::nested(safety)},
         {"can", util::nested(can)},
+        {"manual", util::nested(manual)},
         {"parked", util::nested(parked)},
         {"checks", util::nested(checks)}};
     for (const char* k : {"map", "vehicle", "controller", "target"}) util::require_field(root, k, "");

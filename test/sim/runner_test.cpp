@@ -127,3 +127,31 @@ TEST(Runner, ParkingThroughTheCanLoopMatchesTheDirectRun) {
 
 }  // namespace
 }  // namespace autodrive::sim
+
+namespace autodrive::sim {
+namespace {
+
+// MANUAL first: the driver model drives down the approach road to the lot's
+// entrance and stops; AUTO takes over and plans from there.
+TEST(Runner, TheDriverModelDrivesToTheEntranceAndHandsOver) {
+  Scenario sc = load_scenario(kScenarios + "/integral_manual_park.yaml");
+  ASSERT_FALSE(sc.manual_route.empty());
+  sc.duration_s = 20.0;
+  RunOptions o;
+  o.mpc_time_cap_s = 2.0;
+  const RunSummary s = run_scenario(sc, o);
+  EXPECT_EQ(s.collisions, 0);
+  double handover = -1.0;
+  bool planned = false;
+  for (const RunEvent& e : s.events) {
+    if (e.type == "handover") handover = e.t_s;
+    if (e.type == "plan" && handover >= 0.0) planned = e.detail.rfind("solved", 0) == 0;
+  }
+  EXPECT_GT(handover, 8.0);  // 33 m at up to 3 m/s, with a reaction time
+  EXPECT_LT(handover, 20.0);
+  EXPECT_TRUE(planned);
+  ASSERT_GE(s.planning_time_ms.size(), 1u);
+}
+
+}  // namespace
+}  // namespace autodrive::sim

@@ -10,6 +10,7 @@
 #include "autodrive/control/reference.hpp"
 #include "autodrive/core/pose.hpp"
 #include "autodrive/planning/hybrid_astar.hpp"
+#include "autodrive/sim/driver_model.hpp"
 #include "autodrive/sim/sensors.hpp"
 #include "autodrive/sim/world.hpp"
 #include "autodrive/vehicle/plant.hpp"
@@ -70,6 +71,10 @@ struct Scenario {
   /// Non-empty: commands go through the drive-by-wire gate and a CAN bus
   /// (this DBC) to an emulator of the rig; the run folder gets can.log.
   std::string can_dbc;
+  /// Non-empty: the run starts in MANUAL, a driver model follows this route
+  /// from the start, and AUTO takes over where it stops (the lot's entrance).
+  std::vector<Point2> manual_route;
+  DriverModelConfig driver;
   ParkedTolerance parked;
   KpiChecks checks;
 
