@@ -2,6 +2,7 @@
 // 2 bad input or usage (with a message on stderr).
 
 #include <cstdio>
+#include <sstream>
 #include <string>
 
 #include <CLI/CLI.hpp>
@@ -16,6 +17,7 @@
 #include "demo.hpp"
 #include "plan.hpp"
 #include "run.hpp"
+#include "sweep.hpp"
 #include "tune_pid.hpp"
 
 namespace {
@@ -69,6 +71,7 @@ int run(int argc, char** argv) {
                     "Write wall-clock times as 0, so the same seed gives a byte-identical run.csv");
   run_cmd->add_flag("--check", run_opt.check, "Exit 1 when one of the scenario's KPI checks fails");
   run_cmd->add_flag("!--no-plots", run_opt.plots, "Do not draw the plots");
+  run_cmd->add_option("--seed", run_opt.seed, "Replace the scenario's seed")->check(CLI::Range(0L, 2147483647L));
   run_cmd
       ->add_option("--mpc-time-cap", run_opt.mpc_time_cap_s,
                    "Replace the MPC's wall-clock cap per solve [s] (tests on slow builds)")
@@ -102,6 +105,16 @@ int run(int argc, char** argv) {
   echo_cmd->add_option("--port", hub_port, "Bus server port")->check(CLI::Range(1, 65535));
   echo_cmd->add_option("--frames", echo_frames, "Answer this many, then exit")->check(CLI::Range(1, 1000000));
   echo_cmd->add_option("--timeout", echo_timeout, "Give up after this long without a frame [s]");
+
+  autodrive::apps::SweepOptions sweep;
+  std::string shard = "1/1";
+  CLI::App* sweep_cmd = app.add_subcommand("sweep", "Many scenario runs in parallel processes and a merged KPI table");
+  sweep_cmd->add_option("sweep", sweep.sweep_file, "Sweep file (scenarios, seeds)")
+      ->required()
+      ->check(CLI::ExistingFile);
+  sweep_cmd->add_option("--out", sweep.out_dir, "Folder for the run folders and sweep.csv")->required();
+  sweep_cmd->add_option("--jobs", sweep.jobs, "Parallel runs (default: one per core)")->check(CLI::Range(1, 256));
+  sweep_cmd->add_option("--shard", shard, "K/N: run every N-th job starting at the K-th (batch systems)");
 
   autodrive::apps::BenchMpcOptions bench_mpc;
   CLI::App* bench_cmd = app.add_subcommand("bench", "Benchmarks");
@@ -146,6 +159,17 @@ int run(int argc, char** argv) {
     if (*hub_cmd) return autodrive::apps::run_canhub(hub_host, hub_port, hub_bus, hub_seconds);
     if (*echo_cmd) return autodrive::apps::run_can_echo(can_dbc, hub_host, hub_port, echo_frames, echo_timeout);
     if (*can_vectors_cmd) return autodrive::apps::run_can_vectors(can_dbc, can_out, can_count, can_seed);
+    if (*sweep_cmd) {
+      int k = 0, n = 0;
+      char slash = 0;
+      std::istringstream in(shard);
+      if (!(in >> k >> slash >> n) || slash != '/')
+        throw autodrive::Error("--shard", "expected K/N, got '" + shard + "'");
+      sweep.shard_index = k;
+      sweep.shard_count = n;
+      sweep.self = argv[0];
+      return autodrive::apps::run_sweep(sweep);
+    }
     if (*run_cmd) return autodrive::apps::run_scenario_command(run_opt);
     if (*plan_cmd) return autodrive::apps::run_plan(plan);
     if (*bench_planner_cmd) return autodrive::apps::run_bench_planner(bench_planner);

@@ -12,7 +12,8 @@
 namespace autodrive::apps {
 
 int run_scenario_command(const RunCommandOptions& opt) {
-  const sim::Scenario sc = sim::load_scenario(opt.scenario_file);
+  sim::Scenario sc = sim::load_scenario(opt.scenario_file);
+  if (opt.seed >= 0) sc.seed = static_cast<std::uint32_t>(opt.seed);
   sim::RunOptions ro;
   ro.out_dir = opt.out_dir;
   ro.deterministic = opt.deterministic;

@@ -12,6 +12,7 @@ struct RunCommandOptions {
   bool check{false};           ///< exit 1 when a KPI check of the scenario fails
   bool plots{true};            ///< run scripts/plot_run.py when python3 with matplotlib is there
   double mpc_time_cap_s{0.0};  ///< > 0: the MPC's wall-clock cap per solve
+  long seed{-1};               ///< >= 0: replaces the scenario's seed
   std::string plot_script;     ///< default: beside the scenario's repository (scripts/plot_run.py)
 };
 

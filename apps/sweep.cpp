@@ -1,0 +1,180 @@
+#include "sweep.hpp"
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <sstream>
+#include <thread>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include "autodrive/core/error.hpp"
+
+#include "util/yaml_fields.hpp"
+
+namespace autodrive::apps {
+namespace {
+
+struct Job {
+  std::string name;
+  std::string scenario;
+  long seed{-1};  ///< -1: the scenario's own
+};
+
+// The sweep file: `scenarios: [files]` (relative to it) and optionally
+// `seeds: [n, ...]`; every scenario runs with every seed.
+std::vector<Job> load_jobs(const std::string& path) {
+  const YAML::Node root = util::load_yaml_file(path, "sweep");
+  std::vector<std::string> scenarios;
+  std::vector<long> seeds;
+  try {
+    const util::FieldTable top = {{"name", util::ignore_field()},
+                                  {"description", util::ignore_field()},
+                                  {"scenarios",
+                                   [&](const YAML::Node& n, const std::string& w) {
+                                     if (!n.IsSequence() || n.size() == 0)
+                                       throw Error(w + util::yaml_line(n), "expected a non-empty list");
+                                     for (std::size_t i = 0; i < n.size(); ++i) {
+                                       const std::string f = util::resolve_beside(
+                                           path, util::as_string(n[i], w + "[" + std::to_string(i) + "]"));
+                                       if (!std::filesystem::exists(f))
+                                         throw Error(w + "[" + std::to_string(i) + "]", "no such file: " + f);
+                                       scenarios.push_back(f);
+                                     }
+                                   }},
+                                  {"seeds", [&](const YAML::Node& n, const std::string& w) {
+                                     if (!n.IsSequence() || n.size() == 0)
+                                       throw Error(w + util::yaml_line(n), "expected a non-empty list");
+                                     for (std::size_t i = 0; i < n.size(); ++i) {
+                                       const int s = util::as_int(n[i], w + "[" + std::to_string(i) + "]");
+                                       if (s < 0)
+                                         throw Error(w + "[" + std::to_string(i) + "]", "expected a non-negative seed");
+                                       seeds.push_back(s);
+                                     }
+                                   }}};
+    util::require_field(root, "scenarios", "");
+    util::apply_fields(root, "", top);
+  } catch (const Error& e) {
+    throw e.within(path);
+  }
+  if (seeds.empty()) seeds.push_back(-1);
+  std::vector<Job> jobs;
+  for (const std::string& sc : scenarios) {
+    for (long seed : seeds) {
+      std::string name = std::filesystem::path(sc).stem().string();
+      if (seed >= 0) name += "_seed" + std::to_string(seed);
+      jobs.push_back({name, sc, seed});
+    }
+  }
+  return jobs;
+}
+
+// Runs `autodrive run` for a job in a child process; returns its pid.
+pid_t start(const SweepOptions& opt, const Job& j) {
+  const std::string out = opt.out_dir + "/" + j.name;
+  std::vector<std::string> args = {opt.self, "run", j.scenario, "--out", out, "--no-plots"};
+  if (j.seed >= 0) {
+    args.emplace_back("--seed");
+    args.push_back(std::to_string(j.seed));
+  }
+  const pid_t pid = ::fork();
+  if (pid == 0) {
+    const std::string log = out + ".log";
+    std::filesystem::create_directories(opt.out_dir);
+    if (std::freopen(log.c_str(), "w", stdout) == nullptr) _exit(126);
+    std::vector<char*> argv;
+    for (std::string& a : args) argv.push_back(a.data());
+    argv.push_back(nullptr);
+    ::execv(opt.self.c_str(), argv.data());
+    _exit(127);
+  }
+  if (pid < 0) throw Error("autodrive sweep", "fork failed");
+  return pid;
+}
+
+}  // namespace
+
+int run_sweep(const SweepOptions& opt) {
+  if (opt.shard_count < 1 || opt.shard_index < 1 || opt.shard_index > opt.shard_count) {
+    throw Error("--shard", "expected K/N with 1 <= K <= N");
+  }
+  std::vector<Job> all = load_jobs(opt.sweep_file), jobs;
+  for (std::size_t i = 0; i < all.size(); ++i) {
+    if (static_cast<int>(i % static_cast<std::size_t>(opt.shard_count)) == opt.shard_index - 1) jobs.push_back(all[i]);
+  }
+  std::filesystem::create_directories(opt.out_dir);
+  const int parallel = opt.jobs > 0 ? opt.jobs : std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
+  std::map<pid_t, std::size_t> running;
+  std::vector<int> status(jobs.size(), -1);
+  std::size_t next = 0;
+  while (next < jobs.size() || !running.empty()) {
+    while (next < jobs.size() && static_cast<int>(running.size()) < parallel) {
+      running[start(opt, jobs[next])] = next;
+      ++next;
+    }
+    int st = 0;
+    const pid_t done = ::wait(&st);
+    if (done < 0) break;
+    const auto it = running.find(done);
+    if (it == running.end()) continue;
+    status[it->second] = WIFEXITED(st) ? WEXITSTATUS(st) : 128;
+    std::fprintf(stderr, "  %-40s %s\n", jobs[it->second].name.c_str(), status[it->second] == 0 ? "done" : "FAILED");
+    running.erase(it);
+  }
+
+  // The merged table.
+  const char* keys[] = {"parked",
+                        "end_reason",
+                        "final_position_error_m",
+                        "final_yaw_error_rad",
+                        "max_cross_track_m",
+                        "rms_cross_track_m",
+                        "min_clearance_m",
+                        "collisions",
+                        "emergency_stops",
+                        "replans",
+                        "energy_pedal_q",
+                        "energy_wh",
+                        "sim_time_s",
+                        "wall_time_s",
+                        "real_time_factor"};
+  std::ofstream csv(opt.out_dir + "/sweep.csv");
+  csv << "name,scenario,seed,exit_code";
+  for (const char* k : keys) csv << ',' << k;
+  csv << '\n';
+  int failed = 0;
+  for (std::size_t i = 0; i < jobs.size(); ++i) {
+    csv << jobs[i].name << ',' << jobs[i].scenario << ',' << jobs[i].seed << ',' << status[i];
+    std::ifstream js(opt.out_dir + "/" + jobs[i].name + "/summary.json");
+    nlohmann::json j;
+    if (js) {
+      try {
+        js >> j;
+      } catch (const std::exception&) {
+        j = nlohmann::json();
+      }
+    }
+    for (const char* k : keys) {
+      csv << ',';
+      if (j.contains(k)) {
+        const auto& v = j[k];
+        if (v.is_string()) {
+          csv << v.get<std::string>();
+        } else {
+          csv << v.dump();
+        }
+      }
+    }
+    csv << '\n';
+    failed += status[i] != 0 ? 1 : 0;
+  }
+  std::printf("sweep: %zu runs (shard %d/%d of %zu), %d failed; table: %s/sweep.csv\n", jobs.size(), opt.shard_index,
+              opt.shard_count, all.size(), failed, opt.out_dir.c_str());
+  return failed == 0 ? 0 : 1;
+}
+
+}  // namespace autodrive::apps

@@ -1,0 +1,2 @@
+scenarios: [../../config/scenarios/aisle_obstacle.yaml]
+seed: [1]
