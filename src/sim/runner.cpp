@@ -6,7 +6,9 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <memory>
+#include <tuple>
 
 #include <nlohmann/json.hpp>
 
@@ -231,6 +233,16 @@ RunSummary run_scenario(const Scenario& sc, const RunOptions& opt) {
     return true;
   };
 
+  // Position and heading error to the nearest of the candidate goals.
+  auto goal_error = [&goals](const Pose2& p) {
+    std::pair<double, double> best{std::numeric_limits<double>::infinity(), 0.0};
+    for (const Pose2& g : goals) {
+      const double d = distance(p, g);
+      if (d < best.first) best = {d, std::abs(angle_diff(p.yaw_rad, g.yaw_rad))};
+    }
+    return best;
+  };
+
   Estimator est{start};
   // MANUAL first when the scenario has a route for the driver, else AUTO.
   std::unique_ptr<DriverModel> driver;
@@ -394,14 +406,7 @@ RunSummary run_scenario(const Scenario& sc, const RunOptions& opt) {
         stalled_since = -1.0;
       }
       if (out.status == control::ControlStatus::kFinished) {
-        double best_pos = 1e9, best_yaw = 0.0;
-        for (const Pose2& g : goals) {
-          const double d = distance(truth.pose, g);
-          if (d < best_pos) {
-            best_pos = d;
-            best_yaw = std::abs(angle_diff(truth.pose.yaw_rad, g.yaw_rad));
-          }
-        }
+        const auto [best_pos, best_yaw] = goal_error(truth.pose);
         sum.final_position_error_m = best_pos;
         sum.final_yaw_error_rad = best_yaw;
         if (best_pos <= sc.parked.position_m && best_yaw <= sc.parked.yaw_rad &&
@@ -489,15 +494,7 @@ RunSummary run_scenario(const Scenario& sc, const RunOptions& opt) {
   sum.sim_time_s = static_cast<double>(step) * dt;
   sum.energy_wh = last.energy_used_wh;
   if (!sum.parked && sum.end_reason != "collision") {
-    double best = 1e9;
-    for (const Pose2& g : goals) {
-      const double d = distance(last.state.pose, g);
-      if (d < best) {
-        best = d;
-        sum.final_position_error_m = d;
-        sum.final_yaw_error_rad = std::abs(angle_diff(last.state.pose.yaw_rad, g.yaw_rad));
-      }
-    }
+    std::tie(sum.final_position_error_m, sum.final_yaw_error_rad) = goal_error(last.state.pose);
   }
   if (!cross.empty()) {
     double s2 = 0.0;
