@@ -469,7 +469,7 @@ RunSummary run_scenario(const Scenario& sc, const RunOptions& opt) {
                     tracking ? control::to_string(out.status) : "-");
       csv << row;
     }
-    if (world.collides(body)) {
+    if (clearance <= 0.0) {  // clearance_m is 0 exactly when the body collides
       ++sum.collisions;
       sum.end_reason = "collision";
       event(t, "collision", "");

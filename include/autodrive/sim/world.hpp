@@ -53,7 +53,8 @@ class World {
   /// True if the polygon overlaps an obstacle cell, an active obstacle or
   /// leaves the map (exact: polygon against cell squares).
   bool collides(const map::Polygon& body) const noexcept;
-  /// Distance from the polygon to the nearest obstacle cell or active obstacle (0 when colliding).
+  /// Distance from the polygon to the nearest obstacle cell or active obstacle;
+  /// 0 exactly when collides() (touching counts as colliding).
   double clearance_m(const map::Polygon& body, double search_radius_m = 3.0) const noexcept;
 
  private:
