@@ -23,12 +23,19 @@ bool Lattice::cell_of(Point2 p, int& ix, int& iy) const noexcept {
   return true;
 }
 
-int Lattice::heading_bin(double yaw) const noexcept {
+namespace {
+// The nearest of `bins` headings k * 2 pi / bins, k in [0, bins).
+int nearest_bin(double yaw, int bins) noexcept {
   const double two_pi = 2.0 * M_PI;
   double a = std::fmod(yaw, two_pi);
   if (a < 0.0) a += two_pi;
-  int b = static_cast<int>(std::lround(a / two_pi * bins));
+  const int b = static_cast<int>(std::lround(a / two_pi * bins));
   return b >= bins ? b - bins : b;
+}
+}  // namespace
+
+int Lattice::heading_bin(double yaw) const noexcept {
+  return nearest_bin(yaw, bins);
 }
 
 // ---------------------------------------------------------------------------
@@ -144,11 +151,7 @@ double ReedsSheppTable::distance(const Pose2& p, const ReedsShepp& rs) const noe
   // lower bound of the Reeds-Shepp length at a fraction of OMPL's cost.
   if (!table_) return rs.distance(p, Pose2{});
   if (ix >= n_ || iy >= n_) return std::hypot(p.x_m, p.y_m);
-  const double two_pi = 2.0 * M_PI;
-  double a = std::fmod(yaw, two_pi);
-  if (a < 0.0) a += two_pi;
-  int b = static_cast<int>(std::lround(a / two_pi * bins_));
-  if (b >= bins_) b -= bins_;
+  const int b = nearest_bin(yaw, bins_);
   return (*table_)[(static_cast<std::size_t>(ix) * n_ + iy) * bins_ + b];
 }
 
