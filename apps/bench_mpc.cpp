@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <memory>
 
 #include <nlohmann/json.hpp>
 
@@ -45,18 +46,28 @@ Path parking_path() {
 
 struct Run {
   std::vector<double> solve_ms;
+  std::vector<double> shadow_ms;  ///< the comparison controller's solve of the same problem
   std::vector<int> iterations;
   int failures{0};
   double max_cross_track_m{0.0};
   bool finished{false};
 };
 
+// `shadow`, if given, is a second controller that sees every state the first
+// one sees (its commands are not applied): the two solve the same problems
+// interleaved, so machine noise affects both alike.
 Run closed_loop(const vehicle::VehicleParams& p, const control::MpcConfig& cfg, const control::ReferenceTrajectory& ref,
-                const VehicleState& start, double duration_s) {
+                const VehicleState& start, double duration_s, const control::MpcConfig* shadow_cfg = nullptr) {
   control::MpcController mpc(p, cfg);
+  std::unique_ptr<control::MpcController> shadow;
+  if (shadow_cfg != nullptr) shadow = std::make_unique<control::MpcController>(p, *shadow_cfg);
   vehicle::VehiclePlant plant(p, vehicle::BodyModel::kFourWheel, start);
   Run run;
   for (double t = 0.0; t < duration_s; t += cfg.dt_s) {
+    if (shadow) {
+      shadow->step(plant.snapshot().state, ref, t);
+      run.shadow_ms.push_back(shadow->last_solution().solve_time_ms);
+    }
     const control::ControlOutput out = mpc.step(plant.snapshot().state, ref, t);
     if (out.status == control::ControlStatus::kFinished) {
       run.finished = true;
@@ -195,14 +206,17 @@ int run_bench_mpc(const BenchMpcOptions& opt) {
     for (int n : {20, 30, 40}) {
       control::MpcConfig cfg = base;
       cfg.horizon = n;
+      control::MpcConfig shadow = cfg;
+      shadow.solver.mumps_pivot_order = opt.compare_pivot_order;
+      const control::MpcConfig* shadow_cfg = opt.compare_pivot_order >= 0 ? &shadow : nullptr;
       VehicleState s0;
       Run r;
       if (std::string(scenario) == "dlc") {
         s0.pose = {dlc.points[0].x_m, dlc.points[0].y_m, 0.0};
         s0.vx_mps = v_dlc;
-        r = closed_loop(p, cfg, dlc_ref, s0, 12.0);
+        r = closed_loop(p, cfg, dlc_ref, s0, 12.0, shadow_cfg);
       } else {
-        r = closed_loop(p, cfg, park_ref, s0, 60.0);
+        r = closed_loop(p, cfg, park_ref, s0, 60.0, shadow_cfg);
       }
       std::vector<double> it(r.iterations.begin(), r.iterations.end());
       nlohmann::json h;
@@ -216,11 +230,26 @@ int run_bench_mpc(const BenchMpcOptions& opt) {
       h["failures"] = r.failures;
       h["max_cross_track_m"] = r.max_cross_track_m;
       h["finished"] = r.finished;
+      if (shadow_cfg != nullptr) {
+        nlohmann::json c;
+        c["mumps_pivot_order"] = opt.compare_pivot_order;
+        c["median_ms"] = percentile(r.shadow_ms, 0.5);
+        c["p99_ms"] = percentile(r.shadow_ms, 0.99);
+        c["max_ms"] = percentile(r.shadow_ms, 1.0);
+        c["median_ratio"] = c["median_ms"].get<double>() / std::max(1e-9, h["median_ms"].get<double>());
+        h["compare"] = c;
+      }
       out["horizons"].push_back(h);
       if (!opt.json) {
         std::printf("%-8s %-4d %10.2f %10.2f %10.2f %8.0f %8d %10.3f\n", scenario, n, h["median_ms"].get<double>(),
                     h["p99_ms"].get<double>(), h["max_ms"].get<double>(), h["median_iterations"].get<double>(),
                     r.failures, r.max_cross_track_m);
+        if (shadow_cfg != nullptr) {
+          std::printf("  ordering %d on the same problems: median %.2f ms (%.2fx), p99 %.2f, max %.2f\n",
+                      opt.compare_pivot_order, h["compare"]["median_ms"].get<double>(),
+                      h["compare"]["median_ratio"].get<double>(), h["compare"]["p99_ms"].get<double>(),
+                      h["compare"]["max_ms"].get<double>());
+        }
       }
     }
   }

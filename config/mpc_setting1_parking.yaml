@@ -37,3 +37,4 @@ solver:
   max_consecutive_failures: 3
   stop_decel_mps2: 2.5
   mumps_mem_percent: 10
+  mumps_pivot_order: 0            # AMD (measured faster here than 7 = automatic)

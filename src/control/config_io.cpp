@@ -41,6 +41,7 @@ MpcConfig load_mpc_config(const std::string& path) {
                                {"max_consecutive_failures", set_int(o.max_consecutive_failures)},
                                {"stop_decel_mps2", set_number(o.stop_decel_mps2)},
                                {"mumps_mem_percent", set_int(o.mumps_mem_percent)},
+                               {"mumps_pivot_order", set_int(o.mumps_pivot_order)},
                                {"print_level", set_int(o.print_level)},
                                {"mehrotra", set_bool(o.mehrotra)}};
     const FieldTable top = {{"name", ignore_field()},

@@ -66,6 +66,10 @@ void MpcConfig::validate() const {
   require::positive(solver.max_cpu_time_s, "mpc.solver.max_cpu_time_s");
   require::positive(solver.tolerance, "mpc.solver.tolerance");
   require::positive(solver.mu_init, "mpc.solver.mu_init");
+  if (solver.mumps_pivot_order < 0 || solver.mumps_pivot_order > 7 || solver.mumps_pivot_order == 1) {
+    throw Error("mpc.solver.mumps_pivot_order", "expected 0, 2..7 (1 = a user ordering is not supported), got " +
+                                                    std::to_string(solver.mumps_pivot_order));
+  }
   if (solver.max_consecutive_failures < 1) throw Error("mpc.solver.max_consecutive_failures", "expected >= 1");
   require::positive(solver.stop_decel_mps2, "mpc.solver.stop_decel_mps2");
 }
@@ -219,6 +223,16 @@ class QpNlp final : public Ipopt::TNLP {
     lambda.assign(lam, lam + m);
   }
 };
+
+// The options that hold for every solve (the per-solve ones are set in solve()).
+// Measured here: MUMPS with a small work-space reserve and the AMD ordering is
+// faster on these small systems than with Ipopt's defaults (README, MPC benchmark).
+void apply_solver_options(Ipopt::IpoptApplication& app, const MpcSolverOptions& o) {
+  auto opt = app.Options();
+  opt->SetIntegerValue("print_level", o.print_level);
+  opt->SetIntegerValue("mumps_mem_percent", o.mumps_mem_percent);
+  opt->SetIntegerValue("mumps_pivot_order", o.mumps_pivot_order);
+}
 
 MpcStatus map_status(Ipopt::SolverReturn s) {
   switch (s) {
@@ -397,16 +411,14 @@ struct MpcController::Impl {
   Impl(const vehicle::VehicleParams& v, const MpcConfig& c) : vehicle(v), config(c) {
     app = IpoptApplicationFactory();
     auto opt = app->Options();
-    opt->SetIntegerValue("print_level", c.solver.print_level);
     opt->SetStringValue("sb", "yes");
     opt->SetStringValue("hessian_constant", "yes");
     opt->SetStringValue("jac_c_constant", "yes");
     opt->SetStringValue("jac_d_constant", "yes");
     opt->SetStringValue("linear_solver", "mumps");
-    // Measured here: MUMPS with a small work-space reserve is faster for these
-    // small systems than with the default 1000 % (see README, MPC benchmark).
-    opt->SetIntegerValue("mumps_mem_percent", c.solver.mumps_mem_percent);
-    if (app->Initialize() != Ipopt::Solve_Succeeded) throw Error("mpc", "Ipopt failed to initialise");
+    apply_solver_options(*app, c.solver);
+    // No options file: the configuration is the only source of options.
+    if (app->Initialize("") != Ipopt::Solve_Succeeded) throw Error("mpc", "Ipopt failed to initialise");
     nlp = new QpNlp();
   }
 
@@ -577,8 +589,7 @@ void MpcController::set_solver_options(const MpcSolverOptions& o) {
   c.solver = o;
   c.validate();
   impl_->config = c;
-  impl_->app->Options()->SetIntegerValue("print_level", o.print_level);
-  impl_->app->Options()->SetIntegerValue("mumps_mem_percent", o.mumps_mem_percent);
+  apply_solver_options(*impl_->app, o);
 }
 
 void MpcController::reset() noexcept {

@@ -250,6 +250,14 @@ TEST(Mpc, BadConfigurationIsRejected) {
   cfg = MpcConfig{};
   cfg.dt_s = std::nan("");
   EXPECT_THROW(MpcController(p, cfg), Error);
+  cfg = MpcConfig{};
+  cfg.solver.mumps_pivot_order = 1;  // a user-given ordering: we never give one
+  try {
+    MpcController m(p, cfg);
+    FAIL();
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("mpc.solver.mumps_pivot_order"), std::string::npos);
+  }
   MpcController ok(p, MpcConfig{});
   MpcWeights w;
   w.w_et = std::nan("");

@@ -66,8 +66,12 @@ struct MpcSolverOptions {
   bool warm_start{true};
   int max_consecutive_failures{3};  ///< then a controlled stop
   int mumps_mem_percent{10};        ///< MUMPS work-space reserve (Ipopt's default is 1000)
-  int print_level{0};               ///< Ipopt's print_level (0 = silent)
-  bool mehrotra{false};             ///< Ipopt's mehrotra_algorithm (predictor-corrector for convex QPs)
+  /// MUMPS fill-reducing ordering (Ipopt's mumps_pivot_order: 0 AMD, 2 AMF,
+  /// 3 SCOTCH, 4 PORD, 5 METIS, 6 QAMD, 7 automatic). Measured here: AMD cuts
+  /// the closed loop's median solve by about a fifth against 7 (README).
+  int mumps_pivot_order{0};
+  int print_level{0};    ///< Ipopt's print_level (0 = silent)
+  bool mehrotra{false};  ///< Ipopt's mehrotra_algorithm (predictor-corrector for convex QPs)
   double stop_decel_mps2{2.5};
 };
 
