@@ -3,7 +3,7 @@
 # scales (heading 0.1 rad, speed 1 m/s) the heading term dominates when a
 # planner's path switches from full lock one way to the other faster than the
 # EPS can follow: the MPC then drives faster than the reference to turn the van
-# sooner and leaves the path. Trials on config/scenarios/park_reverse.yaml
+# sooner and leaves the path. Trials on config/scenarios/reverse_parking.yaml
 # (autodrive run): heading 0.1 collides at every speed scale; heading 0.3 with
 # speed 0.3 or 0.2 parks (0.2: within 0.03 m and 0.15 deg over seeds 1-6);
 # heading 0.5 parks but collides in obstacle_replan; cross-track 0.25 collides.

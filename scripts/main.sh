@@ -9,6 +9,6 @@ cd "$(dirname "$0")/.."
 scripts/setup.sh
 scripts/build.sh release
 out="${1:-runs}"
-./build/apps/autodrive run config/scenarios/park_reverse.yaml --out "$out/park_reverse" --check
+./build/apps/autodrive run config/scenarios/reverse_parking.yaml --out "$out/reverse_parking" --check
 ./build/apps/autodrive run config/scenarios/aisle_obstacle.yaml --out "$out/aisle_obstacle" --check
 ./build/apps/autodrive demo --vehicle config/evan.yaml --out "$out/demo"

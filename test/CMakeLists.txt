@@ -98,14 +98,14 @@ if(AUTODRIVE_BUILD_APPS)
             --out ${PROJECT_BINARY_DIR}/cli_run_aisle_obstacle --check)
   set_tests_properties(cli.run_aisle_obstacle PROPERTIES LABELS "scenario" TIMEOUT 600)
   # Reverse parking with the MPC: parked within 0.15 m and 3 deg, no collision.
-  add_test(NAME cli.run_park_reverse
-    COMMAND autodrive_cli run ${PROJECT_SOURCE_DIR}/config/scenarios/park_reverse.yaml
-            --out ${PROJECT_BINARY_DIR}/cli_run_park_reverse --check --no-plots --mpc-time-cap 2)
-  set_tests_properties(cli.run_park_reverse PROPERTIES LABELS "scenario" TIMEOUT 900)
-  add_test(NAME cli.run_park_reverse_can
-    COMMAND autodrive_cli run ${PROJECT_SOURCE_DIR}/config/scenarios/park_reverse_can.yaml
-            --out ${PROJECT_BINARY_DIR}/cli_run_park_reverse_can --check --no-plots --mpc-time-cap 2)
-  set_tests_properties(cli.run_park_reverse_can PROPERTIES LABELS "scenario" TIMEOUT 900)
+  add_test(NAME cli.run_reverse_parking
+    COMMAND autodrive_cli run ${PROJECT_SOURCE_DIR}/config/scenarios/reverse_parking.yaml
+            --out ${PROJECT_BINARY_DIR}/cli_run_reverse_parking --check --no-plots --mpc-time-cap 2)
+  set_tests_properties(cli.run_reverse_parking PROPERTIES LABELS "scenario" TIMEOUT 900)
+  add_test(NAME cli.run_reverse_parking_can
+    COMMAND autodrive_cli run ${PROJECT_SOURCE_DIR}/config/scenarios/reverse_parking_can.yaml
+            --out ${PROJECT_BINARY_DIR}/cli_run_reverse_parking_can --check --no-plots --mpc-time-cap 2)
+  set_tests_properties(cli.run_reverse_parking_can PROPERTIES LABELS "scenario" TIMEOUT 900)
   # The integral test without its obstacle: MANUAL to the entrance, AUTO, park.
   add_test(NAME cli.run_integral_manual_park
     COMMAND autodrive_cli run ${PROJECT_SOURCE_DIR}/config/scenarios/integral_manual_park.yaml

@@ -8,6 +8,7 @@
 #include <fstream>
 #include <limits>
 #include <memory>
+#include <optional>
 #include <tuple>
 
 #include <nlohmann/json.hpp>
@@ -21,6 +22,7 @@
 #include "autodrive/hil/can_loop.hpp"
 #include "autodrive/map/map_io.hpp"
 #include "autodrive/map/parking_lot.hpp"
+#include "autodrive/map/route.hpp"
 #include "autodrive/planning/config_io.hpp"
 #include "autodrive/vehicle/params.hpp"
 
@@ -64,6 +66,9 @@ std::vector<std::string> RunSummary::failed_checks(const KpiChecks& c) const {
   if (c.min_clearance_m && min_clearance_m < *c.min_clearance_m) {
     std::snprintf(buf, sizeof buf, "min_clearance_m is %.3f, required %.3f", min_clearance_m, *c.min_clearance_m);
     out.emplace_back(buf);
+  }
+  if (c.end_reason && *c.end_reason != end_reason) {
+    out.push_back("end_reason is " + end_reason + ", expected " + *c.end_reason);
   }
   return out;
 }
@@ -116,6 +121,7 @@ std::string summary_json(const RunSummary& s) {
       {"final_yaw_error_rad", s.final_yaw_error_rad},
       {"max_cross_track_m", s.max_cross_track_m},
       {"rms_cross_track_m", s.rms_cross_track_m},
+      {"rms_speed_error_mps", s.rms_speed_error_mps},
       {"max_heading_error_rad", s.max_heading_error_rad},
       {"max_lat_accel_mps2", s.max_lat_accel_mps2},
       {"max_lat_jerk_mps3", s.max_lat_jerk_mps3},
@@ -137,8 +143,16 @@ std::string summary_json(const RunSummary& s) {
 RunSummary run_scenario(const Scenario& sc, const RunOptions& opt) {
   const auto wall0 = Clock::now();
   sc.validate();
-  const map::ParkingLot lot = map::load_parking_lot(sc.lot_file);
-  const map::OccupancyGrid static_map = map::load_map(lot.map_file);
+  // A lot (plan to a space and park) or a route (follow it to its end).
+  const bool on_route = !sc.route_file.empty();
+  std::optional<map::ParkingLot> lot;
+  std::optional<map::Route> route;
+  if (on_route) {
+    route = map::load_route(sc.route_file);
+  } else {
+    lot = map::load_parking_lot(sc.lot_file);
+  }
+  const map::OccupancyGrid static_map = map::load_map(on_route ? route->map_file : lot->map_file);
   const vehicle::VehicleParams params = vehicle::load_vehicle_params(sc.vehicle_file);
   const auto& geo = params.geometry;
   const collision::Footprint footprint =
@@ -150,7 +164,8 @@ RunSummary run_scenario(const Scenario& sc, const RunOptions& opt) {
   pcfg.max_steering_rad = params.steering.max_angle_rad;
   collision::Footprint planning_footprint = footprint;
   planning_footprint.margin_m = sc.safety.planning_margin_m;
-  planning::HybridAStar planner(pcfg, planning_footprint, static_map);
+  std::optional<planning::HybridAStar> planner;
+  if (!on_route) planner.emplace(pcfg, planning_footprint, static_map);
 
   std::unique_ptr<control::Controller> controller;
   if (sc.controller == ControllerType::kMpc) {
@@ -161,20 +176,26 @@ RunSummary run_scenario(const Scenario& sc, const RunOptions& opt) {
     controller = std::make_unique<control::PidController>(params, control::load_pid_config(sc.controller_file));
   }
 
+  const Path route_path = on_route ? route->to_path() : Path{};
   std::vector<Pose2> goals;
-  if (sc.target_pose) {
+  if (on_route) {
+    goals = {route_path.back().pose};
+  } else if (sc.target_pose) {
     goals = {*sc.target_pose};
   } else {
-    goals = planning::parking_goals(lot.space(sc.target_space), sc.target_direction, planning_footprint);
+    goals = planning::parking_goals(lot->space(sc.target_space), sc.target_direction, planning_footprint);
   }
   control::SpeedProfileConfig speed = sc.speed;
-  if (speed.max_steering_rate_radps == 0.0) {
+  // A planner's path may switch the steering quickly; a route's reference is
+  // smooth and its scenario states the speed it is driven at.
+  if (!on_route && speed.max_steering_rate_radps == 0.0) {
     speed.max_steering_rate_radps = 0.8 * params.steering.max_rate_radps;  // with a fifth in reserve for corrections
     speed.wheelbase_m = geo.wheelbase_m;
   }
-  const Pose2 start = sc.start ? *sc.start : lot.entrance;
+  const Pose2 start = sc.start ? *sc.start : (on_route ? route_path.front().pose : lot->entrance);
   VehicleState init;
   init.pose = start;
+  init.vx_mps = sc.start_speed_mps;
   vehicle::VehiclePlant plant(params, sc.plant, init);
   World world(static_map, sc.obstacles);
   const RangeSensorConfig radar = sc.radar ? *sc.radar : default_radar(geo.length_m - geo.rear_overhang_m);
@@ -208,12 +229,21 @@ RunSummary run_scenario(const Scenario& sc, const RunOptions& opt) {
 
   // Planning: from the current estimate to the goals; the path goes into paths.csv.
   control::ReferenceTrajectory reference;
+  // Where the vehicle really is relative to the reference (the controller
+  // sees the estimate): the tracking KPIs and run.csv use this.
+  control::Tracking truth_tracking;
   int plan_count = 0;
   auto plan_from = [&](const Pose2& from, double t) {
+    truth_tracking = control::Tracking{};
+    if (on_route) {
+      reference = control::ReferenceTrajectory(route_path, speed);
+      event(t, "plan", "route " + route->name + ": " + std::to_string(route_path.length_m()) + " m");
+      return true;
+    }
     planning::PlanRequest req;
     req.start = from;
     req.goals = goals;
-    const planning::PlanResult r = planner.plan(req);
+    const planning::PlanResult r = planner->plan(req);
     sum.planning_time_ms.push_back(opt.deterministic ? 0.0 : r.stats.time_ms);
     char buf[160];
     std::snprintf(buf, sizeof buf, "%s: %.1f m, %zu cusps, %lld expansions", planning::to_string(r.status),
@@ -256,7 +286,7 @@ RunSummary run_scenario(const Scenario& sc, const RunOptions& opt) {
 
   const double dt = sc.control_dt_s;
   const int substeps = static_cast<int>(std::lround(dt / sc.plant_dt_s));
-  std::vector<double> cross, solve_ms;
+  std::vector<double> cross, solve_ms, speed_error;
   double stalled_since = -1.0;  // AUTO, not finished, standing still
   int stall_replans = 0;
   double prev_lat = 0.0, stopped_since = -1.0, next_retry = 0.0, last_progress = 0.0;
@@ -319,8 +349,8 @@ RunSummary run_scenario(const Scenario& sc, const RunOptions& opt) {
     }
     if (scanned) {
       const std::vector<map::CellIndex> changed = layer.project(static_map, &perceived);
-      if (!changed.empty()) {
-        planner.update_grid(perceived, changed);
+      if (!changed.empty() && planner) {
+        planner->update_grid(perceived, changed);
         if (!detected_reported) {
           std::string cells;
           for (std::size_t i = 0; i < std::min<std::size_t>(changed.size(), 4); ++i) {
@@ -358,10 +388,10 @@ RunSummary run_scenario(const Scenario& sc, const RunOptions& opt) {
       const control::Tracking& tr = out.tracking;
       const Path& path = reference.path();
       double blocked_at = -1.0;
-      for (std::size_t i = tr.index; i < path.size(); i += 3) {
+      for (std::size_t i = tr.index; planner && i < path.size(); i += 3) {
         const double ahead = path[i].s_m - tr.s_m;
         if (ahead > sc.safety.lookahead_m) break;
-        if (planner.checker().in_collision(path[i].pose)) {
+        if (planner->checker().in_collision(path[i].pose)) {
           blocked_at = std::max(0.0, ahead);
           break;
         }
@@ -405,7 +435,11 @@ RunSummary run_scenario(const Scenario& sc, const RunOptions& opt) {
       } else {
         stalled_since = -1.0;
       }
-      if (out.status == control::ControlStatus::kFinished) {
+      if (out.status == control::ControlStatus::kFinished && on_route) {
+        std::tie(sum.final_position_error_m, sum.final_yaw_error_rad) = goal_error(truth.pose);
+        sum.end_reason = "finished";
+        event(t, "finished", "end of the route");
+      } else if (out.status == control::ControlStatus::kFinished) {
         const auto [best_pos, best_yaw] = goal_error(truth.pose);
         sum.final_position_error_m = best_pos;
         sum.final_yaw_error_rad = best_yaw;
@@ -449,22 +483,24 @@ RunSummary run_scenario(const Scenario& sc, const RunOptions& opt) {
     sum.max_lat_accel_mps2 = std::max(sum.max_lat_accel_mps2, std::abs(lat));
     sum.energy_pedal_q += std::max(0.0, cmd.pedal_pct) / 3600.0 * (dt / 0.1);  // eq. (32), samples at 10 Hz
     const bool tracking = mode == Mode::kAuto && have_plan;
+    control::ReferencePoint rp;
     if (tracking) {
-      cross.push_back(out.tracking.cross_track_m);
-      sum.max_heading_error_rad = std::max(sum.max_heading_error_rad, std::abs(out.tracking.heading_error_rad));
+      truth_tracking = reference.track(truth, truth_tracking);
+      rp = reference.window(truth_tracking, 1, dt).front();
+      cross.push_back(truth_tracking.cross_track_m);
+      speed_error.push_back(truth.vx_mps - rp.v_mps);
+      sum.max_heading_error_rad = std::max(sum.max_heading_error_rad, std::abs(truth_tracking.heading_error_rad));
       solve_ms.push_back(out.compute_time_ms);
     }
     if (csv.is_open()) {
-      control::ReferencePoint rp;
-      if (tracking) rp = reference.window(out.tracking, 1, dt).front();
       char row[640];
       std::snprintf(row, sizeof row,
                     "%.2f,%.4f,%.4f,%.5f,%.4f,%.5f,%.5f,%.2f,%.2f,%d,%s,%.4f,%.4f,%.5f,%.4f,%.4f,%.5f,%.4f,%.5f,%.3f,"
                     "%.4f,%.3f,%s\n",
                     t, truth.pose.x_m, truth.pose.y_m, truth.pose.yaw_rad, truth.vx_mps, truth.steering_rad,
                     cmd.steering_rad, cmd.pedal_pct, cmd.brake_pct, static_cast<int>(cmd.gear), to_string(mode),
-                    rp.pose.x_m, rp.pose.y_m, rp.pose.yaw_rad, rp.v_mps, tracking ? out.tracking.cross_track_m : 0.0,
-                    tracking ? out.tracking.heading_error_rad : 0.0, lat, truth.yaw_rate_radps,
+                    rp.pose.x_m, rp.pose.y_m, rp.pose.yaw_rad, rp.v_mps, tracking ? truth_tracking.cross_track_m : 0.0,
+                    tracking ? truth_tracking.heading_error_rad : 0.0, lat, truth.yaw_rate_radps,
                     opt.deterministic ? 0.0 : out.compute_time_ms, snap.energy_used_wh, clearance,
                     tracking ? control::to_string(out.status) : "-");
       csv << row;
@@ -503,6 +539,9 @@ RunSummary run_scenario(const Scenario& sc, const RunOptions& opt) {
       s2 += c * c;
     }
     sum.rms_cross_track_m = std::sqrt(s2 / static_cast<double>(cross.size()));
+    double e2 = 0.0;
+    for (double e : speed_error) e2 += e * e;
+    sum.rms_speed_error_mps = std::sqrt(e2 / static_cast<double>(speed_error.size()));
   }
   if (!std::isfinite(sum.min_clearance_m)) sum.min_clearance_m = 0.0;
   if (!opt.deterministic) {

@@ -16,13 +16,19 @@ void SafetyConfig::validate() const {
 }
 
 void Scenario::validate() const {
-  if (lot_file.empty()) throw Error("map", "missing field");
+  if (lot_file.empty() == route_file.empty()) throw Error("map", "give exactly one of map (a lot) or route");
   if (vehicle_file.empty()) throw Error("vehicle", "missing field");
   if (controller_file.empty()) throw Error("controller.config", "missing field");
-  if (target_space.empty() == !target_pose.has_value()) {
+  if (!route_file.empty()) {
+    // A route is followed as it is: nothing to plan to, nothing to re-plan around.
+    if (!target_space.empty() || target_pose) throw Error("target", "not used with a route");
+    if (!obstacles.empty()) throw Error("obstacles", "not supported with a route (no re-planning on a route)");
+    if (!manual_route.empty()) throw Error("manual", "not supported with a route");
+  } else if (target_space.empty() == !target_pose.has_value()) {
     throw Error("target", "give exactly one of space or pose");
   }
   if (start && !start->is_finite()) throw Error("start", "not finite");
+  require::in_range(start_speed_mps, 0.0, 50.0, "start_speed_mps");
   speed.validate();
   require::in_range(duration_s, 0.1, 36000.0, "duration_s");
   require::in_range(plant_dt_s, 1e-4, 0.02, "sim.plant_dt_s");
@@ -154,7 +160,8 @@ Scenario load_scenario(const std::string& path) {
                               {"max_decel_mps2", set_number(sp.max_decel_mps2)},
                               {"min_speed_mps", set_number(sp.min_speed_mps)},
                               {"stop_tolerance_m", set_number(sp.stop_tolerance_m)},
-                              {"max_steering_rate_radps", set_number(sp.max_steering_rate_radps)}};
+                              {"max_steering_rate_radps", set_number(sp.max_steering_rate_radps)},
+                              {"stop_at_end", set_bool(sp.stop_at_end)}};
     const FieldTable sim = {
         {"plant_dt_s", set_number(s.plant_dt_s)},
         {"control_dt_s", set_number(s.control_dt_s)},
@@ -203,15 +210,21 @@ Scenario load_scenario(const std::string& path) {
                                {"replans", set_optional(s.checks.replans)},
                                {"collisions", set_optional(s.checks.collisions)},
                                {"max_cross_track_m", set_optional(s.checks.max_cross_track_m)},
-                               {"min_clearance_m", set_optional(s.checks.min_clearance_m)}};
+                               {"min_clearance_m", set_optional(s.checks.min_clearance_m)},
+                               {"end_reason",
+                                [&](const YAML::Node& n, const std::string& w) {
+                                  s.checks.end_reason = util::as_string(n, w);
+                                }}};
     const FieldTable top = {
         {"name", [&](const YAML::Node& n, const std::string& w) { s.name = util::as_string(n, w); }},
         {"description", util::ignore_field()},
         {"map", set_path(s.lot_file, path)},
+        {"route", set_path(s.route_file, path)},
         {"vehicle", set_path(s.vehicle_file, path)},
         {"planner", set_path(s.planner_file, path)},
         {"controller", util::nested(controller)},
         {"start", set_pose(s.start)},
+        {"start_speed_mps", set_number(s.start_speed_mps)},
         {"target", util::nested(target)},
         {"speed", util::nested(speed)},
         {"duration_s", set_number(s.duration_s)},
@@ -229,7 +242,8 @@ Scenario load_scenario(const std::string& path) {
         {"manual", util::nested(manual)},
         {"parked", util::nested(parked)},
         {"checks", util::nested(checks)}};
-    for (const char* k : {"map", "vehicle", "controller", "target"}) util::require_field(root, k, "");
+    for (const char* k : {"vehicle", "controller"}) util::require_field(root, k, "");
+    if (!root["route"]) util::require_field(root, "target", "");
     util::apply_fields(root, "", top);
 
     if (controller_type == "mpc") {

@@ -104,8 +104,8 @@ namespace {
 TEST(Runner, ParkingThroughTheCanLoopMatchesTheDirectRun) {
   RunOptions o;
   o.mpc_time_cap_s = 2.0;  // the outcome must not depend on the build's speed
-  const Scenario direct = load_scenario(kScenarios + "/park_reverse.yaml");
-  const Scenario via_can = load_scenario(kScenarios + "/park_reverse_can.yaml");
+  const Scenario direct = load_scenario(kScenarios + "/reverse_parking.yaml");
+  const Scenario via_can = load_scenario(kScenarios + "/reverse_parking_can.yaml");
   ASSERT_FALSE(via_can.can_dbc.empty());
   const RunSummary a = run_scenario(direct, o);
   o.out_dir = (std::filesystem::temp_directory_path() / "autodrive_can_loop_test").string();

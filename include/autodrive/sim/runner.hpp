@@ -23,11 +23,12 @@ struct RunEvent {
 struct RunSummary {
   std::string scenario;
   bool parked{false};
-  std::string end_reason;  ///< parked, timeout, collision, no_path, finished_off_target
+  std::string end_reason;  ///< parked, finished (a route's end), timeout, collision, no_path, finished_off_target
   double final_position_error_m{0.0};
   double final_yaw_error_rad{0.0};
   double max_cross_track_m{0.0};
   double rms_cross_track_m{0.0};
+  double rms_speed_error_mps{0.0};  ///< speed minus the reference's, while tracking
   double max_heading_error_rad{0.0};
   double max_lat_accel_mps2{0.0};
   double max_lat_jerk_mps3{0.0};

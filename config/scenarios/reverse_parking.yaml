@@ -1,5 +1,5 @@
 # Reverse parking from the lot's entrance into B05 with the MPC (paper sec. 5.1).
-name: park_reverse
+name: reverse_parking
 description: "entrance -> B05 reverse-in, MPC Setting 1 (parking scales), four-wheel plant"
 map: ../../maps/parking_lot.lot.yaml
 vehicle: ../evan.yaml

@@ -1,5 +1,5 @@
 # Forward parking from the lot's entrance into A08 with the MPC (paper sec. 5.1).
-name: park_forward
+name: forward_parking
 description: "entrance -> A08 forward-in, MPC Setting 1 (parking scales), four-wheel plant"
 map: ../../maps/parking_lot.lot.yaml
 vehicle: ../evan.yaml

@@ -1,7 +1,7 @@
-# park_reverse through the CAN loop: the MPC's commands pass the drive-by-wire
+# reverse_parking through the CAN loop: the MPC's commands pass the drive-by-wire
 # gate and a CAN bus (config/evan.dbc, in-process) to an emulator of the EPS and
 # pedal box, whose decoded commands drive the plant; the run folder gets can.log.
-name: park_reverse_can
+name: reverse_parking_can
 description: "entrance -> B05 reverse-in, MPC Setting 1 (parking scales), four-wheel plant"
 map: ../../maps/parking_lot.lot.yaml
 vehicle: ../evan.yaml
