@@ -76,6 +76,10 @@ int run(int argc, char** argv) {
       ->add_option("--mpc-time-cap", run_opt.mpc_time_cap_s,
                    "Replace the MPC's wall-clock cap per solve [s] (tests on slow builds)")
       ->check(CLI::Range(0.001, 60.0));
+  run_cmd
+      ->add_option("--weights", run_opt.weights,
+                   "Replace the MPC's 8 weights (w_et w_epsi w_p w_pdot w_delta w_ddelta w_vdelta w_v)")
+      ->expected(8);
 
   std::string can_dbc = "config/evan.dbc", can_out;
   int can_count = 50;
@@ -113,6 +117,8 @@ int run(int argc, char** argv) {
       ->required()
       ->check(CLI::ExistingFile);
   sweep_cmd->add_option("--out", sweep.out_dir, "Folder for the run folders and sweep.csv")->required();
+  sweep_cmd->add_option("--mpc-time-cap", sweep.mpc_time_cap_s, "Passed to every run (tests on slow builds)")
+      ->check(CLI::Range(0.001, 60.0));
   sweep_cmd->add_option("--jobs", sweep.jobs, "Parallel runs (default: one per core)")->check(CLI::Range(1, 256));
   sweep_cmd->add_option("--shard", shard, "K/N: run every N-th job starting at the K-th (batch systems)");
 

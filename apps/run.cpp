@@ -18,6 +18,13 @@ int run_scenario_command(const RunCommandOptions& opt) {
   ro.out_dir = opt.out_dir;
   ro.deterministic = opt.deterministic;
   ro.mpc_time_cap_s = opt.mpc_time_cap_s;
+  if (!opt.weights.empty()) {
+    if (opt.weights.size() != 8)
+      throw Error("--weights", "expected 8 numbers: w_et w_epsi w_p w_pdot w_delta w_ddelta w_vdelta w_v");
+    const auto& w = opt.weights;
+    ro.mpc_weights = control::MpcWeights{w[0], w[1], w[2], w[3], w[4], w[5], w[6], w[7]};
+    ro.mpc_weights->validate();
+  }
   const bool tty = isatty(fileno(stderr)) != 0;
   if (tty) {
     ro.progress = [](double t, double total) {
@@ -50,7 +57,8 @@ int run_scenario_command(const RunCommandOptions& opt) {
         for (char c : a) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
         return q + "'";
       };
-      const std::string cmd = "python3 " + quoted(script) + " " + quoted(opt.out_dir) + " " + quoted(sc.lot_file);
+      const std::string map_file = sc.route_file.empty() ? sc.lot_file : sc.route_file;
+      const std::string cmd = "python3 " + quoted(script) + " " + quoted(opt.out_dir) + " " + quoted(map_file);
       if (std::system(cmd.c_str()) != 0)
         std::fprintf(stderr, "autodrive: warning: plotting failed (%s)\n", cmd.c_str());
     }

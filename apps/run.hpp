@@ -2,6 +2,7 @@
 // `autodrive run`: one scenario, closed loop, into a run folder.
 
 #include <string>
+#include <vector>
 
 namespace autodrive::apps {
 
@@ -9,11 +10,12 @@ struct RunCommandOptions {
   std::string scenario_file;
   std::string out_dir;
   bool deterministic{false};
-  bool check{false};           ///< exit 1 when a KPI check of the scenario fails
-  bool plots{true};            ///< run scripts/plot_run.py when python3 with matplotlib is there
-  double mpc_time_cap_s{0.0};  ///< > 0: the MPC's wall-clock cap per solve
-  long seed{-1};               ///< >= 0: replaces the scenario's seed
-  std::string plot_script;     ///< default: beside the scenario's repository (scripts/plot_run.py)
+  bool check{false};            ///< exit 1 when a KPI check of the scenario fails
+  bool plots{true};             ///< run scripts/plot_run.py when python3 with matplotlib is there
+  double mpc_time_cap_s{0.0};   ///< > 0: the MPC's wall-clock cap per solve
+  long seed{-1};                ///< >= 0: replaces the scenario's seed
+  std::vector<double> weights;  ///< empty, or the MPC's 8 weights in the order of eq. (30)
+  std::string plot_script;      ///< default: beside the scenario's repository (scripts/plot_run.py)
 };
 
 int run_scenario_command(const RunCommandOptions& opt);

@@ -1,9 +1,11 @@
 #include "sweep.hpp"
 
+#include <array>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <optional>
 #include <sstream>
 #include <thread>
 #include <vector>
@@ -12,25 +14,57 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include "autodrive/control/mpc.hpp"
 #include "autodrive/core/error.hpp"
+#include "autodrive/sim/scenario.hpp"
 
 #include "util/yaml_fields.hpp"
 
 namespace autodrive::apps {
 namespace {
 
+struct WeightSet {
+  std::string name;
+  control::MpcWeights weights;
+};
+
 struct Job {
   std::string name;
   std::string scenario;
   long seed{-1};  ///< -1: the scenario's own
+  std::optional<WeightSet> weights;
 };
 
-// The sweep file: `scenarios: [files]` (relative to it) and optionally
-// `seeds: [n, ...]`; every scenario runs with every seed.
+const char* const kWeightNames[] = {"w_et", "w_epsi", "w_p", "w_pdot", "w_delta", "w_ddelta", "w_vdelta", "w_v"};
+
+std::array<double*, 8> weight_fields(control::MpcWeights& w) {
+  return {&w.w_et, &w.w_epsi, &w.w_p, &w.w_pdot, &w.w_delta, &w.w_ddelta, &w.w_vdelta, &w.w_v};
+}
+
+WeightSet parse_weight_set(const YAML::Node& n, const std::string& where) {
+  WeightSet s;
+  util::FieldTable t = {{"name", [&s](const YAML::Node& v, const std::string& w) { s.name = util::as_string(v, w); }}};
+  const auto fields = weight_fields(s.weights);
+  for (int i = 0; i < 8; ++i) t.emplace(kWeightNames[i], util::set_number(*fields[static_cast<std::size_t>(i)]));
+  util::require_field(n, "name", where);
+  for (const char* k : kWeightNames) util::require_field(n, k, where);
+  util::apply_fields(n, where, t);
+  try {
+    s.weights.validate();
+  } catch (const Error& e) {
+    throw e.within(where);
+  }
+  return s;
+}
+
+// The sweep file: `scenarios: [files]` (relative to it), optionally `seeds:
+// [n, ...]` and `weight_sets: [{name, w_et, ..., w_v}]`; every scenario runs
+// with every seed, and every MPC scenario with every weight set.
 std::vector<Job> load_jobs(const std::string& path) {
   const YAML::Node root = util::load_yaml_file(path, "sweep");
   std::vector<std::string> scenarios;
   std::vector<long> seeds;
+  std::vector<WeightSet> weight_sets;
   try {
     const util::FieldTable top = {{"name", util::ignore_field()},
                                   {"description", util::ignore_field()},
@@ -44,6 +78,14 @@ std::vector<Job> load_jobs(const std::string& path) {
                                        if (!std::filesystem::exists(f))
                                          throw Error(w + "[" + std::to_string(i) + "]", "no such file: " + f);
                                        scenarios.push_back(f);
+                                     }
+                                   }},
+                                  {"weight_sets",
+                                   [&](const YAML::Node& n, const std::string& w) {
+                                     if (!n.IsSequence() || n.size() == 0)
+                                       throw Error(w + util::yaml_line(n), "expected a non-empty list");
+                                     for (std::size_t i = 0; i < n.size(); ++i) {
+                                       weight_sets.push_back(parse_weight_set(n[i], w + "[" + std::to_string(i) + "]"));
                                      }
                                    }},
                                   {"seeds", [&](const YAML::Node& n, const std::string& w) {
@@ -64,10 +106,18 @@ std::vector<Job> load_jobs(const std::string& path) {
   if (seeds.empty()) seeds.push_back(-1);
   std::vector<Job> jobs;
   for (const std::string& sc : scenarios) {
-    for (long seed : seeds) {
-      std::string name = std::filesystem::path(sc).stem().string();
-      if (seed >= 0) name += "_seed" + std::to_string(seed);
-      jobs.push_back({name, sc, seed});
+    // Weight sets apply to MPC scenarios; a PID scenario runs once (a baseline).
+    std::vector<std::optional<WeightSet>> variants = {std::nullopt};
+    if (!weight_sets.empty() && sim::load_scenario(sc).controller == sim::ControllerType::kMpc) {
+      variants.assign(weight_sets.begin(), weight_sets.end());
+    }
+    for (const auto& ws : variants) {
+      for (long seed : seeds) {
+        std::string name = std::filesystem::path(sc).stem().string();
+        if (ws) name += "_" + ws->name;
+        if (seed >= 0) name += "_seed" + std::to_string(seed);
+        jobs.push_back({name, sc, seed, ws});
+      }
     }
   }
   return jobs;
@@ -80,6 +130,19 @@ pid_t start(const SweepOptions& opt, const Job& j) {
   if (j.seed >= 0) {
     args.emplace_back("--seed");
     args.push_back(std::to_string(j.seed));
+  }
+  if (opt.mpc_time_cap_s > 0.0) {
+    args.emplace_back("--mpc-time-cap");
+    args.push_back(std::to_string(opt.mpc_time_cap_s));
+  }
+  if (j.weights) {
+    args.emplace_back("--weights");
+    control::MpcWeights w = j.weights->weights;
+    for (double* v : weight_fields(w)) {
+      char buf[32];
+      std::snprintf(buf, sizeof buf, "%.17g", *v);
+      args.emplace_back(buf);
+    }
   }
   const pid_t pid = ::fork();
   if (pid == 0) {
@@ -133,6 +196,9 @@ int run_sweep(const SweepOptions& opt) {
                         "final_yaw_error_rad",
                         "max_cross_track_m",
                         "rms_cross_track_m",
+                        "rms_speed_error_mps",
+                        "max_lat_accel_mps2",
+                        "max_lat_jerk_mps3",
                         "min_clearance_m",
                         "collisions",
                         "emergency_stops",
@@ -143,12 +209,22 @@ int run_sweep(const SweepOptions& opt) {
                         "wall_time_s",
                         "real_time_factor"};
   std::ofstream csv(opt.out_dir + "/sweep.csv");
-  csv << "name,scenario,seed,exit_code";
+  csv << "name,scenario,seed,weight_set";
+  for (const char* k : kWeightNames) csv << ',' << k;
+  csv << ",exit_code";
   for (const char* k : keys) csv << ',' << k;
   csv << '\n';
   int failed = 0;
   for (std::size_t i = 0; i < jobs.size(); ++i) {
-    csv << jobs[i].name << ',' << jobs[i].scenario << ',' << jobs[i].seed << ',' << status[i];
+    csv << jobs[i].name << ',' << jobs[i].scenario << ',' << jobs[i].seed << ',';
+    if (jobs[i].weights) {
+      control::MpcWeights w = jobs[i].weights->weights;
+      csv << jobs[i].weights->name;
+      for (double* v : weight_fields(w)) csv << ',' << *v;
+    } else {
+      csv << ",,,,,,,,";
+    }
+    csv << ',' << status[i];
     std::ifstream js(opt.out_dir + "/" + jobs[i].name + "/summary.json");
     nlohmann::json j;
     if (js) {

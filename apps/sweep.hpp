@@ -12,7 +12,8 @@ struct SweepOptions {
   int jobs{0};         ///< 0: one per core
   int shard_index{1};  ///< --shard K/N: this machine runs runs i with i % N == K - 1
   int shard_count{1};
-  std::string self;  ///< path of this executable (argv[0])
+  double mpc_time_cap_s{0.0};  ///< > 0: passed to every run
+  std::string self;            ///< path of this executable (argv[0])
 };
 
 int run_sweep(const SweepOptions& opt);

@@ -113,7 +113,7 @@ if(AUTODRIVE_BUILD_APPS)
   set_tests_properties(cli.run_integral_manual_park PROPERTIES LABELS "scenario" TIMEOUT 900)
   # autodrive sweep: two seeds in parallel processes, shards, the merged table.
   add_test(NAME cli.sweep_seeds_and_shards
-    COMMAND sh -c "\"$<TARGET_FILE:autodrive_cli>\" sweep ${CMAKE_CURRENT_SOURCE_DIR}/data/sweep_aisle.yaml --out ${PROJECT_BINARY_DIR}/cli_sweep --jobs 2 && \"$<TARGET_FILE:autodrive_cli>\" sweep ${CMAKE_CURRENT_SOURCE_DIR}/data/sweep_aisle.yaml --out ${PROJECT_BINARY_DIR}/cli_sweep_shard --shard 2/2 && test $(wc -l < ${PROJECT_BINARY_DIR}/cli_sweep/sweep.csv) -eq 3 && test $(wc -l < ${PROJECT_BINARY_DIR}/cli_sweep_shard/sweep.csv) -eq 2 && grep -q '^aisle_obstacle_seed2,.*,2,0,' ${PROJECT_BINARY_DIR}/cli_sweep/sweep.csv")
+    COMMAND sh -c "\"$<TARGET_FILE:autodrive_cli>\" sweep ${CMAKE_CURRENT_SOURCE_DIR}/data/sweep_aisle.yaml --out ${PROJECT_BINARY_DIR}/cli_sweep --jobs 2 && \"$<TARGET_FILE:autodrive_cli>\" sweep ${CMAKE_CURRENT_SOURCE_DIR}/data/sweep_aisle.yaml --out ${PROJECT_BINARY_DIR}/cli_sweep_shard --shard 2/2 && test $(wc -l < ${PROJECT_BINARY_DIR}/cli_sweep/sweep.csv) -eq 3 && test $(wc -l < ${PROJECT_BINARY_DIR}/cli_sweep_shard/sweep.csv) -eq 2 && grep -q '^aisle_obstacle_seed2,[^,]*,2,,,,,,,,,0,' ${PROJECT_BINARY_DIR}/cli_sweep/sweep.csv")
   set_tests_properties(cli.sweep_seeds_and_shards PROPERTIES LABELS "scenario" TIMEOUT 900)
   add_test(NAME cli.sweep_bad_file COMMAND autodrive_cli sweep ${CMAKE_CURRENT_SOURCE_DIR}/data/bad_sweep.yaml --out ${PROJECT_BINARY_DIR}/cli_sweep_bad)
   set_tests_properties(cli.sweep_bad_file PROPERTIES PASS_REGULAR_EXPRESSION "bad_sweep.yaml: seed \\(line 2\\): unknown field")

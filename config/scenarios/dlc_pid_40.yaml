@@ -8,6 +8,6 @@ route: ../../maps/dlc.route.yaml
 vehicle: ../evan.yaml
 controller: {type: pid, config: ../pid.yaml}
 start_speed_mps: 11.1111  # entering at the test speed, after the route's 38 m run-up
-speed: {max_speed_mps: 11.1111, max_lat_accel_mps2: 1000.0, max_accel_mps2: 1000.0, stop_at_end: false}
+speed: {max_speed_mps: 11.1111, max_lat_accel_mps2: 1000.0, max_accel_mps2: 1000.0, min_speed_mps: 11.1111, stop_at_end: false}
 duration_s: 20
 sim: {plant_dt_s: 0.002, control_dt_s: 0.1, seed: 1, plant: four_wheel}

@@ -182,18 +182,26 @@ GeneratedCourse make_dlc_course(double w, double entry_speed_mps) {
   cones_along(x3, x4, left3, +1.0);
   cones_along(x5, x6, right5, -1.0);
   cones_along(x5, x6, left5, +1.0);
-  for (const Cone& c : r.cones) out.grid.fill_polygon(circle(c.position, c.radius_m), OccupancyGrid::kOccupied, true);
-  // Reference: lane centres joined by cosine transitions over sections 2 and 4.
+  // Cells whose centre is in a cone (not every touched cell: that would grow
+  // each cone by up to a cell into the lanes, which have 0.22 m to spare).
+  for (const Cone& c : r.cones) out.grid.fill_polygon(circle(c.position, c.radius_m), OccupancyGrid::kOccupied, false);
+  // Reference: a line through the gates, not the lane centres (those, joined
+  // within sections 2 and 4, need 0.097 1/m: 27 m/s^2 at 60 km/h). Two quintic
+  // smooth steps (zero slope and curvature at both ends, so the steering starts
+  // and ends without a jump) that overlap in section 3; their levels (offsets
+  // from the lane centres) and extents were found by scripts/dlc_line_search.py:
+  // the least peak curvature with the van's footprint 0.05 m clear of every cone
+  // as rasterised (radius 0.15 m + 0.04 m for the cells). Peak 0.0298 1/m, i.e.
+  // 8.3 m/s^2 at 60 km/h (near the tyres' 9.8), 3.7 m/s^2 at 40 km/h.
   const double c1 = 0.5 * (right1 + left1), c3 = 0.5 * (right3 + left3), c5 = 0.5 * (right5 + left5);
-  auto y_ref = [&](double x) {
-    auto blend = [](double a, double b, double t) { return a + (b - a) * 0.5 * (1.0 - std::cos(kPi * t)); };
-    if (x < x2) return c1;
-    if (x < x3) return blend(c1, c3, (x - x2) / (x3 - x2));
-    if (x < x4) return c3;
-    if (x < x5) return blend(c3, c5, (x - x4) / (x5 - x4));
-    return c5;
+  const double y1 = c1 - 0.125, y3 = c3 + 0.268, y5 = c5 - 0.162;
+  auto step = [](double x, double from, double length) {
+    const double t = std::clamp((x - from) / length, 0.0, 1.0);
+    return t * t * t * (10.0 - 15.0 * t + 6.0 * t * t);
   };
-  for (double x = -38.0; x <= 98.0 + 1e-9; x += kStep) r.points.push_back({x, y_ref(x)});
+  auto y_ref = [&](double x) { return y1 + (y3 - y1) * step(x, 6.386, 27.386) + (y5 - y3) * step(x, 30.766, 26.27); };
+  // To x = 90: the van stops before the end of the map (x = 100).
+  for (double x = -38.0; x <= 90.0 + 1e-9; x += kStep) r.points.push_back({x, y_ref(x)});
   return out;
 }
 

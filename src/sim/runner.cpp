@@ -171,6 +171,7 @@ RunSummary run_scenario(const Scenario& sc, const RunOptions& opt) {
   if (sc.controller == ControllerType::kMpc) {
     control::MpcConfig mc = control::load_mpc_config(sc.controller_file);
     if (opt.mpc_time_cap_s > 0.0) mc.solver.max_cpu_time_s = opt.mpc_time_cap_s;
+    if (opt.mpc_weights) mc.weights = *opt.mpc_weights;  // the controller validates them
     controller = std::make_unique<control::MpcController>(params, mc);
   } else {
     controller = std::make_unique<control::PidController>(params, control::load_pid_config(sc.controller_file));

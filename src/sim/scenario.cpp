@@ -211,8 +211,7 @@ Scenario load_scenario(const std::string& path) {
                                {"collisions", set_optional(s.checks.collisions)},
                                {"max_cross_track_m", set_optional(s.checks.max_cross_track_m)},
                                {"min_clearance_m", set_optional(s.checks.min_clearance_m)},
-                               {"end_reason",
-                                [&](const YAML::Node& n, const std::string& w) {
+                               {"end_reason", [&](const YAML::Node& n, const std::string& w) {
                                   s.checks.end_reason = util::as_string(n, w);
                                 }}};
     const FieldTable top = {

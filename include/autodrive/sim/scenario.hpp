@@ -47,7 +47,7 @@ struct KpiChecks {
 
 struct Scenario {
   std::string name;
-  std::string file;  ///< where it was loaded from
+  std::string file;        ///< where it was loaded from
   std::string lot_file;    ///< a parking lot (`map:`): plan to a space, park
   std::string route_file;  ///< or a route (`route:`): follow it to its end (route tracking, lane change)
   std::string vehicle_file;
@@ -55,7 +55,7 @@ struct Scenario {
   ControllerType controller{ControllerType::kMpc};
   std::string controller_file;
   vehicle::BodyModel plant{vehicle::BodyModel::kFourWheel};
-  std::optional<Pose2> start;  ///< default: the lot's entrance, or the route's first pose
+  std::optional<Pose2> start;   ///< default: the lot's entrance, or the route's first pose
   double start_speed_mps{0.0};  ///< forward speed at t = 0 (a lane change is entered at speed)
   std::string target_space;
   planning::ParkingChoice target_direction{planning::ParkingChoice::kAuto};
