@@ -22,7 +22,7 @@ if [[ "${1:-}" != "--quick" ]]; then
   t0=$(date +%s)
   ASAN_OPTIONS=detect_leaks=1:abort_on_error=1:strict_string_checks=1 \
   UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
-    ctest --test-dir build-asan --output-on-failure --parallel "$(nproc)" --timeout 900
+    ctest --test-dir build-asan --output-on-failure --parallel "$(nproc)" --timeout 900 --label-exclude long
   echo "== tests (asan+ubsan): $(( $(date +%s) - t0 )) s"
 fi
 echo "== total: $(( $(date +%s) - start )) s"

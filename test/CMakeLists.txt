@@ -113,8 +113,25 @@ if(AUTODRIVE_BUILD_APPS)
   set_tests_properties(cli.run_integral_manual_park PROPERTIES LABELS "scenario" TIMEOUT 900)
   # autodrive sweep: two seeds in parallel processes, shards, the merged table.
   add_test(NAME cli.sweep_seeds_and_shards
-    COMMAND sh -c "\"$<TARGET_FILE:autodrive_cli>\" sweep ${CMAKE_CURRENT_SOURCE_DIR}/data/sweep_aisle.yaml --out ${PROJECT_BINARY_DIR}/cli_sweep --jobs 2 && \"$<TARGET_FILE:autodrive_cli>\" sweep ${CMAKE_CURRENT_SOURCE_DIR}/data/sweep_aisle.yaml --out ${PROJECT_BINARY_DIR}/cli_sweep_shard --shard 2/2 && test $(wc -l < ${PROJECT_BINARY_DIR}/cli_sweep/sweep.csv) -eq 3 && test $(wc -l < ${PROJECT_BINARY_DIR}/cli_sweep_shard/sweep.csv) -eq 2 && grep -q '^aisle_obstacle_seed2,[^,]*,2,,,,,,,,,0,' ${PROJECT_BINARY_DIR}/cli_sweep/sweep.csv")
+    COMMAND sh -c "\"$<TARGET_FILE:autodrive_cli>\" sweep ${CMAKE_CURRENT_SOURCE_DIR}/data/sweep_aisle.yaml --out ${PROJECT_BINARY_DIR}/cli_sweep --jobs 2 && \"$<TARGET_FILE:autodrive_cli>\" sweep ${CMAKE_CURRENT_SOURCE_DIR}/data/sweep_aisle.yaml --out ${PROJECT_BINARY_DIR}/cli_sweep_shard --shard 2/2 && test $(wc -l < ${PROJECT_BINARY_DIR}/cli_sweep/sweep.csv) -eq 3 && test $(wc -l < ${PROJECT_BINARY_DIR}/cli_sweep_shard/sweep.csv) -eq 2 && grep -q '^aisle_obstacle_seed2,[^,]*,2,,,,,,,,,,0,' ${PROJECT_BINARY_DIR}/cli_sweep/sweep.csv")
   set_tests_properties(cli.sweep_seeds_and_shards PROPERTIES LABELS "scenario" TIMEOUT 900)
+  # The paper's experiments (sec. 5): the runs, then the report script checks
+  # the claims on them (thresholds argued in scripts/report_experiments.py).
+  set(_exp ${PROJECT_BINARY_DIR}/experiments)
+  set(_run "\"$<TARGET_FILE:autodrive_cli>\" run")
+  set(_report "\"${Python3_EXECUTABLE}\" ${PROJECT_SOURCE_DIR}/scripts/report_experiments.py")
+  set(_sc ${PROJECT_SOURCE_DIR}/config/scenarios)
+  add_test(NAME experiment.route_setting1_vs_setting2
+    COMMAND sh -c "${_run} ${_sc}/route_setting1.yaml --out ${_exp}/route_setting1 --check --no-plots --mpc-time-cap 2 && ${_run} ${_sc}/route_setting2.yaml --out ${_exp}/route_setting2 --check --no-plots --mpc-time-cap 2 && ${_report} route ${_exp}/route_setting1 ${_exp}/route_setting2 --out ${_exp}/report --check")
+  add_test(NAME experiment.dlc_mpc_vs_pid_40
+    COMMAND sh -c "${_run} ${_sc}/dlc_mpc_40.yaml --out ${_exp}/dlc_mpc_40 --no-plots --mpc-time-cap 2 && ${_run} ${_sc}/dlc_pid_40.yaml --out ${_exp}/dlc_pid_40 --no-plots && ${_report} dlc ${_exp}/dlc_mpc_40 ${_exp}/dlc_pid_40 --name dlc_40 --out ${_exp}/report --check")
+  set_tests_properties(experiment.route_setting1_vs_setting2 experiment.dlc_mpc_vs_pid_40
+    PROPERTIES LABELS "scenario;experiment" TIMEOUT 1200)
+  # Eleven route laps: in the release build only (scripts/test.sh skips the
+  # label "long" under the sanitizers; the same code runs in the route test).
+  add_test(NAME experiment.energy_sweep
+    COMMAND sh -c "\"$<TARGET_FILE:autodrive_cli>\" sweep ${PROJECT_SOURCE_DIR}/config/sweeps/energy.yaml --out ${_exp}/energy --jobs 2 --mpc-time-cap 2 && ${_report} energy ${_exp}/energy --out ${_exp}/report --check")
+  set_tests_properties(experiment.energy_sweep PROPERTIES LABELS "scenario;experiment;long" TIMEOUT 1800)
   add_test(NAME cli.sweep_bad_file COMMAND autodrive_cli sweep ${CMAKE_CURRENT_SOURCE_DIR}/data/bad_sweep.yaml --out ${PROJECT_BINARY_DIR}/cli_sweep_bad)
   set_tests_properties(cli.sweep_bad_file PROPERTIES PASS_REGULAR_EXPRESSION "bad_sweep.yaml: seed \\(line 2\\): unknown field")
 endif()

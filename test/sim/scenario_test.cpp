@@ -38,7 +38,9 @@ TEST(Scenario, ShippedScenariosLoad) {
     if (e.path().extension() != ".yaml") continue;
     const Scenario s = load_scenario(e.path().string());
     EXPECT_FALSE(s.name.empty());
-    EXPECT_TRUE(std::filesystem::exists(s.lot_file)) << s.lot_file;
+    // A lot or a route, and the file is there.
+    EXPECT_NE(s.lot_file.empty(), s.route_file.empty()) << e.path();
+    EXPECT_TRUE(std::filesystem::exists(s.lot_file.empty() ? s.route_file : s.lot_file)) << e.path();
     ++n;
   }
   EXPECT_GE(n, 3);
@@ -47,6 +49,9 @@ TEST(Scenario, ShippedScenariosLoad) {
   ASSERT_TRUE(a.obstacles[0].trigger_point.has_value());
   EXPECT_EQ(a.checks.emergency_stops, 1);
   EXPECT_EQ(a.controller, ControllerType::kPid);
+  const Scenario d = load_scenario(kScenarios + "/dlc_mpc_60.yaml");
+  EXPECT_NEAR(d.start_speed_mps, 60.0 / 3.6, 1e-3);
+  EXPECT_FALSE(d.speed.stop_at_end);
 }
 
 TEST(Scenario, BadFieldsAreNamedWithTheirLine) {
@@ -66,6 +71,12 @@ TEST(Scenario, BadFieldsAreNamedWithTheirLine) {
   EXPECT_NE(m.find("whole multiple"), std::string::npos) << m;
   EXPECT_NE(error_of(write_scenario("s8.yaml", "duration_s: 5\n")).find("target: missing field"), std::string::npos);
   EXPECT_NE(error_of("/nonexistent/x.yaml").find("cannot open"), std::string::npos);
+  // A route scenario: a lot as well, a target or obstacles are mistakes.
+  const std::string route = "route: " + kScenarios + "/../../maps/route_loop.route.yaml\n";
+  m = error_of(write_scenario("s9.yaml", route));
+  EXPECT_NE(m.find("map: give exactly one of map (a lot) or route"), std::string::npos) << m;
+  m = error_of(write_scenario("s10.yaml", "target: {space: B05}\nstart_speed_mps: -1\n"));
+  EXPECT_NE(m.find("start_speed_mps"), std::string::npos) << m;
 }
 
 }  // namespace

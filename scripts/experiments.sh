@@ -1,0 +1,48 @@
+#!/usr/bin/env bash
+# The paper's experiments (sec. 5) from config/, each with its report page and
+# the check of its claims; an index in OUT/report/index.md.
+# Usage: scripts/experiments.sh [OUT]   (default runs/experiments; needs a release build)
+set -uo pipefail
+cd "$(dirname "$0")/.."
+out="${1:-runs/experiments}"
+bin=./build/apps/autodrive
+report="python3 scripts/report_experiments.py"
+mkdir -p "$out/report"
+status=0
+step() { echo "== $*"; "$@" || { echo "   FAILED: $*"; status=1; }; }
+
+# 1. Parking, forward and reverse (the scenarios check their own claims).
+step $bin run config/scenarios/reverse_parking.yaml --out "$out/reverse_parking" --check
+step $bin run config/scenarios/forward_parking.yaml --out "$out/forward_parking" --check
+# 2. Route tracking, Setting 1 vs Setting 2.
+step $bin run config/scenarios/route_setting1.yaml --out "$out/route_setting1" --check
+step $bin run config/scenarios/route_setting2.yaml --out "$out/route_setting2" --check
+step $report route "$out/route_setting1" "$out/route_setting2" --out "$out/report" --check
+# 3. Double lane change, MPC vs PID at 40, 60 and 80 km/h (claims checked at 40, see README).
+for v in 40 60 80; do
+  $bin run config/scenarios/dlc_mpc_$v.yaml --out "$out/dlc_mpc_$v" --no-plots
+  $bin run config/scenarios/dlc_pid_$v.yaml --out "$out/dlc_pid_$v" --no-plots
+  if [[ $v == 40 ]]; then
+    step $report dlc "$out/dlc_mpc_$v" "$out/dlc_pid_$v" --name dlc_$v --out "$out/report" --check
+  else
+    $report dlc "$out/dlc_mpc_$v" "$out/dlc_pid_$v" --name dlc_$v --out "$out/report" || true
+  fi
+done
+# 4. Energy study: ten weight sets and the PID on the route.
+step $bin sweep config/sweeps/energy.yaml --out "$out/energy"
+step $report energy "$out/energy" --out "$out/report" --check
+# 5. Integral test (so far without its obstacle: MANUAL to the entrance, AUTO, park).
+step $bin run config/scenarios/integral_manual_park.yaml --out "$out/integral_manual_park" --check
+
+{
+  echo "# autodrive experiments"
+  echo
+  for page in route dlc_40 dlc_60 dlc_80 energy; do
+    [[ -f "$out/report/$page.md" ]] && echo "- [$page]($page.md): $(grep -c '^- \*\*PASS' "$out/report/$page.md") claims pass, $(grep -c '^- \*\*FAIL' "$out/report/$page.md") fail"
+  done
+  for run in reverse_parking forward_parking integral_manual_park; do
+    [[ -f "$out/$run/summary.json" ]] && echo "- $run: $(python3 -c "import json,sys; j=json.load(open(sys.argv[1])); print(j['end_reason'], '%.3f m' % j['final_position_error_m'])" "$out/$run/summary.json") (plots in ../$run/)"
+  done
+} > "$out/report/index.md"
+echo "== report: $out/report/index.md"
+exit $status

@@ -1,0 +1,295 @@
+#!/usr/bin/env python3
+"""Reports of the paper's experiments from autodrive run folders, and the checks
+of their claims (used by ctest with --check).
+
+  report_experiments.py route RUN_SETTING1 RUN_SETTING2 --out DIR [--check]
+      Figs. 11-13: Setting 1 has the lower RMS and max cross-track error and the
+      lower RMS speed error; Setting 2 the lower peak lateral acceleration and jerk.
+  report_experiments.py dlc RUN_MPC RUN_PID --out DIR [--check] [--max-ratio 0.7]
+      Figs. 14-15: the MPC finishes the course without touching a cone, and its
+      peak cross-track error is at most max-ratio times the PID's.
+  report_experiments.py energy SWEEP_DIR --out DIR [--check] [--min-spearman 0.8]
+      Table 2, Figs. 16-17: energy by eq. (32) per weight set, the improvement over
+      the PID by eq. (33), and its Spearman rank correlation with w_p + w_pdot.
+
+Each writes DIR/<experiment>.md (a KPI table, the claims with PASS/FAIL, and the
+figures when matplotlib is installed). Exit code 1 when --check and a claim fails.
+Only the standard library is needed for the checks.
+"""
+import argparse
+import csv
+import json
+import os
+import sys
+
+
+def load_run(folder):
+    with open(os.path.join(folder, "summary.json")) as f:
+        summary = json.load(f)
+    with open(os.path.join(folder, "run.csv")) as f:
+        rows = list(csv.DictReader(f))
+    return summary, rows
+
+
+def column(rows, key, only_tracking=True):
+    out_t, out_v = [], []
+    for r in rows:
+        if only_tracking and r.get("controller_status", "-") == "-":
+            continue
+        out_t.append(float(r["t"]))
+        out_v.append(float(r[key]))
+    return out_t, out_v
+
+
+def pyplot():
+    try:
+        import matplotlib
+
+        matplotlib.use("Agg")
+        import matplotlib.pyplot as plt
+
+        return plt
+    except ImportError:
+        return None
+
+
+def overlay(plt, path, runs, panels, title):
+    """runs: [(label, rows)], panels: [(column, y label)]."""
+    fig, axes = plt.subplots(len(panels), 1, figsize=(9, 2.4 * len(panels)), sharex=True)
+    if len(panels) == 1:
+        axes = [axes]
+    for ax, (key, ylabel) in zip(axes, panels):
+        for label, rows in runs:
+            t, v = column(rows, key)
+            ax.plot(t, v, label=label, linewidth=1.0)
+        if key == "v":
+            t, v = column(runs[0][1], "ref_v")
+            ax.plot(t, v, "k--", linewidth=0.8, label="reference")
+        ax.set_ylabel(ylabel)
+        ax.grid(True, alpha=0.3)
+        ax.legend(loc="best", fontsize=8)
+    axes[0].set_title(title)
+    axes[-1].set_xlabel("t [s]")
+    fig.tight_layout()
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+
+
+def write_page(out_dir, name, title, intro, table, claims, figures):
+    os.makedirs(out_dir, exist_ok=True)
+    lines = ["# " + title, "", intro, ""]
+    if table:
+        header, body = table
+        lines.append("| " + " | ".join(header) + " |")
+        lines.append("|" + "---|" * len(header))
+        for row in body:
+            lines.append("| " + " | ".join(row) + " |")
+        lines.append("")
+    lines.append("## Claims")
+    lines.append("")
+    for text, ok in claims:
+        lines.append("- **%s** %s" % ("PASS" if ok else "FAIL", text))
+    lines.append("")
+    for fig in figures:
+        lines.append("![%s](%s)" % (fig, fig))
+        lines.append("")
+    path = os.path.join(out_dir, name + ".md")
+    with open(path, "w") as f:
+        f.write("\n".join(lines))
+    return path
+
+
+def finish(claims, check, page):
+    for text, ok in claims:
+        print("%s %s" % ("PASS" if ok else "FAIL", text))
+    print("report: " + page)
+    if check and not all(ok for _, ok in claims):
+        return 1
+    return 0
+
+
+def cmd_route(a):
+    (s1, r1), (s2, r2) = load_run(a.setting1), load_run(a.setting2)
+    keys = [
+        ("rms_cross_track_m", "RMS cross-track [m]", "%.4f"),
+        ("max_cross_track_m", "max cross-track [m]", "%.4f"),
+        ("rms_speed_error_mps", "RMS speed error [m/s]", "%.3f"),
+        ("max_lat_accel_mps2", "peak lateral acceleration [m/s^2]", "%.2f"),
+        ("max_lat_jerk_mps3", "peak lateral jerk [m/s^3]", "%.2f"),
+        ("energy_wh", "battery energy [Wh]", "%.2f"),
+        ("end_reason", "end", "%s"),
+    ]
+    body = [[label, fmt % s1[k], fmt % s2[k]] for k, label, fmt in keys]
+    # The paper's claims are orderings (Figs. 11-13 compare two curves); the
+    # test asserts the orderings, strictly, on the true (not estimated) pose.
+    claims = [
+        ("both settings finish the lap without a collision",
+         s1["end_reason"] == "finished" and s2["end_reason"] == "finished" and s1["collisions"] == 0
+         and s2["collisions"] == 0),
+        ("Setting 1 has the lower RMS cross-track error (%.4f < %.4f m)" % (s1["rms_cross_track_m"],
+                                                                           s2["rms_cross_track_m"]),
+         s1["rms_cross_track_m"] < s2["rms_cross_track_m"]),
+        ("Setting 1 has the lower max cross-track error (%.4f < %.4f m)" % (s1["max_cross_track_m"],
+                                                                           s2["max_cross_track_m"]),
+         s1["max_cross_track_m"] < s2["max_cross_track_m"]),
+        ("Setting 1 follows the reference speed better (RMS %.3f < %.3f m/s)" % (s1["rms_speed_error_mps"],
+                                                                                s2["rms_speed_error_mps"]),
+         s1["rms_speed_error_mps"] < s2["rms_speed_error_mps"]),
+        ("Setting 2 has the lower peak lateral acceleration (%.2f < %.2f m/s^2)" % (s2["max_lat_accel_mps2"],
+                                                                                   s1["max_lat_accel_mps2"]),
+         s2["max_lat_accel_mps2"] < s1["max_lat_accel_mps2"]),
+        ("Setting 2 has the lower peak lateral jerk (%.2f < %.2f m/s^3)" % (s2["max_lat_jerk_mps3"],
+                                                                           s1["max_lat_jerk_mps3"]),
+         s2["max_lat_jerk_mps3"] < s1["max_lat_jerk_mps3"]),
+    ]
+    figures = []
+    plt = pyplot()
+    if plt is not None:
+        runs = [("Setting 1", r1), ("Setting 2", r2)]
+        for name, key, ylabel, title in [
+            ("route_cross_track.png", "cross_track_m", "cross-track [m]", "Fig. 11: tracking"),
+            ("route_speed.png", "v", "speed [m/s]", "Fig. 12: speed"),
+            ("route_lat_accel.png", "lat_accel_mps2", "lateral acc. [m/s^2]", "Fig. 13: lateral acceleration"),
+        ]:
+            overlay(plt, os.path.join(a.out, name), runs, [(key, ylabel)], title)
+            figures.append(name)
+    page = write_page(a.out, "route", "Route tracking, Setting 1 vs Setting 2 (paper sec. 5.1)",
+                      "Runs: `%s`, `%s`." % (a.setting1, a.setting2),
+                      (["KPI", "Setting 1", "Setting 2"], body), claims, figures)
+    return finish(claims, a.check, page)
+
+
+def cmd_dlc(a):
+    (sm, rm), (sp, rp) = load_run(a.mpc), load_run(a.pid)
+    keys = [
+        ("end_reason", "end", "%s"),
+        ("max_cross_track_m", "max cross-track [m]", "%.3f"),
+        ("rms_cross_track_m", "RMS cross-track [m]", "%.3f"),
+        ("max_lat_accel_mps2", "peak lateral acceleration [m/s^2]", "%.2f"),
+        ("min_clearance_m", "min clearance to a cone [m]", "%.3f"),
+    ]
+    body = [[label, fmt % sm[k], fmt % sp[k]] for k, label, fmt in keys]
+    # 0.7: the issue's bound. A PID run that ends at a cone has its peak error
+    # up to that point only, which makes the ratio harder, not easier, to meet.
+    ratio = sm["max_cross_track_m"] / max(1e-9, sp["max_cross_track_m"])
+    claims = [
+        ("the MPC finishes the course without touching a cone (end: %s)" % sm["end_reason"],
+         sm["end_reason"] == "finished" and sm["collisions"] == 0),
+        ("the MPC's peak cross-track error is at most %.2f x the PID's (%.3f / %.3f = %.2f)" %
+         (a.max_ratio, sm["max_cross_track_m"], sp["max_cross_track_m"], ratio), ratio <= a.max_ratio),
+    ]
+    figures = []
+    plt = pyplot()
+    if plt is not None:
+        runs = [("MPC", rm), ("PID", rp)]
+        overlay(plt, os.path.join(a.out, a.name + "_histories.png"), runs,
+                [("cross_track_m", "cross-track [m]"), ("yaw_rate_radps", "yaw rate [rad/s]"),
+                 ("lat_accel_mps2", "lateral acc. [m/s^2]")], "Figs. 14-15: double lane change")
+        figures.append(a.name + "_histories.png")
+    page = write_page(a.out, a.name, "ISO 3888-2 double lane change, MPC vs PID (paper sec. 5.2)",
+                      "Runs: `%s`, `%s`." % (a.mpc, a.pid), (["KPI", "MPC", "PID"], body), claims, figures)
+    return finish(claims, a.check, page)
+
+
+def ranks(values):
+    order = sorted(range(len(values)), key=lambda i: values[i])
+    r = [0.0] * len(values)
+    i = 0
+    while i < len(order):
+        j = i
+        while j + 1 < len(order) and values[order[j + 1]] == values[order[i]]:
+            j += 1
+        for k in range(i, j + 1):
+            r[order[k]] = 0.5 * (i + j) + 1.0  # ties share the mean rank
+        i = j + 1
+    return r
+
+
+def spearman(x, y):
+    rx, ry = ranks(x), ranks(y)
+    mx, my = sum(rx) / len(rx), sum(ry) / len(ry)
+    num = sum((a - mx) * (b - my) for a, b in zip(rx, ry))
+    den = (sum((a - mx) ** 2 for a in rx) * sum((b - my) ** 2 for b in ry)) ** 0.5
+    return num / den if den > 0 else 0.0
+
+
+def cmd_energy(a):
+    with open(os.path.join(a.sweep, "sweep.csv")) as f:
+        rows = list(csv.DictReader(f))
+    pid = [r for r in rows if not r["weight_set"]]
+    mpc = [r for r in rows if r["weight_set"]]
+    if len(pid) != 1 or len(mpc) < 3:
+        print("expected one PID run and at least 3 weight sets in %s/sweep.csv" % a.sweep, file=sys.stderr)
+        return 2
+    e_pid = float(pid[0]["energy_pedal_q"])
+    wh_pid = float(pid[0]["energy_wh"])
+    pedal, improvement, body = [], [], []
+    for r in mpc:
+        e = float(r["energy_pedal_q"])
+        imp = 100.0 * (e_pid - e) / e_pid  # eq. (33)
+        pedal.append(float(r["w_p"]) + float(r["w_pdot"]))
+        improvement.append(imp)
+        body.append([r["weight_set"], "%.2f" % pedal[-1], "%.2f" % (float(r["w_delta"]) + float(r["w_ddelta"])),
+                     "%.4f" % e, "%.3f" % imp, "%.2f" % float(r["energy_wh"]), "%.4f" % float(r["rms_cross_track_m"]),
+                     r["end_reason"]])
+    body.append(["PID", "-", "-", "%.4f" % e_pid, "0", "%.2f" % wh_pid, "%.4f" % float(pid[0]["rms_cross_track_m"]),
+                 pid[0]["end_reason"]])
+    rho = spearman(pedal, improvement)
+    all_done = all(r["end_reason"] == "finished" for r in rows)
+    claims = [
+        ("every run finishes the lap", all_done),
+        ("the improvement over the PID rises with w_p + w_pdot: Spearman %.3f >= %.2f" % (rho, a.min_spearman),
+         rho >= a.min_spearman),
+    ]
+    figures = []
+    plt = pyplot()
+    if plt is not None:
+        fig, ax = plt.subplots(figsize=(7, 4))
+        ax.plot(pedal, improvement, "o-")
+        for x, y, r in zip(pedal, improvement, mpc):
+            ax.annotate(r["weight_set"], (x, y), fontsize=7, textcoords="offset points", xytext=(3, 3))
+        ax.set_xlabel("w_p + w_pdot [%]")
+        ax.set_ylabel("improvement over PID, eq. (33) [%]")
+        ax.set_title("Fig. 17: energy improvement vs pedal weights (Spearman %.2f)" % rho)
+        ax.grid(True, alpha=0.3)
+        fig.tight_layout()
+        fig.savefig(os.path.join(a.out, "energy_improvement.png"), dpi=110)
+        plt.close(fig)
+        figures.append("energy_improvement.png")
+    page = write_page(
+        a.out, "energy", "Energy study (paper sec. 5.3, Table 2, eqs. 32-33)",
+        "Sweep: `%s`. E = Q/3600 sum p(k) over the accelerator samples at 10 Hz (eq. 32, in units of Q); "
+        "improvement = (E_PID - E) / E_PID (eq. 33); battery energy from the powertrain model." % a.sweep,
+        (["set", "w_p + w_pdot", "w_delta + w_ddelta", "E [Q]", "improvement [%]", "battery [Wh]",
+          "RMS cross-track [m]", "end"], body), claims, figures)
+    return finish(claims, a.check, page)
+
+
+def main():
+    p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    sub = p.add_subparsers(dest="cmd", required=True)
+    r = sub.add_parser("route")
+    r.add_argument("setting1")
+    r.add_argument("setting2")
+    d = sub.add_parser("dlc")
+    d.add_argument("mpc")
+    d.add_argument("pid")
+    d.add_argument("--max-ratio", type=float, default=0.7)
+    d.add_argument("--name", default="dlc", help="page name (dlc_40, dlc_60, ...)")
+    e = sub.add_parser("energy")
+    e.add_argument("sweep")
+    e.add_argument("--min-spearman", type=float, default=0.8)
+    for s in (r, d, e):
+        s.add_argument("--out", required=True)
+        s.add_argument("--check", action="store_true")
+    a = p.parse_args()
+    os.makedirs(a.out, exist_ok=True)
+    try:
+        return {"route": cmd_route, "dlc": cmd_dlc, "energy": cmd_energy}[a.cmd](a)
+    except (OSError, KeyError, ValueError) as err:
+        print("report_experiments.py: %s: %s" % (a.cmd, err), file=sys.stderr)
+        return 2
+
+
+if __name__ == "__main__":
+    sys.exit(main())
