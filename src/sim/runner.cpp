@@ -420,7 +420,8 @@ RunSummary run_scenario(const Scenario& sc, const RunOptions& opt) {
       // Stalled: standing still for 3 s without finishing (e.g. stopped beside
       // the goal with a lateral offset the tracker cannot remove): a new plan
       // from here, at most three times.
-      if (out.status != control::ControlStatus::kFinished && std::abs(truth.vx_mps) < 0.05) {
+      // (A route is not re-planned: its scenario ends by timeout instead.)
+      if (!on_route && out.status != control::ControlStatus::kFinished && std::abs(truth.vx_mps) < 0.05) {
         if (stalled_since < 0.0) stalled_since = t;
         if (t - stalled_since >= 3.0 && stall_replans < 3) {
           ++stall_replans;
