@@ -17,13 +17,13 @@ int run_scenario_command(const RunCommandOptions& opt) {
   sim::RunOptions ro;
   ro.out_dir = opt.out_dir;
   ro.deterministic = opt.deterministic;
-  ro.mpc_time_cap_s = opt.mpc_time_cap_s;
+  ro.controller.mpc_time_cap_s = opt.mpc_time_cap_s;
   if (!opt.weights.empty()) {
     if (opt.weights.size() != 8)
       throw Error("--weights", "expected 8 numbers: w_et w_epsi w_p w_pdot w_delta w_ddelta w_vdelta w_v");
     const auto& w = opt.weights;
-    ro.mpc_weights = control::MpcWeights{w[0], w[1], w[2], w[3], w[4], w[5], w[6], w[7]};
-    ro.mpc_weights->validate();
+    ro.controller.mpc_weights = control::MpcWeights{w[0], w[1], w[2], w[3], w[4], w[5], w[6], w[7]};
+    ro.controller.mpc_weights->validate();
   }
   const bool tty = isatty(fileno(stderr)) != 0;
   if (tty) {

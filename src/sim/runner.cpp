@@ -15,15 +15,12 @@
 
 #include "autodrive/collision/distance_field.hpp"
 #include "autodrive/collision/obstacle_layer.hpp"
-#include "autodrive/control/config_io.hpp"
-#include "autodrive/control/mpc.hpp"
-#include "autodrive/control/pid.hpp"
 #include "autodrive/core/error.hpp"
 #include "autodrive/hil/can_loop.hpp"
 #include "autodrive/map/map_io.hpp"
 #include "autodrive/map/parking_lot.hpp"
 #include "autodrive/map/route.hpp"
-#include "autodrive/planning/config_io.hpp"
+#include "autodrive/sim/stack.hpp"
 #include "autodrive/vehicle/params.hpp"
 
 namespace autodrive::sim {
@@ -155,44 +152,15 @@ RunSummary run_scenario(const Scenario& sc, const RunOptions& opt) {
   const map::OccupancyGrid static_map = map::load_map(on_route ? route->map_file : lot->map_file);
   const vehicle::VehicleParams params = vehicle::load_vehicle_params(sc.vehicle_file);
   const auto& geo = params.geometry;
-  const collision::Footprint footprint =
-      collision::Footprint::from_dimensions(geo.wheelbase_m, geo.front_overhang_m(), geo.rear_overhang_m, geo.width_m);
-
-  planning::PlannerConfig pcfg =
-      sc.planner_file.empty() ? planning::PlannerConfig{} : planning::load_planner_config(sc.planner_file);
-  pcfg.wheelbase_m = geo.wheelbase_m;
-  pcfg.max_steering_rad = params.steering.max_angle_rad;
-  collision::Footprint planning_footprint = footprint;
-  planning_footprint.margin_m = sc.safety.planning_margin_m;
+  const collision::Footprint footprint = van_footprint(params);
   std::optional<planning::HybridAStar> planner;
-  if (!on_route) planner.emplace(pcfg, planning_footprint, static_map);
-
-  std::unique_ptr<control::Controller> controller;
-  if (sc.controller == ControllerType::kMpc) {
-    control::MpcConfig mc = control::load_mpc_config(sc.controller_file);
-    if (opt.mpc_time_cap_s > 0.0) mc.solver.max_cpu_time_s = opt.mpc_time_cap_s;
-    if (opt.mpc_weights) mc.weights = *opt.mpc_weights;  // the controller validates them
-    controller = std::make_unique<control::MpcController>(params, mc);
-  } else {
-    controller = std::make_unique<control::PidController>(params, control::load_pid_config(sc.controller_file));
-  }
+  if (!on_route) planner.emplace(planner_config(sc, params), planning_footprint(sc, params), static_map);
+  const std::unique_ptr<control::Controller> controller = make_controller(sc, params, opt.controller);
 
   const Path route_path = on_route ? route->to_path() : Path{};
-  std::vector<Pose2> goals;
-  if (on_route) {
-    goals = {route_path.back().pose};
-  } else if (sc.target_pose) {
-    goals = {*sc.target_pose};
-  } else {
-    goals = planning::parking_goals(lot->space(sc.target_space), sc.target_direction, planning_footprint);
-  }
-  control::SpeedProfileConfig speed = sc.speed;
-  // A planner's path may switch the steering quickly; a route's reference is
-  // smooth and its scenario states the speed it is driven at.
-  if (!on_route && speed.max_steering_rate_radps == 0.0) {
-    speed.max_steering_rate_radps = 0.8 * params.steering.max_rate_radps;  // with a fifth in reserve for corrections
-    speed.wheelbase_m = geo.wheelbase_m;
-  }
+  const std::vector<Pose2> goals =
+      on_route ? std::vector<Pose2>{route_path.back().pose} : target_goals(sc, *lot, params);
+  const control::SpeedProfileConfig speed = speed_profile(sc, params);
   const Pose2 start = sc.start ? *sc.start : (on_route ? route_path.front().pose : lot->entrance);
   VehicleState init;
   init.pose = start;

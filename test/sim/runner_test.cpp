@@ -103,7 +103,7 @@ namespace {
 // the rig emulator gives the same KPIs within the bus's quantisation.
 TEST(Runner, ParkingThroughTheCanLoopMatchesTheDirectRun) {
   RunOptions o;
-  o.mpc_time_cap_s = 2.0;  // the outcome must not depend on the build's speed
+  o.controller.mpc_time_cap_s = 2.0;  // the outcome must not depend on the build's speed
   const Scenario direct = load_scenario(kScenarios + "/reverse_parking.yaml");
   const Scenario via_can = load_scenario(kScenarios + "/reverse_parking_can.yaml");
   ASSERT_FALSE(via_can.can_dbc.empty());
@@ -138,7 +138,7 @@ TEST(Runner, TheDriverModelDrivesToTheEntranceAndHandsOver) {
   ASSERT_FALSE(sc.manual_route.empty());
   sc.duration_s = 20.0;
   RunOptions o;
-  o.mpc_time_cap_s = 2.0;
+  o.controller.mpc_time_cap_s = 2.0;
   const RunSummary s = run_scenario(sc, o);
   EXPECT_EQ(s.collisions, 0);
   double handover = -1.0;

@@ -4,12 +4,11 @@
 // simulated clock; the run folder (run.csv, paths.csv, summary.json).
 
 #include <functional>
-#include <optional>
 #include <string>
 #include <vector>
 
-#include "autodrive/control/mpc.hpp"
 #include "autodrive/sim/scenario.hpp"
+#include "autodrive/sim/stack.hpp"
 
 namespace autodrive::sim {
 
@@ -54,12 +53,9 @@ struct RunSummary {
 struct RunOptions {
   std::string out_dir;        ///< empty: no files
   bool deterministic{false};  ///< write wall-clock columns as 0, so run.csv is byte-identical per seed
-  /// > 0: replaces the MPC's wall-clock cap per solve, so that a test's
-  /// outcome does not depend on the machine's speed (sanitizer builds).
-  double mpc_time_cap_s{0.0};
-  /// Replaces the MPC configuration's weights (a sweep over weight sets);
-  /// ignored by the PID.
-  std::optional<control::MpcWeights> mpc_weights;
+  /// The MPC's wall-clock cap (> 0 replaces it, so that a test's outcome does
+  /// not depend on the machine's speed) and weights (a sweep over weight sets).
+  ControllerOverrides controller;
   std::function<void(double sim_s, double duration_s)> progress;  ///< called about once per simulated second
 };
 

@@ -1,0 +1,48 @@
+#pragma once
+// The pieces of the driving stack that a scenario configures, built one way
+// for every user: the scenario runner and the ROS nodes (ros/) both call these.
+
+#include <memory>
+#include <optional>
+#include <vector>
+
+#include "autodrive/collision/footprint.hpp"
+#include "autodrive/control/controller.hpp"
+#include "autodrive/control/mpc.hpp"
+#include "autodrive/control/reference.hpp"
+#include "autodrive/map/parking_lot.hpp"
+#include "autodrive/planning/hybrid_astar.hpp"
+#include "autodrive/sim/scenario.hpp"
+#include "autodrive/vehicle/params.hpp"
+
+namespace autodrive::sim {
+
+/// Overrides of the controller's configuration (a test's time cap, a sweep's weights).
+struct ControllerOverrides {
+  double mpc_time_cap_s{0.0};  ///< > 0: the MPC's wall-clock cap per solve
+  std::optional<control::MpcWeights> mpc_weights;
+};
+
+/// The van's footprint from its geometry (margin 0).
+collision::Footprint van_footprint(const vehicle::VehicleParams& params);
+
+/// The planner's configuration: the scenario's planner file (or defaults)
+/// with the van's wheelbase and steering lock.
+planning::PlannerConfig planner_config(const Scenario& sc, const vehicle::VehicleParams& params);
+
+/// The footprint the planner plans with: the van's, grown by the safety margin.
+collision::Footprint planning_footprint(const Scenario& sc, const vehicle::VehicleParams& params);
+
+/// The scenario's MPC or PID. Throws autodrive::Error for a bad config file.
+std::unique_ptr<control::Controller> make_controller(const Scenario& sc, const vehicle::VehicleParams& params,
+                                                     const ControllerOverrides& overrides = {});
+
+/// The speed profile a path of this scenario is driven with: the scenario's,
+/// plus (for planned paths, not routes) the steering-rate limit of the EPS.
+control::SpeedProfileConfig speed_profile(const Scenario& sc, const vehicle::VehicleParams& params);
+
+/// The candidate goals of the scenario's target on `lot` (a space: its
+/// direction choice; a pose: that pose).
+std::vector<Pose2> target_goals(const Scenario& sc, const map::ParkingLot& lot, const vehicle::VehicleParams& params);
+
+}  // namespace autodrive::sim

@@ -1,0 +1,55 @@
+#include "autodrive/sim/stack.hpp"
+
+#include "autodrive/control/config_io.hpp"
+#include "autodrive/control/pid.hpp"
+#include "autodrive/planning/config_io.hpp"
+
+namespace autodrive::sim {
+
+collision::Footprint van_footprint(const vehicle::VehicleParams& params) {
+  const auto& g = params.geometry;
+  return collision::Footprint::from_dimensions(g.wheelbase_m, g.front_overhang_m(), g.rear_overhang_m, g.width_m);
+}
+
+planning::PlannerConfig planner_config(const Scenario& sc, const vehicle::VehicleParams& params) {
+  planning::PlannerConfig c =
+      sc.planner_file.empty() ? planning::PlannerConfig{} : planning::load_planner_config(sc.planner_file);
+  c.wheelbase_m = params.geometry.wheelbase_m;
+  c.max_steering_rad = params.steering.max_angle_rad;
+  return c;
+}
+
+collision::Footprint planning_footprint(const Scenario& sc, const vehicle::VehicleParams& params) {
+  collision::Footprint f = van_footprint(params);
+  f.margin_m = sc.safety.planning_margin_m;
+  return f;
+}
+
+std::unique_ptr<control::Controller> make_controller(const Scenario& sc, const vehicle::VehicleParams& params,
+                                                     const ControllerOverrides& o) {
+  if (sc.controller == ControllerType::kPid) {
+    return std::make_unique<control::PidController>(params, control::load_pid_config(sc.controller_file));
+  }
+  control::MpcConfig mc = control::load_mpc_config(sc.controller_file);
+  if (o.mpc_time_cap_s > 0.0) mc.solver.max_cpu_time_s = o.mpc_time_cap_s;
+  if (o.mpc_weights) mc.weights = *o.mpc_weights;  // the controller validates them
+  return std::make_unique<control::MpcController>(params, mc);
+}
+
+control::SpeedProfileConfig speed_profile(const Scenario& sc, const vehicle::VehicleParams& params) {
+  control::SpeedProfileConfig speed = sc.speed;
+  // A planner's path may switch the steering quickly; a route's reference is
+  // smooth and its scenario states the speed it is driven at.
+  if (sc.route_file.empty() && speed.max_steering_rate_radps == 0.0) {
+    speed.max_steering_rate_radps = 0.8 * params.steering.max_rate_radps;  // with a fifth in reserve for corrections
+    speed.wheelbase_m = params.geometry.wheelbase_m;
+  }
+  return speed;
+}
+
+std::vector<Pose2> target_goals(const Scenario& sc, const map::ParkingLot& lot, const vehicle::VehicleParams& params) {
+  if (sc.target_pose) return {*sc.target_pose};
+  return planning::parking_goals(lot.space(sc.target_space), sc.target_direction, planning_footprint(sc, params));
+}
+
+}  // namespace autodrive::sim
