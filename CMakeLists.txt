@@ -7,9 +7,24 @@ project(autodrive
 
 # ---------------------------------------------------------------------------
 # Options (all prefixed AUTODRIVE_)
-option(AUTODRIVE_BUILD_TESTS "Build the unit and scenario tests" ON)
+# catkin_make_isolated and colcon build this repository as the ROS package of
+# package.xml (they define CATKIN_DEVEL_PREFIX / CATKIN_INSTALL_INTO_PREFIX_ROOT):
+# then the ROS nodes are on and the tests and benchmarks off by default.
+if(DEFINED CATKIN_DEVEL_PREFIX OR DEFINED CATKIN_INSTALL_INTO_PREFIX_ROOT)
+  set(_autodrive_in_ros_workspace ON)
+else()
+  set(_autodrive_in_ros_workspace OFF)
+endif()
+if(_autodrive_in_ros_workspace)
+  set(_autodrive_default_tests OFF)
+else()
+  set(_autodrive_default_tests ON)
+endif()
+option(AUTODRIVE_BUILD_ROS "Build the ROS 1 nodes (ros/; needs catkin and ROS's message packages)"
+  ${_autodrive_in_ros_workspace})
+option(AUTODRIVE_BUILD_TESTS "Build the unit and scenario tests" ${_autodrive_default_tests})
 option(AUTODRIVE_BUILD_APPS "Build the autodrive command line" ON)
-option(AUTODRIVE_BUILD_BENCHMARKS "Build the Google Benchmark targets" ON)
+option(AUTODRIVE_BUILD_BENCHMARKS "Build the Google Benchmark targets" ${_autodrive_default_tests})
 option(AUTODRIVE_BUILD_SHARED "Build shared libraries" ON)
 option(AUTODRIVE_WERROR "Treat compiler warnings as errors" OFF)
 set(AUTODRIVE_SANITIZE "" CACHE STRING
@@ -154,6 +169,18 @@ endif()
 
 if(AUTODRIVE_BUILD_BENCHMARKS)
   add_subdirectory(bench)
+endif()
+
+# ---------------------------------------------------------------------------
+# ROS 1: one package (package.xml here), whose nodes are thin wrappers of the
+# core (ros/). catkin's calls stay in this file, beside package.xml.
+if(AUTODRIVE_BUILD_ROS)
+  set(_autodrive_ros_deps roscpp std_msgs geometry_msgs nav_msgs sensor_msgs visualization_msgs rosgraph_msgs tf2_ros)
+  find_package(catkin REQUIRED COMPONENTS ${_autodrive_ros_deps} message_generation)
+  add_message_files(DIRECTORY ros/msg FILES DriveCommand.msg DrivePath.msg ParkingSpace.msg ParkingSpaceArray.msg)
+  generate_messages(DEPENDENCIES std_msgs geometry_msgs)
+  catkin_package(CATKIN_DEPENDS message_runtime ${_autodrive_ros_deps})
+  add_subdirectory(ros)
 endif()
 
 # ---------------------------------------------------------------------------

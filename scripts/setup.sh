@@ -24,6 +24,15 @@ PACKAGES=(
   python3 python3-venv
   # plots of scenario runs (scripts/plot_run.py)
   python3-matplotlib python3-yaml
+  # ROS 1 (Debian's packages; no /opt/ros): roscore, roscpp, messages, tf2,
+  # rostest, the catkin and colcon builds, the Python message modules for rostopic
+  ros-core-dev libroscpp-dev librostest-dev python3-rostest libtf2-ros-dev catkin ros-message-generation
+  ros-message-runtime libstd-msgs-dev libgeometry-msgs-dev libnav-msgs-dev libsensor-msgs-dev
+  libvisualization-msgs-dev libros-rosgraph-msgs-dev rosbash python3-roslaunch python3-rospy python3-genpy
+  python3-std-msgs python3-geometry-msgs python3-nav-msgs python3-sensor-msgs python3-visualization-msgs
+  python3-rosgraph-msgs colcon python3-colcon-ros python3-colcon-cmake python3-colcon-package-selection
+  python3-colcon-parallel-executor python3-colcon-output python3-colcon-library-path python3-colcon-metadata
+  python3-colcon-recursive-crawl python3-colcon-bash
 )
 
 # CasADi, cantools and python-can (PyPI) for the cross-checks against independent

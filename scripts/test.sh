@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Sets up a fresh Debian 12 machine, builds autodrive and runs every test:
-# the release build, then the same suite under AddressSanitizer + UBSan.
+# the release build, then the same suite under AddressSanitizer + UBSan, then
+# the ROS layer (scripts/ros_test.sh: catkin and colcon builds, rostest).
 # Usage: scripts/test.sh            (both)
 #        scripts/test.sh --quick    (release build only)
 set -euo pipefail
@@ -25,4 +26,7 @@ if [[ "${1:-}" != "--quick" ]]; then
     ctest --test-dir build-asan --output-on-failure --parallel "$(nproc)" --timeout 900 --label-exclude long
   echo "== tests (asan+ubsan): $(( $(date +%s) - t0 )) s"
 fi
+t0=$(date +%s)
+scripts/ros_test.sh
+echo "== ROS (catkin_make_isolated + colcon builds, rostest): $(( $(date +%s) - t0 )) s"
 echo "== total: $(( $(date +%s) - start )) s"

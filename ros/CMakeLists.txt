@@ -1,0 +1,37 @@
+# The ROS 1 nodes: parameters -> the core's validated configs -> core objects;
+# messages converted in one place (src/conversions.*). Included from the root
+# CMakeLists.txt when AUTODRIVE_BUILD_ROS is on (catkin found there).
+
+add_library(autodrive_ros_common STATIC src/conversions.cpp src/node_main.cpp)
+target_include_directories(autodrive_ros_common PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_include_directories(autodrive_ros_common SYSTEM PUBLIC ${catkin_INCLUDE_DIRS})
+target_link_libraries(autodrive_ros_common PUBLIC autodrive::sim ${catkin_LIBRARIES})
+add_dependencies(autodrive_ros_common ${PROJECT_NAME}_generate_messages_cpp)
+set_target_properties(autodrive_ros_common PROPERTIES POSITION_INDEPENDENT_CODE ON)
+
+foreach(node sim planner controller)
+  add_executable(autodrive_${node}_node src/${node}_node.cpp)
+  target_link_libraries(autodrive_${node}_node PRIVATE autodrive_ros_common)
+  # rosrun autodrive <node>: catkin's package bin folder, and beside it once installed.
+  set_target_properties(autodrive_${node}_node PROPERTIES
+    OUTPUT_NAME ${node}
+    RUNTIME_OUTPUT_DIRECTORY ${CATKIN_DEVEL_PREFIX}/${CATKIN_PACKAGE_BIN_DESTINATION}
+    INSTALL_RPATH "$ORIGIN/../../${CMAKE_INSTALL_LIBDIR};$ORIGIN/../../lib")
+  install(TARGETS autodrive_${node}_node RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+endforeach()
+
+install(DIRECTORY launch rviz DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION}/ros)
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/maps DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
+
+# rostest nodes (rostest autodrive <file>.test; scripts/ros_test.sh runs them).
+find_package(GTest REQUIRED)
+add_executable(autodrive_ros_park_test test/park_test.cpp)
+target_link_libraries(autodrive_ros_park_test PRIVATE autodrive_ros_common GTest::gtest)
+set_target_properties(autodrive_ros_park_test PROPERTIES
+  OUTPUT_NAME park_test
+  RUNTIME_OUTPUT_DIRECTORY ${CATKIN_DEVEL_PREFIX}/${CATKIN_PACKAGE_BIN_DESTINATION})
+add_executable(autodrive_ros_conversions_test test/conversions_test.cpp)
+target_link_libraries(autodrive_ros_conversions_test PRIVATE autodrive_ros_common GTest::gtest_main)
+set_target_properties(autodrive_ros_conversions_test PROPERTIES
+  OUTPUT_NAME conversions_test
+  RUNTIME_OUTPUT_DIRECTORY ${CATKIN_DEVEL_PREFIX}/${CATKIN_PACKAGE_BIN_DESTINATION})

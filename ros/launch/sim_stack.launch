@@ -1,0 +1,28 @@
+<!-- The simulated stack: sim (plant, world, sensors, /clock), planner, controller;
+     RViz optional. Select a space: rostopic pub -1 /select_space std_msgs/String B05
+     or click a space with RViz's 2D Nav Goal.
+     Arguments: scenario (a scenario file of config/scenarios), rate (real-time factor), rviz. -->
+<launch>
+  <arg name="scenario" default="$(find autodrive)/config/scenarios/reverse_parking.yaml"/>
+  <arg name="rate" default="1.0"/>
+  <arg name="rviz" default="false"/>
+  <arg name="mpc_time_cap" default="0"/>  <!-- > 0: the MPC's wall-clock cap per solve [s] -->
+  <arg name="lockstep_wait" default="1.0"/>  <!-- wall seconds the sim waits for a command -->
+  <arg name="direction" default=""/>  <!-- auto, forward, reverse; empty: the scenario's -->
+  <param name="/use_sim_time" value="true"/>
+
+  <node pkg="autodrive" type="sim" name="sim" output="screen" required="true">
+    <param name="scenario" value="$(arg scenario)"/>
+    <param name="real_time_factor" value="$(arg rate)"/>
+    <param name="lockstep_wait_s" value="$(arg lockstep_wait)"/>
+  </node>
+  <node pkg="autodrive" type="planner" name="planner" output="screen" required="true">
+    <param name="scenario" value="$(arg scenario)"/>
+    <param name="direction" value="$(arg direction)"/>
+  </node>
+  <node pkg="autodrive" type="controller" name="controller" output="screen" required="true">
+    <param name="scenario" value="$(arg scenario)"/>
+    <param name="mpc_time_cap_s" value="$(arg mpc_time_cap)"/>
+  </node>
+  <node if="$(arg rviz)" pkg="rviz" type="rviz" name="rviz" args="-d $(find autodrive)/ros/rviz/autodrive.rviz"/>
+</launch>

@@ -1,0 +1,209 @@
+// sim: the plant, the world and the sensors of a scenario, stepped on a
+// simulated clock (published on /clock, optionally faster than real time).
+// In:  /cmd (autodrive/DriveCommand)
+// Out: /odom (nav_msgs/Odometry, true rear-axle state), tf map -> base_link,
+//      /vehicle/status (actual steering and pedals), /lidar/points and
+//      /radar/points (sensor_msgs/PointCloud2, map frame), /sim/events.
+// Parameters: ~scenario (file), ~real_time_factor (1.0), ~command_timeout_s (0.5),
+//      ~lockstep (true: while a controller is active, each control period waits
+//      for its command, stamped with the period's odometry, for up to
+//      ~lockstep_wait_s of wall time, so that a slow machine slows the
+//      simulation instead of delaying the commands).
+
+#include <memory>
+
+#include <geometry_msgs/TransformStamped.h>
+#include <ros/ros.h>
+#include <rosgraph_msgs/Clock.h>
+#include <sensor_msgs/PointCloud2.h>
+#include <sensor_msgs/point_cloud2_iterator.h>
+#include <std_msgs/String.h>
+#include <tf2_ros/transform_broadcaster.h>
+
+#include "autodrive/core/error.hpp"
+#include "autodrive/map/map_io.hpp"
+#include "autodrive/map/parking_lot.hpp"
+#include "autodrive/sim/scenario.hpp"
+#include "autodrive/sim/sensors.hpp"
+#include "autodrive/sim/stack.hpp"
+#include "autodrive/sim/world.hpp"
+#include "autodrive/vehicle/plant.hpp"
+
+#include "conversions.hpp"
+#include "node.hpp"
+
+namespace {
+
+using namespace autodrive;
+
+sensor_msgs::PointCloud2 to_cloud(const sim::Scan& scan, const ros::Time& stamp) {
+  sensor_msgs::PointCloud2 c;
+  c.header.frame_id = "map";
+  c.header.stamp = stamp;
+  sensor_msgs::PointCloud2Modifier mod(c);
+  mod.setPointCloud2FieldsByString(1, "xyz");
+  mod.resize(scan.hits.size());
+  sensor_msgs::PointCloud2Iterator<float> x(c, "x"), y(c, "y"), z(c, "z");
+  for (const Point2& h : scan.hits) {
+    *x = static_cast<float>(h.x_m);
+    *y = static_cast<float>(h.y_m);
+    *z = 0.5f;
+    ++x, ++y, ++z;
+  }
+  return c;
+}
+
+class SimNode {
+ public:
+  SimNode(ros::NodeHandle& nh, ros::NodeHandle& pnh)
+      : sc_(sim::load_scenario(ros_bridge::scenario_file(pnh))),
+        params_(vehicle::load_vehicle_params(sc_.vehicle_file)),
+        lot_(map::load_parking_lot(sc_.lot_file.empty() ? throw Error("~scenario", "the sim node needs a lot (map:)")
+                                                        : sc_.lot_file)),
+        plant_(params_, sc_.plant, initial_state()),
+        world_(map::load_map(lot_.map_file), sc_.obstacles),
+        sensors_(
+            sc_.gps, sc_.odometry,
+            sc_.radar ? *sc_.radar : sim::default_radar(params_.geometry.length_m - params_.geometry.rear_overhang_m),
+            sc_.lidar, sc_.seed) {
+    double rtf = 1.0;
+    pnh.param("real_time_factor", rtf, 1.0);
+    pnh.param("command_timeout_s", command_timeout_s_, 0.5);
+    if (!(rtf > 0.0 && rtf <= 100.0)) throw Error(pnh.resolveName("real_time_factor"), "expected 0 < value <= 100");
+    if (!(command_timeout_s_ > 0.0)) throw Error(pnh.resolveName("command_timeout_s"), "expected a positive time");
+    pnh.param("lockstep", lockstep_, true);
+    pnh.param("lockstep_wait_s", lockstep_wait_s_, 1.0);
+    if (!(lockstep_wait_s_ > 0.0)) throw Error(pnh.resolveName("lockstep_wait_s"), "expected a positive time");
+    period_ = kTick / rtf;
+    substeps_ = static_cast<int>(std::lround(kTick / sc_.plant_dt_s));
+    clock_pub_ = nh.advertise<rosgraph_msgs::Clock>("/clock", 10);
+    odom_pub_ = nh.advertise<nav_msgs::Odometry>("odom", 10);
+    status_pub_ = nh.advertise<autodrive::DriveCommand>("vehicle/status", 10);
+    lidar_pub_ = nh.advertise<sensor_msgs::PointCloud2>("lidar/points", 2);
+    radar_pub_ = nh.advertise<sensor_msgs::PointCloud2>("radar/points", 2);
+    events_pub_ = nh.advertise<std_msgs::String>("sim/events", 20);
+    cmd_sub_ = nh.subscribe("cmd", 10, &SimNode::on_command, this);
+    ROS_INFO("sim: scenario %s, start (%.2f, %.2f, %.2f), %.1fx real time", sc_.name.c_str(), start_.x_m, start_.y_m,
+             start_.yaw_rad, rtf);
+  }
+
+  /// Runs until shutdown: one tick per kTick / real_time_factor of wall time.
+  void spin() {
+    ros::WallTime next = ros::WallTime::now();
+    while (ros::ok()) {
+      tick();
+      ros::spinOnce();
+      next += ros::WallDuration(period_);
+      const ros::WallTime now = ros::WallTime::now();
+      if (next > now) {
+        (next - now).sleep();
+      } else {
+        next = now;  // behind: do not try to catch up in a burst
+      }
+    }
+  }
+
+ private:
+  static constexpr double kTick = 0.01;  // simulated seconds per timer tick (= /clock resolution)
+
+  VehicleState initial_state() {
+    start_ = sc_.start ? *sc_.start : lot_.entrance;
+    VehicleState s;
+    s.pose = start_;
+    return s;
+  }
+
+  void on_command(const autodrive::DriveCommand& m) {
+    cmd_ = ros_bridge::to_command(m);
+    mode_ = m.mode;
+    last_cmd_t_ = t_;
+    last_cmd_stamp_ = m.header.stamp.toSec();
+  }
+
+  // Lockstep: a controller that answered the last period gets this one's
+  // command in before the plant moves on.
+  void wait_for_command() {
+    const bool active = last_cmd_t_ >= 0.0 && t_ - last_cmd_t_ <= 2.0 * sc_.control_dt_s + 1e-9;
+    if (!lockstep_ || !active) return;
+    const ros::WallTime deadline = ros::WallTime::now() + ros::WallDuration(lockstep_wait_s_);
+    while (ros::ok() && last_cmd_stamp_ + 1e-6 < t_ && ros::WallTime::now() < deadline) {
+      ros::spinOnce();
+      ros::WallDuration(0.0002).sleep();
+    }
+  }
+
+  void event(const std::string& text) {
+    std_msgs::String m;
+    m.data = text;
+    events_pub_.publish(m);
+    ROS_INFO("sim: t = %.2f s: %s", t_, text.c_str());
+  }
+
+  void tick() {
+    // Without a fresh command (none yet, or the controller stopped): brake.
+    Command applied = cmd_;
+    if (last_cmd_t_ < 0.0 || t_ - last_cmd_t_ > command_timeout_s_) {
+      applied = Command{plant_.snapshot().state.steering_rad, 0.0, 100.0, cmd_.gear};
+    }
+    for (int i = 0; i < substeps_; ++i) plant_.step(applied, sc_.plant_dt_s);
+    t_ += kTick;
+    ++ticks_;
+    const ros::Time now(t_);
+    rosgraph_msgs::Clock clock;
+    clock.clock = now;
+    clock_pub_.publish(clock);
+
+    const vehicle::PlantSnapshot snap = plant_.snapshot();
+    for (const std::string& id : world_.update(t_, snap.state.pose.position())) event("obstacle_appeared " + id);
+    if (ticks_ % 2 == 0) {  // 50 Hz
+      odom_pub_.publish(ros_bridge::to_odometry(snap.state, "map", "base_link", now));
+      geometry_msgs::TransformStamped tf;
+      tf.header.stamp = now;
+      tf.header.frame_id = "map";
+      tf.child_frame_id = "base_link";
+      const geometry_msgs::Pose p = ros_bridge::to_msg(snap.state.pose);
+      tf.transform.translation.x = p.position.x;
+      tf.transform.translation.y = p.position.y;
+      tf.transform.rotation = p.orientation;
+      tf_.sendTransform(tf);
+      Command actual{snap.state.steering_rad, snap.pedal_pct, snap.brake_pct, applied.gear};
+      status_pub_.publish(ros_bridge::to_msg(actual, mode_, now));
+    }
+    const long ticks_per_control = std::lround(sc_.control_dt_s / kTick);
+    if (ticks_ % ticks_per_control == 0) wait_for_command();
+    sim::Scan scan;
+    if (sensors_.lidar(t_, snap.state.pose, world_, scan)) lidar_pub_.publish(to_cloud(scan, now));
+    if (sensors_.radar(t_, snap.state.pose, world_, scan)) radar_pub_.publish(to_cloud(scan, now));
+    const bool hit = world_.collides(sim::van_footprint(params_).polygon(snap.state.pose));
+    if (hit && !colliding_) event("collision");
+    colliding_ = hit;
+  }
+
+  sim::Scenario sc_;
+  vehicle::VehicleParams params_;
+  map::ParkingLot lot_;
+  Pose2 start_;
+  vehicle::VehiclePlant plant_;
+  sim::World world_;
+  sim::Sensors sensors_;
+  Command cmd_{0.0, 0.0, 100.0, Gear::kDrive};
+  std::string mode_{"MANUAL"};
+  double t_{0.0}, last_cmd_t_{-1.0}, last_cmd_stamp_{-1.0}, command_timeout_s_{0.5};
+  double period_{0.01}, lockstep_wait_s_{1.0};
+  bool lockstep_{true};
+  long ticks_{0};
+  int substeps_{5};
+  bool colliding_{false};
+  ros::Publisher clock_pub_, odom_pub_, status_pub_, lidar_pub_, radar_pub_, events_pub_;
+  ros::Subscriber cmd_sub_;
+  tf2_ros::TransformBroadcaster tf_;
+};
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  return autodrive::ros_bridge::run_node(argc, argv, "sim", [](ros::NodeHandle& nh, ros::NodeHandle& pnh) {
+    SimNode node(nh, pnh);
+    node.spin();
+  });
+}

@@ -1,0 +1,95 @@
+// rostest: the simulated stack parks the van in the space selected through
+// the HMI's topic (/select_space), within the scenario's parking tolerance,
+// without a collision, within a limit of simulated time.
+
+#include <atomic>
+#include <cmath>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <geometry_msgs/PoseStamped.h>
+#include <gtest/gtest.h>
+#include <nav_msgs/Odometry.h>
+#include <ros/ros.h>
+#include <std_msgs/String.h>
+
+#include <autodrive/DriveCommand.h>
+#include <autodrive/ParkingSpaceArray.h>
+
+namespace {
+
+double yaw_of(const geometry_msgs::Quaternion& q) {
+  return std::atan2(2.0 * (q.w * q.z + q.x * q.y), 1.0 - 2.0 * (q.y * q.y + q.z * q.z));
+}
+
+TEST(ParkThroughRos, SelectingASpaceParksTheVanInIt) {
+  ros::NodeHandle nh, pnh("~");
+  std::string space = "B05";
+  double sim_limit_s = 120.0, tol_m = 0.15, tol_deg = 3.0;
+  pnh.param("space", space, space);
+  pnh.param("sim_time_limit_s", sim_limit_s, sim_limit_s);
+  pnh.param("position_tolerance_m", tol_m, tol_m);
+  pnh.param("yaw_tolerance_deg", tol_deg, tol_deg);
+
+  std::optional<autodrive::ParkingSpaceArray> spaces;
+  std::optional<geometry_msgs::PoseStamped> goal;
+  std::optional<nav_msgs::Odometry> odom;
+  std::string mode, status;
+  std::vector<std::string> events;
+  auto s1 = nh.subscribe<autodrive::ParkingSpaceArray>("parking_spaces", 1, [&](const auto& m) { spaces = *m; });
+  auto s2 = nh.subscribe<geometry_msgs::PoseStamped>("planner/goal", 1, [&](const auto& m) { goal = *m; });
+  auto s3 = nh.subscribe<nav_msgs::Odometry>("odom", 5, [&](const auto& m) { odom = *m; });
+  auto s4 = nh.subscribe<autodrive::DriveCommand>("cmd", 5, [&](const auto& m) { mode = m->mode; });
+  auto s5 = nh.subscribe<std_msgs::String>("sim/events", 20, [&](const auto& m) { events.push_back(m->data); });
+  auto s6 = nh.subscribe<std_msgs::String>("planner/status", 5, [&](const auto& m) { status = m->data; });
+  ros::Publisher select = nh.advertise<std_msgs::String>("select_space", 1, true);
+
+  // The planner's latched space list, then the selection (re-sent until a goal comes back).
+  const ros::WallTime t0 = ros::WallTime::now();
+  while (ros::ok() && (!spaces || !odom) && (ros::WallTime::now() - t0).toSec() < 60.0) {
+    ros::spinOnce();
+    ros::WallDuration(0.05).sleep();
+  }
+  ASSERT_TRUE(spaces.has_value()) << "no /parking_spaces from the planner";
+  ASSERT_TRUE(odom.has_value()) << "no /odom from the sim";
+  bool listed = false;
+  for (const auto& s : spaces->spaces) listed = listed || s.id == space;
+  ASSERT_TRUE(listed) << space << " is not in /parking_spaces";
+  std_msgs::String msg;
+  msg.data = space;
+  select.publish(msg);
+  while (ros::ok() && !goal && (ros::WallTime::now() - t0).toSec() < 90.0) {
+    ros::spinOnce();
+    ros::WallDuration(0.05).sleep();
+  }
+  ASSERT_TRUE(goal.has_value()) << "no path to " << space << "; planner status: " << status;
+
+  // Drive until the controller reports PARKED (or the simulated time runs out).
+  const double start_s = ros::Time::now().toSec();
+  while (ros::ok() && mode != "PARKED" && ros::Time::now().toSec() - start_s < sim_limit_s) {
+    ros::spinOnce();
+    ros::WallDuration(0.02).sleep();
+  }
+  ASSERT_EQ(mode, "PARKED") << "not parked after " << sim_limit_s << " s of simulated time";
+  ros::WallDuration(0.3).sleep();
+  ros::spinOnce();
+  const auto& p = odom->pose.pose;
+  const double err_m = std::hypot(p.position.x - goal->pose.position.x, p.position.y - goal->pose.position.y);
+  const double err_yaw = std::remainder(yaw_of(p.orientation) - yaw_of(goal->pose.orientation), 2.0 * M_PI);
+  EXPECT_LE(err_m, tol_m);
+  EXPECT_LE(std::abs(err_yaw) * 180.0 / M_PI, tol_deg);
+  EXPECT_LT(std::abs(odom->twist.twist.linear.x), 0.05);
+  for (const std::string& e : events) EXPECT_NE(e, "collision");
+  std::printf("parked in %s: %.3f m, %.2f deg from the goal after %.1f s simulated\n", space.c_str(), err_m,
+              std::abs(err_yaw) * 180.0 / M_PI, ros::Time::now().toSec() - start_s);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  testing::InitGoogleTest(&argc, argv);
+  ros::init(argc, argv, "park_test");
+  ros::NodeHandle nh;
+  return RUN_ALL_TESTS();
+}

@@ -1,0 +1,79 @@
+#!/usr/bin/env bash
+# The ROS 1 layer, built the two ways a ROS user builds it and tested with a
+# real roscore: a catkin_make_isolated workspace and a colcon workspace whose
+# src/ holds a symlink to this repository (the repository is one ROS package,
+# package.xml at its root). Then, in the catkin workspace: rostest park.test
+# (the whole simulated stack parks the van in a space selected on
+# /select_space) and nodes given bad parameters exit 2 with a clear message.
+# Usage: scripts/ros_test.sh [WORKDIR]   (needs scripts/setup.sh)
+# WORKDIR (default ~/.cache/autodrive/ros) holds the two workspaces; it must be
+# outside the repository, or rosrun and roslaunch, which search the package's
+# folder, would find the workspaces' copies of the nodes and files too.
+set -euo pipefail
+repo="$(cd "$(dirname "$0")/.." && pwd)"
+work="${1:-${XDG_CACHE_HOME:-$HOME/.cache}/autodrive/ros}"
+case "$work/" in "$repo"/*) echo "ros_test.sh: $work is inside the repository" >&2; exit 2 ;; esac
+# Debian's ROS tools are Debian's Python's: keep a pyenv or venv python3 out of their way.
+export PATH="/usr/bin:/bin:$PATH"
+launcher=()
+if command -v ccache >/dev/null; then launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache); fi
+
+for ws in catkin_ws colcon_ws; do
+  mkdir -p "$work/$ws/src"
+  ln -sfn "$repo" "$work/$ws/src/autodrive"
+done
+
+t0=$(date +%s)
+(cd "$work/catkin_ws" && catkin_make_isolated -DCMAKE_BUILD_TYPE=Release "${launcher[@]}" > build.log 2>&1) \
+  || { tail -40 "$work/catkin_ws/build.log"; exit 1; }
+echo "== catkin_make_isolated: $(( $(date +%s) - t0 )) s"
+t0=$(date +%s)
+(cd "$work/colcon_ws" && colcon build --cmake-args -DCMAKE_BUILD_TYPE=Release "${launcher[@]}" > build.log 2>&1) \
+  || { tail -40 "$work/colcon_ws/build.log"; exit 1; }
+echo "== colcon build: $(( $(date +%s) - t0 )) s"
+
+# The colcon install: the package and its nodes are found, and run.
+(
+  set +u
+  source "$work/colcon_ws/install/setup.bash"
+  set -u
+  test -x "$(rospack find autodrive)/../../lib/autodrive/sim" || test -x "$work/colcon_ws/install/autodrive/lib/autodrive/sim"
+  echo "== colcon install: rospack finds $(rospack find autodrive)"
+)
+
+set +u
+source "$work/catkin_ws/devel_isolated/setup.bash"
+set -u
+fail=0
+"$work/catkin_ws/devel_isolated/autodrive/lib/autodrive/conversions_test" --gtest_brief=1 || fail=1
+t0=$(date +%s)
+if rostest "$repo/ros/test/park.test" > "$work/rostest_park.log" 2>&1; then
+  echo "== rostest park.test: passed, $(grep -a -o 'parked in.*' "$work/rostest_park.log" | tail -1) ($(( $(date +%s) - t0 )) s)"
+else
+  tail -40 "$work/rostest_park.log"; echo "== rostest park.test: FAILED"; fail=1
+fi
+
+# Bad parameters: one clear message and exit code 2, with a real master up.
+port=$(( 20000 + RANDOM % 20000 ))
+export ROS_MASTER_URI="http://localhost:$port"
+roscore -p "$port" > "$work/roscore.log" 2>&1 &
+core=$!
+trap 'kill $core 2>/dev/null || true' EXIT
+for i in $(seq 50); do rostopic list > /dev/null 2>&1 && break; sleep 0.2; done
+expect_exit2() {  # expect_exit2 "message part" node args...
+  local want="$1"; shift
+  set +e
+  out=$(timeout 30 rosrun autodrive "$@" 2>&1)
+  code=$?
+  set -e
+  if [[ $code -eq 2 && "$out" == *"$want"* ]]; then
+    echo "== rosrun autodrive $1 (bad parameter): exit 2: $(echo "$out" | grep FATAL | head -1)"
+  else
+    echo "== rosrun autodrive $*: expected exit 2 with '$want', got $code: $out"; fail=1
+  fi
+}
+expect_exit2 "mpc.weights.w_v" controller _scenario:="$repo/test/data/bad_weight_scenario.yaml"
+expect_exit2 "cannot open parking-lot file" planner _scenario:="$repo/test/data/missing_map_scenario.yaml"
+expect_exit2 "missing parameter" sim
+expect_exit2 "real_time_factor" sim _scenario:="$repo/config/scenarios/reverse_parking.yaml" _real_time_factor:=-1
+exit $fail
