@@ -47,7 +47,7 @@ set -u
 fail=0
 "$work/catkin_ws/devel_isolated/autodrive/lib/autodrive/conversions_test" --gtest_brief=1 || fail=1
 t0=$(date +%s)
-if rostest "$repo/ros/test/park.test" > "$work/rostest_park.log" 2>&1; then
+if rostest --text "$repo/ros/test/park.test" > "$work/rostest_park.log" 2>&1; then
   echo "== rostest park.test: passed, $(grep -a -o 'parked in.*' "$work/rostest_park.log" | tail -1) ($(( $(date +%s) - t0 )) s)"
 else
   tail -40 "$work/rostest_park.log"; echo "== rostest park.test: FAILED"; fail=1
