@@ -53,6 +53,23 @@ else
   tail -40 "$work/rostest_park.log"; echo "== rostest park.test: FAILED"; fail=1
 fi
 
+# The off-screen recorder: real RViz under Xvfb, a video with frames and a
+# still in which the map and the path are visible (pixel colours).
+t0=$(date +%s)
+rec="$work/record"
+rm -rf "$rec"
+if AUTODRIVE_ROS_SETUP="$work/catkin_ws/devel_isolated/setup.bash" AUTODRIVE_RATE=2 \
+   "$repo/scripts/record_rviz.sh" "$rec" B05 "6" > "$work/record.log" 2>&1; then
+  frames=$(ffprobe -v error -count_frames -select_streams v:0 -show_entries stream=nb_read_frames -of csv=p=0 "$rec/rviz.mp4")
+  if [[ "$frames" -ge 50 ]] && python3 "$repo/scripts/check_still.py" "$rec/still_final.png"; then
+    echo "== recorder: $frames frames, still with map and path ($(( $(date +%s) - t0 )) s)"
+  else
+    echo "== recorder: FAILED ($frames frames)"; fail=1
+  fi
+else
+  tail -20 "$work/record.log"; echo "== recorder: FAILED"; fail=1
+fi
+
 # Bad parameters: one clear message and exit code 2, with a real master up.
 port=$(( 20000 + RANDOM % 20000 ))
 export ROS_MASTER_URI="http://localhost:$port"

@@ -33,6 +33,8 @@ PACKAGES=(
   python3-rosgraph-msgs colcon python3-colcon-ros python3-colcon-cmake python3-colcon-package-selection
   python3-colcon-parallel-executor python3-colcon-output python3-colcon-library-path python3-colcon-metadata
   python3-colcon-recursive-crawl python3-colcon-bash
+  # RViz off-screen: the recorder (scripts/record_rviz.sh) and its checks
+  rviz xvfb ffmpeg xdotool libinteractive-markers-dev
 )
 
 # CasADi, cantools and python-can (PyPI) for the cross-checks against independent

@@ -228,7 +228,7 @@ visualization_msgs::MarkerArray space_markers(const map::ParkingLot& lot, const 
     text.pose.position.z = 0.3;
     text.scale.z = 0.8;
     text.text = s.id;
-    text.color.r = text.color.g = text.color.b = 1.0f;
+    text.color.r = 0.15f, text.color.g = 0.35f, text.color.b = 0.95f;  // readable on free (white) and occupied (black)
     arr.markers.push_back(text);
   }
   return arr;

@@ -82,6 +82,7 @@ class SimNode {
     lidar_pub_ = nh.advertise<sensor_msgs::PointCloud2>("lidar/points", 2);
     radar_pub_ = nh.advertise<sensor_msgs::PointCloud2>("radar/points", 2);
     events_pub_ = nh.advertise<std_msgs::String>("sim/events", 20);
+    marker_pub_ = nh.advertise<visualization_msgs::Marker>("vehicle/marker", 2);
     cmd_sub_ = nh.subscribe("cmd", 10, &SimNode::on_command, this);
     ROS_INFO("sim: scenario %s, start (%.2f, %.2f, %.2f), %.1fx real time", sc_.name.c_str(), start_.x_m, start_.y_m,
              start_.yaw_rad, rtf);
@@ -169,6 +170,7 @@ class SimNode {
       Command actual{snap.state.steering_rad, snap.pedal_pct, snap.brake_pct, applied.gear};
       status_pub_.publish(ros_bridge::to_msg(actual, mode_, now));
     }
+    if (ticks_ % 10 == 0) marker_pub_.publish(van_marker(snap.state.pose, now));
     const long ticks_per_control = std::lround(sc_.control_dt_s / kTick);
     if (ticks_ % ticks_per_control == 0) wait_for_command();
     sim::Scan scan;
@@ -177,6 +179,23 @@ class SimNode {
     const bool hit = world_.collides(sim::van_footprint(params_).polygon(snap.state.pose));
     if (hit && !colliding_) event("collision");
     colliding_ = hit;
+  }
+
+  // The van's body as a box (frame map: RViz needs no tf for it).
+  visualization_msgs::Marker van_marker(const Pose2& rear_axle, const ros::Time& stamp) const {
+    const collision::Footprint fp = sim::van_footprint(params_);
+    visualization_msgs::Marker m;
+    m.header.frame_id = "map";
+    m.header.stamp = stamp;
+    m.ns = "van";
+    m.type = visualization_msgs::Marker::CUBE;
+    m.pose = ros_bridge::to_msg(fp.center_pose(rear_axle));
+    m.pose.position.z = 0.9;
+    m.scale.x = 2.0 * fp.half_length_m();
+    m.scale.y = 2.0 * fp.half_width_m();
+    m.scale.z = 1.8;
+    m.color.a = 0.9f, m.color.r = 0.1f, m.color.g = 0.3f, m.color.b = 1.0f;
+    return m;
   }
 
   sim::Scenario sc_;
@@ -194,7 +213,7 @@ class SimNode {
   long ticks_{0};
   int substeps_{5};
   bool colliding_{false};
-  ros::Publisher clock_pub_, odom_pub_, status_pub_, lidar_pub_, radar_pub_, events_pub_;
+  ros::Publisher clock_pub_, odom_pub_, status_pub_, lidar_pub_, radar_pub_, events_pub_, marker_pub_;
   ros::Subscriber cmd_sub_;
   tf2_ros::TransformBroadcaster tf_;
 };

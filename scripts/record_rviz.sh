@@ -1,0 +1,72 @@
+#!/usr/bin/env bash
+# Off-screen recorder: runs the simulated stack with real RViz (ros/rviz/autodrive.rviz)
+# under Xvfb, selects a parking space, records the screen to OUT/rviz.mp4 (ffmpeg
+# x11grab) until the van is parked, and saves stills: OUT/still_<t>.png at the
+# chosen seconds of the video and OUT/still_final.png.
+# Usage: scripts/record_rviz.sh OUT [SPACE=B05] [STILL_SECONDS="5 15"]
+# Needs a built workspace: AUTODRIVE_ROS_SETUP (default: the catkin workspace of
+# scripts/ros_test.sh, ~/.cache/autodrive/ros/catkin_ws/devel_isolated/setup.bash).
+set -euo pipefail
+repo="$(cd "$(dirname "$0")/.." && pwd)"
+out="$1"
+space="${2:-B05}"
+stills="${3:-5 15}"
+setup="${AUTODRIVE_ROS_SETUP:-${XDG_CACHE_HOME:-$HOME/.cache}/autodrive/ros/catkin_ws/devel_isolated/setup.bash}"
+scenario="${AUTODRIVE_SCENARIO:-$repo/config/scenarios/reverse_parking.yaml}"
+rate="${AUTODRIVE_RATE:-1.0}"
+timeout_s="${AUTODRIVE_RECORD_TIMEOUT:-150}"
+export PATH="/usr/bin:/bin:$PATH"
+[[ -f "$setup" ]] || { echo "record_rviz.sh: no workspace at $setup (run scripts/ros_test.sh)" >&2; exit 2; }
+set +u; source "$setup"; set -u
+mkdir -p "$out"
+out="$(cd "$out" && pwd)"
+
+pids=()
+cleanup() {
+  for p in "${pids[@]}"; do kill "$p" 2>/dev/null || true; done
+  sleep 1
+  for p in "${pids[@]}"; do kill -9 "$p" 2>/dev/null || true; done
+}
+trap cleanup EXIT
+
+# A free display and a private master.
+disp=99
+while [[ -e /tmp/.X11-unix/X$disp || -e /tmp/.X$disp-lock ]]; do disp=$((disp + 1)); done
+Xvfb ":$disp" -screen 0 1280x800x24 -nolisten tcp > "$out/xvfb.log" 2>&1 &
+pids+=($!)
+export DISPLAY=":$disp"
+port=$(( 20000 + RANDOM % 20000 ))
+export ROS_MASTER_URI="http://localhost:$port"
+roscore -p "$port" > "$out/roscore.log" 2>&1 &
+pids+=($!)
+for i in $(seq 100); do rostopic list > /dev/null 2>&1 && break; sleep 0.2; done
+
+roslaunch autodrive sim_stack.launch rviz:=true rate:="$rate" scenario:="$scenario" > "$out/launch.log" 2>&1 &
+pids+=($!)
+# RViz's window is up and has drawn the latched map.
+for i in $(seq 150); do xdotool search --name "RViz" > /dev/null 2>&1 && break; sleep 0.2; done
+xdotool search --name "RViz" > /dev/null || { echo "record_rviz.sh: RViz did not open (see $out/launch.log)" >&2; exit 1; }
+sleep 4
+
+ffmpeg -loglevel error -y -f x11grab -framerate 10 -video_size 1280x800 -i ":$disp" \
+  -c:v libx264 -preset veryfast -pix_fmt yuv420p "$out/rviz.mp4" < /dev/null > "$out/ffmpeg.log" 2>&1 &
+ffmpeg_pid=$!
+pids+=($ffmpeg_pid)
+sleep 2
+rostopic pub -1 /select_space std_msgs/String "$space" > /dev/null
+start=$(date +%s)
+mode=""
+while (( $(date +%s) - start < timeout_s )); do
+  mode=$(timeout 5 rostopic echo -n 1 /cmd/mode 2>/dev/null | head -1 | tr -d '"' || true)
+  [[ "$mode" == "PARKED" ]] && break
+  sleep 1
+done
+sleep 2
+kill -INT "$ffmpeg_pid"
+wait "$ffmpeg_pid" || true
+for t in $stills; do
+  ffmpeg -loglevel error -y -ss "$t" -i "$out/rviz.mp4" -frames:v 1 "$out/still_${t}.png"
+done
+ffmpeg -loglevel error -y -sseof -1 -i "$out/rviz.mp4" -frames:v 1 -update 1 "$out/still_final.png"
+echo "record_rviz.sh: $space: ${mode:-no mode}; video $out/rviz.mp4, stills: $(cd "$out" && ls still_*.png | tr '\n' ' ')"
+[[ "$mode" == "PARKED" ]]
