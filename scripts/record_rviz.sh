@@ -4,6 +4,8 @@
 # x11grab) until the van is parked, and saves stills: OUT/still_<t>.png at the
 # chosen seconds of the video and OUT/still_final.png.
 # Usage: scripts/record_rviz.sh OUT [SPACE=B05] [STILL_SECONDS="5 15"]
+# AUTODRIVE_SELECT_BY=click selects the space with a real mouse click (xdotool)
+# on RViz's 2D Nav Goal tool and the space, instead of the /select_space topic.
 # Needs a built workspace: AUTODRIVE_ROS_SETUP (default: the catkin workspace of
 # scripts/ros_test.sh, ~/.cache/autodrive/ros/catkin_ws/devel_isolated/setup.bash).
 set -euo pipefail
@@ -53,7 +55,25 @@ ffmpeg -loglevel error -y -f x11grab -framerate 10 -video_size 1280x800 -i ":$di
 ffmpeg_pid=$!
 pids+=($ffmpeg_pid)
 sleep 2
-rostopic pub -1 /select_space std_msgs/String "$space" > /dev/null
+if [[ "${AUTODRIVE_SELECT_BY:-topic}" == "click" ]]; then
+  # A real click in RViz: the 2D Nav Goal tool (toolbar), then the space. The
+  # space's pixel follows from ros/rviz/autodrive.rviz's view (top-down, centre
+  # (33, 21.5) m, 15 px/m) and the render panel's centre in the 1280 x 800
+  # window (640, 417: below the menu and tool bars, measured on a still).
+  read -r px py < <(python3 - "$repo/maps/parking_lot.lot.yaml" "$space" <<'PY'
+import sys, yaml
+lot = yaml.safe_load(open(sys.argv[1]))
+s = [s for s in lot["spaces"] if s["id"] == sys.argv[2]][0]
+print(round(640 + (s["x"] - 33.0) * 15), round(417 - (s["y"] - 21.5) * 15))
+PY
+)
+  xdotool mousemove 350 41 click 1
+  sleep 0.5
+  xdotool mousemove "$px" "$py" click 1
+  echo "record_rviz.sh: clicked 2D Nav Goal, then $space at pixel ($px, $py)"
+else
+  rostopic pub -1 /select_space std_msgs/String "$space" > /dev/null
+fi
 start=$(date +%s)
 mode=""
 while (( $(date +%s) - start < timeout_s )); do
@@ -68,5 +88,6 @@ for t in $stills; do
   ffmpeg -loglevel error -y -ss "$t" -i "$out/rviz.mp4" -frames:v 1 "$out/still_${t}.png"
 done
 ffmpeg -loglevel error -y -sseof -1 -i "$out/rviz.mp4" -frames:v 1 -update 1 "$out/still_final.png"
-echo "record_rviz.sh: $space: ${mode:-no mode}; video $out/rviz.mp4, stills: $(cd "$out" && ls still_*.png | tr '\n' ' ')"
+timeout 5 rostopic echo -n 1 /planner/status/data > "$out/planner_status.txt" 2>/dev/null || true
+echo "record_rviz.sh: $space: ${mode:-no mode}; planner: $(head -1 "$out/planner_status.txt"); video $out/rviz.mp4, stills: $(cd "$out" && ls still_*.png | tr '\n' ' ')"
 [[ "$mode" == "PARKED" ]]

@@ -4,7 +4,9 @@
 # src/ holds a symlink to this repository (the repository is one ROS package,
 # package.xml at its root). Then, in the catkin workspace: rostest park.test
 # (the whole simulated stack parks the van in a space selected on
-# /select_space) and nodes given bad parameters exit 2 with a clear message.
+# /select_space), a real click in RViz under Xvfb selects a space and the
+# recorder's video and still show it, and nodes given bad parameters exit 2
+# with a clear message.
 # Usage: scripts/ros_test.sh [WORKDIR]   (needs scripts/setup.sh)
 # WORKDIR (default ~/.cache/autodrive/ros) holds the two workspaces; it must be
 # outside the repository, or rosrun and roslaunch, which search the package's
@@ -53,21 +55,24 @@ else
   tail -40 "$work/rostest_park.log"; echo "== rostest park.test: FAILED"; fail=1
 fi
 
-# The off-screen recorder: real RViz under Xvfb, a video with frames and a
-# still in which the map and the path are visible (pixel colours).
+# The GUI and the off-screen recorder in one run: real RViz under Xvfb, a real
+# click (xdotool) on its 2D Nav Goal tool and on space B05 selects it, a path to
+# it appears (the planner's status) and the van parks; the recording has frames
+# and its final still shows the map and the path (pixel colours).
 t0=$(date +%s)
 rec="$work/record"
 rm -rf "$rec"
-if AUTODRIVE_ROS_SETUP="$work/catkin_ws/devel_isolated/setup.bash" AUTODRIVE_RATE=2 \
+if AUTODRIVE_ROS_SETUP="$work/catkin_ws/devel_isolated/setup.bash" AUTODRIVE_RATE=2 AUTODRIVE_SELECT_BY=click \
    "$repo/scripts/record_rviz.sh" "$rec" B05 "6" > "$work/record.log" 2>&1; then
   frames=$(ffprobe -v error -count_frames -select_streams v:0 -show_entries stream=nb_read_frames -of csv=p=0 "$rec/rviz.mp4")
-  if [[ "$frames" -ge 50 ]] && python3 "$repo/scripts/check_still.py" "$rec/still_final.png"; then
-    echo "== recorder: $frames frames, still with map and path ($(( $(date +%s) - t0 )) s)"
+  if grep -q "solved to B05" "$rec/planner_status.txt" && [[ "$frames" -ge 50 ]] &&
+     python3 "$repo/scripts/check_still.py" "$rec/still_final.png"; then
+    echo "== GUI click on B05 in RViz: path to B05, parked; recorder: $frames frames, still with map and path ($(( $(date +%s) - t0 )) s)"
   else
-    echo "== recorder: FAILED ($frames frames)"; fail=1
+    echo "== GUI/recorder: FAILED (planner: $(cat "$rec/planner_status.txt"), $frames frames)"; fail=1
   fi
 else
-  tail -20 "$work/record.log"; echo "== recorder: FAILED"; fail=1
+  tail -20 "$work/record.log"; echo "== GUI/recorder: FAILED"; fail=1
 fi
 
 # Bad parameters: one clear message and exit code 2, with a real master up.

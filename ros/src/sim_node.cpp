@@ -3,7 +3,8 @@
 // In:  /cmd (autodrive/DriveCommand)
 // Out: /odom (nav_msgs/Odometry, true rear-axle state), tf map -> base_link,
 //      /vehicle/status (actual steering and pedals), /lidar/points and
-//      /radar/points (sensor_msgs/PointCloud2, map frame), /sim/events.
+//      /radar/points (sensor_msgs/PointCloud2, map frame), /vehicle/marker,
+//      /sim/events (obstacle appeared; a collision, after which the van stays put).
 // Parameters: ~scenario (file), ~real_time_factor (1.0), ~command_timeout_s (0.5),
 //      ~lockstep (true: while a controller is active, each control period waits
 //      for its command, stamped with the period's odometry, for up to
@@ -146,7 +147,10 @@ class SimNode {
     if (last_cmd_t_ < 0.0 || t_ - last_cmd_t_ > command_timeout_s_) {
       applied = Command{plant_.snapshot().state.steering_rad, 0.0, 100.0, cmd_.gear};
     }
-    for (int i = 0; i < substeps_; ++i) plant_.step(applied, sc_.plant_dt_s);
+    // After a collision the van stays where it hit (as a run of autodrive run ends there).
+    if (!crashed_) {
+      for (int i = 0; i < substeps_; ++i) plant_.step(applied, sc_.plant_dt_s);
+    }
     t_ += kTick;
     ++ticks_;
     const ros::Time now(t_);
@@ -177,8 +181,8 @@ class SimNode {
     if (sensors_.lidar(t_, snap.state.pose, world_, scan)) lidar_pub_.publish(to_cloud(scan, now));
     if (sensors_.radar(t_, snap.state.pose, world_, scan)) radar_pub_.publish(to_cloud(scan, now));
     const bool hit = world_.collides(sim::van_footprint(params_).polygon(snap.state.pose));
-    if (hit && !colliding_) event("collision");
-    colliding_ = hit;
+    if (hit && !crashed_) event("collision: the van stops here");
+    crashed_ = crashed_ || hit;
   }
 
   // The van's body as a box (frame map: RViz needs no tf for it).
@@ -212,7 +216,7 @@ class SimNode {
   bool lockstep_{true};
   long ticks_{0};
   int substeps_{5};
-  bool colliding_{false};
+  bool crashed_{false};
   ros::Publisher clock_pub_, odom_pub_, status_pub_, lidar_pub_, radar_pub_, events_pub_, marker_pub_;
   ros::Subscriber cmd_sub_;
   tf2_ros::TransformBroadcaster tf_;

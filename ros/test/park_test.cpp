@@ -80,7 +80,7 @@ TEST(ParkThroughRos, SelectingASpaceParksTheVanInIt) {
   EXPECT_LE(err_m, tol_m);
   EXPECT_LE(std::abs(err_yaw) * 180.0 / M_PI, tol_deg);
   EXPECT_LT(std::abs(odom->twist.twist.linear.x), 0.05);
-  for (const std::string& e : events) EXPECT_NE(e, "collision");
+  for (const std::string& e : events) EXPECT_EQ(e.find("collision"), std::string::npos) << e;
   std::printf("parked in %s: %.3f m, %.2f deg from the goal after %.1f s simulated\n", space.c_str(), err_m,
               std::abs(err_yaw) * 180.0 / M_PI, ros::Time::now().toSec() - start_s);
 }
