@@ -400,6 +400,9 @@ void CanHub::loop() {
           } else if (msg.rfind("< send ", 0) == 0 && c.raw) {
             const CanFrame f = parse_socketcand_send(msg);
             const std::string out = socketcand_frame(f, now_s());
+            // Counted before it is forwarded: a receiver that then asks the
+            // hub sees its frame counted (the test checks exactly that).
+            ++relayed_;
             for (Client& o : clients) {
               if (o.fd != c.fd && o.raw) {
                 try {
@@ -409,7 +412,6 @@ void CanHub::loop() {
                 }
               }
             }
-            ++relayed_;
           }
         }
       } catch (const Error&) {
