@@ -175,7 +175,8 @@ endif()
 # ROS 1: one package (package.xml here), whose nodes are thin wrappers of the
 # core (ros/). catkin's calls stay in this file, beside package.xml.
 if(AUTODRIVE_BUILD_ROS)
-  set(_autodrive_ros_deps roscpp std_msgs geometry_msgs nav_msgs sensor_msgs visualization_msgs rosgraph_msgs tf2_ros)
+  set(_autodrive_ros_deps roscpp std_msgs geometry_msgs nav_msgs sensor_msgs visualization_msgs rosgraph_msgs tf2_ros
+    interactive_markers)
   find_package(catkin REQUIRED COMPONENTS ${_autodrive_ros_deps} message_generation)
   add_message_files(DIRECTORY ros/msg FILES DriveCommand.msg DrivePath.msg ParkingSpace.msg ParkingSpaceArray.msg)
   generate_messages(DEPENDENCIES std_msgs geometry_msgs)

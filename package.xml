@@ -18,6 +18,7 @@
   <depend>visualization_msgs</depend>
   <depend>rosgraph_msgs</depend>
   <depend>tf2_ros</depend>
+  <depend>interactive_markers</depend>
   <test_depend>rostest</test_depend>
 
   <export>

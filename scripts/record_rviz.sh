@@ -4,8 +4,9 @@
 # x11grab) until the van is parked, and saves stills: OUT/still_<t>.png at the
 # chosen seconds of the video and OUT/still_final.png.
 # Usage: scripts/record_rviz.sh OUT [SPACE=B05] [STILL_SECONDS="5 15"]
-# AUTODRIVE_SELECT_BY=click selects the space with a real mouse click (xdotool)
-# on RViz's 2D Nav Goal tool and the space, instead of the /select_space topic.
+# AUTODRIVE_SELECT_BY=space selects the space with a real mouse click (xdotool)
+# on it in RViz (the hmi node's interactive marker), =goal with RViz's 2D Nav
+# Goal tool and a click on it; default: the /select_space topic.
 # Needs a built workspace: AUTODRIVE_ROS_SETUP (default: the catkin workspace of
 # scripts/ros_test.sh, ~/.cache/autodrive/ros/catkin_ws/devel_isolated/setup.bash).
 set -euo pipefail
@@ -55,9 +56,11 @@ ffmpeg -loglevel error -y -f x11grab -framerate 10 -video_size 1280x800 -i ":$di
 ffmpeg_pid=$!
 pids+=($ffmpeg_pid)
 sleep 2
-if [[ "${AUTODRIVE_SELECT_BY:-topic}" == "click" ]]; then
-  # A real click in RViz: the 2D Nav Goal tool (toolbar), then the space. The
-  # space's pixel follows from ros/rviz/autodrive.rviz's view (top-down, centre
+select_by="${AUTODRIVE_SELECT_BY:-topic}"
+if [[ "$select_by" == "space" || "$select_by" == "goal" ]]; then
+  # A real click in RViz: on the space's interactive marker (the hmi node's;
+  # RViz's Interact tool is active), or the 2D Nav Goal tool (toolbar) and
+  # then the space. The space's pixel follows from ros/rviz/autodrive.rviz's view (top-down, centre
   # (33, 21.5) m, 15 px/m) and the render panel's centre in the 1280 x 800
   # window (640, 417: below the menu and tool bars, measured on a still).
   read -r px py < <(python3 - "$repo/maps/parking_lot.lot.yaml" "$space" <<'PY'
@@ -67,10 +70,24 @@ s = [s for s in lot["spaces"] if s["id"] == sys.argv[2]][0]
 print(round(640 + (s["x"] - 33.0) * 15), round(417 - (s["y"] - 21.5) * 15))
 PY
 )
-  xdotool mousemove 350 41 click 1
-  sleep 0.5
-  xdotool mousemove "$px" "$py" click 1
-  echo "record_rviz.sh: clicked 2D Nav Goal, then $space at pixel ($px, $py)"
+  # Until the planner answers for the space (RViz may not have the interactive
+  # markers yet on the first try): at most 8 tries.
+  for try in 1 2 3 4 5 6 7 8; do
+    if [[ "$select_by" == "goal" ]]; then
+      xdotool mousemove 350 41 click 1
+      sleep 0.5
+    fi
+    # Hover first: RViz's Interact tool picks the object under the mouse on motion.
+    xdotool mousemove $((px - 6)) $((py - 6))
+    sleep 0.5
+    xdotool mousemove "$px" "$py"
+    sleep 1
+    xdotool mousemove $((px + 3)) $((py + 3)) sleep 0.5 click 1
+    sleep 1.5
+    answer=$(timeout 5 rostopic echo -n 1 /planner/status/data 2>/dev/null | head -1 || true)
+    echo "record_rviz.sh: click $try ($select_by) on $space at pixel ($px, $py): planner: $answer"
+    [[ "$answer" == *" to $space"* ]] && break
+  done
 else
   rostopic pub -1 /select_space std_msgs/String "$space" > /dev/null
 fi

@@ -56,13 +56,13 @@ else
 fi
 
 # The GUI and the off-screen recorder in one run: real RViz under Xvfb, a real
-# click (xdotool) on its 2D Nav Goal tool and on space B05 selects it, a path to
+# click (xdotool) on the 2D Nav Goal tool and on space B05 selects it, a path to
 # it appears (the planner's status) and the van parks; the recording has frames
 # and its final still shows the map and the path (pixel colours).
 t0=$(date +%s)
 rec="$work/record"
 rm -rf "$rec"
-if AUTODRIVE_ROS_SETUP="$work/catkin_ws/devel_isolated/setup.bash" AUTODRIVE_RATE=2 AUTODRIVE_SELECT_BY=click \
+if AUTODRIVE_ROS_SETUP="$work/catkin_ws/devel_isolated/setup.bash" AUTODRIVE_RATE=2 AUTODRIVE_SELECT_BY=goal \
    "$repo/scripts/record_rviz.sh" "$rec" B05 "6" > "$work/record.log" 2>&1; then
   frames=$(ffprobe -v error -count_frames -select_streams v:0 -show_entries stream=nb_read_frames -of csv=p=0 "$rec/rviz.mp4")
   if grep -q "solved to B05" "$rec/planner_status.txt" && [[ "$frames" -ge 50 ]] &&

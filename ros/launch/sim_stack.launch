@@ -1,6 +1,6 @@
-<!-- The simulated stack: sim (plant, world, sensors, /clock), planner, controller;
-     RViz optional. Select a space: rostopic pub -1 /select_space std_msgs/String B05
-     or click a space with RViz's 2D Nav Goal.
+<!-- The simulated stack: sim (plant, world, sensors, /clock), planner, controller,
+     hmi; RViz optional. Select a space: click it in RViz (Interact tool), or
+     rostopic pub -1 /select_space std_msgs/String B05, or a 2D Nav Goal near it.
      Arguments: scenario (a scenario file of config/scenarios), rate (real-time factor), rviz. -->
 <launch>
   <arg name="scenario" default="$(find autodrive)/config/scenarios/reverse_parking.yaml"/>
@@ -23,6 +23,9 @@
   <node pkg="autodrive" type="controller" name="controller" output="screen" required="true">
     <param name="scenario" value="$(arg scenario)"/>
     <param name="mpc_time_cap_s" value="$(arg mpc_time_cap)"/>
+  </node>
+  <node pkg="autodrive" type="hmi" name="hmi" output="screen" required="true">
+    <param name="scenario" value="$(arg scenario)"/>
   </node>
   <node if="$(arg rviz)" pkg="rviz" type="rviz" name="rviz" args="-d $(find autodrive)/ros/rviz/autodrive.rviz"/>
 </launch>

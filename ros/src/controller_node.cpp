@@ -4,7 +4,8 @@
 // In:  /drive_path (autodrive/DrivePath; a new path restarts the tracking), or
 //      /path (nav_msgs/Path from another planner: directions from the poses), /odom,
 //      /vehicle/status (the actual steering angle), /controller/set_weights
-//      (std_msgs/Float64MultiArray: the MPC's 8 weights in the order of eq. 30)
+//      (std_msgs/Float64MultiArray: the MPC's 8 weights in the order of eq. 30),
+//      /hmi/mode (std_msgs/String: commands only in AUTO, the default)
 // Out: /cmd (autodrive/DriveCommand, mode AUTO, then PARKED), /controller/status
 //      (ok, fallback, stopping, finished), /mpc/prediction (visualization_msgs/Marker).
 // Parameters: ~scenario (file: vehicle, controller, speed profile, control period),
@@ -51,6 +52,8 @@ class ControllerNode {
     odom_sub_ = nh.subscribe("odom", 5, &ControllerNode::on_odom, this);
     status_sub_ = nh.subscribe("vehicle/status", 5, &ControllerNode::on_status, this);
     weights_sub_ = nh.subscribe("controller/set_weights", 1, &ControllerNode::on_weights, this);
+    mode_sub_ =
+        nh.subscribe<std_msgs::String>("hmi/mode", 1, [this](const auto& m) { auto_mode_ = m->data == "AUTO"; });
     ROS_INFO("controller: %s every %.0f ms", controller_->name().c_str(), 1000.0 * sc_.control_dt_s);
   }
 
@@ -117,7 +120,7 @@ class ControllerNode {
   }
 
   void step(const ros::Time& now) {
-    if (!reference_) return;
+    if (!reference_ || !auto_mode_) return;  // MANUAL: no commands (the sim brakes, a driver drives)
     const VehicleState state = ros_bridge::to_state(*odom_, steering_rad_);
     if (parked_) {  // hold the van where it stopped
       cmd_pub_.publish(ros_bridge::to_msg(Command{state.steering_rad, 0.0, 100.0, Gear::kPark}, "PARKED", now));
@@ -154,9 +157,10 @@ class ControllerNode {
   double steering_rad_{0.0};
   double next_step_s_{0.0};
   bool parked_{false};
+  bool auto_mode_{true};  ///< from /hmi/mode; AUTO until an HMI says otherwise
   std::string last_status_;
   ros::Publisher cmd_pub_, status_pub_, prediction_pub_;
-  ros::Subscriber path_sub_, odom_sub_, status_sub_, weights_sub_;
+  ros::Subscriber path_sub_, odom_sub_, status_sub_, weights_sub_, mode_sub_;
 };
 
 }  // namespace
