@@ -17,15 +17,21 @@ step $bin run config/scenarios/forward_parking.yaml --out "$out/forward_parking"
 # 2. Route tracking, Setting 1 vs Setting 2.
 step $bin run config/scenarios/route_setting1.yaml --out "$out/route_setting1" --check
 step $bin run config/scenarios/route_setting2.yaml --out "$out/route_setting2" --check
-step $report route "$out/route_setting1" "$out/route_setting2" --out "$out/report" --check
+# The two baselines beside them (no claims): the PID and pure pursuit.
+step $bin run config/scenarios/route_pid.yaml --out "$out/route_pid" --check --no-plots
+step $bin run config/scenarios/route_pure_pursuit.yaml --out "$out/route_pure_pursuit" --check --no-plots
+step $report route "$out/route_setting1" "$out/route_setting2" --out "$out/report" --check \
+  --extra PID="$out/route_pid" --extra "pure pursuit=$out/route_pure_pursuit"
 # 3. Double lane change, MPC vs PID at 40, 60 and 80 km/h (claims checked at 40, see README).
 for v in 40 60 80; do
   $bin run config/scenarios/dlc_mpc_$v.yaml --out "$out/dlc_mpc_$v" --no-plots
   $bin run config/scenarios/dlc_pid_$v.yaml --out "$out/dlc_pid_$v" --no-plots
+  $bin run config/scenarios/dlc_pure_pursuit_$v.yaml --out "$out/dlc_pure_pursuit_$v" --no-plots
+  extra=(--extra "pure pursuit=$out/dlc_pure_pursuit_$v")
   if [[ $v == 40 ]]; then
-    step $report dlc "$out/dlc_mpc_$v" "$out/dlc_pid_$v" --name dlc_$v --out "$out/report" --check
+    step $report dlc "$out/dlc_mpc_$v" "$out/dlc_pid_$v" "${extra[@]}" --name dlc_$v --out "$out/report" --check
   else
-    $report dlc "$out/dlc_mpc_$v" "$out/dlc_pid_$v" --name dlc_$v --out "$out/report" || true
+    $report dlc "$out/dlc_mpc_$v" "$out/dlc_pid_$v" "${extra[@]}" --name dlc_$v --out "$out/report" || true
   fi
 done
 # 4. Energy study: ten weight sets and the PID on the route.

@@ -108,8 +108,21 @@ def finish(claims, check, page):
     return 0
 
 
+def load_extras(a):
+    """--extra LABEL=RUN_DIR: further controllers shown beside the compared two (no claims)."""
+    out = []
+    for e in a.extra:
+        label, _, folder = e.partition("=")
+        if not folder:
+            raise ValueError("--extra expects LABEL=RUN_DIR, got '%s'" % e)
+        s, r = load_run(folder)
+        out.append((label, s, r))
+    return out
+
+
 def cmd_route(a):
     (s1, r1), (s2, r2) = load_run(a.setting1), load_run(a.setting2)
+    extras = load_extras(a)
     keys = [
         ("rms_cross_track_m", "RMS cross-track [m]", "%.4f"),
         ("max_cross_track_m", "max cross-track [m]", "%.4f"),
@@ -119,7 +132,7 @@ def cmd_route(a):
         ("energy_wh", "battery energy [Wh]", "%.2f"),
         ("end_reason", "end", "%s"),
     ]
-    body = [[label, fmt % s1[k], fmt % s2[k]] for k, label, fmt in keys]
+    body = [[label, fmt % s1[k], fmt % s2[k]] + [fmt % es[k] for _, es, _ in extras] for k, label, fmt in keys]
     # The paper's claims are orderings (Figs. 11-13 compare two curves); the
     # test asserts the orderings, strictly, on the true (not estimated) pose.
     claims = [
@@ -145,7 +158,7 @@ def cmd_route(a):
     figures = []
     plt = pyplot()
     if plt is not None:
-        runs = [("Setting 1", r1), ("Setting 2", r2)]
+        runs = [("Setting 1", r1), ("Setting 2", r2)] + [(l, er) for l, _, er in extras]
         for name, key, ylabel, title in [
             ("route_cross_track.png", "cross_track_m", "cross-track [m]", "Fig. 11: tracking"),
             ("route_speed.png", "v", "speed [m/s]", "Fig. 12: speed"),
@@ -155,12 +168,13 @@ def cmd_route(a):
             figures.append(name)
     page = write_page(a.out, "route", "Route tracking, Setting 1 vs Setting 2 (paper sec. 5.1)",
                       "Runs: `%s`, `%s`." % (a.setting1, a.setting2),
-                      (["KPI", "Setting 1", "Setting 2"], body), claims, figures)
+                      (["KPI", "Setting 1", "Setting 2"] + [l for l, _, _ in extras], body), claims, figures)
     return finish(claims, a.check, page)
 
 
 def cmd_dlc(a):
     (sm, rm), (sp, rp) = load_run(a.mpc), load_run(a.pid)
+    extras = load_extras(a)
     keys = [
         ("end_reason", "end", "%s"),
         ("max_cross_track_m", "max cross-track [m]", "%.3f"),
@@ -168,7 +182,7 @@ def cmd_dlc(a):
         ("max_lat_accel_mps2", "peak lateral acceleration [m/s^2]", "%.2f"),
         ("min_clearance_m", "min clearance to a cone [m]", "%.3f"),
     ]
-    body = [[label, fmt % sm[k], fmt % sp[k]] for k, label, fmt in keys]
+    body = [[label, fmt % sm[k], fmt % sp[k]] + [fmt % es[k] for _, es, _ in extras] for k, label, fmt in keys]
     # 0.7: the issue's bound. A PID run that ends at a cone has its peak error
     # up to that point only, which makes the ratio harder, not easier, to meet.
     ratio = sm["max_cross_track_m"] / max(1e-9, sp["max_cross_track_m"])
@@ -181,13 +195,14 @@ def cmd_dlc(a):
     figures = []
     plt = pyplot()
     if plt is not None:
-        runs = [("MPC", rm), ("PID", rp)]
+        runs = [("MPC", rm), ("PID", rp)] + [(l, er) for l, _, er in extras]
         overlay(plt, os.path.join(a.out, a.name + "_histories.png"), runs,
                 [("cross_track_m", "cross-track [m]"), ("yaw_rate_radps", "yaw rate [rad/s]"),
                  ("lat_accel_mps2", "lateral acc. [m/s^2]")], "Figs. 14-15: double lane change")
         figures.append(a.name + "_histories.png")
     page = write_page(a.out, a.name, "ISO 3888-2 double lane change, MPC vs PID (paper sec. 5.2)",
-                      "Runs: `%s`, `%s`." % (a.mpc, a.pid), (["KPI", "MPC", "PID"], body), claims, figures)
+                      "Runs: `%s`, `%s`." % (a.mpc, a.pid), (["KPI", "MPC", "PID"] + [l for l, _, _ in extras], body),
+                      claims, figures)
     return finish(claims, a.check, page)
 
 
@@ -279,6 +294,9 @@ def main():
     e = sub.add_parser("energy")
     e.add_argument("sweep")
     e.add_argument("--min-spearman", type=float, default=0.8)
+    for s in (r, d):
+        s.add_argument("--extra", action="append", default=[], metavar="LABEL=RUN_DIR",
+                       help="another controller's run, shown in the table and figures (no claim)")
     for s in (r, d, e):
         s.add_argument("--out", required=True)
         s.add_argument("--check", action="store_true")

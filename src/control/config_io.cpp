@@ -87,6 +87,19 @@ PidConfig load_pid_config(const std::string& path) {
     const FieldTable top = {{"name", ignore_field()},
                             {"description", ignore_field()},
                             {"tuning", ignore_field()},
+                            {"lateral_law",
+                             [&c](const YAML::Node& n, const std::string& w) {
+                               const std::string v = util::as_string(n, w);
+                               if (v == "pid") {
+                                 c.lateral_law = LateralLaw::kPid;
+                               } else if (v == "pure_pursuit") {
+                                 c.lateral_law = LateralLaw::kPurePursuit;
+                               } else {
+                                 throw Error(w + util::yaml_line(n), "expected pid or pure_pursuit, got '" + v + "'");
+                               }
+                             }},
+                            {"lookahead_time_s", set_number(c.lookahead_time_s)},
+                            {"min_lookahead_m", set_number(c.min_lookahead_m)},
                             {"lateral_kp", set_number(c.lateral_kp)},
                             {"lateral_ki", set_number(c.lateral_ki)},
                             {"lateral_kd", set_number(c.lateral_kd)},

@@ -23,6 +23,8 @@ void PidConfig::validate() const {
   require::positive(max_steering_rate_radps, "pid.max_steering_rate_radps");
   require::positive(max_pedal_rate_pctps, "pid.max_pedal_rate_pctps");
   require::in_range(dt_s, 0.005, 1.0, "pid.dt_s");
+  require::positive(lookahead_time_s, "pid.lookahead_time_s");
+  require::positive(min_lookahead_m, "pid.min_lookahead_m");
 }
 
 PidController::PidController(const vehicle::VehicleParams& vehicle, const PidConfig& config)
@@ -36,6 +38,22 @@ void PidController::reset() noexcept {
   lateral_integral_ = 0.0;
   speed_integral_ = 0.0;
   previous_ = Command{};
+}
+
+double PidController::pure_pursuit_steering(const VehicleState& state,
+                                            const ReferenceTrajectory& reference) const noexcept {
+  const Path& path = reference.path();
+  const double ld = std::max(config_.min_lookahead_m, config_.lookahead_time_s * std::abs(state.vx_mps));
+  // The look-ahead point along the path, not past the end of this segment (a cusp).
+  const double s_end = tracking_.s_m + tracking_.remaining_in_segment_m;
+  const Point2 target = path.interpolate(std::min(tracking_.s_m + ld, s_end)).pose.position();
+  const double sigma = direction_sign(path[tracking_.index].direction);
+  const double travel_heading = state.pose.yaw_rad + (sigma > 0.0 ? 0.0 : M_PI);
+  const double dx = target.x_m - state.pose.x_m, dy = target.y_m - state.pose.y_m;
+  const double dist = std::max(std::hypot(dx, dy), 1e-3);
+  const double alpha = std::atan2(dy, dx) - travel_heading;
+  // In reverse the rear axle's curve turns the other way for the same steering.
+  return sigma * std::atan(2.0 * vehicle_.geometry.wheelbase_m * std::sin(alpha) / std::max(dist, ld));
 }
 
 ControlOutput PidController::step(const VehicleState& state, const ReferenceTrajectory& reference, double) noexcept {
@@ -62,10 +80,12 @@ ControlOutput PidController::step(const VehicleState& state, const ReferenceTraj
   const double delta_ff = std::atan(L * ref.steering_curvature_1pm);
   const double lim = config_.max_steering_rad;
   double delta_unsat =
-      delta_ff - (L / (v_sched * v_sched)) * (config_.lateral_kp * e_y + config_.lateral_ki * lateral_integral_ +
-                                              config_.lateral_kd * e_y_rate);
+      config_.lateral_law == LateralLaw::kPurePursuit
+          ? pure_pursuit_steering(state, reference)
+          : delta_ff - (L / (v_sched * v_sched)) * (config_.lateral_kp * e_y + config_.lateral_ki * lateral_integral_ +
+                                                    config_.lateral_kd * e_y_rate);
   // Anti-windup: integrate only while the output is not saturated.
-  if (std::abs(delta_unsat) < lim) {
+  if (config_.lateral_law == LateralLaw::kPid && std::abs(delta_unsat) < lim) {
     lateral_integral_ =
         std::clamp(lateral_integral_ + e_y * dt, -config_.lateral_integral_limit_ms, config_.lateral_integral_limit_ms);
   }

@@ -249,8 +249,10 @@ Scenario load_scenario(const std::string& path) {
       s.controller = ControllerType::kMpc;
     } else if (controller_type == "pid") {
       s.controller = ControllerType::kPid;
+    } else if (controller_type == "pure_pursuit") {
+      s.controller = ControllerType::kPurePursuit;
     } else {
-      throw Error("controller.type", "expected mpc or pid, got '" + controller_type + "'");
+      throw Error("controller.type", "expected mpc, pid or pure_pursuit, got '" + controller_type + "'");
     }
     if (plant == "four_wheel") {
       s.plant = vehicle::BodyModel::kFourWheel;

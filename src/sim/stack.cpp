@@ -27,8 +27,10 @@ collision::Footprint planning_footprint(const Scenario& sc, const vehicle::Vehic
 
 std::unique_ptr<control::Controller> make_controller(const Scenario& sc, const vehicle::VehicleParams& params,
                                                      const ControllerOverrides& o) {
-  if (sc.controller == ControllerType::kPid) {
-    return std::make_unique<control::PidController>(params, control::load_pid_config(sc.controller_file));
+  if (sc.controller != ControllerType::kMpc) {
+    control::PidConfig c = control::load_pid_config(sc.controller_file);
+    if (sc.controller == ControllerType::kPurePursuit) c.lateral_law = control::LateralLaw::kPurePursuit;
+    return std::make_unique<control::PidController>(params, c);
   }
   control::MpcConfig mc = control::load_mpc_config(sc.controller_file);
   if (o.mpc_time_cap_s > 0.0) mc.solver.max_cpu_time_s = o.mpc_time_cap_s;

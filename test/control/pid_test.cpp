@@ -30,6 +30,29 @@ TEST(Pid, ConvergesOntoAStraightLineForwardAndInReverse) {
   }
 }
 
+TEST(PurePursuit, ConvergesOntoAStraightLineForwardAndInReverse) {
+  // Steering onto the circle through the look-ahead point (2 m here) brings
+  // the rear axle onto the line from a 1 m offset in both directions.
+  const vehicle::VehicleParams p;
+  PidConfig c;
+  c.lateral_law = LateralLaw::kPurePursuit;
+  for (Direction dir : {Direction::kForward, Direction::kReverse}) {
+    PidController pp(p, c);
+    EXPECT_EQ(pp.name(), "pure_pursuit");
+    SpeedProfileConfig sp;
+    sp.max_speed_mps = 2.0;
+    const ReferenceTrajectory ref(straight_path(40.0, dir), sp);
+    VehicleState s0;
+    s0.pose = {0.0, 1.0, 0.0};
+    const auto tr = run_closed_loop(pp, ref, p, s0, 40.0);
+    EXPECT_TRUE(tr.finished) << static_cast<int>(dir);
+    EXPECT_LT(std::abs(tr.final_pose.y_m), 0.05) << static_cast<int>(dir);
+    double other_side = 0.0;
+    for (double e : tr.cross_track) other_side = std::min(other_side, e);
+    EXPECT_GT(other_side, -0.2) << static_cast<int>(dir);
+  }
+}
+
 TEST(Pid, TracksTheSpeedProfile) {
   const vehicle::VehicleParams p;
   PidController pid(p, PidConfig{});

@@ -8,6 +8,14 @@
 // kinematic error dynamics (e_y'' = v^2 / L (delta - delta_ff)) this places
 // the closed loop at e_y'' + kd e_y' + kp e_y + ki int e_y = 0 in both
 // directions. The gains and how they were tuned are in config/pid.yaml.
+//
+// The same controller with the pure-pursuit lateral law (lateral_law:
+// pure_pursuit; config/pure_pursuit.yaml) is the second baseline, the one
+// people often pick instead of an MPC: steer the rear axle onto a circle
+// through the path point a look-ahead distance ahead,
+//   delta = atan(2 L sin(alpha) / Ld), Ld = max(min_lookahead, lookahead_time |v|),
+// alpha = the bearing of that point from the heading (mirrored in reverse).
+// The longitudinal PID is shared.
 
 #include <string>
 
@@ -16,7 +24,12 @@
 
 namespace autodrive::control {
 
+enum class LateralLaw { kPid, kPurePursuit };
+
 struct PidConfig {
+  LateralLaw lateral_law{LateralLaw::kPid};
+  double lookahead_time_s{0.8};  ///< pure pursuit: Ld = max(min_lookahead_m, lookahead_time_s |v|)
+  double min_lookahead_m{2.0};
   double lateral_kp{0.2};                 ///< [1/s^2]
   double lateral_ki{0.004};               ///< [1/s^3]
   double lateral_kd{1.25};                ///< [1/s]
@@ -38,13 +51,14 @@ class PidController final : public Controller {
   PidController(const vehicle::VehicleParams& vehicle, const PidConfig& config);
   ControlOutput step(const VehicleState& state, const ReferenceTrajectory& reference, double t_s) noexcept override;
   void reset() noexcept override;
-  std::string name() const override { return "pid"; }
+  std::string name() const override { return config_.lateral_law == LateralLaw::kPid ? "pid" : "pure_pursuit"; }
   const PidConfig& config() const noexcept { return config_; }
 
  private:
   vehicle::VehicleParams vehicle_;
   PidConfig config_;
   Tracking tracking_;
+  double pure_pursuit_steering(const VehicleState& state, const ReferenceTrajectory& reference) const noexcept;
   double lateral_integral_{0.0};
   double speed_integral_{0.0};
   Command previous_{};

@@ -17,7 +17,7 @@
 
 namespace autodrive::sim {
 
-enum class ControllerType { kMpc, kPid };
+enum class ControllerType { kMpc, kPid, kPurePursuit };  ///< pure pursuit: the PID's config file, its lateral law
 
 struct SafetyConfig {
   double emergency_decel_mps2{4.0};  ///< braking assumed for the stopping distance
