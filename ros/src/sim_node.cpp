@@ -63,10 +63,8 @@ class SimNode {
                                                         : sc_.lot_file)),
         plant_(params_, sc_.plant, initial_state()),
         world_(map::load_map(lot_.map_file), sc_.obstacles),
-        sensors_(
-            sc_.gps, sc_.odometry,
-            sc_.radar ? *sc_.radar : sim::default_radar(params_.geometry.length_m - params_.geometry.rear_overhang_m),
-            sc_.lidar, sc_.seed) {
+        sensors_(sc_.gps, sc_.odometry, sim::radar_config(sc_, params_), sc_.lidar, sc_.seed),
+        footprint_(sim::van_footprint(params_)) {
     double rtf = 1.0;
     pnh.param("real_time_factor", rtf, 1.0);
     pnh.param("command_timeout_s", command_timeout_s_, 0.5);
@@ -77,6 +75,7 @@ class SimNode {
     if (!(lockstep_wait_s_ > 0.0)) throw Error(pnh.resolveName("lockstep_wait_s"), "expected a positive time");
     period_ = kTick / rtf;
     substeps_ = static_cast<int>(std::lround(kTick / sc_.plant_dt_s));
+    ticks_per_control_ = std::max(1L, std::lround(sc_.control_dt_s / kTick));
     clock_pub_ = nh.advertise<rosgraph_msgs::Clock>("/clock", 10);
     odom_pub_ = nh.advertise<nav_msgs::Odometry>("odom", 10);
     status_pub_ = nh.advertise<autodrive::DriveCommand>("vehicle/status", 10);
@@ -175,19 +174,18 @@ class SimNode {
       status_pub_.publish(ros_bridge::to_msg(actual, mode_, now));
     }
     if (ticks_ % 10 == 0) marker_pub_.publish(van_marker(snap.state.pose, now));
-    const long ticks_per_control = std::lround(sc_.control_dt_s / kTick);
-    if (ticks_ % ticks_per_control == 0) wait_for_command();
+    if (ticks_ % ticks_per_control_ == 0) wait_for_command();
     sim::Scan scan;
     if (sensors_.lidar(t_, snap.state.pose, world_, scan)) lidar_pub_.publish(to_cloud(scan, now));
     if (sensors_.radar(t_, snap.state.pose, world_, scan)) radar_pub_.publish(to_cloud(scan, now));
-    const bool hit = world_.collides(sim::van_footprint(params_).polygon(snap.state.pose));
+    const bool hit = world_.collides(footprint_.polygon(snap.state.pose));
     if (hit && !crashed_) event("collision: the van stops here");
     crashed_ = crashed_ || hit;
   }
 
   // The van's body as a box (frame map: RViz needs no tf for it).
   visualization_msgs::Marker van_marker(const Pose2& rear_axle, const ros::Time& stamp) const {
-    const collision::Footprint fp = sim::van_footprint(params_);
+    const collision::Footprint& fp = footprint_;
     visualization_msgs::Marker m;
     m.header.frame_id = "map";
     m.header.stamp = stamp;
@@ -209,12 +207,13 @@ class SimNode {
   vehicle::VehiclePlant plant_;
   sim::World world_;
   sim::Sensors sensors_;
+  collision::Footprint footprint_;
   Command cmd_{0.0, 0.0, 100.0, Gear::kDrive};
   std::string mode_{"MANUAL"};
   double t_{0.0}, last_cmd_t_{-1.0}, last_cmd_stamp_{-1.0}, command_timeout_s_{0.5};
   double period_{0.01}, lockstep_wait_s_{1.0};
   bool lockstep_{true};
-  long ticks_{0};
+  long ticks_{0}, ticks_per_control_{10};
   int substeps_{5};
   bool crashed_{false};
   ros::Publisher clock_pub_, odom_pub_, status_pub_, lidar_pub_, radar_pub_, events_pub_, marker_pub_;

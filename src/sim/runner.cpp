@@ -167,7 +167,7 @@ RunSummary run_scenario(const Scenario& sc, const RunOptions& opt) {
   init.vx_mps = sc.start_speed_mps;
   vehicle::VehiclePlant plant(params, sc.plant, init);
   World world(static_map, sc.obstacles);
-  const RangeSensorConfig radar = sc.radar ? *sc.radar : default_radar(geo.length_m - geo.rear_overhang_m);
+  const RangeSensorConfig radar = radar_config(sc, params);
   Sensors sensors(sc.gps, sc.odometry, radar, sc.lidar, sc.seed);
   collision::ObstacleLayer layer(static_map);
   // At about 0.1 m, so that a return's distance to the map's obstacles is

@@ -6,6 +6,10 @@
 
 namespace autodrive::sim {
 
+RangeSensorConfig radar_config(const Scenario& sc, const vehicle::VehicleParams& params) {
+  return sc.radar ? *sc.radar : default_radar(params.geometry.length_m - params.geometry.rear_overhang_m);
+}
+
 collision::Footprint van_footprint(const vehicle::VehicleParams& params) {
   const auto& g = params.geometry;
   return collision::Footprint::from_dimensions(g.wheelbase_m, g.front_overhang_m(), g.rear_overhang_m, g.width_m);

@@ -69,4 +69,22 @@ inline Path straight_path(double length_m, Direction dir, double spacing_m = 0.1
   return Path::from_poses(poses, dirs);
 }
 
+/// The convergence run of the controller tests: from 1 m beside a 40 m
+/// straight path (forward or in reverse) at 2 m/s, for 40 s.
+inline Trace run_one_metre_offset(Controller& c, const vehicle::VehicleParams& p, Direction dir) {
+  SpeedProfileConfig sp;
+  sp.max_speed_mps = 2.0;
+  const ReferenceTrajectory ref(straight_path(40.0, dir), sp);
+  VehicleState s0;
+  s0.pose = {0.0, 1.0, 0.0};
+  return run_closed_loop(c, ref, p, s0, 40.0);
+}
+
+/// The farthest the vehicle got to the other side of the path (<= 0).
+inline double overshoot_m(const Trace& tr) {
+  double other_side = 0.0;
+  for (double e : tr.cross_track) other_side = std::min(other_side, e);
+  return other_side;
+}
+
 }  // namespace autodrive::control::testing

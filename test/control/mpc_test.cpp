@@ -162,18 +162,11 @@ TEST(Mpc, ClosedLoopConvergesOntoAStraightLineForwardAndInReverse) {
     MpcConfig cfg = test_config();
     cfg.model = PredictionModel::kKinematic;
     MpcController mpc(p, cfg);
-    SpeedProfileConfig sp;
-    sp.max_speed_mps = 2.0;
-    const ReferenceTrajectory ref(straight_path(40.0, dir), sp);
-    VehicleState s0;
-    s0.pose = {0.0, 1.0, 0.0};
-    const auto tr = run_closed_loop(mpc, ref, p, s0, 40.0);
+    const auto tr = testing::run_one_metre_offset(mpc, p, dir);
     EXPECT_TRUE(tr.finished) << static_cast<int>(dir);
     EXPECT_LT(std::abs(tr.final_pose.y_m), 0.05);
     EXPECT_LT(std::abs(tr.final_pose.x_m - direction_sign(dir) * 40.0), 0.3);
-    double other_side = 0.0;
-    for (double e : tr.cross_track) other_side = std::min(other_side, e);
-    EXPECT_GT(other_side, -0.05) << "overshoot, direction " << static_cast<int>(dir);
+    EXPECT_GT(testing::overshoot_m(tr), -0.05) << "overshoot, direction " << static_cast<int>(dir);
     EXPECT_LT(std::abs(tr.final_speed), 0.1);
     for (ControlStatus st : tr.status) EXPECT_NE(st, ControlStatus::kStopping);
   }

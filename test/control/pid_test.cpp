@@ -7,7 +7,9 @@
 #include "closed_loop.hpp"
 
 namespace autodrive::control {
+using testing::overshoot_m;
 using testing::run_closed_loop;
+using testing::run_one_metre_offset;
 using testing::straight_path;
 
 TEST(Pid, ConvergesOntoAStraightLineForwardAndInReverse) {
@@ -16,17 +18,10 @@ TEST(Pid, ConvergesOntoAStraightLineForwardAndInReverse) {
   const vehicle::VehicleParams p;
   for (Direction dir : {Direction::kForward, Direction::kReverse}) {
     PidController pid(p, PidConfig{});
-    SpeedProfileConfig sp;
-    sp.max_speed_mps = 2.0;
-    const ReferenceTrajectory ref(straight_path(40.0, dir), sp);
-    VehicleState s0;
-    s0.pose = {0.0, 1.0, 0.0};
-    const auto tr = run_closed_loop(pid, ref, p, s0, 40.0);
+    const auto tr = run_one_metre_offset(pid, p, dir);
     EXPECT_TRUE(tr.finished);
     EXPECT_LT(std::abs(tr.final_pose.y_m), 0.05) << static_cast<int>(dir);
-    double other_side = 0.0;
-    for (double e : tr.cross_track) other_side = std::min(other_side, e);
-    EXPECT_GT(other_side, -0.2) << static_cast<int>(dir);
+    EXPECT_GT(overshoot_m(tr), -0.2) << static_cast<int>(dir);
   }
 }
 
@@ -39,17 +34,10 @@ TEST(PurePursuit, ConvergesOntoAStraightLineForwardAndInReverse) {
   for (Direction dir : {Direction::kForward, Direction::kReverse}) {
     PidController pp(p, c);
     EXPECT_EQ(pp.name(), "pure_pursuit");
-    SpeedProfileConfig sp;
-    sp.max_speed_mps = 2.0;
-    const ReferenceTrajectory ref(straight_path(40.0, dir), sp);
-    VehicleState s0;
-    s0.pose = {0.0, 1.0, 0.0};
-    const auto tr = run_closed_loop(pp, ref, p, s0, 40.0);
+    const auto tr = run_one_metre_offset(pp, p, dir);
     EXPECT_TRUE(tr.finished) << static_cast<int>(dir);
     EXPECT_LT(std::abs(tr.final_pose.y_m), 0.05) << static_cast<int>(dir);
-    double other_side = 0.0;
-    for (double e : tr.cross_track) other_side = std::min(other_side, e);
-    EXPECT_GT(other_side, -0.2) << static_cast<int>(dir);
+    EXPECT_GT(overshoot_m(tr), -0.2) << static_cast<int>(dir);
   }
 }
 

@@ -23,6 +23,9 @@ struct ControllerOverrides {
   std::optional<control::MpcWeights> mpc_weights;
 };
 
+/// The scenario's radar, or the default one at the van's front bumper.
+RangeSensorConfig radar_config(const Scenario& sc, const vehicle::VehicleParams& params);
+
 /// The van's footprint from its geometry (margin 0).
 collision::Footprint van_footprint(const vehicle::VehicleParams& params);
 
