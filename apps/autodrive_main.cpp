@@ -72,6 +72,9 @@ int run(int argc, char** argv) {
   run_cmd->add_flag("--check", run_opt.check, "Exit 1 when one of the scenario's KPI checks fails");
   run_cmd->add_flag("!--no-plots", run_opt.plots, "Do not draw the plots");
   run_cmd->add_option("--seed", run_opt.seed, "Replace the scenario's seed")->check(CLI::Range(0L, 2147483647L));
+  run_cmd->add_option("--space", run_opt.space, "Park in this space instead of the scenario's target");
+  run_cmd->add_option("--direction", run_opt.direction,
+                      "Parking direction instead of the scenario's: auto, forward or reverse");
   run_cmd
       ->add_option("--mpc-time-cap", run_opt.mpc_time_cap_s,
                    "Replace the MPC's wall-clock cap per solve [s] (tests on slow builds)")

@@ -20,13 +20,6 @@ Pose2 pose_arg(const std::vector<double>& v, const char* name) {
   return p;
 }
 
-planning::ParkingChoice choice_arg(const std::string& d) {
-  if (d == "auto") return planning::ParkingChoice::kAuto;
-  if (d == "forward") return planning::ParkingChoice::kForwardIn;
-  if (d == "reverse") return planning::ParkingChoice::kReverseIn;
-  throw Error("--direction", "expected auto, forward or reverse, got '" + d + "'");
-}
-
 }  // namespace
 
 int run_plan(const PlanOptions& opt) {
@@ -43,9 +36,10 @@ int run_plan(const PlanOptions& opt) {
     w = lot_world(opt.lot_file, opt.vehicle_file, opt.config_file);
     req.start = opt.start.empty() ? w.lot.entrance : pose_arg(opt.start, "start");
     if (!opt.space.empty() == !opt.goal.empty()) throw Error("autodrive plan", "give either --space or --goal");
-    req.goals = opt.space.empty()
-                    ? std::vector<Pose2>{pose_arg(opt.goal, "goal")}
-                    : planning::parking_goals(w.lot.space(opt.space), choice_arg(opt.direction), w.footprint);
+    req.goals = opt.space.empty() ? std::vector<Pose2>{pose_arg(opt.goal, "goal")}
+                                  : planning::parking_goals(
+                                        w.lot.space(opt.space),
+                                        planning::parse_parking_choice(opt.direction, "--direction"), w.footprint);
   }
   w.config.record_tree = !opt.png_file.empty();
   planning::HybridAStar planner(w.config, w.footprint, w.grid, w.polygons);

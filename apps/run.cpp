@@ -7,6 +7,7 @@
 #include <unistd.h>
 
 #include "autodrive/core/error.hpp"
+#include "autodrive/planning/hybrid_astar.hpp"
 #include "autodrive/sim/runner.hpp"
 
 namespace autodrive::apps {
@@ -14,6 +15,15 @@ namespace autodrive::apps {
 int run_scenario_command(const RunCommandOptions& opt) {
   sim::Scenario sc = sim::load_scenario(opt.scenario_file);
   if (opt.seed >= 0) sc.seed = static_cast<std::uint32_t>(opt.seed);
+  if (!opt.space.empty() || !opt.direction.empty()) {
+    if (sc.lot_file.empty()) throw Error("--space/--direction", "the scenario follows a route, not a parking lot");
+    if (!opt.space.empty()) {
+      sc.target_space = opt.space;
+      sc.target_pose.reset();
+    }
+    if (!opt.direction.empty()) sc.target_direction = planning::parse_parking_choice(opt.direction, "--direction");
+    sc.validate();
+  }
   sim::RunOptions ro;
   ro.out_dir = opt.out_dir;
   ro.deterministic = opt.deterministic;

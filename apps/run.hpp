@@ -14,6 +14,8 @@ struct RunCommandOptions {
   bool plots{true};             ///< run scripts/plot_run.py when python3 with matplotlib is there
   double mpc_time_cap_s{0.0};   ///< > 0: the MPC's wall-clock cap per solve
   long seed{-1};                ///< >= 0: replaces the scenario's seed
+  std::string space;            ///< non-empty: replaces the scenario's target by this space
+  std::string direction;        ///< non-empty: replaces the scenario's parking direction
   std::vector<double> weights;  ///< empty, or the MPC's 8 weights in the order of eq. (30)
   std::string plot_script;      ///< default: beside the scenario's repository (scripts/plot_run.py)
 };

@@ -16,6 +16,8 @@
 
 #include "autodrive/control/mpc.hpp"
 #include "autodrive/core/error.hpp"
+#include "autodrive/map/parking_lot.hpp"
+#include "autodrive/planning/hybrid_astar.hpp"
 #include "autodrive/sim/scenario.hpp"
 
 #include "util/yaml_fields.hpp"
@@ -31,8 +33,13 @@ struct WeightSet {
 struct Job {
   std::string name;
   std::string scenario;
-  long seed{-1};  ///< -1: the scenario's own
+  long seed{-1};                 ///< -1: the scenario's own
+  std::string space, direction;  ///< empty: the scenario's target
   std::optional<WeightSet> weights;
+};
+
+struct Target {
+  std::string space, direction;
 };
 
 const char* const kWeightNames[] = {"w_et", "w_epsi", "w_p", "w_pdot", "w_delta", "w_ddelta", "w_vdelta", "w_v"};
@@ -57,14 +64,63 @@ WeightSet parse_weight_set(const YAML::Node& n, const std::string& where) {
   return s;
 }
 
+// `targets: {spaces: free | [ids], directions: [forward, reverse, auto]}`:
+// "free" = every space of the scenario's lot that is not occupied.
+std::vector<Target> expand_targets(const YAML::Node& n, const std::string& where, const sim::Scenario& sc) {
+  std::vector<std::string> spaces, directions;
+  const util::FieldTable t = {{"spaces",
+                               [&](const YAML::Node& v, const std::string& w) {
+                                 if (v.IsScalar() && v.as<std::string>() == "free") {
+                                   if (sc.lot_file.empty())
+                                     throw Error(w, "'free' needs a scenario with a parking lot (map:)");
+                                   for (const auto& s : map::load_parking_lot(sc.lot_file).spaces) {
+                                     if (!s.occupied) spaces.push_back(s.id);
+                                   }
+                                   return;
+                                 }
+                                 if (!v.IsSequence() || v.size() == 0)
+                                   throw Error(w + util::yaml_line(v),
+                                               "expected 'free' or a non-empty list of space ids");
+                                 const map::ParkingLot lot = map::load_parking_lot(sc.lot_file);
+                                 for (std::size_t i = 0; i < v.size(); ++i) {
+                                   spaces.push_back(util::as_string(v[i], w + "[" + std::to_string(i) + "]"));
+                                   try {
+                                     if (lot.space(spaces.back()).occupied)
+                                       throw Error("parking space '" + spaces.back() + "'", "is occupied");
+                                   } catch (const Error& e) {
+                                     throw e.within(w + "[" + std::to_string(i) + "]");
+                                   }
+                                 }
+                               }},
+                              {"directions", [&](const YAML::Node& v, const std::string& w) {
+                                 if (!v.IsSequence() || v.size() == 0)
+                                   throw Error(w + util::yaml_line(v), "expected a non-empty list");
+                                 for (std::size_t i = 0; i < v.size(); ++i) {
+                                   const std::string wi = w + "[" + std::to_string(i) + "]";
+                                   directions.push_back(util::as_string(v[i], wi));
+                                   planning::parse_parking_choice(directions.back(), wi);
+                                 }
+                               }}};
+  util::require_field(n, "spaces", where);
+  util::apply_fields(n, where, t);
+  if (directions.empty()) directions.emplace_back("auto");
+  std::vector<Target> out;
+  for (const auto& s : spaces) {
+    for (const auto& d : directions) out.push_back({s, d});
+  }
+  return out;
+}
+
 // The sweep file: `scenarios: [files]` (relative to it), optionally `seeds:
-// [n, ...]` and `weight_sets: [{name, w_et, ..., w_v}]`; every scenario runs
-// with every seed, and every MPC scenario with every weight set.
+// [n, ...]`, `weight_sets: [{name, w_et, ..., w_v}]` and `targets` (above);
+// every scenario runs with every seed, every MPC scenario with every weight
+// set, and every lot scenario with every target.
 std::vector<Job> load_jobs(const std::string& path) {
   const YAML::Node root = util::load_yaml_file(path, "sweep");
   std::vector<std::string> scenarios;
   std::vector<long> seeds;
   std::vector<WeightSet> weight_sets;
+  std::optional<YAML::Node> targets_node;
   try {
     const util::FieldTable top = {{"name", util::ignore_field()},
                                   {"description", util::ignore_field()},
@@ -88,6 +144,7 @@ std::vector<Job> load_jobs(const std::string& path) {
                                        weight_sets.push_back(parse_weight_set(n[i], w + "[" + std::to_string(i) + "]"));
                                      }
                                    }},
+                                  {"targets", [&](const YAML::Node& n, const std::string&) { targets_node = n; }},
                                   {"seeds", [&](const YAML::Node& n, const std::string& w) {
                                      if (!n.IsSequence() || n.size() == 0)
                                        throw Error(w + util::yaml_line(n), "expected a non-empty list");
@@ -106,17 +163,26 @@ std::vector<Job> load_jobs(const std::string& path) {
   if (seeds.empty()) seeds.push_back(-1);
   std::vector<Job> jobs;
   for (const std::string& sc : scenarios) {
+    const sim::Scenario scenario = sim::load_scenario(sc);
     // Weight sets apply to MPC scenarios; a PID scenario runs once (a baseline).
     std::vector<std::optional<WeightSet>> variants = {std::nullopt};
-    if (!weight_sets.empty() && sim::load_scenario(sc).controller == sim::ControllerType::kMpc) {
+    if (!weight_sets.empty() && scenario.controller == sim::ControllerType::kMpc) {
       variants.assign(weight_sets.begin(), weight_sets.end());
     }
-    for (const auto& ws : variants) {
-      for (long seed : seeds) {
-        std::string name = std::filesystem::path(sc).stem().string();
-        if (ws) name += "_" + ws->name;
-        if (seed >= 0) name += "_seed" + std::to_string(seed);
-        jobs.push_back({name, sc, seed, ws});
+    std::vector<Target> targets = {Target{}};
+    if (targets_node) {
+      if (scenario.lot_file.empty()) throw Error(path + ": targets", "scenario " + sc + " follows a route, not a lot");
+      targets = expand_targets(*targets_node, path + ": targets", scenario);
+    }
+    for (const auto& target : targets) {
+      for (const auto& ws : variants) {
+        for (long seed : seeds) {
+          std::string name = std::filesystem::path(sc).stem().string();
+          if (!target.space.empty()) name += "_" + target.space + "_" + target.direction;
+          if (ws) name += "_" + ws->name;
+          if (seed >= 0) name += "_seed" + std::to_string(seed);
+          jobs.push_back({name, sc, seed, target.space, target.direction, ws});
+        }
       }
     }
   }
@@ -130,6 +196,9 @@ pid_t start(const SweepOptions& opt, const Job& j) {
   if (j.seed >= 0) {
     args.emplace_back("--seed");
     args.push_back(std::to_string(j.seed));
+  }
+  if (!j.space.empty()) {
+    for (const char* a : {"--space", j.space.c_str(), "--direction", j.direction.c_str()}) args.emplace_back(a);
   }
   if (opt.mpc_time_cap_s > 0.0) {
     args.emplace_back("--mpc-time-cap");
@@ -209,14 +278,15 @@ int run_sweep(const SweepOptions& opt) {
                         "wall_time_s",
                         "real_time_factor"};
   std::ofstream csv(opt.out_dir + "/sweep.csv");
-  csv << "name,scenario,seed,weight_set";
+  csv << "name,scenario,seed,space,direction,weight_set";
   for (const char* k : kWeightNames) csv << ',' << k;
   csv << ",exit_code";
   for (const char* k : keys) csv << ',' << k;
   csv << '\n';
   int failed = 0;
   for (std::size_t i = 0; i < jobs.size(); ++i) {
-    csv << jobs[i].name << ',' << jobs[i].scenario << ',' << jobs[i].seed << ',';
+    csv << jobs[i].name << ',' << jobs[i].scenario << ',' << jobs[i].seed << ',' << jobs[i].space << ','
+        << jobs[i].direction << ',';
     if (jobs[i].weights) {
       control::MpcWeights w = jobs[i].weights->weights;
       csv << jobs[i].weights->name;

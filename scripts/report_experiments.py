@@ -11,6 +11,9 @@ of their claims (used by ctest with --check).
   report_experiments.py energy SWEEP_DIR --out DIR [--check] [--min-spearman 0.8]
       Table 2, Figs. 16-17: energy by eq. (32) per weight set, the improvement over
       the PID by eq. (33), and its Spearman rank correlation with w_p + w_pdot.
+  report_experiments.py sweep SWEEP_DIR --name NAME --out DIR [--check] [--min-success 0.9]
+      A robustness sweep (the integral test over seeds, every space of the lot):
+      the success rate (parked, no collision) and the spread of the KPIs.
 
 Each writes DIR/<experiment>.md (a KPI table, the claims with PASS/FAIL, and the
 figures when matplotlib is installed). Exit code 1 when --check and a claim fails.
@@ -280,6 +283,66 @@ def cmd_energy(a):
     return finish(claims, a.check, page)
 
 
+def quantile(values, q):
+    v = sorted(values)
+    if not v:
+        return float("nan")
+    pos = q * (len(v) - 1)
+    lo = int(pos)
+    hi = min(lo + 1, len(v) - 1)
+    return v[lo] + (v[hi] - v[lo]) * (pos - lo)
+
+
+def cmd_sweep(a):
+    with open(os.path.join(a.sweep, "sweep.csv")) as f:
+        rows = list(csv.DictReader(f))
+    if not rows:
+        print("no runs in %s/sweep.csv" % a.sweep, file=sys.stderr)
+        return 2
+    ok = [r for r in rows if r["parked"] == "true" and r["collisions"] == "0"]
+    rate = len(ok) / len(rows)
+    reasons = {}
+    for r in rows:
+        reasons[r["end_reason"] or "?"] = reasons.get(r["end_reason"] or "?", 0) + 1
+    kpis = [("final_position_error_m", "final position error [m]"), ("final_yaw_error_rad", "final yaw error [rad]"),
+            ("max_cross_track_m", "max cross-track [m]"), ("min_clearance_m", "min clearance [m]"),
+            ("emergency_stops", "emergency stops"), ("replans", "re-plans"), ("sim_time_s", "simulated time [s]"),
+            ("real_time_factor", "real-time factor")]
+    body = []
+    for key, label in kpis:
+        vals = [float(r[key]) for r in ok if r.get(key, "") not in ("", "null")]
+        if vals:
+            body.append([label, "%.3f" % min(vals), "%.3f" % quantile(vals, 0.5), "%.3f" % quantile(vals, 0.95),
+                         "%.3f" % max(vals)])
+    failures = ["%s (%s)" % (r["name"], r["end_reason"]) for r in rows if r not in ok]
+    claims = [("success rate (parked, no collision) %.1f %% (%d of %d) >= %.0f %%" %
+               (100.0 * rate, len(ok), len(rows), 100.0 * a.min_success), rate >= a.min_success)]
+    if a.expect_emergency_stops is not None:
+        n = sum(1 for r in ok if r["emergency_stops"] == str(a.expect_emergency_stops))
+        claims.append(("%d of %d successful runs made exactly %d emergency stop(s)" %
+                       (n, len(ok), a.expect_emergency_stops), n == len(ok)))
+    figures = []
+    plt = pyplot()
+    if plt is not None and ok:
+        fig, axes = plt.subplots(1, 3, figsize=(12, 3.2))
+        for ax, (key, label) in zip(axes, [kpis[0], kpis[2], kpis[3]]):
+            ax.hist([float(r[key]) for r in ok], bins=15)
+            ax.set_xlabel(label)
+            ax.grid(True, alpha=0.3)
+        axes[0].set_ylabel("runs")
+        fig.suptitle("%s: %d of %d runs succeeded" % (a.name, len(ok), len(rows)))
+        fig.tight_layout()
+        fig.savefig(os.path.join(a.out, a.name + "_kpis.png"), dpi=110)
+        plt.close(fig)
+        figures.append(a.name + "_kpis.png")
+    intro = ("Sweep: `%s`, %d runs. End reasons: %s. KPI spread over the successful runs (min, median, "
+             "95th percentile, max).%s" % (a.sweep, len(rows), ", ".join("%s %d" % kv for kv in sorted(reasons.items())),
+                                           ("\n\nNot successful: " + ", ".join(failures)) if failures else ""))
+    page = write_page(a.out, a.name, a.title or a.name, intro,
+                      (["KPI", "min", "median", "p95", "max"], body), claims, figures)
+    return finish(claims, a.check, page)
+
+
 def main():
     p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     sub = p.add_subparsers(dest="cmd", required=True)
@@ -294,16 +357,22 @@ def main():
     e = sub.add_parser("energy")
     e.add_argument("sweep")
     e.add_argument("--min-spearman", type=float, default=0.8)
+    w = sub.add_parser("sweep")
+    w.add_argument("sweep")
+    w.add_argument("--name", required=True, help="page name")
+    w.add_argument("--title", default="")
+    w.add_argument("--min-success", type=float, default=0.9)
+    w.add_argument("--expect-emergency-stops", type=int, default=None)
     for s in (r, d):
         s.add_argument("--extra", action="append", default=[], metavar="LABEL=RUN_DIR",
                        help="another controller's run, shown in the table and figures (no claim)")
-    for s in (r, d, e):
+    for s in (r, d, e, w):
         s.add_argument("--out", required=True)
         s.add_argument("--check", action="store_true")
     a = p.parse_args()
     os.makedirs(a.out, exist_ok=True)
     try:
-        return {"route": cmd_route, "dlc": cmd_dlc, "energy": cmd_energy}[a.cmd](a)
+        return {"route": cmd_route, "dlc": cmd_dlc, "energy": cmd_energy, "sweep": cmd_sweep}[a.cmd](a)
     except (OSError, KeyError, ValueError) as err:
         print("report_experiments.py: %s: %s" % (a.cmd, err), file=sys.stderr)
         return 2

@@ -95,7 +95,7 @@ if(AUTODRIVE_BUILD_APPS)
   # autodrive run: the scenario's own KPI checks decide the exit code.
   add_test(NAME cli.run_aisle_obstacle
     COMMAND autodrive_cli run ${PROJECT_SOURCE_DIR}/config/scenarios/aisle_obstacle.yaml
-            --out ${PROJECT_BINARY_DIR}/cli_run_aisle_obstacle --check)
+            --out ${PROJECT_BINARY_DIR}/cli_run_aisle_obstacle --check --mpc-time-cap 2)
   set_tests_properties(cli.run_aisle_obstacle PROPERTIES LABELS "scenario" TIMEOUT 600)
   # Reverse parking with the MPC: parked within 0.15 m and 3 deg, no collision.
   add_test(NAME cli.run_reverse_parking
@@ -113,8 +113,19 @@ if(AUTODRIVE_BUILD_APPS)
   set_tests_properties(cli.run_integral_manual_park PROPERTIES LABELS "scenario" TIMEOUT 900)
   # autodrive sweep: two seeds in parallel processes, shards, the merged table.
   add_test(NAME cli.sweep_seeds_and_shards
-    COMMAND sh -c "\"$<TARGET_FILE:autodrive_cli>\" sweep ${CMAKE_CURRENT_SOURCE_DIR}/data/sweep_aisle.yaml --out ${PROJECT_BINARY_DIR}/cli_sweep --jobs 2 && \"$<TARGET_FILE:autodrive_cli>\" sweep ${CMAKE_CURRENT_SOURCE_DIR}/data/sweep_aisle.yaml --out ${PROJECT_BINARY_DIR}/cli_sweep_shard --shard 2/2 && test $(wc -l < ${PROJECT_BINARY_DIR}/cli_sweep/sweep.csv) -eq 3 && test $(wc -l < ${PROJECT_BINARY_DIR}/cli_sweep_shard/sweep.csv) -eq 2 && grep -q '^aisle_obstacle_seed2,[^,]*,2,,,,,,,,,,0,' ${PROJECT_BINARY_DIR}/cli_sweep/sweep.csv")
+    COMMAND sh -c "\"$<TARGET_FILE:autodrive_cli>\" sweep ${CMAKE_CURRENT_SOURCE_DIR}/data/sweep_aisle.yaml --out ${PROJECT_BINARY_DIR}/cli_sweep --jobs 2 --mpc-time-cap 2 && \"$<TARGET_FILE:autodrive_cli>\" sweep ${CMAKE_CURRENT_SOURCE_DIR}/data/sweep_aisle.yaml --out ${PROJECT_BINARY_DIR}/cli_sweep_shard --shard 2/2 --mpc-time-cap 2 && test $(wc -l < ${PROJECT_BINARY_DIR}/cli_sweep/sweep.csv) -eq 3 && test $(wc -l < ${PROJECT_BINARY_DIR}/cli_sweep_shard/sweep.csv) -eq 2 && grep -q '^aisle_obstacle_seed2,[^,]*,2,,,,,,,,,,,,0,' ${PROJECT_BINARY_DIR}/cli_sweep/sweep.csv")
   set_tests_properties(cli.sweep_seeds_and_shards PROPERTIES LABELS "scenario" TIMEOUT 900)
+  # Targets: every listed space and direction is a run, named after both.
+  add_test(NAME cli.sweep_targets
+    COMMAND sh -c "\"$<TARGET_FILE:autodrive_cli>\" sweep ${CMAKE_CURRENT_SOURCE_DIR}/data/sweep_targets.yaml --out ${PROJECT_BINARY_DIR}/cli_sweep_targets --jobs 2 --mpc-time-cap 2 && test $(wc -l < ${PROJECT_BINARY_DIR}/cli_sweep_targets/sweep.csv) -eq 3 && grep -q '^reverse_parking_A06_reverse,[^,]*,-1,A06,reverse,.*,parked,' ${PROJECT_BINARY_DIR}/cli_sweep_targets/sweep.csv && grep -q '^reverse_parking_B05_reverse,[^,]*,-1,B05,reverse,.*,parked,' ${PROJECT_BINARY_DIR}/cli_sweep_targets/sweep.csv")
+  set_tests_properties(cli.sweep_targets PROPERTIES LABELS "scenario" TIMEOUT 900)
+  add_test(NAME cli.sweep_occupied_target
+    COMMAND autodrive_cli sweep ${CMAKE_CURRENT_SOURCE_DIR}/data/sweep_bad_target.yaml --out ${PROJECT_BINARY_DIR}/cli_sweep_bad)
+  set_tests_properties(cli.sweep_occupied_target PROPERTIES PASS_REGULAR_EXPRESSION "targets.spaces\\[1\\]: parking space 'A01': is occupied")
+  add_test(NAME cli.run_unknown_space
+    COMMAND autodrive_cli run ${PROJECT_SOURCE_DIR}/config/scenarios/reverse_parking.yaml --space Z99
+            --out ${PROJECT_BINARY_DIR}/cli_run_unknown_space --no-plots)
+  set_tests_properties(cli.run_unknown_space PROPERTIES PASS_REGULAR_EXPRESSION "unknown parking space 'Z99'")
   # The paper's experiments (sec. 5): the runs, then the report script checks
   # the claims on them (thresholds argued in scripts/report_experiments.py).
   set(_exp ${PROJECT_BINARY_DIR}/experiments)

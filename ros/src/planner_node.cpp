@@ -28,13 +28,6 @@ namespace {
 
 using namespace autodrive;
 
-planning::ParkingChoice parse_direction(const std::string& s, const std::string& where) {
-  if (s == "auto") return planning::ParkingChoice::kAuto;
-  if (s == "forward") return planning::ParkingChoice::kForwardIn;
-  if (s == "reverse") return planning::ParkingChoice::kReverseIn;
-  throw Error(where, "expected auto, forward or reverse, got '" + s + "'");
-}
-
 class PlannerNode {
  public:
   PlannerNode(ros::NodeHandle& nh, ros::NodeHandle& pnh)
@@ -46,7 +39,7 @@ class PlannerNode {
         planner_(sim::planner_config(sc_, params_), sim::planning_footprint(sc_, params_), grid_) {
     std::string direction;
     if (pnh.getParam("direction", direction) && !direction.empty()) {  // empty: the scenario's
-      sc_.target_direction = parse_direction(direction, pnh.resolveName("direction"));
+      sc_.target_direction = planning::parse_parking_choice(direction, pnh.resolveName("direction"));
     }
     map_pub_ = nh.advertise<nav_msgs::OccupancyGrid>("map", 1, true);
     spaces_pub_ = nh.advertise<autodrive::ParkingSpaceArray>("parking_spaces", 1, true);

@@ -18,6 +18,7 @@ void ObstacleLayerOptions::validate() const {
   require::in_range(miss_probability, 0.0, 0.5, "obstacle_layer.miss_probability");
   require::non_negative(decay_time_s, "obstacle_layer.decay_time_s");
   require::finite(sensor_height_m, "obstacle_layer.sensor_height_m");
+  require::in_range(occluded_depth_m, 0.0, 10.0, "obstacle_layer.occluded_depth_m");
 }
 
 struct ObstacleLayer::Impl {
@@ -65,10 +66,28 @@ void ObstacleLayer::insert_scan(Point2 sensor, const std::vector<Point2>& hits, 
     if (distance(h, sensor) > impl_->options.max_range_m) continue;
     cloud.push_back(impl_->to_tree(h));
   }
-  impl_->tree.insertPointCloud(cloud, origin, impl_->options.max_range_m, false, true);
+  octomap::OcTree& tree = impl_->tree;
+  tree.insertPointCloud(cloud, origin, impl_->options.max_range_m, false, true);
   for (const octomap::point3d& p : cloud) {
     octomap::OcTreeKey key;
-    if (impl_->tree.coordToKeyChecked(p, key)) impl_->last_hit_s[key] = t_s;
+    if (tree.coordToKeyChecked(p, key)) impl_->last_hit_s[key] = t_s;
+  }
+  // The hidden back: unknown voxels behind each hit, along its ray.
+  const double depth = impl_->options.occluded_depth_m, step = 0.5 * impl_->frame.resolution_m();
+  if (depth <= 0.0) return;
+  for (const octomap::point3d& p : cloud) {
+    octomap::point3d dir = p - origin;
+    dir.z() = 0.0f;
+    if (dir.norm() < 1e-6) continue;
+    dir.normalize();
+    for (double d = step; d <= depth + 1e-9; d += step) {
+      octomap::OcTreeKey key;
+      const octomap::point3d q = p + dir * static_cast<float>(d);
+      if (!impl_->frame.contains({q.x() + impl_->frame.origin().x_m, q.y() + impl_->frame.origin().y_m})) break;
+      if (!tree.coordToKeyChecked(q, key) || tree.search(key) != nullptr) continue;  // seen (free or hit)
+      tree.updateNode(key, true);
+      impl_->last_hit_s[key] = t_s;
+    }
   }
 }
 

@@ -618,6 +618,8 @@ ControlOutput MpcController::step(const VehicleState& state, const ReferenceTraj
     if (m.tracking.finished) {
       out.status = ControlStatus::kFinished;
       out.command = Command{state.steering_rad, 0.0, 30.0, gear};
+    } else if (const auto delta = reference.steer_before_moving(m.tracking, state)) {
+      out.command = Command{*delta, 0.0, 30.0, gear};  // held on the brake; the EPS turns the wheel
     } else {
       m.last = m.solve(state, m.previous, window);
       if (m.last.status == MpcStatus::kSolved) {

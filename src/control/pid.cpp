@@ -71,6 +71,11 @@ ControlOutput PidController::step(const VehicleState& state, const ReferenceTraj
     previous_ = out.command;
     return out;
   }
+  if (const auto delta = reference.steer_before_moving(tracking_, state)) {
+    out.command = Command{*delta, 0.0, 30.0, gear};  // held on the brake; the EPS turns the wheel
+    previous_ = out.command;
+    return out;
+  }
 
   // Lateral.
   const double e_y = tracking_.cross_track_m, e_psi = tracking_.heading_error_rad;

@@ -20,6 +20,7 @@ void SpeedProfileConfig::validate() const {
   require::positive(stopped_speed_mps, "speed_profile.stopped_speed_mps");
   require::non_negative(max_steering_rate_radps, "speed_profile.max_steering_rate_radps");
   require::positive(wheelbase_m, "speed_profile.wheelbase_m");
+  require::in_range(standstill_steering_tolerance_rad, 0.0, 1.0, "speed_profile.standstill_steering_tolerance_rad");
 }
 
 ReferenceTrajectory::ReferenceTrajectory(Path path, const SpeedProfileConfig& config)
@@ -203,6 +204,21 @@ std::vector<ReferencePoint> ReferenceTrajectory::window(const Tracking& tracking
     out.push_back(p);
   }
   return out;
+}
+
+std::optional<double> ReferenceTrajectory::steer_before_moving(const Tracking& tracking,
+                                                               const VehicleState& state) const noexcept {
+  if (config_.standstill_steering_tolerance_rad <= 0.0 || tracking.finished || path_.empty()) return std::nullopt;
+  const std::size_t segment = std::min(tracking.segment, segments_.size() - 1);
+  const double s_begin = path_.points()[segments_[segment].begin].s_m;
+  if (tracking.s_m - s_begin > config_.stop_tolerance_m || std::abs(state.vx_mps) > config_.stopped_speed_mps) {
+    return std::nullopt;
+  }
+  // The steering of the first metre ahead that the wheel has to reach.
+  const ReferencePoint r = point_at(std::min(tracking.s_m + 0.2, path_.points()[segments_[segment].end].s_m), segment);
+  const double delta = std::atan(config_.wheelbase_m * r.steering_curvature_1pm);
+  if (std::abs(state.steering_rad - delta) <= config_.standstill_steering_tolerance_rad) return std::nullopt;
+  return delta;
 }
 
 }  // namespace autodrive::control

@@ -22,6 +22,7 @@ PlannerConfig from_yaml(const YAML::Node& root, const std::string& origin) {
                                   {"description", util::ignore_field()},
                                   {"wheelbase_m", set_number(c.wheelbase_m)},
                                   {"max_steering_rad", set_number(c.max_steering_rad)},
+                                  {"steering_reserve", set_number(c.steering_reserve)},
                                   {"xy_resolution_m", set_number(c.xy_resolution_m)},
                                   {"heading_bins", set_int(c.heading_bins)},
                                   {"steering_samples", set_int(c.steering_samples)},

@@ -32,12 +32,13 @@ void PlannerCosts::validate() const {
 }
 
 double PlannerConfig::min_turning_radius_m() const noexcept {
-  return wheelbase_m / std::tan(max_steering_rad);
+  return wheelbase_m / std::tan(path_steering_rad());
 }
 
 void PlannerConfig::validate() const {
   require::positive(wheelbase_m, "wheelbase_m");
   require::in_range(max_steering_rad, 0.05, 1.2, "max_steering_rad");
+  require::in_range(steering_reserve, 0.0, 0.5, "steering_reserve");
   require::non_negative(xy_resolution_m, "xy_resolution_m");
   if (xy_resolution_m > 0.0) require::in_range(xy_resolution_m, 0.05, 5.0, "xy_resolution_m");
   if (heading_bins < 8 || heading_bins > 360) {
@@ -121,7 +122,7 @@ struct HybridAStar::Impl {
     res = config.xy_resolution_m > 0.0 ? config.xy_resolution_m : (bounded ? grid.resolution_m() : 0.25);
     step = config.step_length_m > 0.0 ? config.step_length_m : std::sqrt(2.0) * res;
     substeps = static_cast<int>(std::ceil(step / config.path_spacing_m - 1e-9));
-    kappa_max = std::tan(config.max_steering_rad) / config.wheelbase_m;
+    kappa_max = std::tan(config.path_steering_rad()) / config.wheelbase_m;
     for (int j = 0; j < config.steering_samples; ++j) {
       kappas.push_back(kappa_max * (2.0 * j / (config.steering_samples - 1) - 1.0));
     }
@@ -393,7 +394,9 @@ PlanResult HybridAStar::Impl::plan(const PlanRequest& req) {
     if ((out.stats.expansions & 31) == 0) {
       if (req.cancel && req.cancel()) return finish(PlanStatus::kCancelled, "cancelled by the caller");
       if (ms_since(t0) > budget_ms) {
-        return finish(PlanStatus::kTimeout, "no path within the time budget of " + std::to_string(budget_ms) + " ms");
+        char msg[80];
+        std::snprintf(msg, sizeof msg, "no path within the time budget of %.0f ms", budget_ms);
+        return finish(PlanStatus::kTimeout, msg);
       }
     }
     if (out.stats.expansions > config.max_expansions) {
@@ -571,6 +574,13 @@ double HybridAStar::rs_table_build_ms() const noexcept {
 }
 
 // ---------------------------------------------------------------------------
+
+ParkingChoice parse_parking_choice(const std::string& s, const std::string& where) {
+  if (s == "auto") return ParkingChoice::kAuto;
+  if (s == "forward") return ParkingChoice::kForwardIn;
+  if (s == "reverse") return ParkingChoice::kReverseIn;
+  throw Error(where, "expected auto, forward or reverse, got '" + s + "'");
+}
 
 std::vector<Pose2> parking_goals(const map::ParkingSpace& space, ParkingChoice choice,
                                  const collision::Footprint& footprint) {

@@ -161,15 +161,18 @@ RunSummary run_scenario(const Scenario& sc, const RunOptions& opt) {
   const std::vector<Pose2> goals =
       on_route ? std::vector<Pose2>{route_path.back().pose} : target_goals(sc, *lot, params);
   const control::SpeedProfileConfig speed = speed_profile(sc, params);
-  const Pose2 start = sc.start ? *sc.start : (on_route ? route_path.front().pose : lot->entrance);
+  Pose2 start = sc.start ? *sc.start : (on_route ? route_path.front().pose : lot->entrance);
+  const Scenario drawn = randomized(sc, &start);  // Monte Carlo offsets from the seed (if any)
   VehicleState init;
   init.pose = start;
   init.vx_mps = sc.start_speed_mps;
   vehicle::VehiclePlant plant(params, sc.plant, init);
-  World world(static_map, sc.obstacles);
+  World world(static_map, drawn.obstacles);
   const RangeSensorConfig radar = radar_config(sc, params);
   Sensors sensors(sc.gps, sc.odometry, radar, sc.lidar, sc.seed);
-  collision::ObstacleLayer layer(static_map);
+  collision::ObstacleLayerOptions layer_options;
+  layer_options.occluded_depth_m = sc.safety.assumed_obstacle_depth_m;
+  collision::ObstacleLayer layer(static_map, layer_options);
   // At about 0.1 m, so that a return's distance to the map's obstacles is
   // measured, not its cell's: 1.5 field cells plus four sigma of range noise.
   const int upsample = std::max(1, static_cast<int>(std::lround(static_map.resolution_m() / 0.1)));
@@ -177,6 +180,15 @@ RunSummary run_scenario(const Scenario& sc, const RunOptions& opt) {
   const double explained_m =
       1.5 * static_field.resolution_m() + 4.0 * std::max(sc.lidar.range_noise_m, radar.range_noise_m);
   map::OccupancyGrid perceived = static_map;
+  // The path ahead is checked with a thinner margin than it was planned with:
+  // a cell the perception adds beside the path does not stop the van unless
+  // it comes within blocked_margin_m of the body.
+  std::optional<collision::FclCollisionChecker> blocked_checker;
+  if (planner) {
+    collision::Footprint f = footprint;
+    f.margin_m = sc.safety.blocked_margin_m;
+    blocked_checker.emplace(f, static_map, std::vector<map::Polygon>{});
+  }
 
   std::ofstream csv, paths;
   if (!opt.out_dir.empty()) {
@@ -320,6 +332,7 @@ RunSummary run_scenario(const Scenario& sc, const RunOptions& opt) {
       const std::vector<map::CellIndex> changed = layer.project(static_map, &perceived);
       if (!changed.empty() && planner) {
         planner->update_grid(perceived, changed);
+        blocked_checker->update_grid(perceived, changed);
         if (!detected_reported) {
           std::string cells;
           for (std::size_t i = 0; i < std::min<std::size_t>(changed.size(), 4); ++i) {
@@ -357,19 +370,22 @@ RunSummary run_scenario(const Scenario& sc, const RunOptions& opt) {
       const control::Tracking& tr = out.tracking;
       const Path& path = reference.path();
       double blocked_at = -1.0;
+      Pose2 blocked_pose;
       for (std::size_t i = tr.index; planner && i < path.size(); i += 3) {
         const double ahead = path[i].s_m - tr.s_m;
         if (ahead > sc.safety.lookahead_m) break;
-        if (planner->checker().in_collision(path[i].pose)) {
+        if (blocked_checker->in_collision(path[i].pose)) {
           blocked_at = std::max(0.0, ahead);
+          blocked_pose = path[i].pose;
           break;
         }
       }
       if (blocked_at >= 0.0) {
         const double v = std::abs(truth.vx_mps);
         const double stop = v * v / (2.0 * sc.safety.emergency_decel_mps2) + sc.safety.stop_margin_m;
-        char buf[120];
-        std::snprintf(buf, sizeof buf, "path blocked %.1f m ahead at %.2f m/s", blocked_at, v);
+        char buf[160];
+        std::snprintf(buf, sizeof buf, "path blocked %.1f m ahead (pose %.2f, %.2f) at %.2f m/s", blocked_at,
+                      blocked_pose.x_m, blocked_pose.y_m, v);
         if (blocked_at <= stop) {
           mode = Mode::kEmergencyStop;
           ++sum.emergency_stops;
@@ -421,7 +437,21 @@ RunSummary run_scenario(const Scenario& sc, const RunOptions& opt) {
           event(t, "parked", "");
           event(t, "mode", to_string(mode));
         } else if (std::abs(truth.vx_mps) <= sc.parked.speed_mps) {
-          sum.end_reason = "finished_off_target";
+          // Stopped at the end of the path but outside the tolerance: a driver
+          // would pull forward and try again; so does a new plan from here
+          // (shares the stall's limit of three).
+          bool retried = false;
+          if (stall_replans < 3) {
+            ++stall_replans;
+            ++sum.replans;
+            char buf[96];
+            std::snprintf(buf, sizeof buf, "stopped %.2f m / %.1f deg from the goal", best_pos,
+                          best_yaw * 180.0 / M_PI);
+            event(t, "off_target", buf);
+            have_plan = plan_from(est.pose, t);
+            retried = have_plan;
+          }
+          if (!retried) sum.end_reason = "finished_off_target";
         }
       }
     }

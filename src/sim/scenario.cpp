@@ -1,5 +1,8 @@
 #include "autodrive/sim/scenario.hpp"
 
+#include <random>
+
+#include "autodrive/core/angles.hpp"
 #include "autodrive/core/error.hpp"
 #include "autodrive/core/validate.hpp"
 
@@ -13,6 +16,37 @@ void SafetyConfig::validate() const {
   require::positive(lookahead_m, "safety.lookahead_m");
   require::non_negative(resume_delay_s, "safety.resume_delay_s");
   require::in_range(planning_margin_m, 0.0, 2.0, "safety.planning_margin_m");
+  require::in_range(assumed_obstacle_depth_m, 0.0, 10.0, "safety.assumed_obstacle_depth_m");
+  require::in_range(blocked_margin_m, 0.0, planning_margin_m, "safety.blocked_margin_m");
+}
+
+void Randomization::validate() const {
+  require::in_range(start_xy_m, 0.0, 5.0, "randomize.start_xy_m");
+  require::in_range(start_yaw_rad, 0.0, 0.5, "randomize.start_yaw_rad");
+  require::in_range(obstacle_xy_m, 0.0, 5.0, "randomize.obstacle_xy_m");
+  require::in_range(obstacle_trigger_m, 0.0, 5.0, "randomize.obstacle_trigger_m");
+  require::in_range(obstacle_time_s, 0.0, 60.0, "randomize.obstacle_time_s");
+}
+
+Scenario randomized(const Scenario& sc, Pose2* start) {
+  Scenario out = sc;
+  if (!sc.randomize.any()) return out;
+  // Its own stream, so that the sensors' noise for the same seed is unchanged.
+  std::mt19937_64 rng(0x9E3779B97F4A7C15ULL ^ sc.seed);
+  auto draw = [&rng](double a) { return a > 0.0 ? std::uniform_real_distribution<double>(-a, a)(rng) : 0.0; };
+  const Randomization& r = sc.randomize;
+  if (start != nullptr) {
+    start->x_m += draw(r.start_xy_m);
+    start->y_m += draw(r.start_xy_m);
+    start->yaw_rad = wrap_angle(start->yaw_rad + draw(r.start_yaw_rad));
+  }
+  for (ScriptedObstacle& o : out.obstacles) {
+    o.pose.x_m += draw(r.obstacle_xy_m);
+    o.pose.y_m += draw(r.obstacle_xy_m);
+    o.trigger_radius_m = std::max(0.5, o.trigger_radius_m + draw(r.obstacle_trigger_m));
+    o.appear_at_s = std::max(0.0, o.appear_at_s + draw(r.obstacle_time_s));
+  }
+  return out;
 }
 
 void Scenario::validate() const {
@@ -43,6 +77,7 @@ void Scenario::validate() const {
   lidar.validate("sensors.lidar");
   for (std::size_t i = 0; i < obstacles.size(); ++i) obstacles[i].validate("obstacles[" + std::to_string(i) + "]");
   safety.validate();
+  randomize.validate();
   if (!manual_route.empty()) {
     if (manual_route.size() < 2) throw Error("manual.route", "needs at least 2 points");
     driver.validate();
@@ -161,6 +196,7 @@ Scenario load_scenario(const std::string& path) {
                               {"min_speed_mps", set_number(sp.min_speed_mps)},
                               {"stop_tolerance_m", set_number(sp.stop_tolerance_m)},
                               {"max_steering_rate_radps", set_number(sp.max_steering_rate_radps)},
+                              {"standstill_steering_tolerance_rad", set_number(sp.standstill_steering_tolerance_rad)},
                               {"stop_at_end", set_bool(sp.stop_at_end)}};
     const FieldTable sim = {
         {"plant_dt_s", set_number(s.plant_dt_s)},
@@ -186,7 +222,15 @@ Scenario load_scenario(const std::string& path) {
                                {"stop_margin_m", set_number(s.safety.stop_margin_m)},
                                {"lookahead_m", set_number(s.safety.lookahead_m)},
                                {"resume_delay_s", set_number(s.safety.resume_delay_s)},
-                               {"planning_margin_m", set_number(s.safety.planning_margin_m)}};
+                               {"planning_margin_m", set_number(s.safety.planning_margin_m)},
+                               {"assumed_obstacle_depth_m", set_number(s.safety.assumed_obstacle_depth_m)},
+                               {"blocked_margin_m", set_number(s.safety.blocked_margin_m)}};
+    Randomization& rz = s.randomize;
+    const FieldTable randomize = {{"start_xy_m", set_number(rz.start_xy_m)},
+                                  {"start_yaw_rad", set_number(rz.start_yaw_rad)},
+                                  {"obstacle_xy_m", set_number(rz.obstacle_xy_m)},
+                                  {"obstacle_trigger_m", set_number(rz.obstacle_trigger_m)},
+                                  {"obstacle_time_s", set_number(rz.obstacle_time_s)}};
     const FieldTable can = {{"dbc", set_path(s.can_dbc, path)}};
     DriverModelConfig& d = s.driver;
     const FieldTable driver = {{"cruise_speed_mps", set_number(d.cruise_speed_mps)},
@@ -237,6 +281,7 @@ Scenario load_scenario(const std::string& path) {
            }
          }},
         {"safety", util::nested(safety)},
+        {"randomize", util::nested(randomize)},
         {"can", util::nested(can)},
         {"manual", util::nested(manual)},
         {"parked", util::nested(parked)},
@@ -261,15 +306,7 @@ Scenario load_scenario(const std::string& path) {
     } else {
       throw Error("sim.plant", "expected four_wheel or dynamic_bicycle, got '" + plant + "'");
     }
-    if (direction == "auto") {
-      s.target_direction = planning::ParkingChoice::kAuto;
-    } else if (direction == "forward") {
-      s.target_direction = planning::ParkingChoice::kForwardIn;
-    } else if (direction == "reverse") {
-      s.target_direction = planning::ParkingChoice::kReverseIn;
-    } else {
-      throw Error("target.direction", "expected auto, forward or reverse, got '" + direction + "'");
-    }
+    s.target_direction = planning::parse_parking_choice(direction, "target.direction");
     if (radar_given) s.radar = radar;
     s.parked.yaw_rad = yaw_deg * M_PI / 180.0;
     if (s.name.empty()) s.name = std::filesystem::path(path).stem().string();

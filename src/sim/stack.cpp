@@ -50,6 +50,10 @@ control::SpeedProfileConfig speed_profile(const Scenario& sc, const vehicle::Veh
     speed.max_steering_rate_radps = 0.8 * params.steering.max_rate_radps;  // with a fifth in reserve for corrections
     speed.wheelbase_m = params.geometry.wheelbase_m;
   }
+  if (sc.route_file.empty() && speed.standstill_steering_tolerance_rad == 0.0) {
+    speed.standstill_steering_tolerance_rad = 0.05;  // turn the wheel at a cusp before moving off
+    speed.wheelbase_m = params.geometry.wheelbase_m;
+  }
   return speed;
 }
 

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "autodrive/collision/collision_checker.hpp"
+#include "autodrive/core/error.hpp"
 
 namespace autodrive::collision {
 namespace {
@@ -45,6 +46,39 @@ TEST(ObstacleLayer, RaysClearCellsThatAreNoLongerThere) {
   EXPECT_FALSE(combined.is_obstacle(20, 20));
   EXPECT_TRUE(combined.is_obstacle(40, 20));
   EXPECT_EQ(changed.size(), 2u);
+}
+
+TEST(ObstacleLayer, TheUnseenBackOfAnObstacleCountsUntilARaySeesIt) {
+  const map::OccupancyGrid base = empty_lot();
+  ObstacleLayerOptions o;
+  o.occluded_depth_m = 1.0;
+  ObstacleLayer layer(base, o);
+  layer.insert_scan({5.0, 10.25}, {{10.1, 10.25}}, 0.0);  // the front face of something at x = 10
+  map::OccupancyGrid combined;
+  layer.project(base, &combined);
+  EXPECT_TRUE(combined.is_obstacle(20, 20));   // the hit, x in [10, 10.5)
+  EXPECT_TRUE(combined.is_obstacle(21, 20));   // hidden behind it, up to 1 m
+  EXPECT_TRUE(combined.is_obstacle(22, 20));   // 10.1 + 1.0 = 11.1 lies in [11, 11.5)
+  EXPECT_FALSE(combined.is_obstacle(23, 20));  // beyond the assumed depth
+  EXPECT_FALSE(combined.is_obstacle(19, 20));  // in front: the ray saw it free
+  // Seen from the side (rays along y through the hidden cells to a wall at
+  // y = 15): the hidden cells clear, the hit stays.
+  for (int i = 0; i < 5; ++i) {
+    layer.insert_scan({10.75, 5.0}, {{10.75, 15.0}}, 1.0 + i);
+    layer.insert_scan({11.25, 5.0}, {{11.25, 15.0}}, 1.0 + i);
+  }
+  layer.project(base, &combined);
+  EXPECT_TRUE(combined.is_obstacle(20, 20));
+  EXPECT_FALSE(combined.is_obstacle(21, 20));
+  EXPECT_FALSE(combined.is_obstacle(22, 20));
+  // Without the option only the hit cell counts (the default).
+  ObstacleLayer plain(base);
+  plain.insert_scan({5.0, 10.25}, {{10.1, 10.25}}, 0.0);
+  plain.project(base, &combined);
+  EXPECT_TRUE(combined.is_obstacle(20, 20));
+  EXPECT_FALSE(combined.is_obstacle(21, 20));
+  o.occluded_depth_m = -1.0;
+  EXPECT_THROW(ObstacleLayer(base, o), Error);
 }
 
 TEST(ObstacleLayer, OldObstaclesDecay) {

@@ -1,5 +1,8 @@
 #include "autodrive/control/reference.hpp"
 
+#include <cmath>
+#include <vector>
+
 #include <gtest/gtest.h>
 
 #include "autodrive/core/error.hpp"
@@ -75,10 +78,44 @@ TEST(Reference, TrackerSwitchesDirectionOnlyWhenStoppedAtTheCusp) {
   EXPECT_TRUE(t.finished);
 }
 
+TEST(Reference, AStoppedVehicleTurnsTheWheelBeforeMovingOffOntoAnArc) {
+  // A left arc at 0.2 1/m: the path's steering is atan(L 0.2).
+  std::vector<Pose2> poses;
+  std::vector<Direction> dirs;
+  for (int i = 0; i <= 50; ++i) {
+    const double a = 0.02 * i;  // 0.1 m steps on a radius of 5 m
+    poses.push_back({5.0 * std::sin(a), 5.0 * (1.0 - std::cos(a)), a});
+    dirs.push_back(Direction::kForward);
+  }
+  SpeedProfileConfig c;
+  c.standstill_steering_tolerance_rad = 0.05;
+  const ReferenceTrajectory ref(Path::from_poses(poses, dirs), c);
+  const double delta = std::atan(c.wheelbase_m * 0.2);
+  VehicleState s;  // at the start, stopped, wheel straight
+  Tracking t = ref.track(s, Tracking{});
+  ASSERT_TRUE(ref.steer_before_moving(t, s).has_value());
+  EXPECT_NEAR(*ref.steer_before_moving(t, s), delta, 1e-3);
+  s.steering_rad = delta - 0.04;  // within the tolerance: drive
+  EXPECT_FALSE(ref.steer_before_moving(t, s).has_value());
+  s.steering_rad = 0.0;
+  s.vx_mps = 0.5;  // already rolling: the controller steers
+  EXPECT_FALSE(ref.steer_before_moving(t, s).has_value());
+  s.vx_mps = 0.0;
+  s.pose = poses[20];  // stopped half-way along the segment: not a start
+  t = ref.track(s, t);
+  EXPECT_FALSE(ref.steer_before_moving(t, s).has_value());
+  SpeedProfileConfig off;  // the default: off
+  const ReferenceTrajectory ref_off(Path::from_poses(poses, dirs), off);
+  EXPECT_FALSE(ref_off.steer_before_moving(ref_off.track(VehicleState{}, Tracking{}), VehicleState{}).has_value());
+}
+
 TEST(Reference, RejectsEmptyPathsAndBadProfiles) {
   EXPECT_THROW(ReferenceTrajectory(Path{}, SpeedProfileConfig{}), Error);
   SpeedProfileConfig c;
   c.max_speed_mps = -1.0;
+  EXPECT_THROW(ReferenceTrajectory(there_and_back(), c), Error);
+  c = SpeedProfileConfig{};
+  c.standstill_steering_tolerance_rad = -0.1;
   EXPECT_THROW(ReferenceTrajectory(there_and_back(), c), Error);
 }
 

@@ -115,6 +115,23 @@ TEST(HybridAStar, SmoothingKeepsEndsCuspsAndLimits) {
   EXPECT_LT(total_steering_change(r.path), total_steering_change(r.raw_path));
 }
 
+TEST(HybridAStar, ASteeringReserveKeepsThePathOffFullLock) {
+  Lot l;
+  PlannerConfig c = van_config();
+  c.steering_reserve = 0.1;
+  HybridAStar planner(c, kVan, l.grid);
+  PlanRequest req;
+  req.start = l.lot.entrance;
+  req.goals = parking_goals(first_free(l.lot, 'B'), ParkingChoice::kReverseIn, kVan);
+  const PlanResult r = planner.plan(req);
+  expect_usable(r, req.goals[0], planner);
+  const double kappa_path = std::tan(0.9 * 0.6) / 2.472;
+  EXPECT_LE(check_path(r.path, planner.checker(), false).max_curvature_1pm, kappa_path + 1e-6);
+  EXPECT_NEAR(c.min_turning_radius_m(), 1.0 / kappa_path, 1e-9);
+  c.steering_reserve = 0.6;
+  EXPECT_THROW(c.validate(), Error);
+}
+
 TEST(HybridAStar, AutoParkingPicksOneOfBothDirections) {
   Lot l;
   HybridAStar planner(van_config(), kVan, l.grid);

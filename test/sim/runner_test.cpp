@@ -24,11 +24,13 @@ std::string read(const std::string& path) {
 // it is seen, the van stops, re-plans around it and drives on.
 TEST(Runner, EmergencyStopAndReplanAroundAnObstacleThatAppears) {
   const Scenario sc = load_scenario(kScenarios + "/aisle_obstacle.yaml");
-  const RunSummary s = run_scenario(sc);
+  RunOptions o;
+  o.controller.mpc_time_cap_s = 2.0;  // the outcome must not depend on the build's speed
+  const RunSummary s = run_scenario(sc, o);
   EXPECT_EQ(s.collisions, 0) << s.end_reason;
   EXPECT_EQ(s.emergency_stops, 1);
   EXPECT_GE(s.replans, 1);
-  EXPECT_GT(s.min_clearance_m, 0.1);  // the plan keeps 0.3 m; the PID strays up to about 0.4 m
+  EXPECT_GT(s.min_clearance_m, 0.2);  // the plan keeps 0.3 m; the MPC stays within 0.04 m of it (seed 4)
   EXPECT_LT(s.final_position_error_m, 0.3) << s.end_reason;
   EXPECT_TRUE(s.failed_checks(sc.checks).empty());
   // The order of what happened.
@@ -48,6 +50,7 @@ TEST(Runner, SameScenarioAndSeedGiveAByteIdenticalRunCsv) {
   const auto dir = std::filesystem::temp_directory_path() / "autodrive_runner_test";
   RunOptions o;
   o.deterministic = true;
+  o.controller.mpc_time_cap_s = 2.0;  // a wall-clock cap would make the solves depend on the machine
   o.out_dir = (dir / "a").string();
   run_scenario(sc, o);
   o.out_dir = (dir / "b").string();
@@ -151,6 +154,54 @@ TEST(Runner, TheDriverModelDrivesToTheEntranceAndHandsOver) {
   EXPECT_LT(handover, 20.0);
   EXPECT_TRUE(planned);
   ASSERT_GE(s.planning_time_ms.size(), 1u);
+}
+
+}  // namespace
+}  // namespace autodrive::sim
+
+namespace autodrive::sim {
+namespace {
+
+// The paper's integral test (sec. 5.4): MANUAL to the entrance, AUTO, the box
+// appears and is seen, one emergency stop, a re-plan, the van passes the box
+// and parks in B05 within tolerance, without a collision, in this order.
+TEST(Runner, TheIntegralTestRunsItsSequenceOfModesAndEvents) {
+  const Scenario sc = load_scenario(kScenarios + "/integral.yaml");
+  RunOptions o;
+  o.controller.mpc_time_cap_s = 2.0;
+  const RunSummary s = run_scenario(sc, o);
+  EXPECT_TRUE(s.parked) << s.end_reason;
+  EXPECT_EQ(s.collisions, 0);
+  EXPECT_EQ(s.emergency_stops, 1);
+  EXPECT_GE(s.replans, 1);
+  EXPECT_LE(s.final_position_error_m, sc.parked.position_m);
+  EXPECT_LE(s.final_yaw_error_rad, sc.parked.yaw_rad);
+  std::vector<std::string> order;
+  for (const RunEvent& e : s.events) {
+    const std::string step = e.type == "mode" ? e.detail : e.type;
+    if (step == "plan") order.push_back(step);
+    // The re-plan after the stop; later corrections (a stall, a stop off the
+    // goal) may add more, which the count above allows.
+    if (step == "replan" && std::find(order.begin(), order.end(), "replan") == order.end()) order.push_back(step);
+    if (step == "plan" || step == "replan") continue;
+    if (step == "obstacle_appeared" || step == "obstacle_detected" || step == "emergency_stop" || step == "handover" ||
+        step == "parked" || step == "MANUAL" || step == "AUTO" || step == "EMERGENCY_STOP" || step == "PARKED") {
+      order.push_back(step);
+    }
+  }
+  const std::vector<std::string> expected = {"MANUAL",
+                                             "handover",
+                                             "AUTO",
+                                             "plan",
+                                             "obstacle_appeared",
+                                             "obstacle_detected",
+                                             "emergency_stop",
+                                             "EMERGENCY_STOP",
+                                             "replan",
+                                             "AUTO",
+                                             "parked",
+                                             "PARKED"};
+  EXPECT_EQ(order, expected);
 }
 
 }  // namespace

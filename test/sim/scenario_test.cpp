@@ -1,11 +1,13 @@
 #include "autodrive/sim/scenario.hpp"
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <string>
 
 #include <gtest/gtest.h>
 
+#include "autodrive/core/angles.hpp"
 #include "autodrive/core/error.hpp"
 
 namespace autodrive::sim {
@@ -48,7 +50,7 @@ TEST(Scenario, ShippedScenariosLoad) {
   ASSERT_EQ(a.obstacles.size(), 1u);
   ASSERT_TRUE(a.obstacles[0].trigger_point.has_value());
   EXPECT_EQ(a.checks.emergency_stops, 1);
-  EXPECT_EQ(a.controller, ControllerType::kPid);
+  EXPECT_EQ(a.controller, ControllerType::kMpc);
   const Scenario d = load_scenario(kScenarios + "/dlc_mpc_60.yaml");
   EXPECT_NEAR(d.start_speed_mps, 60.0 / 3.6, 1e-3);
   EXPECT_FALSE(d.speed.stop_at_end);
@@ -77,6 +79,42 @@ TEST(Scenario, BadFieldsAreNamedWithTheirLine) {
   EXPECT_NE(m.find("map: give exactly one of map (a lot) or route"), std::string::npos) << m;
   m = error_of(write_scenario("s10.yaml", "target: {space: B05}\nstart_speed_mps: -1\n"));
   EXPECT_NE(m.find("start_speed_mps"), std::string::npos) << m;
+  // A blocked margin wider than the planning margin would stop the van on every path.
+  m = error_of(
+      write_scenario("s11.yaml", "target: {space: B05}\nsafety: {planning_margin_m: 0.2, blocked_margin_m: 0.3}\n"));
+  EXPECT_NE(m.find("safety.blocked_margin_m"), std::string::npos) << m;
+  m = error_of(write_scenario("s12.yaml", "target: {space: B05}\nrandomize: {start_xy_m: -1}\n"));
+  EXPECT_NE(m.find("randomize.start_xy_m"), std::string::npos) << m;
+  m = error_of(write_scenario("s13.yaml", "target: {space: B05}\nrandomize: {obstacle_speed: 1}\n"));
+  EXPECT_NE(m.find("randomize.obstacle_speed (line 5): unknown field"), std::string::npos) << m;
+}
+
+TEST(Scenario, RandomisationIsDrawnFromTheSeedWithinItsAmplitudes) {
+  Scenario sc = load_scenario(kScenarios + "/integral.yaml");
+  ASSERT_TRUE(sc.randomize.any());
+  ASSERT_EQ(sc.obstacles.size(), 1u);
+  const Pose2 start0 = *sc.start;
+  const ScriptedObstacle box0 = sc.obstacles[0];
+  std::vector<double> xs;
+  for (std::uint32_t seed : {1u, 2u, 3u, 4u, 5u, 6u, 7u, 8u}) {
+    sc.seed = seed;
+    Pose2 a = start0, b = start0;
+    const Scenario ra = randomized(sc, &a), rb = randomized(sc, &b);
+    EXPECT_EQ(a.x_m, b.x_m);  // the same seed, the same draw
+    EXPECT_EQ(ra.obstacles[0].pose.x_m, rb.obstacles[0].pose.x_m);
+    EXPECT_LE(std::abs(a.x_m - start0.x_m), sc.randomize.start_xy_m);
+    EXPECT_LE(std::abs(a.y_m - start0.y_m), sc.randomize.start_xy_m);
+    EXPECT_LE(std::abs(angle_diff(a.yaw_rad, start0.yaw_rad)), sc.randomize.start_yaw_rad);
+    EXPECT_LE(std::abs(ra.obstacles[0].pose.x_m - box0.pose.x_m), sc.randomize.obstacle_xy_m);
+    EXPECT_LE(std::abs(ra.obstacles[0].trigger_radius_m - box0.trigger_radius_m), sc.randomize.obstacle_trigger_m);
+    xs.push_back(ra.obstacles[0].pose.x_m);
+  }
+  std::sort(xs.begin(), xs.end());
+  EXPECT_GT(xs.back() - xs.front(), 0.2);  // the seeds do differ
+  sc.randomize = Randomization{};          // none: unchanged
+  Pose2 c = start0;
+  EXPECT_EQ(randomized(sc, &c).obstacles[0].pose.x_m, box0.pose.x_m);
+  EXPECT_EQ(c.x_m, start0.x_m);
 }
 
 }  // namespace

@@ -17,6 +17,10 @@ struct ObstacleLayerOptions {
   double miss_probability{0.4};
   double decay_time_s{0.0};     ///< cells not seen occupied for this long are removed; 0 keeps them
   double sensor_height_m{0.5};  ///< height of the scan plane
+  /// Space behind a hit that no ray has seen yet, up to this depth along the
+  /// ray, counts as occupied (an object has a back side the sensor cannot
+  /// see); rays that later pass through it clear it. 0 = only the hit cells.
+  double occluded_depth_m{0.0};
 
   void validate() const;
 };

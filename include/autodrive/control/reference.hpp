@@ -5,6 +5,7 @@
 // resampled in time (the paper's "20-40 waypoints ahead", sec. 5).
 
 #include <cstddef>
+#include <optional>
 #include <vector>
 
 #include "autodrive/core/path.hpp"
@@ -26,7 +27,11 @@ struct SpeedProfileConfig {
   /// (a planner's path may switch from full left to full right within
   /// centimetres; a driver slows down there too). 0 = off.
   double max_steering_rate_radps{0.0};
-  double wheelbase_m{2.472};  ///< for the steering angle of the rate limit
+  double wheelbase_m{2.472};  ///< for the steering angle of the rate limit and of the hold below
+  /// Steer before moving: at the start of a segment (after a cusp, or at the
+  /// start), a stopped vehicle whose steering differs from the path's by more
+  /// than this turns the wheel first (a driver does the same). 0 = off.
+  double standstill_steering_tolerance_rad{0.0};
 
   void validate() const;
 };
@@ -78,6 +83,11 @@ class ReferenceTrajectory {
   /// the speed profile (at least min_speed) and never beyond the end of the
   /// current segment (the reference stops at cusps).
   std::vector<ReferencePoint> window(const Tracking& tracking, int n, double dt_s) const;
+
+  /// The path's steering angle atan(L kappa) to turn the wheel to before
+  /// moving off (standstill_steering_tolerance_rad above), or nothing: the
+  /// vehicle may drive.
+  std::optional<double> steer_before_moving(const Tracking& tracking, const VehicleState& state) const noexcept;
 
  private:
   struct Segment {

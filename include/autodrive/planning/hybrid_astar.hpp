@@ -35,7 +35,11 @@ struct PlannerCosts {
 
 struct PlannerConfig {
   double wheelbase_m{2.472};
-  double max_steering_rad{0.60};  ///< the path's curvature is at most tan(this) / wheelbase
+  double max_steering_rad{0.60};  ///< the vehicle's steering lock
+  /// Fraction of the lock left to the path-tracking controller: paths curve at
+  /// most tan((1 - reserve) max_steering_rad) / wheelbase, so a van that has
+  /// fallen behind on an arc can still catch up (0 = plan at full lock).
+  double steering_reserve{0.0};
   /// Lattice cell size; 0 uses the map's resolution (or 0.25 m without a map).
   double xy_resolution_m{0.0};
   int heading_bins{72};
@@ -66,7 +70,8 @@ struct PlannerConfig {
   bool smooth{true};
   double smooth_waypoint_spacing_m{2.0};
 
-  double min_turning_radius_m() const noexcept;
+  double path_steering_rad() const noexcept { return (1.0 - steering_reserve) * max_steering_rad; }
+  double min_turning_radius_m() const noexcept;  ///< of the paths: wheelbase / tan(path_steering_rad())
   void validate() const;
 };
 
@@ -143,6 +148,9 @@ class HybridAStar {
 
 /// How to enter a parking space.
 enum class ParkingChoice { kAuto, kForwardIn, kReverseIn };
+
+/// "auto", "forward" or "reverse"; anything else throws autodrive::Error naming `where`.
+ParkingChoice parse_parking_choice(const std::string& s, const std::string& where);
 
 /// The candidate goal poses for a space: both directions for kAuto, else the
 /// forced one. Throws autodrive::Error if the space is occupied.

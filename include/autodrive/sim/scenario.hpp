@@ -25,6 +25,10 @@ struct SafetyConfig {
   double lookahead_m{15.0};          ///< the path is checked against what the sensors saw this far ahead
   double resume_delay_s{0.5};        ///< standstill after an emergency stop before re-planning
   double planning_margin_m{0.3};     ///< the planner's footprint is this much larger on every side
+  double blocked_margin_m{0.1};      ///< the path ahead is blocked where the body grown by this would touch
+  /// A seen obstacle is assumed to reach this far behind its visible face
+  /// until the sensors see behind it (the obstacle layer's occluded depth).
+  double assumed_obstacle_depth_m{1.0};
   void validate() const;
 };
 
@@ -43,6 +47,21 @@ struct KpiChecks {
   std::optional<double> max_cross_track_m;
   std::optional<double> min_clearance_m;
   std::optional<std::string> end_reason;  ///< e.g. finished (a route's end), parked
+};
+
+/// Seeded perturbations for Monte Carlo runs: each run draws, from its seed,
+/// offsets uniform in [-a, a] for every amplitude a here (0 = fixed).
+struct Randomization {
+  double start_xy_m{0.0};          ///< start position, both axes
+  double start_yaw_rad{0.0};       ///< start heading
+  double obstacle_xy_m{0.0};       ///< each scripted obstacle's position, both axes
+  double obstacle_trigger_m{0.0};  ///< each trigger's radius
+  double obstacle_time_s{0.0};     ///< each timed obstacle's appearance (not before t = 0)
+  void validate() const;
+  bool any() const noexcept {
+    return start_xy_m > 0.0 || start_yaw_rad > 0.0 || obstacle_xy_m > 0.0 || obstacle_trigger_m > 0.0 ||
+           obstacle_time_s > 0.0;
+  }
 };
 
 struct Scenario {
@@ -70,6 +89,7 @@ struct Scenario {
   std::optional<RangeSensorConfig> radar;  ///< default: default_radar() at the van's front bumper
   RangeSensorConfig lidar{default_lidar()};
   std::vector<ScriptedObstacle> obstacles;
+  Randomization randomize;
   SafetyConfig safety;
   /// Non-empty: commands go through the drive-by-wire gate and a CAN bus
   /// (this DBC) to an emulator of the rig; the run folder gets can.log.
@@ -86,5 +106,10 @@ struct Scenario {
 
 /// Throws autodrive::Error naming the file, the field and the line.
 Scenario load_scenario(const std::string& path);
+
+/// The scenario with its `randomize` offsets drawn from its seed applied to
+/// `start` (the resolved start pose) and the obstacles; the same seed gives
+/// the same draw. Without randomisation: unchanged.
+Scenario randomized(const Scenario& sc, Pose2* start);
 
 }  // namespace autodrive::sim
