@@ -37,16 +37,24 @@ done
 # 4. Energy study: ten weight sets and the PID on the route.
 step $bin sweep config/sweeps/energy.yaml --out "$out/energy"
 step $report energy "$out/energy" --out "$out/report" --check
-# 5. Integral test (so far without its obstacle: MANUAL to the entrance, AUTO, park).
-step $bin run config/scenarios/integral_manual_park.yaml --out "$out/integral_manual_park" --check
+# 5. Integral test: MANUAL to the entrance, AUTO, the box, emergency stop, re-plan, park;
+#    then over 50 seeds (Monte Carlo).
+step $bin run config/scenarios/integral.yaml --out "$out/integral" --check
+step $bin sweep config/sweeps/integral_monte_carlo.yaml --out "$out/integral_monte_carlo"
+step $report sweep "$out/integral_monte_carlo" --name integral_monte_carlo --min-success 0.9 --out "$out/report" \
+  --title "Integral test over 50 seeds (sensor noise, start, obstacle position and trigger)" --check
+# Beyond the paper: every free space of the lot, forward-in and reverse-in.
+step $bin sweep config/sweeps/parking_all_spaces.yaml --out "$out/parking_all_spaces"
+step $report sweep "$out/parking_all_spaces" --name parking_all_spaces --min-success 0.85 --out "$out/report" \
+  --title "Parking into every free space, forward-in and reverse-in (MPC)" --check
 
 {
   echo "# autodrive experiments"
   echo
-  for page in route dlc_40 dlc_60 dlc_80 energy; do
+  for page in route dlc_40 dlc_60 dlc_80 energy integral_monte_carlo parking_all_spaces; do
     [[ -f "$out/report/$page.md" ]] && echo "- [$page]($page.md): $(grep -c '^- \*\*PASS' "$out/report/$page.md") claims pass, $(grep -c '^- \*\*FAIL' "$out/report/$page.md") fail"
   done
-  for run in reverse_parking forward_parking integral_manual_park; do
+  for run in reverse_parking forward_parking integral; do
     [[ -f "$out/$run/summary.json" ]] && echo "- $run: $(python3 -c "import json,sys; j=json.load(open(sys.argv[1])); print(j['end_reason'], '%.3f m' % j['final_position_error_m'])" "$out/$run/summary.json") (plots in ../$run/)"
   done
 } > "$out/report/index.md"

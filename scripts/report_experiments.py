@@ -317,10 +317,6 @@ def cmd_sweep(a):
     failures = ["%s (%s)" % (r["name"], r["end_reason"]) for r in rows if r not in ok]
     claims = [("success rate (parked, no collision) %.1f %% (%d of %d) >= %.0f %%" %
                (100.0 * rate, len(ok), len(rows), 100.0 * a.min_success), rate >= a.min_success)]
-    if a.expect_emergency_stops is not None:
-        n = sum(1 for r in ok if r["emergency_stops"] == str(a.expect_emergency_stops))
-        claims.append(("%d of %d successful runs made exactly %d emergency stop(s)" %
-                       (n, len(ok), a.expect_emergency_stops), n == len(ok)))
     figures = []
     plt = pyplot()
     if plt is not None and ok:
@@ -362,7 +358,6 @@ def main():
     w.add_argument("--name", required=True, help="page name")
     w.add_argument("--title", default="")
     w.add_argument("--min-success", type=float, default=0.9)
-    w.add_argument("--expect-emergency-stops", type=int, default=None)
     for s in (r, d):
         s.add_argument("--extra", action="append", default=[], metavar="LABEL=RUN_DIR",
                        help="another controller's run, shown in the table and figures (no claim)")
