@@ -1,6 +1,6 @@
 # Hybrid A* planner (autodrive::planning::PlannerConfig). Every field is
 # optional; the built-in defaults differ in steering_reserve (0), max_time_ms
-# (1000) and the steering costs (0.1, 0.25). The vehicle's wheelbase and steering lock
+# (1000), max_expansions (500000) and the steering costs (0.1, 0.25). The vehicle's wheelbase and steering lock
 # come from the vehicle file when the CLI plans (they override these two).
 name: planner_default
 description: "Lot planning at the map's 0.5 m cells, 72 headings, the paper's six primitives"
@@ -29,8 +29,8 @@ heuristic_weight: 2.0     # weighted A*; vs 1.0 on the lot: paths +2.1 % (median
 shot_distance_m: 5.0      # Reeds-Shepp shot every 1 + floor(h / this) expansions
 rs_table_radius_m: 16.0   # Reeds-Shepp heuristic tabulated within this distance of the goal
 free_space_margin_m: 6.0  # without a map: lattice = obstacles, start, goals + this
-max_time_ms: 3000.0    # lot queries take 50-300 ms; the first query of a process also builds the RS table (~0.3 s)
-max_expansions: 500000
+max_time_ms: 30000.0    # a safety net: the expansion budget below ends a search, so that runs repeat exactly
+max_expansions: 100000  # about 2.5 s here; lot queries need 100-10,000, a narrow re-plan up to 60,000
 record_tree: false
 smooth: true              # splines per segment, re-checked for collision and curvature
 smooth_waypoint_spacing_m: 2.0
