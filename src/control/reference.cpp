@@ -214,7 +214,7 @@ std::optional<double> ReferenceTrajectory::steer_before_moving(const Tracking& t
   if (tracking.s_m - s_begin > config_.stop_tolerance_m || std::abs(state.vx_mps) > config_.stopped_speed_mps) {
     return std::nullopt;
   }
-  // The steering of the first metre ahead that the wheel has to reach.
+  // The steering the wheel has to reach: the path's, 0.2 m ahead.
   const ReferencePoint r = point_at(std::min(tracking.s_m + 0.2, path_.points()[segments_[segment].end].s_m), segment);
   const double delta = std::atan(config_.wheelbase_m * r.steering_curvature_1pm);
   if (std::abs(state.steering_rad - delta) <= config_.standstill_steering_tolerance_rad) return std::nullopt;
