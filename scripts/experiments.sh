@@ -45,7 +45,7 @@ step $report sweep "$out/integral_monte_carlo" --name integral_monte_carlo --min
   --title "Integral test over 50 seeds (sensor noise, start, obstacle position and trigger)" --check
 # Beyond the paper: every free space of the lot, forward-in and reverse-in.
 step $bin sweep config/sweeps/parking_all_spaces.yaml --out "$out/parking_all_spaces"
-step $report sweep "$out/parking_all_spaces" --name parking_all_spaces --min-success 0.85 --out "$out/report" \
+step $report sweep "$out/parking_all_spaces" --name parking_all_spaces --min-success 0.95 --out "$out/report" \
   --title "Parking into every free space, forward-in and reverse-in (MPC)" --check
 
 {

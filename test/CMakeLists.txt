@@ -153,13 +153,12 @@ if(AUTODRIVE_BUILD_APPS)
   # Measured: 50 of 50. Release build only (label long).
   add_test(NAME experiment.integral_monte_carlo
     COMMAND sh -c "\"$<TARGET_FILE:autodrive_cli>\" sweep ${PROJECT_SOURCE_DIR}/config/sweeps/integral_monte_carlo.yaml --out ${_exp}/integral_monte_carlo --jobs 2 --mpc-time-cap 2 && ${_report} sweep ${_exp}/integral_monte_carlo --name integral_monte_carlo --min-success 0.9 --out ${_exp}/report --check")
-  # Every free space, forward-in and reverse-in: at least 85 % park. The
-  # bound is the state measured (78 of 88 = 88.6 %: the 10 failures are 8
-  # parallel spaces the 0.3 m planning margin leaves 3 cm beside, one
-  # timeout, one no-path) less three runs of slack; a regression guard, not a
-  # target (that is 100 %).
+  # Every free space, forward-in and reverse-in: at least 95 % park. The
+  # bound is the state measured (87 of 88 = 98.9 %: B07 reverse-in runs out
+  # of time) less three runs of slack; a regression guard, not a target
+  # (that is 100 %).
   add_test(NAME experiment.parking_all_spaces
-    COMMAND sh -c "\"$<TARGET_FILE:autodrive_cli>\" sweep ${PROJECT_SOURCE_DIR}/config/sweeps/parking_all_spaces.yaml --out ${_exp}/parking_all_spaces --jobs 2 --mpc-time-cap 2 && ${_report} sweep ${_exp}/parking_all_spaces --name parking_all_spaces --min-success 0.85 --out ${_exp}/report --check")
+    COMMAND sh -c "\"$<TARGET_FILE:autodrive_cli>\" sweep ${PROJECT_SOURCE_DIR}/config/sweeps/parking_all_spaces.yaml --out ${_exp}/parking_all_spaces --jobs 2 --mpc-time-cap 2 && ${_report} sweep ${_exp}/parking_all_spaces --name parking_all_spaces --min-success 0.95 --out ${_exp}/report --check")
   set_tests_properties(experiment.integral_monte_carlo experiment.parking_all_spaces
     PROPERTIES LABELS "scenario;experiment;long" TIMEOUT 2400)
   add_test(NAME cli.sweep_bad_file COMMAND autodrive_cli sweep ${CMAKE_CURRENT_SOURCE_DIR}/data/bad_sweep.yaml --out ${PROJECT_BINARY_DIR}/cli_sweep_bad)

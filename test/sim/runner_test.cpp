@@ -206,3 +206,29 @@ TEST(Runner, TheIntegralTestRunsItsSequenceOfModesAndEvents) {
 
 }  // namespace
 }  // namespace autodrive::sim
+
+namespace autodrive::sim {
+namespace {
+
+// A parallel space by the lot's north wall leaves 3 cm beside a van grown by
+// the 0.3 m planning margin: no path keeps it, so the runner plans once more
+// with the 0.1 m margin the path ahead is checked with, and the van parks.
+TEST(Runner, NoPathWithThePlanningMarginIsRetriedWithTheThinnerOne) {
+  Scenario sc = load_scenario(kScenarios + "/forward_parking.yaml");
+  sc.target_space = "P4";
+  sc.target_direction = planning::ParkingChoice::kReverseIn;
+  RunOptions o;
+  o.controller.mpc_time_cap_s = 2.0;
+  const RunSummary s = run_scenario(sc, o);
+  EXPECT_TRUE(s.parked) << s.end_reason;
+  EXPECT_EQ(s.collisions, 0);
+  ASSERT_FALSE(s.events.empty());
+  bool retried = false;
+  for (const RunEvent& e : s.events) {
+    if (e.type == "plan") retried = e.detail.find("(margin 0.10 m; with 0.30 m:") != std::string::npos;
+  }
+  EXPECT_TRUE(retried);
+}
+
+}  // namespace
+}  // namespace autodrive::sim
