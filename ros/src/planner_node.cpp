@@ -36,7 +36,7 @@ class PlannerNode {
         lot_(map::load_parking_lot(sc_.lot_file.empty() ? throw Error("~scenario", "the planner needs a lot (map:)")
                                                         : sc_.lot_file)),
         grid_(map::load_map(lot_.map_file)),
-        planner_(sim::planner_config(sc_, params_), sim::planning_footprint(sc_, params_), grid_) {
+        planner_(sc_, params_, grid_) {
     std::string direction;
     if (pnh.getParam("direction", direction) && !direction.empty()) {  // empty: the scenario's
       sc_.target_direction = planning::parse_parking_choice(direction, pnh.resolveName("direction"));
@@ -97,13 +97,14 @@ class PlannerNode {
     planning::PlanRequest req;
     req.start = *pose_;
     req.goals = sim::target_goals(target, lot_, params_);
-    const planning::PlanResult r = planner_.plan(req);
+    const sim::MarginPlanner::Outcome planned = planner_.plan(req);
+    const planning::PlanResult& r = planned.result;
     const ros::Time now = ros::Time::now();
     space_markers_pub_.publish(ros_bridge::space_markers(lot_, id, "map", now));
     char buf[200];
     std::snprintf(buf, sizeof buf, "%s to %s: %.1f m, %zu cusps, %.1f ms", planning::to_string(r.status), id.c_str(),
-                  r.path.length_m(), r.path.cusp_count(), r.stats.time_ms);
-    if (!r.solved()) return status(std::string(buf) + ": " + r.message);
+                  r.path.length_m(), r.path.cusp_count(), planned.time_ms);
+    if (!r.solved()) return status(std::string(buf) + ": " + r.message + planned.note);
     path_pub_.publish(ros_bridge::to_msg(r.path, "map", now));
     drive_path_pub_.publish(ros_bridge::to_drive_msg(r.path, "map", now));
     path_markers_pub_.publish(ros_bridge::footprint_markers(r.path, sim::van_footprint(params_), 2.0, "map", now));
@@ -112,14 +113,14 @@ class PlannerNode {
     goal.header.stamp = now;
     goal.pose = ros_bridge::to_msg(req.goals[static_cast<std::size_t>(r.goal_index)]);
     goal_pub_.publish(goal);
-    status(buf);
+    status(buf + planned.note);
   }
 
   sim::Scenario sc_;
   vehicle::VehicleParams params_;
   map::ParkingLot lot_;
   map::OccupancyGrid grid_;
-  planning::HybridAStar planner_;
+  sim::MarginPlanner planner_;
   std::optional<Pose2> pose_;
   ros::Publisher map_pub_, spaces_pub_, space_markers_pub_, path_pub_, drive_path_pub_, path_markers_pub_, goal_pub_,
       status_pub_;

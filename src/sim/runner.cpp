@@ -153,8 +153,8 @@ RunSummary run_scenario(const Scenario& sc, const RunOptions& opt) {
   const vehicle::VehicleParams params = vehicle::load_vehicle_params(sc.vehicle_file);
   const auto& geo = params.geometry;
   const collision::Footprint footprint = van_footprint(params);
-  std::optional<planning::HybridAStar> planner;
-  if (!on_route) planner.emplace(planner_config(sc, params), planning_footprint(sc, params), static_map);
+  std::optional<MarginPlanner> planner;
+  if (!on_route) planner.emplace(sc, params, static_map);
   const std::unique_ptr<control::Controller> controller = make_controller(sc, params, opt.controller);
 
   const Path route_path = on_route ? route->to_path() : Path{};
@@ -184,7 +184,6 @@ RunSummary run_scenario(const Scenario& sc, const RunOptions& opt) {
   // a cell the perception adds beside the path does not stop the van unless
   // it comes within blocked_margin_m of the body.
   std::optional<collision::FclCollisionChecker> blocked_checker;
-  std::optional<planning::HybridAStar> tight_planner;  // made when a plan first fails with the margin
   if (planner) {
     collision::Footprint f = footprint;
     f.margin_m = sc.safety.blocked_margin_m;
@@ -225,31 +224,14 @@ RunSummary run_scenario(const Scenario& sc, const RunOptions& opt) {
     planning::PlanRequest req;
     req.start = from;
     req.goals = goals;
-    planning::PlanResult r = planner->plan(req);
-    double time_ms = r.stats.time_ms;
-    std::string note;
-    // No path that keeps the planning margin (a parallel space by a wall, a
-    // van that swerved close to an obstacle): once more with the thinner
-    // margin the path ahead is checked with, as a driver squeezes in slowly.
-    if (!r.solved() && r.status != planning::PlanStatus::kCancelled &&
-        sc.safety.blocked_margin_m < sc.safety.planning_margin_m) {
-      if (!tight_planner) {
-        collision::Footprint f = footprint;
-        f.margin_m = sc.safety.blocked_margin_m;
-        tight_planner.emplace(planner_config(sc, params), f, perceived);
-      }
-      char b[200];
-      std::snprintf(b, sizeof b, " (margin %.2f m; with %.2f m: %s)", sc.safety.blocked_margin_m,
-                    sc.safety.planning_margin_m, r.message.empty() ? planning::to_string(r.status) : r.message.c_str());
-      note = b;
-      r = tight_planner->plan(req);
-      time_ms += r.stats.time_ms;
-    }
-    sum.planning_time_ms.push_back(opt.deterministic ? 0.0 : time_ms);
+    const MarginPlanner::Outcome planned = planner->plan(req);
+    const planning::PlanResult& r = planned.result;
+    sum.planning_time_ms.push_back(opt.deterministic ? 0.0 : planned.time_ms);
     char buf[160];
     std::snprintf(buf, sizeof buf, "%s: %.1f m, %zu cusps, %lld expansions", planning::to_string(r.status),
                   r.path.length_m(), r.path.cusp_count(), static_cast<long long>(r.stats.expansions));
-    event(t, plan_count == 0 ? "plan" : "replan", std::string(buf) + (r.solved() ? "" : ": " + r.message) + note);
+    event(t, plan_count == 0 ? "plan" : "replan",
+          std::string(buf) + (r.solved() ? "" : ": " + r.message) + planned.note);
     if (!r.solved()) return false;
     if (paths.is_open()) {
       for (std::size_t i = 0; i < r.path.size(); ++i) {
@@ -353,7 +335,6 @@ RunSummary run_scenario(const Scenario& sc, const RunOptions& opt) {
       if (!changed.empty() && planner) {
         planner->update_grid(perceived, changed);
         blocked_checker->update_grid(perceived, changed);
-        if (tight_planner) tight_planner->update_grid(perceived, changed);
         if (!detected_reported) {
           std::string cells;
           for (std::size_t i = 0; i < std::min<std::size_t>(changed.size(), 4); ++i) {

@@ -1,5 +1,7 @@
 #include "autodrive/sim/stack.hpp"
 
+#include <cstdio>
+
 #include "autodrive/control/config_io.hpp"
 #include "autodrive/control/pid.hpp"
 #include "autodrive/planning/config_io.hpp"
@@ -60,6 +62,38 @@ control::SpeedProfileConfig speed_profile(const Scenario& sc, const vehicle::Veh
 std::vector<Pose2> target_goals(const Scenario& sc, const map::ParkingLot& lot, const vehicle::VehicleParams& params) {
   if (sc.target_pose) return {*sc.target_pose};
   return planning::parking_goals(lot.space(sc.target_space), sc.target_direction, planning_footprint(sc, params));
+}
+
+MarginPlanner::MarginPlanner(const Scenario& sc, const vehicle::VehicleParams& params, const map::OccupancyGrid& grid)
+    : config_(planner_config(sc, params)),
+      thin_(van_footprint(params)),
+      margin_m_(sc.safety.planning_margin_m),
+      grid_(grid),
+      primary_(config_, planning_footprint(sc, params), grid) {
+  thin_.margin_m = sc.safety.blocked_margin_m;
+}
+
+MarginPlanner::Outcome MarginPlanner::plan(const planning::PlanRequest& request) {
+  Outcome o;
+  o.result = primary_.plan(request);
+  o.time_ms = o.result.stats.time_ms;
+  if (o.result.solved() || o.result.status == planning::PlanStatus::kCancelled || thin_.margin_m >= margin_m_) {
+    return o;
+  }
+  if (!thin_planner_) thin_planner_.emplace(config_, thin_, grid_);
+  char b[200];
+  std::snprintf(b, sizeof b, " (margin %.2f m; with %.2f m: %s)", thin_.margin_m, margin_m_,
+                o.result.message.empty() ? planning::to_string(o.result.status) : o.result.message.c_str());
+  o.note = b;
+  o.result = thin_planner_->plan(request);
+  o.time_ms += o.result.stats.time_ms;
+  return o;
+}
+
+void MarginPlanner::update_grid(const map::OccupancyGrid& grid, const std::vector<map::CellIndex>& changed) {
+  grid_ = grid;
+  primary_.update_grid(grid, changed);
+  if (thin_planner_) thin_planner_->update_grid(grid, changed);
 }
 
 }  // namespace autodrive::sim

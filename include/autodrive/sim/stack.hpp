@@ -4,12 +4,14 @@
 
 #include <memory>
 #include <optional>
+#include <string>
 #include <vector>
 
 #include "autodrive/collision/footprint.hpp"
 #include "autodrive/control/controller.hpp"
 #include "autodrive/control/mpc.hpp"
 #include "autodrive/control/reference.hpp"
+#include "autodrive/map/occupancy_grid.hpp"
 #include "autodrive/map/parking_lot.hpp"
 #include "autodrive/planning/hybrid_astar.hpp"
 #include "autodrive/sim/scenario.hpp"
@@ -47,5 +49,33 @@ control::SpeedProfileConfig speed_profile(const Scenario& sc, const vehicle::Veh
 /// The candidate goals of the scenario's target on `lot` (a space: its
 /// direction choice; a pose: that pose).
 std::vector<Pose2> target_goals(const Scenario& sc, const map::ParkingLot& lot, const vehicle::VehicleParams& params);
+
+/// The stack's planner: hybrid A* with the planning footprint (the van grown
+/// by safety.planning_margin_m) and, where no path keeps that margin (a
+/// parallel space by a wall, a van that swerved close to an obstacle), a
+/// second attempt with the thinner safety.blocked_margin_m, as a driver
+/// squeezes in slowly. The second planner is made on first need.
+class MarginPlanner {
+ public:
+  MarginPlanner(const Scenario& sc, const vehicle::VehicleParams& params, const map::OccupancyGrid& grid);
+
+  struct Outcome {
+    planning::PlanResult result;
+    double time_ms{0.0};  ///< both attempts
+    std::string note;     ///< empty, or which margin planned and why
+  };
+  Outcome plan(const planning::PlanRequest& request);
+
+  /// The perceived map changed (same frame): both planners follow.
+  void update_grid(const map::OccupancyGrid& grid, const std::vector<map::CellIndex>& changed);
+
+ private:
+  planning::PlannerConfig config_;
+  collision::Footprint thin_;
+  double margin_m_;
+  map::OccupancyGrid grid_;  // the latest map, for the second planner when it is made
+  planning::HybridAStar primary_;
+  std::optional<planning::HybridAStar> thin_planner_;
+};
 
 }  // namespace autodrive::sim
