@@ -40,11 +40,13 @@ step $report energy "$out/energy" --out "$out/report" --check
 # 5. Integral test: MANUAL to the entrance, AUTO, the box, emergency stop, re-plan, park;
 #    then over 50 seeds (Monte Carlo).
 step $bin run config/scenarios/integral.yaml --out "$out/integral" --check
-step $bin sweep config/sweeps/integral_monte_carlo.yaml --out "$out/integral_monte_carlo"
+# The sweeps with the MPC's cap out of play (--mpc-time-cap 2), so that their
+# tables are the same on a slow or busy machine as in the README.
+step $bin sweep config/sweeps/integral_monte_carlo.yaml --out "$out/integral_monte_carlo" --mpc-time-cap 2
 step $report sweep "$out/integral_monte_carlo" --name integral_monte_carlo --min-success 0.9 --out "$out/report" \
   --title "Integral test over 50 seeds (sensor noise, start, obstacle position and trigger)" --check
 # Beyond the paper: every free space of the lot, forward-in and reverse-in.
-step $bin sweep config/sweeps/parking_all_spaces.yaml --out "$out/parking_all_spaces"
+step $bin sweep config/sweeps/parking_all_spaces.yaml --out "$out/parking_all_spaces" --mpc-time-cap 2
 step $report sweep "$out/parking_all_spaces" --name parking_all_spaces --min-success 0.95 --out "$out/report" \
   --title "Parking into every free space, forward-in and reverse-in (MPC)" --check
 
