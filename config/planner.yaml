@@ -13,11 +13,12 @@ steering_samples: 3       # full left, straight, full right (odd, 3..15)
 step_length_m: 0.0        # 0 = sqrt(2) x cell size
 path_spacing_m: 0.1       # output spacing; every output pose is collision-checked (<= 0.2)
 allow_reverse: true
-# Costs, measured on config/sweeps/parking_all_spaces.yaml (78 perpendicular spaces
-# x forward/reverse with the MPC): steering 0.1 / change 0.25 (the built-in
-# defaults) park 53 of 88 runs -- the search wanders in S-bends that no controller
-# follows within the margin; 1.0 / 2.0 park 72; 0.5 / 1.0 with clearance_factor 1
-# park 70; 1.0 / 2.0 with clearance_factor 1 park 70.
+# Costs, compared on config/sweeps/parking_all_spaces.yaml (44 free spaces x
+# forward/reverse with the MPC, all with the same controller of the time, a
+# variant later dropped): steering 0.1 / change 0.25 (the built-in defaults) park
+# 53 of 88 runs -- the search wanders in S-bends that no controller follows within
+# the margin; 1.0 / 2.0 park 72; 0.5 / 1.0 with clearance_factor 1 park 70; 1.0 /
+# 2.0 with clearance_factor 1 park 70. With today's controller and runner: 87 of 88.
 costs:                    # unit: metres of forward driving
   reverse_factor: 1.5     # per metre reversing
   gear_switch_m: 4.0      # per cusp
