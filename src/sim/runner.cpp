@@ -271,7 +271,15 @@ RunSummary run_scenario(const Scenario& sc, const RunOptions& opt) {
   const int substeps = static_cast<int>(std::lround(dt / sc.plant_dt_s));
   std::vector<double> cross, solve_ms, speed_error;
   double stalled_since = -1.0;  // AUTO, not finished, standing still
-  int stall_replans = 0;
+  int corrections = 0;          // re-plans from where the van stands (stalled, stopped off the goal): at most three
+  // A correction: a new plan from where the van stands, counted as a re-plan.
+  auto correct = [&](double t, const char* type, const std::string& why) {
+    ++corrections;
+    ++sum.replans;
+    event(t, type, why);
+    have_plan = plan_from(est.pose, t);
+    return have_plan;
+  };
   double prev_lat = 0.0, stopped_since = -1.0, next_retry = 0.0, last_progress = 0.0;
   sum.min_clearance_m = std::numeric_limits<double>::infinity();
   Command cmd;
@@ -409,13 +417,9 @@ RunSummary run_scenario(const Scenario& sc, const RunOptions& opt) {
       // (A route is not re-planned: its scenario ends by timeout instead.)
       if (!on_route && out.status != control::ControlStatus::kFinished && std::abs(truth.vx_mps) < 0.05) {
         if (stalled_since < 0.0) stalled_since = t;
-        if (t - stalled_since >= 3.0 && stall_replans < 3) {
-          ++stall_replans;
-          ++sum.replans;
-          event(t, "stalled", "standing still for 3 s without arriving");
-          have_plan = plan_from(est.pose, t);
+        if (t - stalled_since >= 3.0 && corrections < 3) {
           stalled_since = -1.0;
-          if (!have_plan) {
+          if (!correct(t, "stalled", "standing still for 3 s without arriving")) {
             mode = Mode::kEmergencyStop;
             next_retry = t + 1.0;
           }
@@ -440,20 +444,10 @@ RunSummary run_scenario(const Scenario& sc, const RunOptions& opt) {
           event(t, "mode", to_string(mode));
         } else if (std::abs(truth.vx_mps) <= sc.parked.speed_mps) {
           // Stopped at the end of the path but outside the tolerance: a driver
-          // would pull forward and try again; so does a new plan from here
-          // (shares the stall's limit of three).
-          bool retried = false;
-          if (stall_replans < 3) {
-            ++stall_replans;
-            ++sum.replans;
-            char buf[96];
-            std::snprintf(buf, sizeof buf, "stopped %.2f m / %.1f deg from the goal", best_pos,
-                          best_yaw * 180.0 / M_PI);
-            event(t, "off_target", buf);
-            have_plan = plan_from(est.pose, t);
-            retried = have_plan;
-          }
-          if (!retried) sum.end_reason = "finished_off_target";
+          // would pull forward and try again; so does a new plan from here.
+          char buf[96];
+          std::snprintf(buf, sizeof buf, "stopped %.2f m / %.1f deg from the goal", best_pos, best_yaw * 180.0 / M_PI);
+          if (corrections >= 3 || !correct(t, "off_target", buf)) sum.end_reason = "finished_off_target";
         }
       }
     }

@@ -13,6 +13,14 @@ namespace {
 
 const std::string kScenarios = std::string(AUTODRIVE_SOURCE_DIR) + "/config/scenarios";
 
+// Run options whose outcome does not depend on the build's speed: the MPC's
+// wall-clock cap out of play.
+RunOptions capped() {
+  RunOptions o;
+  o.controller.mpc_time_cap_s = 2.0;
+  return o;
+}
+
 std::string read(const std::string& path) {
   std::ifstream f(path);
   std::stringstream ss;
@@ -24,8 +32,7 @@ std::string read(const std::string& path) {
 // it is seen, the van stops, re-plans around it and drives on.
 TEST(Runner, EmergencyStopAndReplanAroundAnObstacleThatAppears) {
   const Scenario sc = load_scenario(kScenarios + "/aisle_obstacle.yaml");
-  RunOptions o;
-  o.controller.mpc_time_cap_s = 2.0;  // the outcome must not depend on the build's speed
+  RunOptions o = capped();
   const RunSummary s = run_scenario(sc, o);
   EXPECT_EQ(s.collisions, 0) << s.end_reason;
   EXPECT_EQ(s.emergency_stops, 1);
@@ -48,9 +55,8 @@ TEST(Runner, SameScenarioAndSeedGiveAByteIdenticalRunCsv) {
   Scenario sc = load_scenario(kScenarios + "/aisle_obstacle.yaml");
   sc.duration_s = 8.0;  // through the emergency stop
   const auto dir = std::filesystem::temp_directory_path() / "autodrive_runner_test";
-  RunOptions o;
+  RunOptions o = capped();
   o.deterministic = true;
-  o.controller.mpc_time_cap_s = 2.0;  // a wall-clock cap would make the solves depend on the machine
   o.out_dir = (dir / "a").string();
   run_scenario(sc, o);
   o.out_dir = (dir / "b").string();
@@ -105,8 +111,7 @@ namespace {
 // The same parking run with the commands through the gate, the CAN bus and
 // the rig emulator gives the same KPIs within the bus's quantisation.
 TEST(Runner, ParkingThroughTheCanLoopMatchesTheDirectRun) {
-  RunOptions o;
-  o.controller.mpc_time_cap_s = 2.0;  // the outcome must not depend on the build's speed
+  RunOptions o = capped();
   const Scenario direct = load_scenario(kScenarios + "/reverse_parking.yaml");
   const Scenario via_can = load_scenario(kScenarios + "/reverse_parking_can.yaml");
   ASSERT_FALSE(via_can.can_dbc.empty());
@@ -140,8 +145,7 @@ TEST(Runner, TheDriverModelDrivesToTheEntranceAndHandsOver) {
   Scenario sc = load_scenario(kScenarios + "/integral_manual_park.yaml");
   ASSERT_FALSE(sc.manual_route.empty());
   sc.duration_s = 20.0;
-  RunOptions o;
-  o.controller.mpc_time_cap_s = 2.0;
+  RunOptions o = capped();
   const RunSummary s = run_scenario(sc, o);
   EXPECT_EQ(s.collisions, 0);
   double handover = -1.0;
@@ -167,8 +171,7 @@ namespace {
 // and parks in B05 within tolerance, without a collision, in this order.
 TEST(Runner, TheIntegralTestRunsItsSequenceOfModesAndEvents) {
   const Scenario sc = load_scenario(kScenarios + "/integral.yaml");
-  RunOptions o;
-  o.controller.mpc_time_cap_s = 2.0;
+  RunOptions o = capped();
   const RunSummary s = run_scenario(sc, o);
   EXPECT_TRUE(s.parked) << s.end_reason;
   EXPECT_EQ(s.collisions, 0);
@@ -204,12 +207,6 @@ TEST(Runner, TheIntegralTestRunsItsSequenceOfModesAndEvents) {
   EXPECT_EQ(order, expected);
 }
 
-}  // namespace
-}  // namespace autodrive::sim
-
-namespace autodrive::sim {
-namespace {
-
 // A parallel space by the lot's north wall leaves 3 cm beside a van grown by
 // the 0.3 m planning margin: no path keeps it, so the runner plans once more
 // with the 0.1 m margin the path ahead is checked with, and the van parks.
@@ -217,8 +214,7 @@ TEST(Runner, NoPathWithThePlanningMarginIsRetriedWithTheThinnerOne) {
   Scenario sc = load_scenario(kScenarios + "/forward_parking.yaml");
   sc.target_space = "P4";
   sc.target_direction = planning::ParkingChoice::kReverseIn;
-  RunOptions o;
-  o.controller.mpc_time_cap_s = 2.0;
+  RunOptions o = capped();
   const RunSummary s = run_scenario(sc, o);
   EXPECT_TRUE(s.parked) << s.end_reason;
   EXPECT_EQ(s.collisions, 0);
