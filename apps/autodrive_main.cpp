@@ -135,9 +135,9 @@ int run(int argc, char** argv) {
   bench_mpc_cmd->add_option("--dlc-speed-kph", bench_mpc.dlc_speed_kph, "Entry speed of the lane change")
       ->check(CLI::Range(5.0, 120.0));
   bench_mpc_cmd
-      ->add_option("--compare-pivot-order", bench_mpc.compare_pivot_order,
-                   "Also solve every step with this mumps_pivot_order (0, 2..7), side by side")
-      ->check(CLI::Range(0, 7));
+      ->add_option("--compare-config", bench_mpc.compare_config,
+                   "Also solve every step with the MPC of this config file (its horizon set to N), side by side")
+      ->check(CLI::ExistingFile);
   bench_mpc_cmd->add_option("--export-problems", bench_mpc.export_dir,
                             "Write MPC problems as JSON for scripts/casadi_crosscheck.py, then exit");
 

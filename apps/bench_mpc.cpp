@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <fstream>
 #include <memory>
+#include <optional>
 
 #include <nlohmann/json.hpp>
 
@@ -46,8 +47,9 @@ Path parking_path() {
 
 struct Run {
   std::vector<double> solve_ms;
-  std::vector<double> shadow_ms;  ///< the comparison controller's solve of the same problem
+  std::vector<double> shadow_ms;  ///< the comparison controller's solves of the same problems
   std::vector<int> iterations;
+  std::vector<int> shadow_iterations;
   int failures{0};
   double max_cross_track_m{0.0};
   bool finished{false};
@@ -64,23 +66,38 @@ Run closed_loop(const vehicle::VehicleParams& p, const control::MpcConfig& cfg, 
   vehicle::VehiclePlant plant(p, vehicle::BodyModel::kFourWheel, start);
   Run run;
   for (double t = 0.0; t < duration_s; t += cfg.dt_s) {
+    // Steps that hold the van on the brake (the wheel turning at a segment's
+    // start) solve nothing: only steps with a solve are counted.
     if (shadow) {
+      const std::uint64_t before = shadow->solve_count();
       shadow->step(plant.snapshot().state, ref, t);
-      run.shadow_ms.push_back(shadow->last_solution().solve_time_ms);
+      if (shadow->solve_count() != before) {
+        run.shadow_ms.push_back(shadow->last_solution().solve_time_ms);
+        run.shadow_iterations.push_back(shadow->last_solution().iterations);
+      }
     }
+    const std::uint64_t before = mpc.solve_count();
     const control::ControlOutput out = mpc.step(plant.snapshot().state, ref, t);
     if (out.status == control::ControlStatus::kFinished) {
       run.finished = true;
       break;
     }
     const control::MpcSolution& s = mpc.last_solution();
-    run.solve_ms.push_back(s.solve_time_ms);
-    run.iterations.push_back(s.iterations);
-    if (s.status != control::MpcStatus::kSolved) ++run.failures;
+    if (mpc.solve_count() != before) {
+      run.solve_ms.push_back(s.solve_time_ms);
+      run.iterations.push_back(s.iterations);
+      if (s.status != control::MpcStatus::kSolved) ++run.failures;
+    }
     run.max_cross_track_m = std::max(run.max_cross_track_m, std::abs(out.tracking.cross_track_m));
     for (int i = 0; i < 50; ++i) plant.step(out.command, cfg.dt_s / 50.0);
   }
   return run;
+}
+
+double mean(const std::vector<double>& v) {
+  double s = 0.0;
+  for (double x : v) s += x;
+  return v.empty() ? 0.0 : s / static_cast<double>(v.size());
 }
 
 double percentile(std::vector<double> v, double q) {
@@ -166,6 +183,8 @@ nlohmann::json export_problem(const vehicle::VehicleParams& p, const control::Mp
 int run_bench_mpc(const BenchMpcOptions& opt) {
   const vehicle::VehicleParams p = vehicle::load_vehicle_params(opt.source_dir + "/config/evan.yaml");
   const control::MpcConfig base = control::load_mpc_config(opt.source_dir + "/config/mpc_setting1.yaml");
+  const std::optional<control::MpcConfig> compare =
+      opt.compare_config.empty() ? std::nullopt : std::optional(control::load_mpc_config(opt.compare_config));
   const map::Route dlc = map::load_route(opt.source_dir + "/maps/dlc.route.yaml");
   const double v_dlc = kph_to_mps(opt.dlc_speed_kph);
   const control::ReferenceTrajectory dlc_ref = control::ReferenceTrajectory::constant_speed(dlc.to_path(), v_dlc);
@@ -206,9 +225,9 @@ int run_bench_mpc(const BenchMpcOptions& opt) {
     for (int n : {20, 30, 40}) {
       control::MpcConfig cfg = base;
       cfg.horizon = n;
-      control::MpcConfig shadow = cfg;
-      shadow.solver.mumps_pivot_order = opt.compare_pivot_order;
-      const control::MpcConfig* shadow_cfg = opt.compare_pivot_order >= 0 ? &shadow : nullptr;
+      control::MpcConfig shadow = compare.value_or(cfg);
+      shadow.horizon = n;
+      const control::MpcConfig* shadow_cfg = compare ? &shadow : nullptr;
       VehicleState s0;
       Run r;
       if (std::string(scenario) == "dlc") {
@@ -230,13 +249,18 @@ int run_bench_mpc(const BenchMpcOptions& opt) {
       h["failures"] = r.failures;
       h["max_cross_track_m"] = r.max_cross_track_m;
       h["finished"] = r.finished;
+      h["mean_iterations"] = mean(it);
       if (shadow_cfg != nullptr) {
+        std::vector<double> sit(r.shadow_iterations.begin(), r.shadow_iterations.end());
         nlohmann::json c;
-        c["mumps_pivot_order"] = opt.compare_pivot_order;
+        c["config"] = opt.compare_config;
+        c["solves"] = r.shadow_ms.size();
         c["median_ms"] = percentile(r.shadow_ms, 0.5);
         c["p99_ms"] = percentile(r.shadow_ms, 0.99);
         c["max_ms"] = percentile(r.shadow_ms, 1.0);
+        c["mean_iterations"] = mean(sit);
         c["median_ratio"] = c["median_ms"].get<double>() / std::max(1e-9, h["median_ms"].get<double>());
+        c["p99_ratio"] = c["p99_ms"].get<double>() / std::max(1e-9, h["p99_ms"].get<double>());
         h["compare"] = c;
       }
       out["horizons"].push_back(h);
@@ -245,10 +269,12 @@ int run_bench_mpc(const BenchMpcOptions& opt) {
                     h["p99_ms"].get<double>(), h["max_ms"].get<double>(), h["median_iterations"].get<double>(),
                     r.failures, r.max_cross_track_m);
         if (shadow_cfg != nullptr) {
-          std::printf("  ordering %d on the same problems: median %.2f ms (%.2fx), p99 %.2f, max %.2f\n",
-                      opt.compare_pivot_order, h["compare"]["median_ms"].get<double>(),
-                      h["compare"]["median_ratio"].get<double>(), h["compare"]["p99_ms"].get<double>(),
-                      h["compare"]["max_ms"].get<double>());
+          const nlohmann::json& c = h["compare"];
+          std::printf(
+              "  compared config: median %.2f ms (%.2fx), p99 %.2f (%.2fx), max %.2f; mean iterations %.2f vs %.2f\n",
+              c["median_ms"].get<double>(), c["median_ratio"].get<double>(), c["p99_ms"].get<double>(),
+              c["p99_ratio"].get<double>(), c["max_ms"].get<double>(), c["mean_iterations"].get<double>(),
+              h["mean_iterations"].get<double>());
         }
       }
     }

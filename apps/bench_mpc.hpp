@@ -9,9 +9,10 @@ struct BenchMpcOptions {
   std::string source_dir{"."};  ///< where maps/ and config/ are
   bool json{false};
   double dlc_speed_kph{40.0};
-  /// >= 0: a second MPC with this MUMPS ordering solves every problem of the
-  /// same closed loop (side by side, same machine state), its times reported too.
-  int compare_pivot_order{-1};
+  /// If set: a second MPC with this config (its horizon set to each N) solves
+  /// every problem of the same closed loop, interleaved with the first (side
+  /// by side, same machine state); its times and iterations are reported too.
+  std::string compare_config;
   std::string export_dir;  ///< if set: write MPC problems (N = 20, 30, 40) as JSON for the CasADi cross-check
 };
 

@@ -36,6 +36,18 @@ MpcConfig load_mpc_config(const std::string& path) {
     const FieldTable solver = {{"max_iterations", set_int(o.max_iterations)},
                                {"max_cpu_time_s", set_number(o.max_cpu_time_s)},
                                {"tolerance", set_number(o.tolerance)},
+                               {"mu_strategy",
+                                [&o](const YAML::Node& n, const std::string& wh) {
+                                  const std::string v = util::as_string(n, wh);
+                                  if (v == "adaptive") {
+                                    o.mu_strategy = MuStrategy::kAdaptive;
+                                  } else if (v == "monotone") {
+                                    o.mu_strategy = MuStrategy::kMonotone;
+                                  } else {
+                                    throw Error(wh + util::yaml_line(n),
+                                                "expected adaptive or monotone, got '" + v + "'");
+                                  }
+                                }},
                                {"mu_init", set_number(o.mu_init)},
                                {"warm_start", set_bool(o.warm_start)},
                                {"max_consecutive_failures", set_int(o.max_consecutive_failures)},

@@ -406,6 +406,7 @@ struct MpcController::Impl {
   std::vector<double> plan_steering, plan_pedal;  // inputs of the last good plan, for the fallback
   std::size_t plan_cursor{0};
   int failures{0};
+  std::uint64_t solves{0};
   Command previous{};
 
   Impl(const vehicle::VehicleParams& v, const MpcConfig& c) : vehicle(v), config(c) {
@@ -464,6 +465,7 @@ struct MpcController::Impl {
 
   MpcSolution solve(const VehicleState& s, const Command& prev, const std::vector<ReferencePoint>& ref) {
     MpcSolution out;
+    ++solves;
     const bool dynamic = use_dynamic(s.vx_mps);
     out.used_dynamic_model = dynamic;
     const MpcProblem problem =
@@ -496,6 +498,10 @@ struct MpcController::Impl {
     opt->SetNumericValue("max_cpu_time", 1e6);  // the cap is the wall-clock deadline below
     opt->SetNumericValue("tol", config.solver.tolerance);
     opt->SetNumericValue("acceptable_tol", std::max(1e-6, 100.0 * config.solver.tolerance));
+    // Mehrotra's predictor-corrector needs the adaptive rule with its probing oracle.
+    const bool adaptive = config.solver.mehrotra || config.solver.mu_strategy == MuStrategy::kAdaptive;
+    opt->SetStringValue("mu_strategy", adaptive ? "adaptive" : "monotone");
+    if (adaptive) opt->SetStringValue("mu_oracle", config.solver.mehrotra ? "probing" : "quality-function");
     if (warm) {
       opt->SetStringValue("warm_start_init_point", "yes");
       opt->SetNumericValue("mu_init", config.solver.mu_init);
@@ -571,6 +577,10 @@ MpcController::MpcController(const vehicle::VehicleParams& vehicle, const MpcCon
 }
 
 MpcController::~MpcController() = default;
+
+std::uint64_t MpcController::solve_count() const noexcept {
+  return impl_->solves;
+}
 
 const MpcSolution& MpcController::last_solution() const noexcept {
   return impl_->last;

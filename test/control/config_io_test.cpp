@@ -36,6 +36,7 @@ TEST(ControlConfig, ShippedSettingsAreThePapersTable1) {
   EXPECT_NEAR(s1.weights.sum(), 100.0, 1e-12);
   EXPECT_NEAR(s2.weights.sum(), 100.0, 1e-12);
   EXPECT_EQ(s1.horizon, 30);
+  EXPECT_EQ(s1.solver.mu_strategy, MuStrategy::kAdaptive);
   EXPECT_EQ(s1.scales.cross_track_m, MpcScales{}.cross_track_m);
   const PidConfig pid = load_pid_config(kConfig + "pid.yaml");
   EXPECT_EQ(pid.lateral_kp, PidConfig{}.lateral_kp);
@@ -52,6 +53,9 @@ TEST(ControlConfig, BadFilesNameTheField) {
   EXPECT_NE(error_of("dt_s: .nan\n").find("dt_s (line 1): expected a finite number"), std::string::npos);
   EXPECT_NE(error_of("solver: {warm_start: perhaps}\n").find("solver.warm_start (line 1): expected true/false"),
             std::string::npos);
+  EXPECT_NE(
+      error_of("solver: {mu_strategy: fast}\n").find("solver.mu_strategy (line 1): expected adaptive or monotone"),
+      std::string::npos);
   EXPECT_THROW(load_pid_config("/nonexistent/pid.yaml"), Error);
 }
 

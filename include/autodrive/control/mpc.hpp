@@ -5,6 +5,7 @@
 // reference points. Ipopt stays behind a pimpl (src/control/mpc_ipopt.cpp).
 
 #include <array>
+#include <cstdint>
 #include <memory>
 #include <string>
 #include <vector>
@@ -58,11 +59,21 @@ enum class PredictionModel {
   kAuto,       ///< kinematic below switch_speed, dynamic above
 };
 
+/// How Ipopt updates its barrier parameter mu.
+enum class MuStrategy {
+  kMonotone,  ///< Fiacco-McCormick: mu starts at mu_init and decreases monotonically
+  /// Ipopt's adaptive rule with the quality-function oracle: mu follows the
+  /// complementarity of the iterate. Measured here (bench mpc --compare-config):
+  /// about 40 % fewer iterations than monotone from the shifted warm start.
+  kAdaptive,
+};
+
 struct MpcSolverOptions {
   int max_iterations{100};
   double max_cpu_time_s{0.05};  ///< wall-clock cap per solve: half the 100 ms period
   double tolerance{1e-8};
-  double mu_init{1e-4};  ///< for warm starts (measured: about half the time of a cold start)
+  MuStrategy mu_strategy{MuStrategy::kAdaptive};
+  double mu_init{1e-4};  ///< monotone warm starts (measured: about half the time of a cold start)
   bool warm_start{true};
   int max_consecutive_failures{3};  ///< then a controlled stop
   int mumps_mem_percent{10};        ///< MUMPS work-space reserve (Ipopt's default is 1000)
@@ -126,6 +137,9 @@ class MpcController final : public Controller {
 
   /// The last solve (also when it failed).
   const MpcSolution& last_solution() const noexcept;
+  /// Solves since construction: step() does not solve while the van is held
+  /// on the brake (the wheel turning before a segment, the end reached).
+  std::uint64_t solve_count() const noexcept;
   const MpcConfig& config() const noexcept;
   /// Weights may change at run time (e.g. dynamic_reconfigure); validated.
   void set_weights(const MpcWeights& w);
