@@ -27,6 +27,7 @@ option(AUTODRIVE_BUILD_APPS "Build the autodrive command line" ON)
 option(AUTODRIVE_BUILD_BENCHMARKS "Build the Google Benchmark targets" ${_autodrive_default_tests})
 option(AUTODRIVE_BUILD_SHARED "Build shared libraries" ON)
 option(AUTODRIVE_WERROR "Treat compiler warnings as errors" OFF)
+option(AUTODRIVE_BUILD_FUZZERS "Build the libFuzzer targets of test/fuzz (clang; see scripts/fuzz.sh)" OFF)
 set(AUTODRIVE_SANITIZE "" CACHE STRING
   "Semicolon-separated sanitizers for all targets, e.g. address;undefined")
 
@@ -169,6 +170,10 @@ endif()
 
 if(AUTODRIVE_BUILD_BENCHMARKS)
   add_subdirectory(bench)
+endif()
+
+if(AUTODRIVE_BUILD_FUZZERS)
+  add_subdirectory(test/fuzz)
 endif()
 
 # ---------------------------------------------------------------------------

@@ -20,6 +20,8 @@ PACKAGES=(
   libgtest-dev libgmock-dev libbenchmark-dev
   # formatting and static analysis (checked in .clang-format / .clang-tidy)
   clang-format clang-tidy
+  # libFuzzer targets of the parsers and decoders (scripts/fuzz.sh: clang with ASan + UBSan)
+  clang-14 libclang-rt-14-dev
   # the CasADi cross-check of the MPC runs in a virtual environment
   python3 python3-venv
   # plots of scenario runs (scripts/plot_run.py)

@@ -6,6 +6,8 @@
 
 #include "autodrive/core/error.hpp"
 
+#include "util/numbers.hpp"
+
 namespace autodrive::hil {
 
 std::string candump_line(double t_s, const std::string& iface, const CanFrame& f) {
@@ -29,7 +31,9 @@ LoggedFrame parse_candump_line(const std::string& line, const std::string& where
   if (hex.size() % 2 != 0 || hex.size() > 16)
     throw Error(where, "payload of " + std::to_string(hex.size()) + " hex digits");
   LoggedFrame lf;
-  lf.t_s = std::stod(m[1].str()) + std::stod(m[2].str()) * 1e-6;
+  const auto seconds = util::to_double(m[1].str()), micros = util::to_double(m[2].str());
+  if (!seconds || !std::isfinite(*seconds)) throw Error(where, "timestamp out of range: '" + m[1].str() + "'");
+  lf.t_s = *seconds + *micros * 1e-6;
   lf.iface = m[3];
   lf.frame.id = static_cast<std::uint32_t>(std::stoul(m[4], nullptr, 16));
   lf.frame.dlc = static_cast<std::uint8_t>(hex.size() / 2);

@@ -7,6 +7,7 @@
 #include "autodrive/core/error.hpp"
 
 #include "util/files.hpp"
+#include "util/numbers.hpp"
 
 namespace autodrive::hil {
 
@@ -16,6 +17,25 @@ const DbcSignal& DbcMessage::signal(const std::string& n) const {
   }
   throw Error("CAN message " + name, "no signal '" + n + "'");
 }
+
+namespace {
+// The regular expressions admit the characters of a number, not its form
+// ("-+0", 30 digits): the conversion checks.
+double number(const std::string& s, const std::string& where, const char* field) {
+  const auto d = util::to_double(s);
+  if (!d || !std::isfinite(*d))
+    throw Error(where, std::string("expected a finite number for ") + field + ", got '" + s + "'");
+  return *d;
+}
+// Identifiers, lengths and bit positions: 0..2^20, so that sums of them cannot overflow.
+int small_integer(const std::string& s, const std::string& where, const char* field) {
+  const auto v = util::to_unsigned(s);
+  if (!v || *v > (1ul << 20)) {
+    throw Error(where, std::string("expected an integer 0..1048576 for ") + field + ", got '" + s + "'");
+  }
+  return static_cast<int>(*v);
+}
+}  // namespace
 
 DbcDatabase DbcDatabase::parse(const std::string& text, const std::string& origin) {
   DbcDatabase db;
@@ -36,11 +56,12 @@ DbcDatabase DbcDatabase::parse(const std::string& text, const std::string& origi
     if (t.rfind("BO_ ", 0) == 0) {
       if (!std::regex_match(t, m, bo)) throw Error(where, "malformed BO_ line: " + t);
       DbcMessage msg;
-      msg.id = static_cast<std::uint32_t>(std::stoul(m[1]));
+      const int id = small_integer(m[1], where, "the identifier");
       msg.name = m[2];
-      msg.dlc = std::stoi(m[3]);
+      msg.dlc = small_integer(m[3], where, "the DLC");
       msg.sender = m[4];
-      if (msg.id > 0x7FF) throw Error(where, "only 11-bit identifiers are supported, got " + std::string(m[1]));
+      if (id > 0x7FF) throw Error(where, "only 11-bit identifiers are supported, got " + std::string(m[1]));
+      msg.id = static_cast<std::uint32_t>(id);
       if (msg.dlc < 1 || msg.dlc > 8) throw Error(where, "DLC must be 1..8, got " + std::string(m[3]));
       db.messages_.push_back(msg);
     } else if (t.rfind("SG_ ", 0) == 0) {
@@ -49,13 +70,13 @@ DbcDatabase DbcDatabase::parse(const std::string& text, const std::string& origi
       if (m[4] == "0") throw Error(where, "Motorola (big-endian) signals are not supported: " + std::string(m[1]));
       DbcSignal s;
       s.name = m[1];
-      s.start_bit = std::stoi(m[2]);
-      s.length = std::stoi(m[3]);
+      s.start_bit = small_integer(m[2], where, "the start bit");
+      s.length = small_integer(m[3], where, "the length");
       s.is_signed = m[5] == "-";
-      s.factor = std::stod(m[6]);
-      s.offset = std::stod(m[7]);
-      s.minimum = std::stod(m[8]);
-      s.maximum = std::stod(m[9]);
+      s.factor = number(m[6], where, "the factor");
+      s.offset = number(m[7], where, "the offset");
+      s.minimum = number(m[8], where, "the minimum");
+      s.maximum = number(m[9], where, "the maximum");
       s.unit = m[10];
       DbcMessage& msg = db.messages_.back();
       if (s.length < 1 || s.length > 32 || s.start_bit + s.length > 8 * msg.dlc || s.factor == 0.0) {

@@ -9,6 +9,7 @@
 #include "autodrive/core/error.hpp"
 
 #include "util/files.hpp"
+#include "util/numbers.hpp"
 
 namespace autodrive::map {
 
@@ -24,17 +25,11 @@ TpcapCase parse_tpcap(const std::string& text, const std::string& origin) {
     token.clear();
     if (t.empty()) return;
     ++index;
-    double d = 0.0;
-    std::size_t used = 0;
-    try {
-      d = std::stod(t, &used);
-    } catch (const std::exception&) {
-      used = 0;
-    }
-    if (used != t.size() || !std::isfinite(d)) {
+    const auto d = util::to_double(t);
+    if (!d || !std::isfinite(*d)) {
       throw Error(origin + ": value " + std::to_string(index), "expected a finite number, got '" + t + "'");
     }
-    v.push_back(d);
+    v.push_back(*d);
   };
   for (char c : text) {
     if (c == ',' || c == '\n') {

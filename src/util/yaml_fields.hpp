@@ -14,6 +14,8 @@
 #include "autodrive/core/error.hpp"
 #include "autodrive/core/pose.hpp"
 
+#include "util/numbers.hpp"
+
 namespace autodrive::util {
 
 inline std::string yaml_line(const YAML::Node& n) {
@@ -61,12 +63,7 @@ inline double as_number(const YAML::Node& n, const std::string& where) {
   if (t == ".nan" || t == ".NaN" || t == "nan" || t == "NaN") return std::numeric_limits<double>::quiet_NaN();
   if (t == ".inf" || t == "inf" || t == "+.inf") return std::numeric_limits<double>::infinity();
   if (t == "-.inf" || t == "-inf") return -std::numeric_limits<double>::infinity();
-  try {
-    std::size_t used = 0;
-    const double d = std::stod(t, &used);
-    if (used == t.size()) return d;
-  } catch (const std::exception&) {
-  }
+  if (const auto d = to_double(t)) return *d;
   throw Error(where + yaml_line(n), "expected a number, got '" + t + "'");
 }
 

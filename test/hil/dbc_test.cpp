@@ -81,6 +81,15 @@ TEST(Dbc, BadValuesAndFilesAreErrorsThatSayWhere) {
   EXPECT_NE(error_of("BO_ 256 X: 8 A\n SG_ S : 60|8@1+ (1,0) [0|1] \"\" B\n").find("does not fit"), std::string::npos);
   EXPECT_NE(error_of("BO_ 256 X 8 A\n").find("line 1: malformed BO_"), std::string::npos);
   EXPECT_NE(error_of("VERSION \"\"\n").find("no messages"), std::string::npos);
+  // Found by fuzz_dbc: characters of a number that do not form one, and numbers too large.
+  EXPECT_NE(error_of("BO_ 256 X: 8 A\n SG_ S : 0|8@1+ (1,0) [-+00|300] \"\" B\n")
+                .find("line 2: expected a finite number for the minimum, got '-+00'"),
+            std::string::npos);
+  EXPECT_NE(error_of("BO_ 99999999999999999999999 X: 8 A\n").find("line 1: expected an integer 0..1048576"),
+            std::string::npos);
+  EXPECT_NE(
+      error_of("BO_ 256 X: 8 A\n SG_ S : 0|2147483647@1+ (1,0) [0|1] \"\" B\n").find("line 2: expected an integer"),
+      std::string::npos);
 }
 
 TEST(Crc8, J1850CheckValue) {

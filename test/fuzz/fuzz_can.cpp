@@ -1,0 +1,56 @@
+// libFuzzer target: received CAN traffic. The input is a stream of frames
+// (2 bytes id, 1 byte length, 8 data bytes) checked and decoded by the rig's
+// protocol (config/evan.dbc: CRC, counters), then the same bytes as the text of
+// a candump line and a socketcand message.
+#include <algorithm>
+
+#include "autodrive/hil/candump.hpp"
+#include "autodrive/hil/protocol.hpp"
+#include "autodrive/hil/transport.hpp"
+
+#include "fuzz_common.hpp"
+
+namespace {
+autodrive::hil::Protocol& protocol() {
+  static autodrive::hil::Protocol p(autodrive::hil::DbcDatabase::load(AUTODRIVE_SOURCE_DIR "/config/evan.dbc"));
+  return p;
+}
+}  // namespace
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  using autodrive::hil::FrameCheck;
+  using autodrive::hil::Protocol;
+  autodrive::hil::Protocol& p = protocol();
+  for (std::size_t i = 0; i + 11 <= size; i += 11) {
+    autodrive::hil::CanFrame f;
+    f.id = static_cast<std::uint32_t>(data[i] | (data[i + 1] << 8)) & 0x7FF;
+    f.dlc = data[i + 2];
+    std::copy_n(data + i + 3, 8, f.data.begin());
+    if (p.check(f) != FrameCheck::kOk) continue;
+    autodrive::fuzz::expect_value_or_error([&] {
+      switch (f.id) {
+        case Protocol::kSteerCmd:
+          (void)p.steer_command(f);
+          break;
+        case Protocol::kEpsStatus:
+          (void)p.eps_status(f);
+          break;
+        case Protocol::kPedalCmd:
+          (void)p.pedal_command(f);
+          break;
+        case Protocol::kPedalStatus:
+          (void)p.pedal_status(f);
+          break;
+        case Protocol::kModeHeartbeat:
+          (void)p.mode_heartbeat(f);
+          break;
+        default:
+          (void)p.database().decode(f);
+      }
+    });
+  }
+  const std::string t = autodrive::fuzz::text(data, size);
+  autodrive::fuzz::expect_value_or_error([&] { (void)autodrive::hil::parse_candump_line(t, "fuzz.log:1"); });
+  autodrive::fuzz::expect_value_or_error([&] { (void)autodrive::hil::parse_socketcand_send(t); });
+  return 0;
+}
