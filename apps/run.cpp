@@ -1,5 +1,6 @@
 #include "run.hpp"
 
+#include <csignal>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -11,6 +12,15 @@
 #include "autodrive/sim/runner.hpp"
 
 namespace autodrive::apps {
+namespace {
+// SIGINT / SIGTERM during a run: the run ends at the next control step as
+// "interrupted", with its files written (a second signal kills as usual).
+volatile std::sig_atomic_t g_stop = 0;
+extern "C" void on_stop_signal(int sig) {
+  g_stop = 1;
+  std::signal(sig, SIG_DFL);
+}
+}  // namespace
 
 int run_scenario_command(const RunCommandOptions& opt) {
   sim::Scenario sc = sim::load_scenario(opt.scenario_file);
@@ -43,7 +53,13 @@ int run_scenario_command(const RunCommandOptions& opt) {
                    width - done, "", t, total);
     };
   }
+  g_stop = 0;
+  ro.stop_requested = [] { return g_stop != 0; };
+  std::signal(SIGINT, on_stop_signal);
+  std::signal(SIGTERM, on_stop_signal);
   const sim::RunSummary s = sim::run_scenario(sc, ro);
+  std::signal(SIGINT, SIG_DFL);
+  std::signal(SIGTERM, SIG_DFL);
   if (tty) std::fprintf(stderr, "\r%*s\r", 70, "");
 
   std::printf("%s: %s, final error %.3f m / %.2f deg, %d emergency stops, %d replans, %d collisions\n",
@@ -53,6 +69,11 @@ int run_scenario_command(const RunCommandOptions& opt) {
       "  %.1f s simulated in %.2f s (%.0fx real time); cross-track max %.3f m, rms %.3f m; min clearance %.2f m\n",
       s.sim_time_s, s.wall_time_s, s.real_time_factor, s.max_cross_track_m, s.rms_cross_track_m, s.min_clearance_m);
   std::printf("  run folder: %s (run.csv, paths.csv, summary.json)\n", opt.out_dir.c_str());
+  if (s.end_reason == "interrupted") return 130;  // the shell's code for SIGINT
+  if (s.end_reason == "error") {
+    std::fprintf(stderr, "autodrive: error during the run: %s\n", s.error.c_str());
+    return 1;
+  }
 
   if (opt.plots) {
     std::string script = opt.plot_script;

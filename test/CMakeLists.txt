@@ -122,6 +122,11 @@ if(AUTODRIVE_BUILD_APPS)
   add_test(NAME cli.sweep_occupied_target
     COMMAND autodrive_cli sweep ${CMAKE_CURRENT_SOURCE_DIR}/data/sweep_bad_target.yaml --out ${PROJECT_BINARY_DIR}/cli_sweep_bad)
   set_tests_properties(cli.sweep_occupied_target PROPERTIES PASS_REGULAR_EXPRESSION "targets.spaces\\[1\\]: parking space 'A01': is occupied")
+  # SIGINT during a run: exit code 130, every step so far in run.csv, the reason in summary.json.
+  set(_int ${PROJECT_BINARY_DIR}/cli_run_interrupted)
+  add_test(NAME cli.run_interrupted_by_sigint
+    COMMAND sh -c "rm -rf ${_int}; \"$<TARGET_FILE:autodrive_cli>\" run ${PROJECT_SOURCE_DIR}/config/scenarios/integral.yaml --out ${_int} --no-plots --mpc-time-cap 2 > /dev/null & p=$!; n=0; while [ $(cat ${_int}/run.csv 2>/dev/null | wc -l) -lt 30 ] && [ $n -lt 1200 ]; do sleep 0.1; n=$((n+1)); done; kill -INT $p; wait $p; rc=$?; echo exit $rc; grep -q '\"end_reason\": \"interrupted\"' ${_int}/summary.json && test $rc -eq 130 && test $(wc -l < ${_int}/run.csv) -ge 30")
+  set_tests_properties(cli.run_interrupted_by_sigint PROPERTIES LABELS "scenario" TIMEOUT 300)
   add_test(NAME cli.run_unknown_space
     COMMAND autodrive_cli run ${PROJECT_SOURCE_DIR}/config/scenarios/reverse_parking.yaml --space Z99
             --out ${PROJECT_BINARY_DIR}/cli_run_unknown_space --no-plots)

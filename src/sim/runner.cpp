@@ -114,6 +114,7 @@ std::string summary_json(const RunSummary& s) {
       {"scenario", s.scenario},
       {"parked", s.parked},
       {"end_reason", s.end_reason},
+      {"error", s.error},
       {"final_position_error_m", s.final_position_error_m},
       {"final_yaw_error_rad", s.final_yaw_error_rad},
       {"max_cross_track_m", s.max_cross_track_m},
@@ -308,219 +309,234 @@ RunSummary run_scenario(const Scenario& sc, const RunOptions& opt) {
   bool detected_reported = false;
   std::size_t step = 0;
 
-  for (; have_plan || mode == Mode::kEmergencyStop || mode == Mode::kManual; ++step) {
-    const double t = static_cast<double>(step) * dt;
-    if (t > sc.duration_s + 1e-9) {
-      sum.end_reason = "timeout";
-      break;
-    }
-    if (opt.progress && t - last_progress >= 1.0) {
-      opt.progress(t, sc.duration_s);
-      last_progress = t;
-    }
-    const vehicle::PlantSnapshot snap = plant.snapshot();
-    const VehicleState& truth = snap.state;
+  // An exception inside the loop ends the run as "error": what was logged
+  // until then is kept and the summary says why (nothing is lost).
+  try {
+    for (; have_plan || mode == Mode::kEmergencyStop || mode == Mode::kManual; ++step) {
+      const double t = static_cast<double>(step) * dt;
+      if (t > sc.duration_s + 1e-9) {
+        sum.end_reason = "timeout";
+        break;
+      }
+      if (opt.stop_requested && opt.stop_requested()) {
+        sum.end_reason = "interrupted";
+        event(t, "interrupted", "stop requested");
+        break;
+      }
+      if (opt.progress && t - last_progress >= 1.0) {
+        opt.progress(t, sc.duration_s);
+        last_progress = t;
+      }
+      const vehicle::PlantSnapshot snap = plant.snapshot();
+      const VehicleState& truth = snap.state;
 
-    // World and sensors.
-    for (const std::string& id : world.update(t, truth.pose.position())) event(t, "obstacle_appeared", id);
-    Pose2 fix;
-    double odo_v = 0.0, odo_r = 0.0;
-    sensors.odometry(truth, odo_v, odo_r);
-    if (step > 0) est.predict(odo_v, odo_r, dt);
-    if (sensors.gps(t, truth.pose, fix)) est.pose = fix;
-    Scan scan;
-    bool scanned = false;
-    if (sensors.lidar(t, truth.pose, world, scan)) {
-      layer.insert_scan(scan.origin, unexplained(scan, static_field, explained_m), t);
-      scanned = true;
-    }
-    if (sensors.radar(t, truth.pose, world, scan)) {
-      layer.insert_scan(scan.origin, unexplained(scan, static_field, explained_m), t);
-      scanned = true;
-    }
-    if (scanned) {
-      const std::vector<map::CellIndex> changed = layer.project(static_map, &perceived);
-      if (!changed.empty() && planner) {
-        planner->update_grid(perceived, changed);
-        blocked_checker->update_grid(perceived, changed);
-        if (!detected_reported) {
-          std::string cells;
-          for (std::size_t i = 0; i < std::min<std::size_t>(changed.size(), 4); ++i) {
-            const Point2 c = static_map.cell_center(changed[i].x, changed[i].y);
-            char b[48];
-            std::snprintf(b, sizeof b, " (%.2f, %.2f)", c.x_m, c.y_m);
-            cells += b;
+      // World and sensors.
+      for (const std::string& id : world.update(t, truth.pose.position())) event(t, "obstacle_appeared", id);
+      Pose2 fix;
+      double odo_v = 0.0, odo_r = 0.0;
+      sensors.odometry(truth, odo_v, odo_r);
+      if (step > 0) est.predict(odo_v, odo_r, dt);
+      if (sensors.gps(t, truth.pose, fix)) est.pose = fix;
+      Scan scan;
+      bool scanned = false;
+      if (sensors.lidar(t, truth.pose, world, scan)) {
+        layer.insert_scan(scan.origin, unexplained(scan, static_field, explained_m), t);
+        scanned = true;
+      }
+      if (sensors.radar(t, truth.pose, world, scan)) {
+        layer.insert_scan(scan.origin, unexplained(scan, static_field, explained_m), t);
+        scanned = true;
+      }
+      if (scanned) {
+        const std::vector<map::CellIndex> changed = layer.project(static_map, &perceived);
+        if (!changed.empty() && planner) {
+          planner->update_grid(perceived, changed);
+          blocked_checker->update_grid(perceived, changed);
+          if (!detected_reported) {
+            std::string cells;
+            for (std::size_t i = 0; i < std::min<std::size_t>(changed.size(), 4); ++i) {
+              const Point2 c = static_map.cell_center(changed[i].x, changed[i].y);
+              char b[48];
+              std::snprintf(b, sizeof b, " (%.2f, %.2f)", c.x_m, c.y_m);
+              cells += b;
+            }
+            event(t, "obstacle_detected", std::to_string(changed.size()) + " cells:" + cells);
+            detected_reported = true;
           }
-          event(t, "obstacle_detected", std::to_string(changed.size()) + " cells:" + cells);
-          detected_reported = true;
         }
       }
-    }
 
-    VehicleState estimate = truth;
-    estimate.pose = est.pose;
-    estimate.vx_mps = odo_v;
+      VehicleState estimate = truth;
+      estimate.pose = est.pose;
+      estimate.vx_mps = odo_v;
 
-    control::ControlOutput out;
-    if (mode == Mode::kManual) {
-      cmd = driver->step(truth, dt);
-      if (driver->arrived(truth)) {
-        // The driver stopped at the entrance and hands over: the space was picked.
-        event(t, "handover", "driver stopped at the end of the manual route");
-        mode = Mode::kAuto;
-        event(t, "mode", to_string(mode));
-        have_plan = plan_from(est.pose, t);
-        if (!have_plan) sum.end_reason = "no_path";
-      }
-    }
-    if (mode == Mode::kAuto && have_plan) {
-      out = controller->step(estimate, reference, t);
-      cmd = out.command;
-      // The path ahead against what the sensors saw.
-      const control::Tracking& tr = out.tracking;
-      const Path& path = reference.path();
-      double blocked_at = -1.0;
-      Pose2 blocked_pose;
-      for (std::size_t i = tr.index; planner && i < path.size(); i += 3) {
-        const double ahead = path[i].s_m - tr.s_m;
-        if (ahead > sc.safety.lookahead_m) break;
-        if (blocked_checker->in_collision(path[i].pose)) {
-          blocked_at = std::max(0.0, ahead);
-          blocked_pose = path[i].pose;
-          break;
-        }
-      }
-      if (blocked_at >= 0.0) {
-        const double v = std::abs(truth.vx_mps);
-        const double stop = v * v / (2.0 * sc.safety.emergency_decel_mps2) + sc.safety.stop_margin_m;
-        char buf[160];
-        std::snprintf(buf, sizeof buf, "path blocked %.1f m ahead (pose %.2f, %.2f) at %.2f m/s", blocked_at,
-                      blocked_pose.x_m, blocked_pose.y_m, v);
-        if (blocked_at <= stop) {
-          mode = Mode::kEmergencyStop;
-          ++sum.emergency_stops;
-          event(t, "emergency_stop", buf);
+      control::ControlOutput out;
+      if (mode == Mode::kManual) {
+        cmd = driver->step(truth, dt);
+        if (driver->arrived(truth)) {
+          // The driver stopped at the entrance and hands over: the space was picked.
+          event(t, "handover", "driver stopped at the end of the manual route");
+          mode = Mode::kAuto;
           event(t, "mode", to_string(mode));
-          stopped_since = -1.0;
-        } else {
-          ++sum.replans;
           have_plan = plan_from(est.pose, t);
-          if (!have_plan) {
-            mode = Mode::kEmergencyStop;
-            next_retry = t + 1.0;
+          if (!have_plan) sum.end_reason = "no_path";
+        }
+      }
+      if (mode == Mode::kAuto && have_plan) {
+        out = controller->step(estimate, reference, t);
+        cmd = out.command;
+        // The path ahead against what the sensors saw.
+        const control::Tracking& tr = out.tracking;
+        const Path& path = reference.path();
+        double blocked_at = -1.0;
+        Pose2 blocked_pose;
+        for (std::size_t i = tr.index; planner && i < path.size(); i += 3) {
+          const double ahead = path[i].s_m - tr.s_m;
+          if (ahead > sc.safety.lookahead_m) break;
+          if (blocked_checker->in_collision(path[i].pose)) {
+            blocked_at = std::max(0.0, ahead);
+            blocked_pose = path[i].pose;
+            break;
           }
         }
-      }
-      // Stalled: standing still for 3 s without finishing (e.g. stopped beside
-      // the goal with a lateral offset the tracker cannot remove): a new plan
-      // from here, at most three times.
-      // (A route is not re-planned: its scenario ends by timeout instead.)
-      if (!on_route && out.status != control::ControlStatus::kFinished && std::abs(truth.vx_mps) < 0.05) {
-        if (stalled_since < 0.0) stalled_since = t;
-        if (t - stalled_since >= 3.0 && corrections < 3) {
-          stalled_since = -1.0;
-          if (!correct(t, "stalled", "standing still for 3 s without arriving")) {
+        if (blocked_at >= 0.0) {
+          const double v = std::abs(truth.vx_mps);
+          const double stop = v * v / (2.0 * sc.safety.emergency_decel_mps2) + sc.safety.stop_margin_m;
+          char buf[160];
+          std::snprintf(buf, sizeof buf, "path blocked %.1f m ahead (pose %.2f, %.2f) at %.2f m/s", blocked_at,
+                        blocked_pose.x_m, blocked_pose.y_m, v);
+          if (blocked_at <= stop) {
             mode = Mode::kEmergencyStop;
-            next_retry = t + 1.0;
-          }
-        }
-      } else {
-        stalled_since = -1.0;
-      }
-      if (out.status == control::ControlStatus::kFinished && on_route) {
-        std::tie(sum.final_position_error_m, sum.final_yaw_error_rad) = goal_error(truth.pose);
-        sum.end_reason = "finished";
-        event(t, "finished", "end of the route");
-      } else if (out.status == control::ControlStatus::kFinished) {
-        const auto [best_pos, best_yaw] = goal_error(truth.pose);
-        sum.final_position_error_m = best_pos;
-        sum.final_yaw_error_rad = best_yaw;
-        if (best_pos <= sc.parked.position_m && best_yaw <= sc.parked.yaw_rad &&
-            std::abs(truth.vx_mps) <= sc.parked.speed_mps) {
-          sum.parked = true;
-          sum.end_reason = "parked";
-          mode = Mode::kParked;
-          event(t, "parked", "");
-          event(t, "mode", to_string(mode));
-        } else if (std::abs(truth.vx_mps) <= sc.parked.speed_mps) {
-          // Stopped at the end of the path but outside the tolerance: a driver
-          // would pull forward and try again; so does a new plan from here.
-          char buf[96];
-          std::snprintf(buf, sizeof buf, "stopped %.2f m / %.1f deg from the goal", best_pos, best_yaw * 180.0 / M_PI);
-          if (corrections >= 3 || !correct(t, "off_target", buf)) sum.end_reason = "finished_off_target";
-        }
-      }
-    }
-    if (mode == Mode::kEmergencyStop) {
-      const double decel_pct = std::min(100.0, 100.0 * sc.safety.emergency_decel_mps2 / params.brakes.max_decel_mps2);
-      cmd = Command{truth.steering_rad, 0.0, decel_pct, cmd.gear};
-      if (std::abs(truth.vx_mps) < 0.05) {
-        if (stopped_since < 0.0) stopped_since = t;
-        if (t - stopped_since >= sc.safety.resume_delay_s && t >= next_retry) {
-          ++sum.replans;
-          have_plan = plan_from(est.pose, t);
-          if (have_plan) {
-            mode = Mode::kAuto;
+            ++sum.emergency_stops;
+            event(t, "emergency_stop", buf);
             event(t, "mode", to_string(mode));
+            stopped_since = -1.0;
           } else {
-            next_retry = t + 1.0;
+            ++sum.replans;
+            have_plan = plan_from(est.pose, t);
+            if (!have_plan) {
+              mode = Mode::kEmergencyStop;
+              next_retry = t + 1.0;
+            }
+          }
+        }
+        // Stalled: standing still for 3 s without finishing (e.g. stopped beside
+        // the goal with a lateral offset the tracker cannot remove): a new plan
+        // from here, at most three times.
+        // (A route is not re-planned: its scenario ends by timeout instead.)
+        if (!on_route && out.status != control::ControlStatus::kFinished && std::abs(truth.vx_mps) < 0.05) {
+          if (stalled_since < 0.0) stalled_since = t;
+          if (t - stalled_since >= 3.0 && corrections < 3) {
+            stalled_since = -1.0;
+            if (!correct(t, "stalled", "standing still for 3 s without arriving")) {
+              mode = Mode::kEmergencyStop;
+              next_retry = t + 1.0;
+            }
+          }
+        } else {
+          stalled_since = -1.0;
+        }
+        if (out.status == control::ControlStatus::kFinished && on_route) {
+          std::tie(sum.final_position_error_m, sum.final_yaw_error_rad) = goal_error(truth.pose);
+          sum.end_reason = "finished";
+          event(t, "finished", "end of the route");
+        } else if (out.status == control::ControlStatus::kFinished) {
+          const auto [best_pos, best_yaw] = goal_error(truth.pose);
+          sum.final_position_error_m = best_pos;
+          sum.final_yaw_error_rad = best_yaw;
+          if (best_pos <= sc.parked.position_m && best_yaw <= sc.parked.yaw_rad &&
+              std::abs(truth.vx_mps) <= sc.parked.speed_mps) {
+            sum.parked = true;
+            sum.end_reason = "parked";
+            mode = Mode::kParked;
+            event(t, "parked", "");
+            event(t, "mode", to_string(mode));
+          } else if (std::abs(truth.vx_mps) <= sc.parked.speed_mps) {
+            // Stopped at the end of the path but outside the tolerance: a driver
+            // would pull forward and try again; so does a new plan from here.
+            char buf[96];
+            std::snprintf(buf, sizeof buf, "stopped %.2f m / %.1f deg from the goal", best_pos,
+                          best_yaw * 180.0 / M_PI);
+            if (corrections >= 3 || !correct(t, "off_target", buf)) sum.end_reason = "finished_off_target";
           }
         }
       }
-    }
-
-    // Record this step.
-    const map::Polygon body = footprint.polygon(truth.pose);
-    const double clearance = world.clearance_m(body);
-    sum.min_clearance_m = std::min(sum.min_clearance_m, clearance);
-    const double lat = snap.lat_accel_mps2;
-    if (step > 0) sum.max_lat_jerk_mps3 = std::max(sum.max_lat_jerk_mps3, std::abs(lat - prev_lat) / dt);
-    prev_lat = lat;
-    sum.max_lat_accel_mps2 = std::max(sum.max_lat_accel_mps2, std::abs(lat));
-    sum.energy_pedal_q += std::max(0.0, cmd.pedal_pct) / 3600.0 * (dt / 0.1);  // eq. (32), samples at 10 Hz
-    const bool tracking = mode == Mode::kAuto && have_plan;
-    control::ReferencePoint rp;
-    if (tracking) {
-      truth_tracking = reference.track(truth, truth_tracking);
-      rp = reference.window(truth_tracking, 1, dt).front();
-      cross.push_back(truth_tracking.cross_track_m);
-      speed_error.push_back(truth.vx_mps - rp.v_mps);
-      sum.max_heading_error_rad = std::max(sum.max_heading_error_rad, std::abs(truth_tracking.heading_error_rad));
-      solve_ms.push_back(out.compute_time_ms);
-    }
-    if (csv.is_open()) {
-      char row[640];
-      std::snprintf(row, sizeof row,
-                    "%.2f,%.4f,%.4f,%.5f,%.4f,%.5f,%.5f,%.2f,%.2f,%d,%s,%.4f,%.4f,%.5f,%.4f,%.4f,%.5f,%.4f,%.5f,%.3f,"
-                    "%.4f,%.3f,%s\n",
-                    t, truth.pose.x_m, truth.pose.y_m, truth.pose.yaw_rad, truth.vx_mps, truth.steering_rad,
-                    cmd.steering_rad, cmd.pedal_pct, cmd.brake_pct, static_cast<int>(cmd.gear), to_string(mode),
-                    rp.pose.x_m, rp.pose.y_m, rp.pose.yaw_rad, rp.v_mps, tracking ? truth_tracking.cross_track_m : 0.0,
-                    tracking ? truth_tracking.heading_error_rad : 0.0, lat, truth.yaw_rate_radps,
-                    opt.deterministic ? 0.0 : out.compute_time_ms, snap.energy_used_wh, clearance,
-                    tracking ? control::to_string(out.status) : "-");
-      csv << row;
-    }
-    if (clearance <= 0.0) {  // clearance_m is 0 exactly when the body collides
-      ++sum.collisions;
-      sum.end_reason = "collision";
-      event(t, "collision", "");
-      break;
-    }
-    if (mode == Mode::kParked || !sum.end_reason.empty()) break;
-
-    Command applied = cmd;
-    if (can) {
-      hil::RigState rig;
-      rig.steering_rad = truth.steering_rad;
-      applied = can->step(cmd, rig, t);
-      if (can->gate().mode() != gate_mode) {
-        gate_mode = can->gate().mode();
-        event(t, "gate", std::string(hil::to_string(gate_mode)) + ": " + can->gate().reason());
+      if (mode == Mode::kEmergencyStop) {
+        const double decel_pct = std::min(100.0, 100.0 * sc.safety.emergency_decel_mps2 / params.brakes.max_decel_mps2);
+        cmd = Command{truth.steering_rad, 0.0, decel_pct, cmd.gear};
+        if (std::abs(truth.vx_mps) < 0.05) {
+          if (stopped_since < 0.0) stopped_since = t;
+          if (t - stopped_since >= sc.safety.resume_delay_s && t >= next_retry) {
+            ++sum.replans;
+            have_plan = plan_from(est.pose, t);
+            if (have_plan) {
+              mode = Mode::kAuto;
+              event(t, "mode", to_string(mode));
+            } else {
+              next_retry = t + 1.0;
+            }
+          }
+        }
       }
+
+      // Record this step.
+      const map::Polygon body = footprint.polygon(truth.pose);
+      const double clearance = world.clearance_m(body);
+      sum.min_clearance_m = std::min(sum.min_clearance_m, clearance);
+      const double lat = snap.lat_accel_mps2;
+      if (step > 0) sum.max_lat_jerk_mps3 = std::max(sum.max_lat_jerk_mps3, std::abs(lat - prev_lat) / dt);
+      prev_lat = lat;
+      sum.max_lat_accel_mps2 = std::max(sum.max_lat_accel_mps2, std::abs(lat));
+      sum.energy_pedal_q += std::max(0.0, cmd.pedal_pct) / 3600.0 * (dt / 0.1);  // eq. (32), samples at 10 Hz
+      const bool tracking = mode == Mode::kAuto && have_plan;
+      control::ReferencePoint rp;
+      if (tracking) {
+        truth_tracking = reference.track(truth, truth_tracking);
+        rp = reference.window(truth_tracking, 1, dt).front();
+        cross.push_back(truth_tracking.cross_track_m);
+        speed_error.push_back(truth.vx_mps - rp.v_mps);
+        sum.max_heading_error_rad = std::max(sum.max_heading_error_rad, std::abs(truth_tracking.heading_error_rad));
+        solve_ms.push_back(out.compute_time_ms);
+      }
+      if (csv.is_open()) {
+        char row[640];
+        std::snprintf(row, sizeof row,
+                      "%.2f,%.4f,%.4f,%.5f,%.4f,%.5f,%.5f,%.2f,%.2f,%d,%s,%.4f,%.4f,%.5f,%.4f,%.4f,%.5f,%.4f,%.5f,%.3f,"
+                      "%.4f,%.3f,%s\n",
+                      t, truth.pose.x_m, truth.pose.y_m, truth.pose.yaw_rad, truth.vx_mps, truth.steering_rad,
+                      cmd.steering_rad, cmd.pedal_pct, cmd.brake_pct, static_cast<int>(cmd.gear), to_string(mode),
+                      rp.pose.x_m, rp.pose.y_m, rp.pose.yaw_rad, rp.v_mps,
+                      tracking ? truth_tracking.cross_track_m : 0.0, tracking ? truth_tracking.heading_error_rad : 0.0,
+                      lat, truth.yaw_rate_radps, opt.deterministic ? 0.0 : out.compute_time_ms, snap.energy_used_wh,
+                      clearance, tracking ? control::to_string(out.status) : "-");
+        csv << row;
+      }
+      if (clearance <= 0.0) {  // clearance_m is 0 exactly when the body collides
+        ++sum.collisions;
+        sum.end_reason = "collision";
+        event(t, "collision", "");
+        break;
+      }
+      if (mode == Mode::kParked || !sum.end_reason.empty()) break;
+
+      Command applied = cmd;
+      if (can) {
+        hil::RigState rig;
+        rig.steering_rad = truth.steering_rad;
+        applied = can->step(cmd, rig, t);
+        if (can->gate().mode() != gate_mode) {
+          gate_mode = can->gate().mode();
+          event(t, "gate", std::string(hil::to_string(gate_mode)) + ": " + can->gate().reason());
+        }
+      }
+      for (int i = 0; i < substeps; ++i) plant.step(applied, sc.plant_dt_s);
     }
-    for (int i = 0; i < substeps; ++i) plant.step(applied, sc.plant_dt_s);
+  } catch (const std::exception& e) {
+    sum.end_reason = "error";
+    sum.error = e.what();
+    event(static_cast<double>(step) * dt, "error", e.what());
   }
+  if (csv.is_open()) csv.flush();
 
   const vehicle::PlantSnapshot last = plant.snapshot();
   sum.sim_time_s = static_cast<double>(step) * dt;

@@ -4,6 +4,7 @@
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <stdexcept>
 #include <string>
 
 #include <gtest/gtest.h>
@@ -49,6 +50,45 @@ TEST(Runner, EmergencyStopAndReplanAroundAnObstacleThatAppears) {
   }
   EXPECT_EQ(order, (std::vector<std::string>{"obstacle_appeared", "obstacle_detected", "emergency_stop"}));
   EXPECT_EQ(s.planning_time_ms.size(), static_cast<std::size_t>(s.replans) + 1);
+}
+
+// Nothing lost: a run stopped from outside (SIGINT in the CLI) keeps every
+// step in run.csv and says why it ended in summary.json.
+TEST(Runner, AnInterruptedRunKeepsEveryStepAndSaysWhy) {
+  const Scenario sc = load_scenario(kScenarios + "/aisle_obstacle.yaml");
+  const auto dir = std::filesystem::temp_directory_path() / "autodrive_runner_interrupt";
+  std::filesystem::remove_all(dir);
+  RunOptions o = capped();
+  o.out_dir = dir.string();
+  int asked = 0;
+  o.stop_requested = [&asked] { return ++asked > 40; };
+  const RunSummary s = run_scenario(sc, o);
+  EXPECT_EQ(s.end_reason, "interrupted");
+  EXPECT_NEAR(s.sim_time_s, 40 * sc.control_dt_s, 1e-9);
+  std::istringstream csv(read((dir / "run.csv").string()));
+  std::string line, last;
+  int rows = -1;  // the header
+  while (std::getline(csv, line)) {
+    ++rows;
+    last = line;
+  }
+  EXPECT_EQ(rows, 40);  // steps 0..39, each logged
+  EXPECT_NEAR(std::stod(last.substr(0, last.find(','))), 39 * sc.control_dt_s, 1e-6);
+  const std::string summary = read((dir / "summary.json").string());
+  EXPECT_NE(summary.find("\"end_reason\": \"interrupted\""), std::string::npos) << summary;
+  ASSERT_FALSE(s.events.empty());
+  EXPECT_EQ(s.events.back().type, "interrupted");
+
+  // An exception inside the loop (here from the progress callback, first
+  // called at 1 s) ends the run as "error", with the steps so far kept.
+  o.stop_requested = nullptr;
+  o.progress = [](double, double) { throw std::runtime_error("injected fault"); };
+  const RunSummary e = run_scenario(sc, o);
+  EXPECT_EQ(e.end_reason, "error");
+  EXPECT_EQ(e.error, "injected fault");
+  const std::string text = read((dir / "run.csv").string());
+  EXPECT_EQ(std::count(text.begin(), text.end(), '\n'), 1 + 10);  // header, steps 0..9
+  EXPECT_NE(read((dir / "summary.json").string()).find("\"error\": \"injected fault\""), std::string::npos);
 }
 
 TEST(Runner, SameScenarioAndSeedGiveAByteIdenticalRunCsv) {

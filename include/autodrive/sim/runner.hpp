@@ -24,7 +24,10 @@ struct RunEvent {
 struct RunSummary {
   std::string scenario;
   bool parked{false};
-  std::string end_reason;  ///< parked, finished (a route's end), timeout, collision, no_path, finished_off_target
+  /// parked, finished (a route's end), timeout, collision, no_path, finished_off_target,
+  /// gate_refused, interrupted (RunOptions::stop_requested), error (an exception in the loop: `error`)
+  std::string end_reason;
+  std::string error;  ///< what the exception said, when end_reason is error
   double final_position_error_m{0.0};
   double final_yaw_error_rad{0.0};
   double max_cross_track_m{0.0};
@@ -57,11 +60,16 @@ struct RunOptions {
   /// not depend on the machine's speed) and weights (a sweep over weight sets).
   ControllerOverrides controller;
   std::function<void(double sim_s, double duration_s)> progress;  ///< called about once per simulated second
+  /// Asked once per control step; true ends the run as "interrupted" (e.g. on
+  /// SIGINT). Like every other end, run.csv keeps each step up to then and
+  /// summary.json is written.
+  std::function<bool()> stop_requested;
 };
 
 /// Runs a scenario. Throws autodrive::Error when its files cannot be loaded
 /// or the run folder cannot be written; everything that happens during the
-/// run (no path, collision, timeout) is in the summary.
+/// run (no path, collision, timeout, an interruption, an exception thrown
+/// inside the loop) is in the summary, and the run's files are written.
 RunSummary run_scenario(const Scenario& scenario, const RunOptions& options = {});
 
 /// summary.json's text.
