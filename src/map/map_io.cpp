@@ -112,6 +112,29 @@ OccupancyGrid load_map(const std::string& yaml_path) {
   const std::string image_path = util::resolve_beside(yaml_path, meta.image);
   if (!fs::exists(image_path)) throw Error(yaml_path + ": image", "image file '" + image_path + "' does not exist");
   int w = 0, h = 0, channels = 0;
+  // The header first: a corrupt or hostile file must not make us allocate its claimed size.
+  if (stbi_info(image_path.c_str(), &w, &h, &channels) == 0) {
+    throw Error(image_path, std::string("image does not decode: ") + stbi_failure_reason());
+  }
+  constexpr double kMaxCells = 1e8;  // 1 km x 1 km at 0.1 m
+  if (static_cast<double>(w) * static_cast<double>(h) > kMaxCells) {
+    throw Error(image_path, "image of " + std::to_string(w) + " x " + std::to_string(h) +
+                                " pixels exceeds the limit of 100000000 cells");
+  }
+  // stb_image (Debian's 2.27) fills a truncated binary PGM / PPM with whatever
+  // its buffer held: the pixels alone must fit in the file.
+  {
+    std::ifstream in(image_path, std::ios::binary);
+    char magic[2] = {};
+    in.read(magic, 2);
+    const auto bytes = fs::file_size(image_path);
+    const auto need =
+        static_cast<std::uintmax_t>(w) * static_cast<std::uintmax_t>(h) * static_cast<std::uintmax_t>(channels);
+    if (magic[0] == 'P' && (magic[1] == '5' || magic[1] == '6') && bytes < need) {
+      throw Error(image_path, "image is truncated: " + std::to_string(w) + " x " + std::to_string(h) + " pixels need " +
+                                  std::to_string(need) + " bytes, the file has " + std::to_string(bytes));
+    }
+  }
   unsigned char* pixels = stbi_load(image_path.c_str(), &w, &h, &channels, 0);
   if (pixels == nullptr) {
     throw Error(image_path, std::string("image does not decode: ") + stbi_failure_reason());
