@@ -157,6 +157,11 @@ if(AUTODRIVE_BUILD_APPS)
   # trigger): at least 90 % park without a collision -- the paper shows one run;
   # a user of the integral test needs it to work on (nearly) every draw.
   # Measured: 50 of 50. Release build only (label long).
+  # The fault matrix (reliability): one injected fault per run; all must end
+  # without a collision and, after the fault, parked.
+  add_test(NAME experiment.fault_matrix
+    COMMAND sh -c "\"$<TARGET_FILE:autodrive_cli>\" sweep ${PROJECT_SOURCE_DIR}/config/sweeps/fault_matrix.yaml --out ${_exp}/fault_matrix --jobs 2 --mpc-time-cap 2 && ${_report} sweep ${_exp}/fault_matrix --name fault_matrix --min-success 1.0 --out ${_exp}/report --check")
+  set_tests_properties(experiment.fault_matrix PROPERTIES LABELS "scenario;experiment" TIMEOUT 1200)
   add_test(NAME experiment.integral_monte_carlo
     COMMAND sh -c "\"$<TARGET_FILE:autodrive_cli>\" sweep ${PROJECT_SOURCE_DIR}/config/sweeps/integral_monte_carlo.yaml --out ${_exp}/integral_monte_carlo --jobs 2 --mpc-time-cap 2 && ${_report} sweep ${_exp}/integral_monte_carlo --name integral_monte_carlo --min-success 0.9 --out ${_exp}/report --check")
   # Every free space, forward-in and reverse-in: at least 95 % park. The

@@ -115,6 +115,8 @@ std::string summary_json(const RunSummary& s) {
       {"parked", s.parked},
       {"end_reason", s.end_reason},
       {"error", s.error},
+      {"faults_injected", s.faults_injected},
+      {"gps_fixes_rejected", s.gps_fixes_rejected},
       {"final_position_error_m", s.final_position_error_m},
       {"final_yaw_error_rad", s.final_yaw_error_rad},
       {"max_cross_track_m", s.max_cross_track_m},
@@ -308,6 +310,28 @@ RunSummary run_scenario(const Scenario& sc, const RunOptions& opt) {
   }
   bool detected_reported = false;
   std::size_t step = 0;
+  // Injected faults (scenario `faults`) and the localisation monitor.
+  std::vector<bool> fault_was_active(sc.faults.size(), false);
+  auto fault = [&sc](FaultType type, double t) -> const Fault* {
+    for (const Fault& f : sc.faults) {
+      if (f.type == type && f.active(t)) return &f;
+    }
+    return nullptr;
+  };
+  auto* mpc = dynamic_cast<control::MpcController*>(controller.get());
+  const control::MpcSolverOptions mpc_solver = mpc ? mpc->config().solver : control::MpcSolverOptions{};
+  bool mpc_forced = false;
+  double last_fix_t = 0.0, applied_steering = plant.snapshot().state.steering_rad;
+  bool localized = true, rejecting = false;
+  double steering_deviating_since = -1.0;
+  control::ControlStatus last_status = control::ControlStatus::kOk;
+  auto emergency_stop = [&](double t, const std::string& why) {
+    mode = Mode::kEmergencyStop;
+    ++sum.emergency_stops;
+    event(t, "emergency_stop", why);
+    event(t, "mode", to_string(mode));
+    stopped_since = -1.0;
+  };
 
   // An exception inside the loop ends the run as "error": what was logged
   // until then is kept and the summary says why (nothing is lost).
@@ -323,6 +347,20 @@ RunSummary run_scenario(const Scenario& sc, const RunOptions& opt) {
         event(t, "interrupted", "stop requested");
         break;
       }
+      for (std::size_t i = 0; i < sc.faults.size(); ++i) {
+        const bool on = sc.faults[i].active(t);
+        if (on != fault_was_active[i]) {
+          event(t, on ? "fault_start" : "fault_end", to_string(sc.faults[i].type));
+          if (on) ++sum.faults_injected;
+          fault_was_active[i] = on;
+        }
+      }
+      if (mpc && (fault(FaultType::kMpcTimeout, t) != nullptr) != mpc_forced) {
+        mpc_forced = !mpc_forced;
+        control::MpcSolverOptions o = mpc_solver;
+        if (mpc_forced) o.max_cpu_time_s = 1e-9;  // every solve times out: the fallback, then a controlled stop
+        mpc->set_solver_options(o);
+      }
       if (opt.progress && t - last_progress >= 1.0) {
         opt.progress(t, sc.duration_s);
         last_progress = t;
@@ -336,14 +374,37 @@ RunSummary run_scenario(const Scenario& sc, const RunOptions& opt) {
       double odo_v = 0.0, odo_r = 0.0;
       sensors.odometry(truth, odo_v, odo_r);
       if (step > 0) est.predict(odo_v, odo_r, dt);
-      if (sensors.gps(t, truth.pose, fix)) est.pose = fix;
+      // Every sensor is sampled even when a fault drops its output, so that
+      // the noise sequence (and a run without the fault) stays the same.
+      bool got_fix = sensors.gps(t, truth.pose, fix) && fault(FaultType::kGpsDropout, t) == nullptr;
+      if (const Fault* jump = fault(FaultType::kGpsJump, t); got_fix && jump) fix.x_m += jump->magnitude;
+      if (got_fix) {
+        const double gate = sc.safety.gps_gate_m + sc.safety.gps_gate_growth_mps * (t - last_fix_t);
+        const double off = std::hypot(fix.x_m - est.pose.x_m, fix.y_m - est.pose.y_m);
+        if (off <= gate) {
+          est.pose = fix;
+          last_fix_t = t;
+          rejecting = false;
+        } else {
+          ++sum.gps_fixes_rejected;
+          if (!rejecting) {
+            char b[96];
+            std::snprintf(b, sizeof b, "fix %.2f m from the estimate (gate %.2f m)", off, gate);
+            event(t, "gps_rejected", b);
+          }
+          rejecting = true;
+        }
+      }
+      const bool was_localized = localized;
+      localized = t - last_fix_t <= sc.safety.localization_timeout_s;
+      if (localized != was_localized) event(t, localized ? "localized" : "localization_lost", "");
       Scan scan;
       bool scanned = false;
-      if (sensors.lidar(t, truth.pose, world, scan)) {
+      if (sensors.lidar(t, truth.pose, world, scan) && fault(FaultType::kLidarMiss, t) == nullptr) {
         layer.insert_scan(scan.origin, unexplained(scan, static_field, explained_m), t);
         scanned = true;
       }
-      if (sensors.radar(t, truth.pose, world, scan)) {
+      if (sensors.radar(t, truth.pose, world, scan) && fault(FaultType::kRadarMiss, t) == nullptr) {
         layer.insert_scan(scan.origin, unexplained(scan, static_field, explained_m), t);
         scanned = true;
       }
@@ -382,9 +443,68 @@ RunSummary run_scenario(const Scenario& sc, const RunOptions& opt) {
           if (!have_plan) sum.end_reason = "no_path";
         }
       }
+      if (mode == Mode::kAuto && have_plan && !localized) {
+        char b[96];
+        std::snprintf(b, sizeof b, "localization lost: no accepted GPS fix for %.1f s", t - last_fix_t);
+        emergency_stop(t, b);
+      }
       if (mode == Mode::kAuto && have_plan) {
         out = controller->step(estimate, reference, t);
         cmd = out.command;
+        if (out.status != last_status) {
+          // The controller's fallbacks (shifted plan, controlled stop) are causes worth a line.
+          if (out.status != control::ControlStatus::kFinished) event(t, "controller", control::to_string(out.status));
+          last_status = out.status;
+        }
+        const double deviation = std::abs(out.command.steering_rad - truth.steering_rad);
+        if (std::abs(truth.vx_mps) > 0.1 && deviation > sc.safety.max_steering_deviation_rad) {
+          if (steering_deviating_since < 0.0) steering_deviating_since = t;
+        } else {
+          steering_deviating_since = -1.0;
+        }
+        // Collision imminent: the van's own motion (its speed and actual
+        // steering, whatever the plan says) over its stopping distance plus
+        // half a metre, against what the sensors saw (the van grown by
+        // safety.blocked_margin_m). Catches an actuator
+        // that does not follow and any deviation from the checked path.
+        double imminent_at = -1.0;
+        if (blocked_checker && std::abs(odo_v) > 0.1) {
+          // Not past the segment's end, where the van stops anyway (a space's end, a cusp).
+          const double reach = std::min(odo_v * odo_v / (2.0 * sc.safety.emergency_decel_mps2) + 0.5,
+                                        out.tracking.remaining_in_segment_m);
+          const double kappa = std::tan(truth.steering_rad) / params.geometry.wheelbase_m;
+          const double sign = odo_v > 0.0 ? 1.0 : -1.0;
+          for (double s = 0.25; s <= reach + 1e-9 && imminent_at < 0.0; s += 0.25) {
+            Pose2 p = est.pose;
+            const double ds = sign * s, dyaw = kappa * ds;
+            if (std::abs(dyaw) < 1e-6) {
+              p.x_m += ds * std::cos(p.yaw_rad);
+              p.y_m += ds * std::sin(p.yaw_rad);
+            } else {
+              p.x_m += (std::sin(p.yaw_rad + dyaw) - std::sin(p.yaw_rad)) / kappa;
+              p.y_m -= (std::cos(p.yaw_rad + dyaw) - std::cos(p.yaw_rad)) / kappa;
+              p.yaw_rad = wrap_angle(p.yaw_rad + dyaw);
+            }
+            if (blocked_checker->in_collision(p)) imminent_at = s;
+          }
+        }
+        if (imminent_at >= 0.0) {
+          char b[128];
+          std::snprintf(b, sizeof b, "collision imminent %.2f m ahead at steering %.2f rad (command %.2f)", imminent_at,
+                        truth.steering_rad, out.command.steering_rad);
+          emergency_stop(t, b);
+        } else if (std::abs(out.tracking.cross_track_m) > sc.safety.max_tracking_error_m) {
+          char b[96];
+          std::snprintf(b, sizeof b, "tracking error %.2f m (limit %.2f m)", out.tracking.cross_track_m,
+                        sc.safety.max_tracking_error_m);
+          emergency_stop(t, b);
+        } else if (steering_deviating_since >= 0.0 && t - steering_deviating_since >= sc.safety.steering_fault_time_s) {
+          char b[112];
+          std::snprintf(b, sizeof b, "steering actuator: %.2f rad from the command for %.1f s", deviation,
+                        t - steering_deviating_since);
+          emergency_stop(t, b);
+          steering_deviating_since = -1.0;
+        }
         // The path ahead against what the sensors saw.
         const control::Tracking& tr = out.tracking;
         const Path& path = reference.path();
@@ -406,11 +526,7 @@ RunSummary run_scenario(const Scenario& sc, const RunOptions& opt) {
           std::snprintf(buf, sizeof buf, "path blocked %.1f m ahead (pose %.2f, %.2f) at %.2f m/s", blocked_at,
                         blocked_pose.x_m, blocked_pose.y_m, v);
           if (blocked_at <= stop) {
-            mode = Mode::kEmergencyStop;
-            ++sum.emergency_stops;
-            event(t, "emergency_stop", buf);
-            event(t, "mode", to_string(mode));
-            stopped_since = -1.0;
+            emergency_stop(t, buf);
           } else {
             ++sum.replans;
             have_plan = plan_from(est.pose, t);
@@ -466,7 +582,7 @@ RunSummary run_scenario(const Scenario& sc, const RunOptions& opt) {
         cmd = Command{truth.steering_rad, 0.0, decel_pct, cmd.gear};
         if (std::abs(truth.vx_mps) < 0.05) {
           if (stopped_since < 0.0) stopped_since = t;
-          if (t - stopped_since >= sc.safety.resume_delay_s && t >= next_retry) {
+          if (t - stopped_since >= sc.safety.resume_delay_s && t >= next_retry && localized) {
             ++sum.replans;
             have_plan = plan_from(est.pose, t);
             if (have_plan) {
@@ -520,6 +636,11 @@ RunSummary run_scenario(const Scenario& sc, const RunOptions& opt) {
       if (mode == Mode::kParked || !sum.end_reason.empty()) break;
 
       Command applied = cmd;
+      if (const Fault* weak = fault(FaultType::kSteeringRateLimit, t)) {
+        const double step_rad = weak->magnitude * dt;
+        applied.steering_rad = applied_steering + std::clamp(cmd.steering_rad - applied_steering, -step_rad, step_rad);
+      }
+      applied_steering = applied.steering_rad;
       if (can) {
         hil::RigState rig;
         rig.steering_rad = truth.steering_rad;

@@ -18,6 +18,30 @@ void SafetyConfig::validate() const {
   require::in_range(planning_margin_m, 0.0, 2.0, "safety.planning_margin_m");
   require::in_range(assumed_obstacle_depth_m, 0.0, 10.0, "safety.assumed_obstacle_depth_m");
   require::in_range(blocked_margin_m, 0.0, planning_margin_m, "safety.blocked_margin_m");
+  require::in_range(gps_gate_m, 0.05, 100.0, "safety.gps_gate_m");
+  require::in_range(gps_gate_growth_mps, 0.0, 10.0, "safety.gps_gate_growth_mps");
+  require::in_range(localization_timeout_s, 0.1, 60.0, "safety.localization_timeout_s");
+  require::in_range(max_tracking_error_m, 0.1, 100.0, "safety.max_tracking_error_m");
+  require::in_range(max_steering_deviation_rad, 0.01, 2.0, "safety.max_steering_deviation_rad");
+  require::in_range(steering_fault_time_s, 0.0, 10.0, "safety.steering_fault_time_s");
+}
+
+const char* to_string(FaultType t) noexcept {
+  switch (t) {
+    case FaultType::kGpsDropout:
+      return "gps_dropout";
+    case FaultType::kGpsJump:
+      return "gps_jump";
+    case FaultType::kRadarMiss:
+      return "radar_miss";
+    case FaultType::kLidarMiss:
+      return "lidar_miss";
+    case FaultType::kMpcTimeout:
+      return "mpc_timeout";
+    case FaultType::kSteeringRateLimit:
+      return "steering_rate_limit";
+  }
+  return "?";
 }
 
 void Randomization::validate() const {
@@ -170,6 +194,37 @@ ScriptedObstacle parse_obstacle(const YAML::Node& n, const std::string& where) {
   return o;
 }
 
+Fault parse_fault(const YAML::Node& n, const std::string& where) {
+  Fault f;
+  const FieldTable t = {
+      {"type",
+       [&f](const YAML::Node& v, const std::string& w) {
+         const std::string s = util::as_string(v, w);
+         for (FaultType ty : {FaultType::kGpsDropout, FaultType::kGpsJump, FaultType::kRadarMiss, FaultType::kLidarMiss,
+                              FaultType::kMpcTimeout, FaultType::kSteeringRateLimit}) {
+           if (s == to_string(ty)) {
+             f.type = ty;
+             return;
+           }
+         }
+         throw Error(w + util::yaml_line(v),
+                     "expected gps_dropout, gps_jump, radar_miss, lidar_miss, mpc_timeout or "
+                     "steering_rate_limit, got '" +
+                         s + "'");
+       }},
+      {"start_s", set_number(f.start_s)},
+      {"duration_s", set_number(f.duration_s)},
+      {"magnitude", set_number(f.magnitude)}};
+  for (const char* k : {"type", "start_s", "duration_s"}) util::require_field(n, k, where);
+  util::apply_fields(n, where, t);
+  require::in_range(f.start_s, 0.0, 36000.0, (where + ".start_s").c_str());
+  require::in_range(f.duration_s, 0.0, 36000.0, (where + ".duration_s").c_str());
+  if (f.type == FaultType::kGpsJump) require::in_range(f.magnitude, -1000.0, 1000.0, (where + ".magnitude").c_str());
+  if (f.type == FaultType::kSteeringRateLimit)
+    require::in_range(f.magnitude, 0.0, 10.0, (where + ".magnitude").c_str());
+  return f;
+}
+
 }  // namespace
 
 Scenario load_scenario(const std::string& path) {
@@ -224,7 +279,13 @@ Scenario load_scenario(const std::string& path) {
                                {"resume_delay_s", set_number(s.safety.resume_delay_s)},
                                {"planning_margin_m", set_number(s.safety.planning_margin_m)},
                                {"assumed_obstacle_depth_m", set_number(s.safety.assumed_obstacle_depth_m)},
-                               {"blocked_margin_m", set_number(s.safety.blocked_margin_m)}};
+                               {"blocked_margin_m", set_number(s.safety.blocked_margin_m)},
+                               {"gps_gate_m", set_number(s.safety.gps_gate_m)},
+                               {"gps_gate_growth_mps", set_number(s.safety.gps_gate_growth_mps)},
+                               {"localization_timeout_s", set_number(s.safety.localization_timeout_s)},
+                               {"max_tracking_error_m", set_number(s.safety.max_tracking_error_m)},
+                               {"max_steering_deviation_rad", set_number(s.safety.max_steering_deviation_rad)},
+                               {"steering_fault_time_s", set_number(s.safety.steering_fault_time_s)}};
     Randomization& rz = s.randomize;
     const FieldTable randomize = {{"start_xy_m", set_number(rz.start_xy_m)},
                                   {"start_yaw_rad", set_number(rz.start_yaw_rad)},
@@ -281,6 +342,13 @@ Scenario load_scenario(const std::string& path) {
            }
          }},
         {"safety", util::nested(safety)},
+        {"faults",
+         [&](const YAML::Node& n, const std::string& w) {
+           if (!n.IsSequence()) throw Error(w + util::yaml_line(n), "expected a list");
+           for (std::size_t i = 0; i < n.size(); ++i) {
+             s.faults.push_back(parse_fault(n[i], w + "[" + std::to_string(i) + "]"));
+           }
+         }},
         {"randomize", util::nested(randomize)},
         {"can", util::nested(can)},
         {"manual", util::nested(manual)},

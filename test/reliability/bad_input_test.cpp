@@ -10,6 +10,7 @@
 #include <vector>
 
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include "autodrive/control/config_io.hpp"
 #include "autodrive/core/error.hpp"
@@ -31,7 +32,9 @@ namespace autodrive {
 namespace {
 
 const std::string kSrc = AUTODRIVE_SOURCE_DIR;
-const std::filesystem::path kDir = std::filesystem::temp_directory_path() / "autodrive_bad_input";
+// One folder per process: ctest runs the rows as parallel processes.
+const std::filesystem::path kDir =
+    std::filesystem::temp_directory_path() / ("autodrive_bad_input_" + std::to_string(::getpid()));
 
 std::string read(const std::string& path) {
   std::ifstream f(path, std::ios::binary);

@@ -40,6 +40,8 @@ struct RunSummary {
   int collisions{0};
   int emergency_stops{0};
   int replans{0};
+  int faults_injected{0};     ///< scenario faults that became active
+  int gps_fixes_rejected{0};  ///< by the localisation gate (safety.gps_gate_m)
   std::vector<double> planning_time_ms;
   double solve_median_ms{0.0}, solve_p99_ms{0.0}, solve_max_ms{0.0};
   double energy_pedal_q{0.0};  ///< eq. (32) in units of Q: sum of accelerator % at 10 Hz / 3600

@@ -29,7 +29,39 @@ struct SafetyConfig {
   /// A seen obstacle is assumed to reach this far behind its visible face
   /// until the sensors see behind it (the obstacle layer's occluded depth).
   double assumed_obstacle_depth_m{1.0};
+  /// Localisation: a GPS fix farther than gps_gate_m (+ gps_gate_growth_mps per
+  /// second since the last accepted fix) from the dead-reckoned estimate is
+  /// rejected; without an accepted fix for localization_timeout_s the van stops
+  /// until fixes agree again.
+  double gps_gate_m{1.0};
+  double gps_gate_growth_mps{0.2};
+  double localization_timeout_s{1.0};
+  /// Beyond this cross-track error (estimate against the path) the van stops and re-plans from where it is.
+  double max_tracking_error_m{1.5};
+  /// Actuator monitor: while moving, a steering angle this far from the
+  /// command for steering_fault_time_s stops the van (a saturated or failing EPS).
+  double max_steering_deviation_rad{0.15};
+  double steering_fault_time_s{0.5};
   void validate() const;
+};
+
+/// A fault injected into a run (the reliability issue's fault matrix).
+enum class FaultType {
+  kGpsDropout,         ///< no GPS fixes
+  kGpsJump,            ///< every fix offset by `magnitude` metres along x
+  kRadarMiss,          ///< radar scans lost
+  kLidarMiss,          ///< lidar scans lost
+  kMpcTimeout,         ///< every MPC solve exceeds its time cap (forced by its configuration)
+  kSteeringRateLimit,  ///< the steering actuator turns at most `magnitude` rad/s
+};
+const char* to_string(FaultType t) noexcept;
+
+struct Fault {
+  FaultType type{FaultType::kGpsDropout};
+  double start_s{0.0};
+  double duration_s{1.0};
+  double magnitude{0.0};
+  bool active(double t_s) const noexcept { return t_s >= start_s && t_s < start_s + duration_s; }
 };
 
 struct ParkedTolerance {
@@ -89,6 +121,7 @@ struct Scenario {
   std::optional<RangeSensorConfig> radar;  ///< default: default_radar() at the van's front bumper
   RangeSensorConfig lidar{default_lidar()};
   std::vector<ScriptedObstacle> obstacles;
+  std::vector<Fault> faults;
   Randomization randomize;
   SafetyConfig safety;
   /// Non-empty: commands go through the drive-by-wire gate and a CAN bus
