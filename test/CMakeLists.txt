@@ -46,6 +46,7 @@ autodrive_add_test(sim scenario_test)
 autodrive_add_test(reliability bad_input_test)
 autodrive_add_test(sim runner_test)
 autodrive_add_test(hil dbc_test)
+autodrive_add_test(hil can_loop_test)
 autodrive_add_test(hil gate_test)
 autodrive_add_test(hil transport_test)
 

@@ -5,4 +5,5 @@
 # Report: python3 scripts/report_experiments.py sweep runs/faults --name fault_matrix --min-success 1.0
 name: fault_matrix
 scenarios: [../scenarios/fault_gps_dropout.yaml, ../scenarios/fault_gps_jump.yaml, ../scenarios/fault_mpc_timeout.yaml,
-            ../scenarios/fault_steering_rate.yaml, ../scenarios/fault_sensor_miss.yaml]
+            ../scenarios/fault_steering_rate.yaml, ../scenarios/fault_sensor_miss.yaml, ../scenarios/fault_can_loss.yaml,
+            ../scenarios/fault_can_corrupt.yaml, ../scenarios/fault_can_delay.yaml]

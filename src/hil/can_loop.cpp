@@ -1,17 +1,21 @@
 #include "autodrive/hil/can_loop.hpp"
 
+#include <algorithm>
+
 #include "autodrive/core/error.hpp"
 #include "autodrive/hil/candump.hpp"
 
 namespace autodrive::hil {
 
-CanLoop::CanLoop(const DbcDatabase& db, const GateConfig& gate, const std::string& log_file)
+CanLoop::CanLoop(const DbcDatabase& db, const GateConfig& gate, const std::string& log_file, double rig_timeout_s)
     : bus_(std::make_shared<LoopbackBus>()),
       computer_(bus_->endpoint()),
       rig_(bus_->endpoint()),
       gate_(db, gate),
       computer_tx_(db),
-      rig_protocol_(db) {
+      rig_protocol_(db),
+      rig_timeout_s_(rig_timeout_s) {
+  if (!(rig_timeout_s > 0.0)) throw Error("CAN loop", "rig_timeout_s must be > 0");
   if (!log_file.empty()) {
     log_.open(log_file);
     if (!log_) throw Error(log_file, "cannot write the CAN log");
@@ -22,6 +26,16 @@ void CanLoop::send(CanTransport& from, const CanFrame& f, double t_s) {
   from.send(f);
   ++frames_;
   if (log_.is_open()) log_ << candump_line(t_s, "can0", f) << '\n';
+}
+
+void CanLoop::send_to_rig(CanFrame f, double t_s) {
+  if (fault_.drop) return;
+  if (fault_.corrupt) f.data[0] ^= 0x01;
+  if (fault_.delay_s > 0.0 || !held_.empty()) {  // behind what is already held: the order is kept
+    held_.emplace_back(std::max(t_s + fault_.delay_s, held_.empty() ? t_s : held_.back().first), f);
+    return;
+  }
+  send(*computer_, f, t_s);
 }
 
 void CanLoop::rig_report(const RigState& rig, double t_s) {
@@ -53,9 +67,12 @@ Command CanLoop::step(const Command& cmd, const RigState& rig, double t_s) {
   const BusMode mode = gate_.mode() == GateMode::kAuto       ? BusMode::kAuto
                        : gate_.mode() == GateMode::kStopping ? BusMode::kEmergencyStop
                                                              : BusMode::kManual;
-  send(*computer_, computer_tx_.encode(req.steer), t_s);
-  send(*computer_, computer_tx_.encode(req.pedals), t_s);
-  send(*computer_, computer_tx_.encode(ModeHeartbeat{mode, heartbeat_++ & 0xFF}), t_s);
+  send_to_rig(computer_tx_.encode(req.steer), t_s);
+  send_to_rig(computer_tx_.encode(req.pedals), t_s);
+  send_to_rig(computer_tx_.encode(ModeHeartbeat{mode, heartbeat_++ & 0xFF}), t_s);
+  std::size_t due = 0;
+  while (due < held_.size() && held_[due].first <= t_s + 1e-9) send(*computer_, held_[due++].second, t_s);
+  held_.erase(held_.begin(), held_.begin() + static_cast<std::ptrdiff_t>(due));
 
   // The rig: decodes what arrived and applies it (when enabled; the driver otherwise).
   CanFrame f;
@@ -67,14 +84,27 @@ Command CanLoop::step(const Command& cmd, const RigState& rig, double t_s) {
       continue;
     }
     if (f.id == Protocol::kSteerCmd) {
+      last_valid_steer_s_ = t_s;
       const SteerCommand s = rig_protocol_.steer_command(f);
       applied_.steering_rad = s.enable ? s.angle_rad : rig.steering_rad;
     } else if (f.id == Protocol::kPedalCmd) {
+      last_valid_pedal_s_ = t_s;
       const PedalCommand p = rig_protocol_.pedal_command(f);
       applied_.pedal_pct = p.enable ? p.accel_pct : rig.driver_accel_pct;
       applied_.brake_pct = p.enable ? p.brake_pct : rig.driver_brake_pct;
     }
   }
+  // The rig's watchdog: commands that stopped arriving (lost, corrupt, late)
+  // are not held; the rig brakes and keeps the wheel where it is.
+  if (last_valid_steer_s_ < 0.0) last_valid_steer_s_ = last_valid_pedal_s_ = t_s;  // the first step
+  const bool stale = t_s - std::min(last_valid_steer_s_, last_valid_pedal_s_) > rig_timeout_s_ + 1e-9;
+  if (stale) {
+    applied_.steering_rad = rig.steering_rad;
+    applied_.pedal_pct = 0.0;
+    applied_.brake_pct = 50.0;
+  }
+  if (stale && !watchdog_tripped_) ++rig_timeouts_;
+  watchdog_tripped_ = stale;
   return applied_;
 }
 

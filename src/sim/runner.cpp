@@ -644,7 +644,13 @@ RunSummary run_scenario(const Scenario& sc, const RunOptions& opt) {
       if (can) {
         hil::RigState rig;
         rig.steering_rad = truth.steering_rad;
+        const Fault* delay = fault(FaultType::kCanDelay, t);
+        can->set_link_fault({fault(FaultType::kCanLoss, t) != nullptr, fault(FaultType::kCanCorrupt, t) != nullptr,
+                             delay ? delay->magnitude : 0.0});
+        const int watchdog = can->rig_timeouts();
         applied = can->step(cmd, rig, t);
+        if (can->rig_timeouts() != watchdog)
+          event(t, "rig_watchdog", "no valid command frame for 0.25 s: the rig brakes");
         if (can->gate().mode() != gate_mode) {
           gate_mode = can->gate().mode();
           event(t, "gate", std::string(hil::to_string(gate_mode)) + ": " + can->gate().reason());

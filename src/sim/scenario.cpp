@@ -40,6 +40,12 @@ const char* to_string(FaultType t) noexcept {
       return "mpc_timeout";
     case FaultType::kSteeringRateLimit:
       return "steering_rate_limit";
+    case FaultType::kCanLoss:
+      return "can_loss";
+    case FaultType::kCanCorrupt:
+      return "can_corrupt";
+    case FaultType::kCanDelay:
+      return "can_delay";
   }
   return "?";
 }
@@ -94,6 +100,12 @@ void Scenario::validate() const {
   const double ratio = control_dt_s / plant_dt_s;
   if (std::abs(ratio - std::round(ratio)) > 1e-6) {
     throw Error("sim.control_dt_s", "must be a whole multiple of sim.plant_dt_s");
+  }
+  for (std::size_t i = 0; i < faults.size(); ++i) {
+    const FaultType ty = faults[i].type;
+    if ((ty == FaultType::kCanLoss || ty == FaultType::kCanCorrupt || ty == FaultType::kCanDelay) && can_dbc.empty()) {
+      throw Error("faults[" + std::to_string(i) + "].type", std::string(to_string(ty)) + " needs the can section");
+    }
   }
   gps.validate();
   odometry.validate();
@@ -201,15 +213,16 @@ Fault parse_fault(const YAML::Node& n, const std::string& where) {
        [&f](const YAML::Node& v, const std::string& w) {
          const std::string s = util::as_string(v, w);
          for (FaultType ty : {FaultType::kGpsDropout, FaultType::kGpsJump, FaultType::kRadarMiss, FaultType::kLidarMiss,
-                              FaultType::kMpcTimeout, FaultType::kSteeringRateLimit}) {
+                              FaultType::kMpcTimeout, FaultType::kSteeringRateLimit, FaultType::kCanLoss,
+                              FaultType::kCanCorrupt, FaultType::kCanDelay}) {
            if (s == to_string(ty)) {
              f.type = ty;
              return;
            }
          }
          throw Error(w + util::yaml_line(v),
-                     "expected gps_dropout, gps_jump, radar_miss, lidar_miss, mpc_timeout or "
-                     "steering_rate_limit, got '" +
+                     "expected gps_dropout, gps_jump, radar_miss, lidar_miss, mpc_timeout, "
+                     "steering_rate_limit, can_loss, can_corrupt or can_delay, got '" +
                          s + "'");
        }},
       {"start_s", set_number(f.start_s)},
@@ -222,6 +235,7 @@ Fault parse_fault(const YAML::Node& n, const std::string& where) {
   if (f.type == FaultType::kGpsJump) require::in_range(f.magnitude, -1000.0, 1000.0, (where + ".magnitude").c_str());
   if (f.type == FaultType::kSteeringRateLimit)
     require::in_range(f.magnitude, 0.0, 10.0, (where + ".magnitude").c_str());
+  if (f.type == FaultType::kCanDelay) require::in_range(f.magnitude, 0.0, 10.0, where + ".magnitude");
   return f;
 }
 

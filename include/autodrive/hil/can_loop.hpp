@@ -9,6 +9,8 @@
 #include <fstream>
 #include <memory>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "autodrive/core/command.hpp"
 #include "autodrive/hil/gate.hpp"
@@ -24,10 +26,19 @@ struct RigState {
   double driver_brake_pct{0.0};
 };
 
+/// Faults on the link from the car computer to the rig (fault injection).
+struct LinkFault {
+  bool drop{false};     ///< frames lost (not on the bus, not in the log)
+  bool corrupt{false};  ///< one data bit flipped: the rig's CRC check rejects them
+  double delay_s{0.0};  ///< frames held this long before they reach the bus, in order
+};
+
 class CanLoop {
  public:
-  /// `log_file` may be empty (no log). Throws autodrive::Error.
-  CanLoop(const DbcDatabase& db, const GateConfig& gate, const std::string& log_file);
+  /// `log_file` may be empty (no log). `rig_timeout_s`: the rig's watchdog; with
+  /// no valid command frame for this long it brakes and holds the wheel.
+  /// Throws autodrive::Error.
+  CanLoop(const DbcDatabase& db, const GateConfig& gate, const std::string& log_file, double rig_timeout_s = 0.25);
 
   /// Asks the gate for AUTO after the rig reported once; false with gate().reason().
   bool engage(const RigState& rig, double t_s);
@@ -40,9 +51,13 @@ class CanLoop {
   const DriveByWireGate& gate() const noexcept { return gate_; }
   std::uint64_t frames() const noexcept { return frames_; }
   int rejected_by_rig() const noexcept { return rig_rejected_; }
+  /// How often the rig's watchdog tripped (no valid command for rig_timeout_s).
+  int rig_timeouts() const noexcept { return rig_timeouts_; }
+  void set_link_fault(const LinkFault& f) noexcept { fault_ = f; }
 
  private:
   void send(CanTransport& from, const CanFrame& f, double t_s);
+  void send_to_rig(CanFrame f, double t_s);
   void rig_report(const RigState& rig, double t_s);
   void deliver_to_gate(double t_s);
 
@@ -55,6 +70,12 @@ class CanLoop {
   int rig_rejected_{0};
   int heartbeat_{0};
   Command applied_{};
+  LinkFault fault_{};
+  std::vector<std::pair<double, CanFrame>> held_;  ///< delayed frames and when they reach the bus
+  double rig_timeout_s_{0.25};
+  double last_valid_steer_s_{-1.0}, last_valid_pedal_s_{-1.0};
+  bool watchdog_tripped_{false};
+  int rig_timeouts_{0};
 };
 
 }  // namespace autodrive::hil

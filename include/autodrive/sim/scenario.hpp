@@ -53,6 +53,9 @@ enum class FaultType {
   kLidarMiss,          ///< lidar scans lost
   kMpcTimeout,         ///< every MPC solve exceeds its time cap (forced by its configuration)
   kSteeringRateLimit,  ///< the steering actuator turns at most `magnitude` rad/s
+  kCanLoss,            ///< command frames to the rig lost (needs the `can` section)
+  kCanCorrupt,         ///< command frames to the rig corrupted (CRC fails)
+  kCanDelay,           ///< command frames to the rig delayed by `magnitude` s
 };
 const char* to_string(FaultType t) noexcept;
 
