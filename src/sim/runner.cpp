@@ -186,11 +186,15 @@ RunSummary run_scenario(const Scenario& sc, const RunOptions& opt) {
   // The path ahead is checked with a thinner margin than it was planned with:
   // a cell the perception adds beside the path does not stop the van unless
   // it comes within blocked_margin_m of the body.
-  std::optional<collision::FclCollisionChecker> blocked_checker;
+  // The collision-imminent check (below) uses the bare body: it is about
+  // contact, and paths may pass within the thin margin.
+  std::optional<collision::FclCollisionChecker> blocked_checker, body_checker;
   if (planner) {
     collision::Footprint f = footprint;
     f.margin_m = sc.safety.blocked_margin_m;
     blocked_checker.emplace(f, static_map, std::vector<map::Polygon>{});
+    f.margin_m = 0.0;
+    body_checker.emplace(f, static_map, std::vector<map::Polygon>{});
   }
 
   std::ofstream csv, paths;
@@ -413,6 +417,7 @@ RunSummary run_scenario(const Scenario& sc, const RunOptions& opt) {
         if (!changed.empty() && planner) {
           planner->update_grid(perceived, changed);
           blocked_checker->update_grid(perceived, changed);
+          body_checker->update_grid(perceived, changed);
           if (!detected_reported) {
             std::string cells;
             for (std::size_t i = 0; i < std::min<std::size_t>(changed.size(), 4); ++i) {
@@ -464,11 +469,10 @@ RunSummary run_scenario(const Scenario& sc, const RunOptions& opt) {
         }
         // Collision imminent: the van's own motion (its speed and actual
         // steering, whatever the plan says) over its stopping distance plus
-        // half a metre, against what the sensors saw (the van grown by
-        // safety.blocked_margin_m). Catches an actuator
+        // half a metre, against what the sensors saw (the bare body). Catches an actuator
         // that does not follow and any deviation from the checked path.
         double imminent_at = -1.0;
-        if (blocked_checker && std::abs(odo_v) > 0.1) {
+        if (body_checker && std::abs(odo_v) > 0.1) {
           // Not past the segment's end, where the van stops anyway (a space's end, a cusp).
           const double reach = std::min(odo_v * odo_v / (2.0 * sc.safety.emergency_decel_mps2) + 0.5,
                                         out.tracking.remaining_in_segment_m);
@@ -485,7 +489,7 @@ RunSummary run_scenario(const Scenario& sc, const RunOptions& opt) {
               p.y_m -= (std::cos(p.yaw_rad + dyaw) - std::cos(p.yaw_rad)) / kappa;
               p.yaw_rad = wrap_angle(p.yaw_rad + dyaw);
             }
-            if (blocked_checker->in_collision(p)) imminent_at = s;
+            if (body_checker->in_collision(p)) imminent_at = s;
           }
         }
         if (imminent_at >= 0.0) {
