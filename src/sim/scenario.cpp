@@ -108,6 +108,10 @@ void Scenario::validate() const {
     }
   }
   gps.validate();
+  if (safety.localization_timeout_s <= 1.0 / gps.rate_hz) {
+    throw Error("safety.localization_timeout_s", "must exceed the GPS period (" + std::to_string(1.0 / gps.rate_hz) +
+                                                     " s at sensors.gps.rate_hz " + std::to_string(gps.rate_hz) + ")");
+  }
   odometry.validate();
   if (radar) radar->validate("sensors.radar");
   lidar.validate("sensors.lidar");
