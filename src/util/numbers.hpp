@@ -3,6 +3,7 @@
 // nothing on bad text instead of std::sto*'s exceptions, so each parser
 // reports its own autodrive::Error with file, line and field.
 
+#include <cctype>
 #include <cerrno>
 #include <cstdlib>
 #include <optional>
@@ -22,7 +23,8 @@ inline std::optional<double> to_double(const std::string& s) {
 
 /// The whole of `s` as a non-negative integer in `base` (no sign, no overflow).
 inline std::optional<unsigned long> to_unsigned(const std::string& s, int base = 10) {
-  if (s.empty() || s[0] == '-' || s[0] == '+' || s[0] == ' ') return std::nullopt;
+  // strtoul would skip blanks and accept a sign: neither is a non-negative integer.
+  if (s.empty() || !std::isxdigit(static_cast<unsigned char>(s[0]))) return std::nullopt;
   char* end = nullptr;
   errno = 0;
   const unsigned long v = std::strtoul(s.c_str(), &end, base);
