@@ -36,18 +36,8 @@ MpcConfig load_mpc_config(const std::string& path) {
     const FieldTable solver = {{"max_iterations", set_int(o.max_iterations)},
                                {"max_cpu_time_s", set_number(o.max_cpu_time_s)},
                                {"tolerance", set_number(o.tolerance)},
-                               {"mu_strategy",
-                                [&o](const YAML::Node& n, const std::string& wh) {
-                                  const std::string v = util::as_string(n, wh);
-                                  if (v == "adaptive") {
-                                    o.mu_strategy = MuStrategy::kAdaptive;
-                                  } else if (v == "monotone") {
-                                    o.mu_strategy = MuStrategy::kMonotone;
-                                  } else {
-                                    throw Error(wh + util::yaml_line(n),
-                                                "expected adaptive or monotone, got '" + v + "'");
-                                  }
-                                }},
+                               {"mu_strategy", util::set_choice(o.mu_strategy, {{"adaptive", MuStrategy::kAdaptive},
+                                                                                {"monotone", MuStrategy::kMonotone}})},
                                {"mu_init", set_number(o.mu_init)},
                                {"warm_start", set_bool(o.warm_start)},
                                {"max_consecutive_failures", set_int(o.max_consecutive_failures)},
@@ -61,20 +51,9 @@ MpcConfig load_mpc_config(const std::string& path) {
                             {"weights", nested(weights)},
                             {"scales", nested(scales)},
                             {"solver", nested(solver)},
-                            {"model",
-                             [&](const YAML::Node& n, const std::string& wh) {
-                               const std::string m = util::as_string(n, wh);
-                               if (m == "kinematic") {
-                                 c.model = PredictionModel::kKinematic;
-                               } else if (m == "dynamic") {
-                                 c.model = PredictionModel::kDynamic;
-                               } else if (m == "auto") {
-                                 c.model = PredictionModel::kAuto;
-                               } else {
-                                 throw Error(wh + util::yaml_line(n),
-                                             "expected kinematic, dynamic or auto, got '" + m + "'");
-                               }
-                             }},
+                            {"model", util::set_choice(c.model, {{"kinematic", PredictionModel::kKinematic},
+                                                                 {"dynamic", PredictionModel::kDynamic},
+                                                                 {"auto", PredictionModel::kAuto}})},
                             {"switch_speed_mps", set_number(c.switch_speed_mps)},
                             {"horizon", set_int(c.horizon)},
                             {"dt_s", set_number(c.dt_s)},
@@ -96,34 +75,26 @@ PidConfig load_pid_config(const std::string& path) {
   const YAML::Node root = util::load_yaml_file(path, "PID config");
   PidConfig c;
   try {
-    const FieldTable top = {{"name", ignore_field()},
-                            {"description", ignore_field()},
-                            {"tuning", ignore_field()},
-                            {"lateral_law",
-                             [&c](const YAML::Node& n, const std::string& w) {
-                               const std::string v = util::as_string(n, w);
-                               if (v == "pid") {
-                                 c.lateral_law = LateralLaw::kPid;
-                               } else if (v == "pure_pursuit") {
-                                 c.lateral_law = LateralLaw::kPurePursuit;
-                               } else {
-                                 throw Error(w + util::yaml_line(n), "expected pid or pure_pursuit, got '" + v + "'");
-                               }
-                             }},
-                            {"lookahead_time_s", set_number(c.lookahead_time_s)},
-                            {"min_lookahead_m", set_number(c.min_lookahead_m)},
-                            {"lateral_kp", set_number(c.lateral_kp)},
-                            {"lateral_ki", set_number(c.lateral_ki)},
-                            {"lateral_kd", set_number(c.lateral_kd)},
-                            {"lateral_integral_limit_ms", set_number(c.lateral_integral_limit_ms)},
-                            {"min_schedule_speed_mps", set_number(c.min_schedule_speed_mps)},
-                            {"speed_kp", set_number(c.speed_kp)},
-                            {"speed_ki", set_number(c.speed_ki)},
-                            {"speed_integral_limit_pct", set_number(c.speed_integral_limit_pct)},
-                            {"max_steering_rad", set_number(c.max_steering_rad)},
-                            {"max_steering_rate_radps", set_number(c.max_steering_rate_radps)},
-                            {"max_pedal_rate_pctps", set_number(c.max_pedal_rate_pctps)},
-                            {"dt_s", set_number(c.dt_s)}};
+    const FieldTable top = {
+        {"name", ignore_field()},
+        {"description", ignore_field()},
+        {"tuning", ignore_field()},
+        {"lateral_law",
+         util::set_choice(c.lateral_law, {{"pid", LateralLaw::kPid}, {"pure_pursuit", LateralLaw::kPurePursuit}})},
+        {"lookahead_time_s", set_number(c.lookahead_time_s)},
+        {"min_lookahead_m", set_number(c.min_lookahead_m)},
+        {"lateral_kp", set_number(c.lateral_kp)},
+        {"lateral_ki", set_number(c.lateral_ki)},
+        {"lateral_kd", set_number(c.lateral_kd)},
+        {"lateral_integral_limit_ms", set_number(c.lateral_integral_limit_ms)},
+        {"min_schedule_speed_mps", set_number(c.min_schedule_speed_mps)},
+        {"speed_kp", set_number(c.speed_kp)},
+        {"speed_ki", set_number(c.speed_ki)},
+        {"speed_integral_limit_pct", set_number(c.speed_integral_limit_pct)},
+        {"max_steering_rad", set_number(c.max_steering_rad)},
+        {"max_steering_rate_radps", set_number(c.max_steering_rate_radps)},
+        {"max_pedal_rate_pctps", set_number(c.max_pedal_rate_pctps)},
+        {"dt_s", set_number(c.dt_s)}};
     util::apply_fields(root, "", top);
     c.validate();
   } catch (const Error& e) {

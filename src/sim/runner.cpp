@@ -20,6 +20,7 @@
 #include "autodrive/map/map_io.hpp"
 #include "autodrive/map/parking_lot.hpp"
 #include "autodrive/map/route.hpp"
+#include "autodrive/planning/reeds_shepp.hpp"
 #include "autodrive/sim/stack.hpp"
 #include "autodrive/vehicle/params.hpp"
 
@@ -479,17 +480,7 @@ RunSummary run_scenario(const Scenario& sc, const RunOptions& opt) {
           const double kappa = std::tan(truth.steering_rad) / params.geometry.wheelbase_m;
           const double sign = odo_v > 0.0 ? 1.0 : -1.0;
           for (double s = 0.25; s <= reach + 1e-9 && imminent_at < 0.0; s += 0.25) {
-            Pose2 p = est.pose;
-            const double ds = sign * s, dyaw = kappa * ds;
-            if (std::abs(dyaw) < 1e-6) {
-              p.x_m += ds * std::cos(p.yaw_rad);
-              p.y_m += ds * std::sin(p.yaw_rad);
-            } else {
-              p.x_m += (std::sin(p.yaw_rad + dyaw) - std::sin(p.yaw_rad)) / kappa;
-              p.y_m -= (std::cos(p.yaw_rad + dyaw) - std::cos(p.yaw_rad)) / kappa;
-              p.yaw_rad = wrap_angle(p.yaw_rad + dyaw);
-            }
-            if (body_checker->in_collision(p)) imminent_at = s;
+            if (body_checker->in_collision(planning::drive_arc(est.pose, kappa, sign * s))) imminent_at = s;
           }
         }
         if (imminent_at >= 0.0) {

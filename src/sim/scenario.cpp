@@ -214,21 +214,15 @@ Fault parse_fault(const YAML::Node& n, const std::string& where) {
   Fault f;
   const FieldTable t = {
       {"type",
-       [&f](const YAML::Node& v, const std::string& w) {
-         const std::string s = util::as_string(v, w);
+       [&f] {
+         std::vector<std::pair<std::string, FaultType>> names;
          for (FaultType ty : {FaultType::kGpsDropout, FaultType::kGpsJump, FaultType::kRadarMiss, FaultType::kLidarMiss,
                               FaultType::kMpcTimeout, FaultType::kSteeringRateLimit, FaultType::kCanLoss,
                               FaultType::kCanCorrupt, FaultType::kCanDelay}) {
-           if (s == to_string(ty)) {
-             f.type = ty;
-             return;
-           }
+           names.emplace_back(to_string(ty), ty);
          }
-         throw Error(w + util::yaml_line(v),
-                     "expected gps_dropout, gps_jump, radar_miss, lidar_miss, mpc_timeout, "
-                     "steering_rate_limit, can_loss, can_corrupt or can_delay, got '" +
-                         s + "'");
-       }},
+         return util::set_choice(f.type, std::move(names));
+       }()},
       {"start_s", set_number(f.start_s)},
       {"duration_s", set_number(f.duration_s)},
       {"magnitude", set_number(f.magnitude)}};

@@ -8,6 +8,8 @@
 #include <limits>
 #include <map>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include <yaml-cpp/yaml.h>
 
@@ -124,6 +126,23 @@ inline FieldSetter set_int(int& target) {
 }
 inline FieldSetter set_bool(bool& target) {
   return [&target](const YAML::Node& n, const std::string& w) { target = as_bool(n, w); };
+}
+/// A name from a fixed list, stored as its value; anything else is
+/// "expected a, b or c, got 'x'" with the field and line.
+template <typename T>
+FieldSetter set_choice(T& target, std::vector<std::pair<std::string, T>> choices) {
+  return [&target, choices = std::move(choices)](const YAML::Node& n, const std::string& w) {
+    const std::string v = as_string(n, w);
+    std::string names;
+    for (std::size_t i = 0; i < choices.size(); ++i) {
+      if (choices[i].first == v) {
+        target = choices[i].second;
+        return;
+      }
+      names += (i == 0 ? "" : i + 1 == choices.size() ? " or " : ", ") + choices[i].first;
+    }
+    throw Error(w + yaml_line(n), "expected " + names + ", got '" + v + "'");
+  };
 }
 /// A field that documents the file (name, description) and sets nothing.
 inline FieldSetter ignore_field() {
