@@ -143,7 +143,11 @@ if(AUTODRIVE_BUILD_APPS)
     COMMAND sh -c "${_run} ${_sc}/route_setting1.yaml --out ${_exp}/route_setting1 --check --no-plots --mpc-time-cap 2 && ${_run} ${_sc}/route_setting2.yaml --out ${_exp}/route_setting2 --check --no-plots --mpc-time-cap 2 && ${_report} route ${_exp}/route_setting1 ${_exp}/route_setting2 --out ${_exp}/report --check")
   add_test(NAME experiment.dlc_mpc_vs_pid_40
     COMMAND sh -c "${_run} ${_sc}/dlc_mpc_40.yaml --out ${_exp}/dlc_mpc_40 --no-plots --mpc-time-cap 2 && ${_run} ${_sc}/dlc_pid_40.yaml --out ${_exp}/dlc_pid_40 --no-plots && ${_report} dlc ${_exp}/dlc_mpc_40 ${_exp}/dlc_pid_40 --name dlc_40 --out ${_exp}/report --check")
-  set_tests_properties(experiment.route_setting1_vs_setting2 experiment.dlc_mpc_vs_pid_40
+  # The issue's speed: at 60 km/h the van is near its tyres' limit (the line needs
+  # 8.3 m/s^2); measured: the MPC passes on 20 of 20 seeds (README).
+  add_test(NAME experiment.dlc_mpc_vs_pid_60
+    COMMAND sh -c "${_run} ${_sc}/dlc_mpc_60.yaml --out ${_exp}/dlc_mpc_60 --no-plots --mpc-time-cap 2 && ${_run} ${_sc}/dlc_pid_60.yaml --out ${_exp}/dlc_pid_60 --no-plots && ${_report} dlc ${_exp}/dlc_mpc_60 ${_exp}/dlc_pid_60 --name dlc_60 --out ${_exp}/report --check")
+  set_tests_properties(experiment.route_setting1_vs_setting2 experiment.dlc_mpc_vs_pid_40 experiment.dlc_mpc_vs_pid_60
     PROPERTIES LABELS "scenario;experiment" TIMEOUT 1200)
   # Eleven route laps: in the release build only (scripts/test.sh skips the
   # label "long" under the sanitizers; the same code runs in the route test).

@@ -46,23 +46,25 @@ MpcConfig load_mpc_config(const std::string& path) {
                                {"mumps_pivot_order", set_int(o.mumps_pivot_order)},
                                {"print_level", set_int(o.print_level)},
                                {"mehrotra", set_bool(o.mehrotra)}};
-    const FieldTable top = {{"name", ignore_field()},
-                            {"description", ignore_field()},
-                            {"weights", nested(weights)},
-                            {"scales", nested(scales)},
-                            {"solver", nested(solver)},
-                            {"model", util::set_choice(c.model, {{"kinematic", PredictionModel::kKinematic},
-                                                                 {"dynamic", PredictionModel::kDynamic},
-                                                                 {"auto", PredictionModel::kAuto}})},
-                            {"switch_speed_mps", set_number(c.switch_speed_mps)},
-                            {"horizon", set_int(c.horizon)},
-                            {"dt_s", set_number(c.dt_s)},
-                            {"max_steering_rad", set_number(c.max_steering_rad)},
-                            {"max_steering_rate_radps", set_number(c.max_steering_rate_radps)},
-                            {"max_pedal_rate_pctps", set_number(c.max_pedal_rate_pctps)},
-                            {"lane_half_width_m", set_number(c.lane_half_width_m)},
-                            {"slack_weight", set_number(c.slack_weight)},
-                            {"slack_linear_weight", set_number(c.slack_linear_weight)}};
+    const FieldTable top = {
+        {"name", ignore_field()},
+        {"description", ignore_field()},
+        {"weights", nested(weights)},
+        {"scales", nested(scales)},
+        {"solver", nested(solver)},
+        {"model", util::set_choice(c.model, {{"kinematic", PredictionModel::kKinematic},
+                                             {"dynamic", PredictionModel::kDynamic},
+                                             {"auto", PredictionModel::kAuto}})},
+        {"switch_speed_mps", set_number(c.switch_speed_mps)},
+        {"tyres", util::set_choice(c.tyres, {{"linear", TyreModel::kLinear}, {"saturated", TyreModel::kSaturated}})},
+        {"horizon", set_int(c.horizon)},
+        {"dt_s", set_number(c.dt_s)},
+        {"max_steering_rad", set_number(c.max_steering_rad)},
+        {"max_steering_rate_radps", set_number(c.max_steering_rate_radps)},
+        {"max_pedal_rate_pctps", set_number(c.max_pedal_rate_pctps)},
+        {"lane_half_width_m", set_number(c.lane_half_width_m)},
+        {"slack_weight", set_number(c.slack_weight)},
+        {"slack_linear_weight", set_number(c.slack_linear_weight)}};
     util::apply_fields(root, "", top);
     c.validate();
   } catch (const Error& e) {

@@ -4,7 +4,6 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <cstdlib>
 
 #include <IpIpoptApplication.hpp>
 #include <IpSolveStatistics.hpp>
@@ -264,7 +263,7 @@ double brake_gain_per_pct(const vehicle::VehicleParams& vehicle) {
 
 MpcProblem build_problem(const vehicle::VehicleParams& vehicle, const MpcConfig& config, const VehicleState& s,
                          const Command& prev, const std::vector<ReferencePoint>& ref, bool dynamic,
-                         const std::vector<double>* plan_pedal) {
+                         const std::vector<double>* plan_pedal, const LateralPlan* lateral_plan) {
   MpcProblem p;
   const int N = static_cast<int>(ref.size());
   const double L = vehicle.geometry.wheelbase_m, m = vehicle.inertia.mass_kg, dt = config.dt_s;
@@ -306,11 +305,10 @@ MpcProblem build_problem(const vehicle::VehicleParams& vehicle, const MpcConfig&
   }
 
   const vehicle::KinematicBicycle kin(L);
-  const vehicle::DynamicBicycle dyn(vehicle);
   for (int k = 0; k < N; ++k) {
     const ReferencePoint& r = ref[static_cast<std::size_t>(k)];
     const double sigma = direction_sign(r.direction);
-    const double delta_r = p.steering_ref_rad[static_cast<std::size_t>(k)];
+    double delta_r = p.steering_ref_rad[static_cast<std::size_t>(k)];
     const double v_r = r.v_mps;
     // The pedal's sign in the last plan picks the gain (accelerator or brake).
     double pedal_guess = 0.0;
@@ -321,7 +319,8 @@ MpcProblem build_problem(const vehicle::VehicleParams& vehicle, const MpcConfig&
     }
     const double gain =
         pedal_guess >= 0.0 ? sigma * accel_gain_per_pct(vehicle, v_r) : sigma * brake_gain_per_pct(vehicle);
-    const double yaw_r = p.yaw_ref_unwrapped[static_cast<std::size_t>(k)];
+    double yaw_r = p.yaw_ref_unwrapped[static_cast<std::size_t>(k)];
+    double delta_lin = delta_r;  // steering of the linearisation point
     // Continuous model x' = A x + B_delta delta + B_p p + c, with delta the
     // actual steering (a state below).
     Eigen::MatrixXd A, Bd1, Bp;
@@ -344,12 +343,38 @@ MpcProblem build_problem(const vehicle::VehicleParams& vehicle, const MpcConfig&
       f << kin.derivative(xr, ur), -vehicle::resistance_force_n(vehicle, v_r) / m;
       xbar = Eigen::Vector4d(r.pose.x_m, r.pose.y_m, yaw_r, v_r);
     } else {
-      // Eq. (22)-(29), see DynamicBicycle; a = gain * p.
+      // Eq. (22)-(29), see DynamicBicycle; a = gain * p. Linearised where the
+      // last plan has the van at this stage (a real-time iteration), else at
+      // the reference's steady turn (not at the kinematic point v_y = l_r r:
+      // at road speed the rear axle slides outwards at slip alpha_r).
       using DB = vehicle::DynamicBicycle;
-      DB::State zr;
       const double r_r = v_r * r.steering_curvature_1pm;
-      zr << vehicle.geometry.lr_m * r_r, v_r, yaw_r, r_r, r.pose.y_m, r.pose.x_m;
-      const DB::Input ur(delta_r, 0.0);
+      auto model_at = [&](double yaw_rate) {
+        if (config.tyres == TyreModel::kLinear) return DB(vehicle);
+        const auto axles = vehicle::saturated_axles(vehicle, v_r, 0.0, v_r * yaw_rate);
+        return DB(vehicle, axles[0], axles[1]);
+      };
+      DB dyn = model_at(r_r);
+      const vehicle::SteadyTurn turn = vehicle::steady_turn(dyn, v_r, r.steering_curvature_1pm);
+      delta_r = turn.steering_rad;
+      p.steering_ref_rad[static_cast<std::size_t>(k)] = delta_r;
+      // The van must point alpha_r into the turn for its rear axle to move
+      // along the path: e_psi (eq. 30) is measured from the tangent plus alpha_r.
+      yaw_r += -std::atan((turn.vy_mps - vehicle.geometry.lr_m * r_r) / std::max(v_r, 1.0));
+      p.yaw_ref_unwrapped[static_cast<std::size_t>(k)] = yaw_r;
+      double vy_lin = turn.vy_mps, r_lin = r_r;
+      delta_lin = delta_r;
+      const std::size_t planned = lateral_plan != nullptr ? lateral_plan->vy_mps.size() : 0;
+      if (planned == static_cast<std::size_t>(N) && planned > 0) {
+        const std::size_t j = std::min(static_cast<std::size_t>(k + 1), planned - 1);
+        vy_lin = lateral_plan->vy_mps[j];
+        r_lin = lateral_plan->yaw_rate_radps[j];
+        delta_lin = lateral_plan->steering_rad[j];
+        dyn = model_at(r_lin);
+      }
+      DB::State zr;
+      zr << vy_lin, v_r, yaw_r, r_lin, r.pose.y_m, r.pose.x_m;
+      const DB::Input ur(delta_lin, 0.0);
       const auto j = dyn.linearize(zr, ur);
       A = j.A;
       Bd1 = j.B.col(DB::kDelta);
@@ -366,8 +391,8 @@ MpcProblem build_problem(const vehicle::VehicleParams& vehicle, const MpcConfig&
     Eigen::MatrixXd Ba = Eigen::MatrixXd::Zero(n + 1, 3);  // [delta_cmd, p, 1]
     Ba.block(0, 1, n, 1) = Bp;
     Ba(n, 0) = 1.0 / tau;
-    // Affine term of the linearisation at (xbar, delta_r, p = 0).
-    Ba.block(0, 2, n, 1) = f - A * xbar - Bd1 * delta_r;
+    // Affine term of the linearisation at (xbar, delta_lin, p = 0).
+    Ba.block(0, 2, n, 1) = f - A * xbar - Bd1 * delta_lin;
     // Exact zero-order hold: exp([[Aa, Ba], [0, 0]] dt).
     Eigen::MatrixXd M = Eigen::MatrixXd::Zero(n + 4, n + 4);
     M.topLeftCorner(n + 1, n + 1) = Aa * dt;
@@ -404,6 +429,7 @@ struct MpcController::Impl {
     bool operator==(const Shape& o) const { return n == o.n && m == o.m && nnz_jac == o.nnz_jac && nnz_h == o.nnz_h; }
   } last_shape;
   std::vector<double> plan_steering, plan_pedal;  // inputs of the last good plan, for the fallback
+  detail::LateralPlan lateral_plan;               // of the last solved dynamic plan
   std::size_t plan_cursor{0};
   int failures{0};
   std::uint64_t solves{0};
@@ -469,7 +495,8 @@ struct MpcController::Impl {
     const bool dynamic = use_dynamic(s.vx_mps);
     out.used_dynamic_model = dynamic;
     const MpcProblem problem =
-        detail::build_problem(vehicle, config, s, prev, ref, dynamic, have_warm ? &plan_pedal : nullptr);
+        detail::build_problem(vehicle, config, s, prev, ref, dynamic, have_warm ? &plan_pedal : nullptr,
+                              have_warm && warm_dynamic && dynamic ? &lateral_plan : nullptr);
     const Qp qp = detail::assemble(problem);
     if (dynamic != warm_dynamic) have_warm = false;
     const bool warm = config.solver.warm_start && have_warm && static_cast<int>(warm_x.size()) == qp.n;
@@ -550,6 +577,15 @@ struct MpcController::Impl {
         out.predicted_speed_mps.push_back(z[qp.x_index(k + 1, problem.layout.v)]);
       }
     }
+    lateral_plan = {};
+    if (out.status == MpcStatus::kSolved && dynamic) {
+      const int N = static_cast<int>(ref.size());
+      for (int k = 0; k < N; ++k) {
+        lateral_plan.vy_mps.push_back(nlp->x[qp.x_index(k + 1, vehicle::DynamicBicycle::kVy)]);
+        lateral_plan.yaw_rate_radps.push_back(nlp->x[qp.x_index(k + 1, vehicle::DynamicBicycle::kYawRate)]);
+        lateral_plan.steering_rad.push_back(nlp->x[qp.x_index(k + 1, qp.nx - 1)]);  // the EPS-lag state
+      }
+    }
     // The next solve starts from this one's iterate: after a solution, and
     // also after a solve the time cap cut short, which still moved towards the
     // optimum (the solve continues across control steps; from scratch it would
@@ -607,6 +643,7 @@ void MpcController::reset() noexcept {
   impl_->tracking = Tracking{};
   impl_->plan_steering.clear();
   impl_->plan_pedal.clear();
+  impl_->lateral_plan = {};
   impl_->failures = 0;
   impl_->previous = Command{};
 }

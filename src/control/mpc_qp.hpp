@@ -80,13 +80,20 @@ struct Qp {
 
 Qp assemble(const MpcProblem& p);
 
+/// The lateral states x_1 .. x_N of the last plan of the dynamic model.
+struct LateralPlan {
+  std::vector<double> vy_mps, yaw_rate_radps, steering_rad;
+};
+
 /// Linearises and discretises the prediction model along the reference
 /// window (exact zero-order hold of the affine model, with the EPS lag as a
 /// state). `plan_pedal` (the last plan's pedal, may be null) picks the
-/// accelerator or brake gain per stage.
+/// accelerator or brake gain per stage. With saturating tyres the dynamic
+/// model is linearised where `lateral_plan` (may be null) predicted the van
+/// one step later, else at the reference's steady turn.
 MpcProblem build_problem(const vehicle::VehicleParams& vehicle, const MpcConfig& config, const VehicleState& state,
                          const Command& previous, const std::vector<ReferencePoint>& window, bool dynamic,
-                         const std::vector<double>* plan_pedal);
+                         const std::vector<double>* plan_pedal, const LateralPlan* lateral_plan = nullptr);
 
 /// Accelerator gain [m/s^2 per %] at a speed (from the torque curve) and brake gain.
 double accel_gain_per_pct(const vehicle::VehicleParams& vehicle, double speed_mps);

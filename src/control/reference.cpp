@@ -133,17 +133,19 @@ Tracking ReferenceTrajectory::track(const VehicleState& state, const Tracking& p
     const bool last = t.segment + 1 == segments_.size();
     const bool must_stop = !last || config_.stop_at_end;
     // A vehicle that overshot a cusp (ahead of it in the travel direction,
-    // near the path) is done with the segment too, or it would creep on. Not
-    // at the end of the path: arriving there is judged by the distance alone.
+    // near the path) is done with the segment too, or it would creep on; so is
+    // one that drives through the end of a path it need not stop at (at road
+    // speed a control step is longer than the tolerance). Where it must stop at
+    // the end of the path, arriving is judged by the distance alone.
     const double ex = state.pose.x_m - e.x_m, ey = state.pose.y_m - e.y_m;
     const double end_sign = direction_sign(pts[seg.end].direction);
     const double past_end = end_sign * (std::cos(e.yaw_rad) * ex + std::sin(e.yaw_rad) * ey);
     const double beside_end = std::abs(-std::sin(e.yaw_rad) * ex + std::cos(e.yaw_rad) * ey);
     const bool near_end_along = pts[seg.end].s_m - t.s_m <= config_.stop_tolerance_m;  // not a loop's start
     const bool last_segment = t.segment + 1 == segments_.size();
-    const bool at_end =
-        t.remaining_in_segment_m <= config_.stop_tolerance_m ||
-        (!last_segment && near_end_along && past_end > 0.0 && beside_end <= 4.0 * config_.stop_tolerance_m);
+    const bool at_end = t.remaining_in_segment_m <= config_.stop_tolerance_m ||
+                        ((!last_segment || !must_stop) && near_end_along && past_end > 0.0 &&
+                         beside_end <= 4.0 * config_.stop_tolerance_m);
     const bool done = at_end && (!must_stop || std::abs(state.vx_mps) <= config_.stopped_speed_mps);
     if (done && t.segment + 1 < segments_.size()) {
       ++t.segment;

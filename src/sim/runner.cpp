@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <limits>
@@ -83,14 +84,36 @@ double percentile(std::vector<double> v, double p) {
   return v[lo] + (idx - static_cast<double>(lo)) * (v[hi] - v[lo]);
 }
 
-/// Pose estimate: the last GPS fix, dead-reckoned with odometry between fixes.
+/// Pose estimate of the rear axle: dead reckoning with odometry (speed and
+/// yaw rate, trapezoidal over the step) and the rear axle's lateral velocity
+/// v_y - l_r psi_dot (the velocity state the controller is given too; on the
+/// van an IMU supplies it), corrected towards each GPS fix by fixed gains (a
+/// steady-state Kalman filter, GpsConfig::position_gain and yaw_gain).
 struct Estimator {
   Pose2 pose;
-  void predict(double speed_mps, double yaw_rate_radps, double dt_s) noexcept {
-    const double mid = pose.yaw_rad + 0.5 * yaw_rate_radps * dt_s;
-    pose.x_m += speed_mps * std::cos(mid) * dt_s;
-    pose.y_m += speed_mps * std::sin(mid) * dt_s;
-    pose.yaw_rad = wrap_angle(pose.yaw_rad + yaw_rate_radps * dt_s);
+  double last_speed{0.0}, last_lateral{0.0}, last_yaw_rate{0.0};
+  bool have_last{false};
+  void predict(double speed_mps, double lateral_mps, double yaw_rate_radps, double dt_s) noexcept {
+    if (!have_last) {
+      last_speed = speed_mps;
+      last_lateral = lateral_mps;
+      last_yaw_rate = yaw_rate_radps;
+    }
+    const double v = 0.5 * (speed_mps + last_speed), vl = 0.5 * (lateral_mps + last_lateral);
+    const double r = 0.5 * (yaw_rate_radps + last_yaw_rate);
+    const double mid = pose.yaw_rad + 0.5 * r * dt_s;
+    pose.x_m += (v * std::cos(mid) - vl * std::sin(mid)) * dt_s;
+    pose.y_m += (v * std::sin(mid) + vl * std::cos(mid)) * dt_s;
+    pose.yaw_rad = wrap_angle(pose.yaw_rad + r * dt_s);
+    last_speed = speed_mps;
+    last_lateral = lateral_mps;
+    last_yaw_rate = yaw_rate_radps;
+    have_last = true;
+  }
+  void correct(const Pose2& fix, double position_gain, double yaw_gain) noexcept {
+    pose.x_m += position_gain * (fix.x_m - pose.x_m);
+    pose.y_m += position_gain * (fix.y_m - pose.y_m);
+    pose.yaw_rad = wrap_angle(pose.yaw_rad + yaw_gain * angle_diff(fix.yaw_rad, pose.yaw_rad));
   }
 };
 
@@ -378,7 +401,7 @@ RunSummary run_scenario(const Scenario& sc, const RunOptions& opt) {
       Pose2 fix;
       double odo_v = 0.0, odo_r = 0.0;
       sensors.odometry(truth, odo_v, odo_r);
-      if (step > 0) est.predict(odo_v, odo_r, dt);
+      if (step > 0) est.predict(odo_v, truth.vy_mps - params.geometry.lr_m * truth.yaw_rate_radps, odo_r, dt);
       // Every sensor is sampled even when a fault drops its output, so that
       // the noise sequence (and a run without the fault) stays the same.
       bool got_fix = sensors.gps(t, truth.pose, fix) && fault(FaultType::kGpsDropout, t) == nullptr;
@@ -387,7 +410,7 @@ RunSummary run_scenario(const Scenario& sc, const RunOptions& opt) {
         const double gate = sc.safety.gps_gate_m + sc.safety.gps_gate_growth_mps * (t - last_fix_t);
         const double off = std::hypot(fix.x_m - est.pose.x_m, fix.y_m - est.pose.y_m);
         if (off <= gate) {
-          est.pose = fix;
+          est.correct(fix, sc.gps.position_gain, sc.gps.yaw_gain);
           last_fix_t = t;
           rejecting = false;
         } else {

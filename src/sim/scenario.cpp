@@ -272,7 +272,9 @@ Scenario load_scenario(const std::string& path) {
         {"plant", [&](const YAML::Node& n, const std::string& w) { plant = util::as_string(n, w); }}};
     const FieldTable gps = {{"rate_hz", set_number(s.gps.rate_hz)},
                             {"position_noise_m", set_number(s.gps.position_noise_m)},
-                            {"yaw_noise_rad", set_number(s.gps.yaw_noise_rad)}};
+                            {"yaw_noise_rad", set_number(s.gps.yaw_noise_rad)},
+                            {"position_gain", set_number(s.gps.position_gain)},
+                            {"yaw_gain", set_number(s.gps.yaw_gain)}};
     const FieldTable odom = {{"speed_noise_mps", set_number(s.odometry.speed_noise_mps)},
                              {"yaw_rate_noise_radps", set_number(s.odometry.yaw_rate_noise_radps)}};
     const FieldTable radar_t = range_sensor_table(radar);

@@ -11,6 +11,8 @@ void GpsConfig::validate() const {
   require::in_range(rate_hz, 0.1, 1000.0, "gps.rate_hz");
   require::non_negative(position_noise_m, "gps.position_noise_m");
   require::non_negative(yaw_noise_rad, "gps.yaw_noise_rad");
+  require::in_range(position_gain, 0.01, 1.0, "gps.position_gain");
+  require::in_range(yaw_gain, 0.01, 1.0, "gps.yaw_gain");
 }
 
 void OdometryConfig::validate() const {

@@ -1,5 +1,6 @@
 #include "autodrive/vehicle/dynamic_bicycle.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "autodrive/vehicle/longitudinal.hpp"
@@ -21,12 +22,12 @@ struct Terms {
 };
 
 // Eq. (17)-(19) with exact tyre kinematics; gradients when `grad`.
-Terms dynamic_terms(const VehicleParams& p, const DynamicBicycle::State& z, const DynamicBicycle::Input& u,
+Terms dynamic_terms(const DynamicBicycle& model, const DynamicBicycle::State& z, const DynamicBicycle::Input& u,
                     bool grad) noexcept {
   using S = DynamicBicycle;
+  const VehicleParams& p = model.params();
   const double m = p.inertia.mass_kg, iz = p.inertia.yaw_inertia_kgm2;
   const double lf = p.geometry.lf_m, lr = p.geometry.lr_m;
-  const double cf = p.tyres.cornering_stiffness_front_npr, cr = p.tyres.cornering_stiffness_rear_npr;
   const double vy = z(S::kVy), vx = z(S::kVx), r = z(S::kYawRate), delta = u(S::kDelta);
   const double s = std::sin(delta), c = std::cos(delta);
 
@@ -35,7 +36,9 @@ Terms dynamic_terms(const VehicleParams& p, const DynamicBicycle::State& z, cons
   const double vlat_f = -s * vx + c * qf;
   const double alpha_f = slip_angle_rad(vlong_f, vlat_f);
   const double alpha_r = slip_angle_rad(vx, vy - lr * r);
-  const double ff = cf * alpha_f, fr = cr * alpha_r;  // eq. (4)
+  const double ff = model.front_tyres().force_n(alpha_f);  // eq. (4) when linear
+  const double fr = model.rear_tyres().force_n(alpha_r);
+  const double cf = model.front_tyres().slope_npr(alpha_f), cr = model.rear_tyres().slope_npr(alpha_r);
   const double fres = resistance_force_n(p, vx);
 
   Terms t{};
@@ -106,13 +109,14 @@ Terms kinematic_terms(const VehicleParams& p, const DynamicBicycle::State& z, co
   return t;
 }
 
-Terms blended_terms(const VehicleParams& p, const DynamicBicycle::State& z, const DynamicBicycle::Input& u,
+Terms blended_terms(const DynamicBicycle& model, const DynamicBicycle::State& z, const DynamicBicycle::Input& u,
                     bool grad) noexcept {
+  const VehicleParams& p = model.params();
   const double vx = z(DynamicBicycle::kVx);
   const double w = dynamic_weight(p.low_speed, vx);
   Terms k = kinematic_terms(p, z, u, grad);
   if (w <= 0.0) return k;
-  Terms d = dynamic_terms(p, z, u, grad);
+  Terms d = dynamic_terms(model, z, u, grad);
   if (w >= 1.0) return d;
   Terms t{};
   t.vy_dot = w * d.vy_dot + (1.0 - w) * k.vy_dot;
@@ -132,7 +136,7 @@ Terms blended_terms(const VehicleParams& p, const DynamicBicycle::State& z, cons
 }  // namespace
 
 DynamicBicycle::State DynamicBicycle::derivative(const State& z, const Input& u) const noexcept {
-  const Terms t = blended_terms(p_, z, u, false);
+  const Terms t = blended_terms(*this, z, u, false);
   const double lr = p_.geometry.lr_m;
   const double vx = z(kVx), psi = z(kYaw), r = z(kYawRate);
   const double vy_ra = z(kVy) - lr * r;  // lateral velocity of the rear axle
@@ -147,7 +151,7 @@ DynamicBicycle::State DynamicBicycle::derivative(const State& z, const Input& u)
 }
 
 Jacobians<6, 2> DynamicBicycle::linearize(const State& z, const Input& u) const noexcept {
-  const Terms t = blended_terms(p_, z, u, true);
+  const Terms t = blended_terms(*this, z, u, true);
   const double lr = p_.geometry.lr_m;
   const double vx = z(kVx), psi = z(kYaw), r = z(kYawRate);
   const double vy_ra = z(kVy) - lr * r;
@@ -174,6 +178,33 @@ Jacobians<6, 2> DynamicBicycle::linearize(const State& z, const Input& u) const 
   j.A(kX, kYawRate) = lr * sp;
   j.A(kX, kYaw) = -vx * sp - vy_ra * cp;
   return j;
+}
+
+std::array<AxleTyres, 2> saturated_axles(const VehicleParams& p, double vx_mps, double ax_mps2,
+                                         double ay_mps2) noexcept {
+  const double mu = p.tyres.friction_coefficient;
+  const WheelLoads axle = wheel_loads(p, vx_mps, ax_mps2);
+  const WheelLoads dn = lateral_load_transfer(p, ay_mps2);
+  auto tyres = [&](double stiffness, double load, double transfer) {
+    return AxleTyres{stiffness, mu * std::max(0.0, load - transfer), mu * std::max(0.0, load + transfer), false};
+  };
+  return {tyres(p.tyres.cornering_stiffness_front_npr, axle.front_n, dn.front_n),
+          tyres(p.tyres.cornering_stiffness_rear_npr, axle.rear_n, dn.rear_n)};
+}
+
+SteadyTurn steady_turn(const DynamicBicycle& model, double vx_mps, double curvature_1pm) noexcept {
+  const VehicleParams& p = model.params();
+  const double lf = p.geometry.lf_m, lr = p.geometry.lr_m, wb = p.geometry.wheelbase_m;
+  const double r = vx_mps * curvature_1pm;
+  if (vx_mps < 1.0) return {lr * r, std::atan(wb * curvature_1pm)};
+  // Lateral force m v r shared so that the moments about the centre of mass
+  // cancel (the front force's cos(delta) neglected: delta is small here).
+  const double fy = p.inertia.mass_kg * vx_mps * r;
+  const double alpha_r = model.rear_tyres().slip_for_force_rad(fy * lf / wb);
+  const double alpha_f = model.front_tyres().slip_for_force_rad(fy * lr / wb);
+  // alpha_r = -atan((v_y - l_r r) / v_x); alpha_f = delta - atan((v_y + l_f r) / v_x).
+  const double vy = lr * r - vx_mps * std::tan(alpha_r);
+  return {vy, alpha_f + std::atan((vy + lf * r) / vx_mps)};
 }
 
 }  // namespace autodrive::vehicle

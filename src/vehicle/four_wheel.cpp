@@ -39,10 +39,9 @@ std::array<WheelForce, 4> FourWheelModel::wheel_forces(const State& x, const Inp
   const double ax = (fx_sum - resistance_force_n(p_, vx)) / m;
   const double ay = vx * r;
   const WheelLoads axle = wheel_loads(p_, vx, ax);
-  const double dn_front = 0.5 * m * ay * g.cg_height_m / g.track_front_m;
-  const double dn_rear = 0.5 * m * ay * g.cg_height_m / g.track_rear_m;
-  const std::array<double, 4> normal{std::max(0.0, axle.front_n - dn_front), std::max(0.0, axle.front_n + dn_front),
-                                     std::max(0.0, axle.rear_n - dn_rear), std::max(0.0, axle.rear_n + dn_rear)};
+  const WheelLoads dn = lateral_load_transfer(p_, ay);
+  const std::array<double, 4> normal{std::max(0.0, axle.front_n - dn.front_n), std::max(0.0, axle.front_n + dn.front_n),
+                                     std::max(0.0, axle.rear_n - dn.rear_n), std::max(0.0, axle.rear_n + dn.rear_n)};
 
   std::array<WheelForce, 4> out{};
   for (int i = 0; i < 4; ++i) {

@@ -21,6 +21,11 @@ WheelLoads wheel_loads(const VehicleParams& p, double vx_mps, double ax_mps2) no
   return w;
 }
 
+WheelLoads lateral_load_transfer(const VehicleParams& p, double ay_mps2) noexcept {
+  const double roll = 0.5 * p.inertia.mass_kg * ay_mps2 * p.geometry.cg_height_m;
+  return {roll / p.geometry.track_front_m, roll / p.geometry.track_rear_m};
+}
+
 double motion_sign(const VehicleParams& p, double vx_mps) noexcept {
   return std::clamp(vx_mps / p.resistance.standstill_speed_mps, -1.0, 1.0);
 }

@@ -78,6 +78,35 @@ TEST(Reference, TrackerSwitchesDirectionOnlyWhenStoppedAtTheCusp) {
   EXPECT_TRUE(t.finished);
 }
 
+TEST(Reference, AVehicleDrivingThroughTheEndOfARouteHasFinishedIt) {
+  // At 60 km/h a 0.1 s control step covers 1.67 m, far more than the stop
+  // tolerance: the step after the end is past it, and that is the finish (the
+  // lane change at 60 km/h ran on to the map's edge before this).
+  std::vector<Pose2> poses;
+  for (int i = 0; i <= 100; ++i) poses.push_back({0.25 * i, 0.0, 0.0});
+  const ReferenceTrajectory ref = ReferenceTrajectory::constant_speed(
+      Path::from_poses(poses, std::vector<Direction>(poses.size(), Direction::kForward)), 16.7);
+  VehicleState s;
+  s.vx_mps = 16.7;
+  Tracking t;
+  for (double x : {20.0, 23.9}) {
+    s.pose = {x, 0.05, 0.0};
+    t = ref.track(s, t);
+    EXPECT_FALSE(t.finished) << "x " << x;
+  }
+  s.pose = {25.0 + 1.2, 0.05, 0.0};
+  EXPECT_TRUE(ref.track(s, t).finished);
+  // Beside the end, not through it: not finished.
+  s.pose = {25.0 + 1.2, 3.0, 0.0};
+  EXPECT_FALSE(ref.track(s, t).finished);
+  // Where it must stop, driving through is not arriving.
+  SpeedProfileConfig stop;
+  const ReferenceTrajectory stopping(Path::from_poses(poses, std::vector<Direction>(poses.size(), Direction::kForward)),
+                                     stop);
+  s.pose = {25.0 + 1.2, 0.05, 0.0};
+  EXPECT_FALSE(stopping.track(s, Tracking{}).finished);
+}
+
 TEST(Reference, AStoppedVehicleTurnsTheWheelBeforeMovingOffOntoAnArc) {
   // A left arc at 0.2 1/m: the path's steering is atan(L 0.2).
   std::vector<Pose2> poses;

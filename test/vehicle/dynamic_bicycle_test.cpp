@@ -22,8 +22,8 @@ struct SteadyState {
 };
 
 // Drives the model at a held speed and fixed steering until it settles.
-SteadyState steady_circle(const VehicleParams& p, double v, double delta) {
-  const DB model(p);
+SteadyState steady_circle(const DB& model, double v, double delta) {
+  const VehicleParams& p = model.params();
   DB::State z = DB::State::Zero();
   z(DB::kVx) = v;
   auto f = [&](const DB::State& s, const DB::Input& u) { return model.derivative(s, u); };
@@ -38,35 +38,42 @@ SteadyState steady_circle(const VehicleParams& p, double v, double delta) {
   return {z(DB::kVx) / r, z(DB::kVx) * r, z(DB::kVy) - p.geometry.lr_m * r};
 }
 
+SteadyState steady_circle(const VehicleParams& p, double v, double delta) {
+  return steady_circle(DB(p), v, delta);
+}
+
 }  // namespace
 
 TEST(DynamicBicycle, JacobiansMatchCentralDifferences) {
   const VehicleParams p;
-  const DB model(p);
-  std::mt19937 rng(11);
-  std::uniform_real_distribution<double> u01(0.0, 1.0);
-  auto f = [&](const DB::State& z, const DB::Input& u) { return model.derivative(z, u); };
-  int n_checked = 0;
-  // Forward at road speed, in the low-speed blend, and in reverse.
-  for (double vx_lo : {5.0, 1.1, -8.0}) {
-    for (int i = 0; i < 100; ++i) {
-      DB::State z;
-      z << 0.4 * (u01(rng) - 0.5), vx_lo + (vx_lo == 1.1 ? 1.3 : 10.0) * u01(rng), kPi * (2 * u01(rng) - 1),
-          0.6 * (u01(rng) - 0.5), 10.0 * u01(rng), -5.0 * u01(rng);
-      const DB::Input u(0.6 * (2 * u01(rng) - 1), 3.0 * (u01(rng) - 0.5));
-      const auto a = model.linearize(z, u);
-      const auto num = numeric_jacobians<6, 2>(f, z, u, 1e-7);
-      const double scale_a = 1.0 + num.A.cwiseAbs().maxCoeff();
-      const double scale_b = 1.0 + num.B.cwiseAbs().maxCoeff();
-      EXPECT_LT((a.A - num.A).cwiseAbs().maxCoeff(), 1e-6 * scale_a)
-          << "z " << z.transpose() << " u " << u.transpose() << "\nA\n"
-          << a.A << "\nnum\n"
-          << num.A;
-      EXPECT_LT((a.B - num.B).cwiseAbs().maxCoeff(), 1e-6 * scale_b) << "z " << z.transpose();
-      ++n_checked;
+  const auto axles = saturated_axles(p, 15.0, 0.0, 6.0);
+  for (const DB& model : {DB(p), DB(p, axles[0], axles[1])}) {
+    SCOPED_TRACE(model.front_tyres().linear ? "linear tyres" : "saturated tyres");
+    std::mt19937 rng(11);
+    std::uniform_real_distribution<double> u01(0.0, 1.0);
+    auto f = [&](const DB::State& z, const DB::Input& u) { return model.derivative(z, u); };
+    int n_checked = 0;
+    // Forward at road speed, in the low-speed blend, and in reverse.
+    for (double vx_lo : {5.0, 1.1, -8.0}) {
+      for (int i = 0; i < 100; ++i) {
+        DB::State z;
+        z << 0.4 * (u01(rng) - 0.5), vx_lo + (vx_lo == 1.1 ? 1.3 : 10.0) * u01(rng), kPi * (2 * u01(rng) - 1),
+            0.6 * (u01(rng) - 0.5), 10.0 * u01(rng), -5.0 * u01(rng);
+        const DB::Input u(0.6 * (2 * u01(rng) - 1), 3.0 * (u01(rng) - 0.5));
+        const auto a = model.linearize(z, u);
+        const auto num = numeric_jacobians<6, 2>(f, z, u, 1e-7);
+        const double scale_a = 1.0 + num.A.cwiseAbs().maxCoeff();
+        const double scale_b = 1.0 + num.B.cwiseAbs().maxCoeff();
+        EXPECT_LT((a.A - num.A).cwiseAbs().maxCoeff(), 1e-6 * scale_a)
+            << "z " << z.transpose() << " u " << u.transpose() << "\nA\n"
+            << a.A << "\nnum\n"
+            << num.A;
+        EXPECT_LT((a.B - num.B).cwiseAbs().maxCoeff(), 1e-6 * scale_b) << "z " << z.transpose();
+        ++n_checked;
+      }
     }
+    EXPECT_EQ(n_checked, 300);
   }
-  EXPECT_EQ(n_checked, 300);
 }
 
 TEST(DynamicBicycle, PaperLinearisationOnAStraightReference) {
@@ -118,6 +125,55 @@ TEST(DynamicBicycle, SteadyCorneringGivesTheUndersteerGradient) {
     const double k = testing::understeer_gradient(p);
     EXPECT_NEAR(k_measured, k, 0.02 * std::abs(k) + 2e-5) << "K " << k;
   }
+}
+
+TEST(DynamicBicycle, SaturatedAxlesAreLinearAtSmallSlipAndBoundedByTheirLoads) {
+  const VehicleParams p;
+  const double m = p.inertia.mass_kg, g = p.resistance.gravity_mps2, mu = p.tyres.friction_coefficient;
+  const auto straight = saturated_axles(p, 15.0, 0.0, 0.0);
+  const auto turning = saturated_axles(p, 15.0, 0.0, 7.0);
+  for (int a = 0; a < 2; ++a) {
+    const double c = a == 0 ? p.tyres.cornering_stiffness_front_npr : p.tyres.cornering_stiffness_rear_npr;
+    EXPECT_NEAR(straight[a].slope_npr(0.0), c, 1e-9 * c);
+    EXPECT_NEAR(straight[a].force_n(1e-4), c * 1e-4, 1e-6 * c);
+    // The turn moves load outwards: the slope falls sooner, the limit stays
+    // mu times the axle load; and the force never passes the limit.
+    EXPECT_LT(turning[a].force_n(0.05), straight[a].force_n(0.05));
+    EXPECT_NEAR(turning[a].capacity_n(), straight[a].capacity_n(), 1e-9 * straight[a].capacity_n());
+    EXPECT_LT(turning[a].force_n(1.0), turning[a].capacity_n());
+    for (double f : {-0.9, -0.3, 0.2, 0.7}) {
+      const double force = f * turning[a].capacity_n();
+      EXPECT_NEAR(turning[a].force_n(turning[a].slip_for_force_rad(force)), force, 1e-6 * std::abs(force));
+    }
+  }
+  EXPECT_NEAR(straight[0].capacity_n() + straight[1].capacity_n(), mu * m * g * std::cos(p.resistance.grade_rad),
+              1e-6 * m * g);
+  EXPECT_TRUE(std::isinf(AxleTyres::linear_axle(1e5).capacity_n()));
+}
+
+TEST(DynamicBicycle, SteadyTurnIsWhereTheModelSettles) {
+  // steady_turn's steering, held on the model, gives the requested circle,
+  // within 1 %, with the predicted rear-axle slip: linear tyres (the
+  // understeering van) and the saturated e-van up to 7.5 m/s^2 at 60 km/h.
+  const VehicleParams p;
+  const double v = 60.0 / 3.6;
+  for (double ay : {2.0, 5.0, 7.5}) {
+    const double kappa = ay / (v * v);
+    const auto axles = saturated_axles(p, v, 0.0, ay);
+    for (const DB& model : {DB(testing::understeering_van()), DB(p, axles[0], axles[1])}) {
+      SCOPED_TRACE(std::string(model.front_tyres().linear ? "linear" : "saturated") + " a_y " + std::to_string(ay));
+      const SteadyTurn turn = steady_turn(model, v, kappa);
+      const SteadyState s = steady_circle(model, v, turn.steering_rad);
+      EXPECT_NEAR(s.radius_m * kappa, 1.0, 0.01);
+      // Within 2 % (steady_turn neglects the front force's cos(delta) and its
+      // share of the longitudinal balance).
+      const double vy_rear = turn.vy_mps - model.params().geometry.lr_m * v * kappa;
+      EXPECT_NEAR(s.vy_rear_axle_mps, vy_rear, 0.02 * std::abs(vy_rear) + 1e-3);
+    }
+  }
+  // Below 1 m/s: the kinematic values.
+  const SteadyTurn slow = steady_turn(DB(p), 0.5, 0.1);
+  EXPECT_NEAR(slow.steering_rad, std::atan(p.geometry.wheelbase_m * 0.1), 1e-12);
 }
 
 TEST(DynamicBicycle, WellDefinedAtStandstillAndInReverse) {

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "autodrive/core/angles.hpp"
+#include "autodrive/vehicle/dynamic_bicycle.hpp"
 #include "autodrive/vehicle/integrator.hpp"
 #include "autodrive/vehicle/longitudinal.hpp"
 
@@ -75,6 +76,41 @@ TEST(FourWheel, SteadyCorneringGivesTheUndersteerGradientAtSmallLateralAccelerat
   const double r = s.x(FW::kYawRate), v = s.x(FW::kVx);
   const double k_measured = (delta - p.geometry.wheelbase_m * r / v) / (v * r);
   EXPECT_NEAR(k_measured, testing::understeer_gradient(p), 0.05 * testing::understeer_gradient(p));
+}
+
+TEST(FourWheel, TheSaturatedBicycleRunsOutOfGripWhereTheVanDoes) {
+  // What the MPC's dynamic model (TyreModel::kSaturated) rests on: held on the
+  // same steering at 60 km/h, the four-wheel van's lateral acceleration levels
+  // off near its limit (8.3-8.5 m/s^2 here); the bicycle with saturated_axles
+  // (at the van's load transfer) levels off with it, within 15 % (measured
+  // 8.5 % and 12 % above: it has no friction circle for the drive force), the
+  // linear bicycle of eq. (4) does not (measured 59 % above at 0.12 rad).
+  const VehicleParams p;
+  const double v = 60.0 / 3.6;
+  for (double delta : {0.03, 0.08, 0.12}) {
+    const Steady s = steady_circle(p, v, delta);
+    const double ay = s.x(FW::kVx) * s.x(FW::kYawRate);
+    const auto axles = saturated_axles(p, v, 0.0, ay);
+    auto bicycle_ay = [&](const DynamicBicycle& model) {
+      DynamicBicycle::State z = DynamicBicycle::State::Zero();
+      z(DynamicBicycle::kVx) = v;
+      auto f = [&](const DynamicBicycle::State& x, const DynamicBicycle::Input& u) { return model.derivative(x, u); };
+      for (int i = 0; i < 20000; ++i) {
+        const DynamicBicycle::State dz = model.derivative(z, DynamicBicycle::Input(delta, 0.0));
+        const double hold = 5.0 * (v - z(DynamicBicycle::kVx)) - dz(DynamicBicycle::kVx);
+        z = rk4_step(f, z, DynamicBicycle::Input(delta, hold), 1e-3);
+      }
+      return z(DynamicBicycle::kVx) * z(DynamicBicycle::kYawRate);
+    };
+    const double saturated = bicycle_ay(DynamicBicycle(p, axles[0], axles[1]));
+    const double linear = bicycle_ay(DynamicBicycle(p));
+    SCOPED_TRACE("delta " + std::to_string(delta) + ": four-wheel " + std::to_string(ay) + " m/s^2, saturated " +
+                 std::to_string(saturated) + ", linear " + std::to_string(linear));
+    EXPECT_NEAR(saturated, ay, 0.15 * ay);
+    if (delta > 0.1) {
+      EXPECT_GT(linear, 1.3 * ay);
+    }
+  }
 }
 
 TEST(FourWheel, NormalLoadsSumToWeightAndShiftOutwardInATurn) {

@@ -59,6 +59,18 @@ enum class PredictionModel {
   kAuto,       ///< kinematic below switch_speed, dynamic above
 };
 
+/// Tyres of the dynamic prediction model. Either way the model is
+/// linearised where the last plan put the van (a real-time iteration), else at
+/// the reference's steady turn (vehicle::steady_turn), and e_psi is measured
+/// from the heading of that turn (the path's tangent plus the rear slip).
+enum class TyreModel {
+  kLinear,  ///< eq. (4): F = C alpha, as in the seed paper
+  /// Each tyre saturating at mu times its load (vehicle::saturated_axles), so
+  /// the slopes fall where the tyres near their limit. Measured on
+  /// dlc_mpc_60, 20 seeds: 20 pass the course, 0 with kLinear.
+  kSaturated,
+};
+
 /// How Ipopt updates its barrier parameter mu.
 enum class MuStrategy {
   kMonotone,  ///< Fiacco-McCormick: mu starts at mu_init and decreases monotonically
@@ -91,8 +103,9 @@ struct MpcConfig {
   MpcScales scales;
   PredictionModel model{PredictionModel::kAuto};
   double switch_speed_mps{5.0};
-  int horizon{30};   ///< N: reference points ahead (the paper uses 20-40)
-  double dt_s{0.1};  ///< control period and prediction step
+  TyreModel tyres{TyreModel::kSaturated};  ///< of the dynamic model
+  int horizon{30};                         ///< N: reference points ahead (the paper uses 20-40)
+  double dt_s{0.1};                        ///< control period and prediction step
   double max_steering_rad{0.6};
   double max_steering_rate_radps{0.6};
   double max_pedal_rate_pctps{200.0};

@@ -2,10 +2,13 @@
 // Dynamic bicycle with linear tyres, eq. (17)-(21) of the seed paper, and its
 // linearisation, eq. (22)-(29).
 
+#include <array>
+
 #include <Eigen/Core>
 
 #include "autodrive/vehicle/linearization.hpp"
 #include "autodrive/vehicle/params.hpp"
+#include "autodrive/vehicle/tyre.hpp"
 
 namespace autodrive::vehicle {
 
@@ -40,7 +43,14 @@ class DynamicBicycle {
   using State = Eigen::Matrix<double, kStates, 1>;
   using Input = Eigen::Matrix<double, kInputs, 1>;
 
-  explicit DynamicBicycle(const VehicleParams& params) noexcept : p_(params) {}
+  /// Linear tyres, eq. (4), with the params' cornering stiffnesses.
+  explicit DynamicBicycle(const VehicleParams& params) noexcept
+      : p_(params),
+        front_(AxleTyres::linear_axle(params.tyres.cornering_stiffness_front_npr)),
+        rear_(AxleTyres::linear_axle(params.tyres.cornering_stiffness_rear_npr)) {}
+  /// Given axle tyres (e.g. saturated_axles), in place of eq. (4).
+  DynamicBicycle(const VehicleParams& params, const AxleTyres& front, const AxleTyres& rear) noexcept
+      : p_(params), front_(front), rear_(rear) {}
 
   State derivative(const State& z, const Input& u) const noexcept;
 
@@ -48,9 +58,33 @@ class DynamicBicycle {
   Jacobians<kStates, kInputs> linearize(const State& z, const Input& u) const noexcept;
 
   const VehicleParams& params() const noexcept { return p_; }
+  const AxleTyres& front_tyres() const noexcept { return front_; }
+  const AxleTyres& rear_tyres() const noexcept { return rear_; }
 
  private:
   VehicleParams p_;
+  AxleTyres front_, rear_;
 };
+
+/// The axles of FourWheelModel lumped for the bicycle at speed `vx_mps`,
+/// longitudinal acceleration `ax_mps2` and lateral acceleration `ay_mps2`:
+/// each tyre saturates (tanh) at mu times its load after the longitudinal
+/// (eq. 6-7) and lateral load transfer, so the axle's slope falls as a turn
+/// tightens and its capacity is less than mu times the axle load.
+std::array<AxleTyres, 2> saturated_axles(const VehicleParams& p, double vx_mps, double ax_mps2,
+                                         double ay_mps2) noexcept;
+
+/// Steady cornering of the bicycle driving forward at `vx_mps` on a path of
+/// curvature `curvature_1pm` (yaw rate v kappa): the lateral velocity of the
+/// centre of mass and the road-wheel angle at which both axles give the
+/// lateral force the turn needs (moments about the centre of mass balanced;
+/// demands beyond an axle's capacity are clamped, see slip_for_force_rad).
+/// With linear tyres this is the textbook understeer relation; below 1 m/s
+/// it returns the kinematic values (l_r psi_dot, atan(L kappa)).
+struct SteadyTurn {
+  double vy_mps{0.0};
+  double steering_rad{0.0};
+};
+SteadyTurn steady_turn(const DynamicBicycle& model, double vx_mps, double curvature_1pm) noexcept;
 
 }  // namespace autodrive::vehicle

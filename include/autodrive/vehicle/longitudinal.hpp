@@ -19,6 +19,11 @@ struct WheelLoads {
 /// 2 (N_f + N_r) = m g cos(theta).
 WheelLoads wheel_loads(const VehicleParams& p, double vx_mps, double ax_mps2) noexcept;
 
+/// Quasi-static lateral load transfer per wheel at lateral acceleration
+/// `ay_mps2`, the roll moment m a_y h_m shared equally by the two axles: the
+/// outer wheels gain it and the inner lose it (left wheels lose it for a_y > 0).
+WheelLoads lateral_load_transfer(const VehicleParams& p, double ay_mps2) noexcept;
+
 /// Regularised sign(v): clamp(v / standstill_speed, -1, 1).
 double motion_sign(const VehicleParams& p, double vx_mps) noexcept;
 
