@@ -17,6 +17,7 @@
 #include "demo.hpp"
 #include "plan.hpp"
 #include "run.hpp"
+#include "soak.hpp"
 #include "sweep.hpp"
 #include "tune_pid.hpp"
 
@@ -125,6 +126,20 @@ int run(int argc, char** argv) {
   sweep_cmd->add_option("--jobs", sweep.jobs, "Parallel runs (default: one per core)")->check(CLI::Range(1, 256));
   sweep_cmd->add_option("--shard", shard, "K/N: run every N-th job starting at the K-th (batch systems)");
 
+  autodrive::apps::SoakOptions soak;
+  CLI::App* soak_cmd = app.add_subcommand(
+      "soak", "Hours of driving in the lot, leg after leg (leave a space, park in the next): memory and step times");
+  soak_cmd->add_option("scenario", soak.scenario_file, "A parking-lot scenario (config/scenarios/soak.yaml)")
+      ->required()
+      ->check(CLI::ExistingFile);
+  soak_cmd->add_option("--out", soak.out_dir, "Folder for legs.csv, soak.json and the legs' run folders")->required();
+  soak_cmd->add_option("--hours", soak.hours, "Simulated hours to drive (default 1)")->check(CLI::Range(0.001, 100.0));
+  soak_cmd->add_option("--mpc-time-cap", soak.mpc_time_cap_s, "Replace the MPC's wall-clock cap per solve [s]")
+      ->check(CLI::Range(0.001, 60.0));
+  soak_cmd->add_option("--warmup-legs", soak.warmup_legs, "Legs before the memory baseline (default 3)")
+      ->check(CLI::Range(0, 1000));
+  soak_cmd->add_flag("--json", soak.json, "Print the summary as one JSON object");
+
   autodrive::apps::BenchMpcOptions bench_mpc;
   CLI::App* bench_cmd = app.add_subcommand("bench", "Benchmarks");
   CLI::App* bench_mpc_cmd = bench_cmd->add_subcommand("mpc", "Closed-loop MPC solve times at N = 20, 30, 40");
@@ -184,6 +199,7 @@ int run(int argc, char** argv) {
       return autodrive::apps::run_sweep(sweep);
     }
     if (*run_cmd) return autodrive::apps::run_scenario_command(run_opt);
+    if (*soak_cmd) return autodrive::apps::soak_command(soak);
     if (*plan_cmd) return autodrive::apps::run_plan(plan);
     if (*bench_planner_cmd) return autodrive::apps::run_bench_planner(bench_planner);
     if (*bench_mpc_cmd) return autodrive::apps::run_bench_mpc(bench_mpc);

@@ -15,6 +15,7 @@ scales:
   speed_mps: 1.0
 model: auto                      # kinematic below switch_speed_mps, dynamic above
 switch_speed_mps: 5.0
+tyres: saturated                 # of the dynamic model: tanh at mu x each wheel's load (linear: eq. 4)
 horizon: 30                      # the paper uses 20-40 waypoints
 dt_s: 0.1                        # 10 Hz (paper sec. 5)
 max_steering_rad: 0.6

@@ -175,7 +175,12 @@ if(AUTODRIVE_BUILD_APPS)
   # (that is 100 %).
   add_test(NAME experiment.parking_all_spaces
     COMMAND sh -c "\"$<TARGET_FILE:autodrive_cli>\" sweep ${PROJECT_SOURCE_DIR}/config/sweeps/parking_all_spaces.yaml --out ${_exp}/parking_all_spaces --jobs 2 --mpc-time-cap 2 && ${_report} sweep ${_exp}/parking_all_spaces --name parking_all_spaces --min-success 0.95 --out ${_exp}/report --check")
-  set_tests_properties(experiment.integral_monte_carlo experiment.parking_all_spaces
+  # The soak, six simulated minutes of it (the hour is `autodrive soak`, README):
+  # every leg parks, none collides, and the resident memory after the warm-up
+  # legs grows by less than 4 MB (after malloc_trim; measured: 0.2 MB here, 1.1 MB over the hour, README).
+  add_test(NAME reliability.soak_short
+    COMMAND sh -c "\"$<TARGET_FILE:autodrive_cli>\" soak ${PROJECT_SOURCE_DIR}/config/scenarios/soak.yaml --out ${_exp}/soak --hours 0.1 --mpc-time-cap 2 && \"${Python3_EXECUTABLE}\" -c \"import json, sys; j = json.load(open('${_exp}/soak/soak.json')); print(j); sys.exit(0 if j['collisions'] == 0 and j['parked'] == j['legs'] and j['rss_mb']['growth_after_warmup'] < 4 else 1)\"")
+  set_tests_properties(experiment.integral_monte_carlo experiment.parking_all_spaces reliability.soak_short
     PROPERTIES LABELS "scenario;experiment;long" TIMEOUT 2400)
   add_test(NAME cli.sweep_bad_file COMMAND autodrive_cli sweep ${CMAKE_CURRENT_SOURCE_DIR}/data/bad_sweep.yaml --out ${PROJECT_BINARY_DIR}/cli_sweep_bad)
   set_tests_properties(cli.sweep_bad_file PROPERTIES PASS_REGULAR_EXPRESSION "bad_sweep.yaml: seed \\(line 2\\): unknown field")

@@ -8,7 +8,7 @@
 # 24 - 3.5 (k-1)/9, the states the rest (53 down to 45); w_v = w_vdelta = 10 and
 # each pair split evenly. Each set sums to 100.
 # Run: autodrive sweep config/sweeps/energy.yaml --out runs/energy
-#      python3 scripts/report_energy.py runs/energy
+#      python3 scripts/report_experiments.py energy runs/energy --out runs/energy/report
 name: energy
 scenarios: [../scenarios/route_setting1.yaml, ../scenarios/route_pid.yaml]
 weight_sets:

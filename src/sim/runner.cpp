@@ -155,6 +155,9 @@ std::string summary_json(const RunSummary& s) {
       {"replans", s.replans},
       {"planning_time_ms", s.planning_time_ms},
       {"solve_time_ms", {{"median", s.solve_median_ms}, {"p99", s.solve_p99_ms}, {"max", s.solve_max_ms}}},
+      {"step_time_ms",
+       {{"median", s.step_median_ms}, {"p99", s.step_p99_ms}, {"max", s.step_max_ms}, {"over_50", s.steps_over_50ms}}},
+      {"final_pose", {s.final_pose.x_m, s.final_pose.y_m, s.final_pose.yaw_rad}},
       {"energy_pedal_q", s.energy_pedal_q},
       {"energy_wh", s.energy_wh},
       {"sim_time_s", s.sim_time_s},
@@ -245,6 +248,7 @@ RunSummary run_scenario(const Scenario& sc, const RunOptions& opt) {
   // sees the estimate): the tracking KPIs and run.csv use this.
   control::Tracking truth_tracking;
   int plan_count = 0;
+  double planning_in_step_ms = 0.0;  // the planner's share of this control step (not in step_ms)
   auto plan_from = [&](const Pose2& from, double t) {
     truth_tracking = control::Tracking{};
     if (on_route) {
@@ -258,6 +262,7 @@ RunSummary run_scenario(const Scenario& sc, const RunOptions& opt) {
     const MarginPlanner::Outcome planned = planner->plan(req);
     const planning::PlanResult& r = planned.result;
     sum.planning_time_ms.push_back(opt.deterministic ? 0.0 : planned.time_ms);
+    planning_in_step_ms += planned.time_ms;
     char buf[160];
     std::snprintf(buf, sizeof buf, "%s: %.1f m, %zu cusps, %lld expansions", planning::to_string(r.status),
                   r.path.length_m(), r.path.cusp_count(), static_cast<long long>(r.stats.expansions));
@@ -300,7 +305,7 @@ RunSummary run_scenario(const Scenario& sc, const RunOptions& opt) {
 
   const double dt = sc.control_dt_s;
   const int substeps = static_cast<int>(std::lround(dt / sc.plant_dt_s));
-  std::vector<double> cross, solve_ms, speed_error;
+  std::vector<double> cross, solve_ms, speed_error, step_ms;
   double stalled_since = -1.0;  // AUTO, not finished, standing still
   int corrections = 0;          // re-plans from where the van stands (stalled, stopped off the goal): at most three
   // A correction: a new plan from where the van stands, counted as a re-plan.
@@ -365,6 +370,8 @@ RunSummary run_scenario(const Scenario& sc, const RunOptions& opt) {
   // until then is kept and the summary says why (nothing is lost).
   try {
     for (; have_plan || mode == Mode::kEmergencyStop || mode == Mode::kManual; ++step) {
+      const auto step_t0 = Clock::now();
+      planning_in_step_ms = 0.0;
       const double t = static_cast<double>(step) * dt;
       if (t > sc.duration_s + 1e-9) {
         sum.end_reason = "timeout";
@@ -674,6 +681,8 @@ RunSummary run_scenario(const Scenario& sc, const RunOptions& opt) {
           event(t, "gate", std::string(hil::to_string(gate_mode)) + ": " + can->gate().reason());
         }
       }
+      step_ms.push_back(std::chrono::duration<double, std::milli>(Clock::now() - step_t0).count() -
+                        planning_in_step_ms);
       for (int i = 0; i < substeps; ++i) plant.step(applied, sc.plant_dt_s);
     }
   } catch (const std::exception& e) {
@@ -684,6 +693,7 @@ RunSummary run_scenario(const Scenario& sc, const RunOptions& opt) {
   if (csv.is_open()) csv.flush();
 
   const vehicle::PlantSnapshot last = plant.snapshot();
+  sum.final_pose = last.state.pose;
   sum.sim_time_s = static_cast<double>(step) * dt;
   sum.energy_wh = last.energy_used_wh;
   if (!sum.parked && sum.end_reason != "collision") {
@@ -705,6 +715,11 @@ RunSummary run_scenario(const Scenario& sc, const RunOptions& opt) {
     sum.solve_median_ms = percentile(solve_ms, 50.0);
     sum.solve_p99_ms = percentile(solve_ms, 99.0);
     sum.solve_max_ms = solve_ms.empty() ? 0.0 : *std::max_element(solve_ms.begin(), solve_ms.end());
+    sum.step_median_ms = percentile(step_ms, 50.0);
+    sum.step_p99_ms = percentile(step_ms, 99.0);
+    sum.step_max_ms = step_ms.empty() ? 0.0 : *std::max_element(step_ms.begin(), step_ms.end());
+    sum.steps_over_50ms =
+        static_cast<int>(std::count_if(step_ms.begin(), step_ms.end(), [](double v) { return v > 50.0; }));
   }
   sum.wall_time_s = std::chrono::duration<double>(Clock::now() - wall0).count();
   sum.real_time_factor = sum.wall_time_s > 0.0 ? sum.sim_time_s / sum.wall_time_s : 0.0;

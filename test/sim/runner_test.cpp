@@ -8,6 +8,7 @@
 #include <string>
 
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 namespace autodrive::sim {
 namespace {
@@ -50,6 +51,40 @@ TEST(Runner, EmergencyStopAndReplanAroundAnObstacleThatAppears) {
   }
   EXPECT_EQ(order, (std::vector<std::string>{"obstacle_appeared", "obstacle_detected", "emergency_stop"}));
   EXPECT_EQ(s.planning_time_ms.size(), static_cast<std::size_t>(s.replans) + 1);
+  // Where it ended (a soak's next leg starts there) and what the steps cost.
+  EXPECT_LT(s.final_position_error_m, 0.3);
+  EXPECT_GT(s.step_max_ms, 0.0);
+  EXPECT_LE(s.step_median_ms, s.step_p99_ms);
+  EXPECT_LE(s.step_p99_ms, s.step_max_ms);
+  const std::string json = summary_json(s);
+  EXPECT_NE(json.find("\"step_time_ms\""), std::string::npos);
+  EXPECT_NE(json.find("\"final_pose\""), std::string::npos);
+}
+
+// The soak (apps/soak.cpp) starts each leg where the last one ended: the
+// summary's final pose is the van's true pose in the last row of run.csv.
+TEST(Runner, TheFinalPoseIsWhereTheVanStands) {
+  const Scenario sc = load_scenario(kScenarios + "/reverse_parking.yaml");
+  RunOptions o = capped();
+  o.out_dir =
+      (std::filesystem::temp_directory_path() / ("autodrive_final_pose_" + std::to_string(::getpid()))).string();
+  std::filesystem::create_directories(o.out_dir);
+  const RunSummary s = run_scenario(sc, o);
+  ASSERT_TRUE(s.parked) << s.end_reason;
+  std::ifstream csv(o.out_dir + "/run.csv");
+  std::string line, last;
+  while (std::getline(csv, line)) last = line;
+  std::stringstream row(last);
+  std::string t, x, y, yaw;
+  std::getline(row, t, ',');
+  std::getline(row, x, ',');
+  std::getline(row, y, ',');
+  std::getline(row, yaw, ',');
+  // run.csv logs the pose before the step's plant update; parked means stopped.
+  EXPECT_NEAR(s.final_pose.x_m, std::stod(x), 0.01);
+  EXPECT_NEAR(s.final_pose.y_m, std::stod(y), 0.01);
+  EXPECT_NEAR(s.final_pose.yaw_rad, std::stod(yaw), 0.01);
+  std::filesystem::remove_all(o.out_dir);
 }
 
 // Nothing lost: a run stopped from outside (SIGINT in the CLI) keeps every

@@ -44,6 +44,14 @@ struct RunSummary {
   int gps_fixes_rejected{0};  ///< by the localisation gate (safety.gps_gate_m)
   std::vector<double> planning_time_ms;
   double solve_median_ms{0.0}, solve_p99_ms{0.0}, solve_max_ms{0.0};
+  /// Wall time of each control step's work (sensors, obstacle layer,
+  /// supervisor, controller, logging; not the plant's integration, and not
+  /// the planner, whose times are planning_time_ms: on the van it runs beside
+  /// the control loop): median, 99th percentile, maximum, and the steps over
+  /// 50 ms (half the control period). Zero when deterministic.
+  double step_median_ms{0.0}, step_p99_ms{0.0}, step_max_ms{0.0};
+  int steps_over_50ms{0};
+  Pose2 final_pose;            ///< true rear-axle pose at the end
   double energy_pedal_q{0.0};  ///< eq. (32) in units of Q: sum of accelerator % at 10 Hz / 3600
   double energy_wh{0.0};       ///< from the battery's power
   double sim_time_s{0.0};

@@ -1,0 +1,231 @@
+#include "soak.hpp"
+
+#include <algorithm>
+#include <csignal>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <numeric>
+#include <optional>
+#include <vector>
+
+#include <malloc.h>
+#include <nlohmann/json.hpp>
+#include <sys/resource.h>
+#include <unistd.h>
+
+#include "autodrive/core/error.hpp"
+#include "autodrive/map/parking_lot.hpp"
+#include "autodrive/sim/runner.hpp"
+
+namespace autodrive::apps {
+namespace {
+
+volatile std::sig_atomic_t g_stop = 0;
+extern "C" void on_soak_signal(int sig) {
+  g_stop = 1;
+  std::signal(sig, SIG_DFL);
+}
+
+/// Resident memory of this process now [MB] (/proc/self/statm), after
+/// handing the heap's free pages back to the system (malloc_trim): so the
+/// figure follows what is still allocated, not what glibc keeps cached after
+/// a large planner search.
+double rss_mb() {
+  malloc_trim(0);
+  std::ifstream f("/proc/self/statm");
+  long pages_total = 0, pages_resident = 0;
+  if (!(f >> pages_total >> pages_resident)) return 0.0;
+  return static_cast<double>(pages_resident) * static_cast<double>(sysconf(_SC_PAGESIZE)) / (1024.0 * 1024.0);
+}
+
+double peak_rss_mb() {
+  rusage u{};
+  getrusage(RUSAGE_SELF, &u);
+  return static_cast<double>(u.ru_maxrss) / 1024.0;  // kB on Linux
+}
+
+struct Leg {
+  int index{0};
+  std::string space, direction;
+  sim::RunSummary summary;
+  double rss_mb{0.0};
+  int obstacles_appeared{0};
+};
+
+}  // namespace
+
+int soak_command(const SoakOptions& opt) {
+  const sim::Scenario base = sim::load_scenario(opt.scenario_file);
+  if (base.lot_file.empty())
+    throw Error(opt.scenario_file, "a soak drives in a parking lot: the scenario needs `map:`");
+  if (!(opt.hours > 0.0)) throw Error("--hours", "must be positive");
+  const map::ParkingLot lot = map::load_parking_lot(base.lot_file);
+  std::vector<std::string> free;
+  for (const map::ParkingSpace& s : lot.spaces) {
+    if (!s.occupied) free.push_back(s.id);
+  }
+  if (free.size() < 2) throw Error(base.lot_file, "a soak needs at least two free spaces");
+  // Visit the spaces in a stride coprime with their number, so that
+  // consecutive legs go to different parts of the lot and every space comes up.
+  std::size_t stride = 7;
+  while (std::gcd(stride, free.size()) != 1) ++stride;
+  std::filesystem::create_directories(opt.out_dir);
+
+  g_stop = 0;
+  std::signal(SIGINT, on_soak_signal);
+  std::signal(SIGTERM, on_soak_signal);
+  std::vector<Leg> legs;
+  double sim_s = 0.0, wall_s = 0.0;
+  std::optional<Pose2> start = base.start;
+  int failed_in_a_row = 0, restarts = 0;
+  bool interrupted = false;
+  std::printf("soak: %.2f h simulated in %s, %zu free spaces\n", opt.hours, lot.name.c_str(), free.size());
+  for (int i = 0; sim_s < opt.hours * 3600.0; ++i) {
+    Leg leg;
+    leg.index = i;
+    leg.space = free[(static_cast<std::size_t>(i) * stride) % free.size()];
+    const bool reverse = i % 2 == 0;
+    leg.direction = reverse ? "reverse" : "forward";
+    sim::Scenario sc = base;
+    sc.name = base.name + "_leg" + std::to_string(i);
+    sc.target_space = leg.space;
+    sc.target_pose.reset();
+    sc.target_direction = reverse ? planning::ParkingChoice::kReverseIn : planning::ParkingChoice::kForwardIn;
+    sc.start = start;
+    sc.seed = base.seed + static_cast<std::uint32_t>(i);
+    if (i > 0) {
+      sc.manual_route.clear();  // after the first leg the van leaves a space, in AUTO
+      sc.randomize.start_xy_m = sc.randomize.start_yaw_rad = 0.0;
+    }
+    sc.validate();
+    sim::RunOptions ro;
+    char dir[32];
+    std::snprintf(dir, sizeof dir, "leg_%04d", i);
+    ro.out_dir = (std::filesystem::path(opt.out_dir) / dir).string();
+    std::filesystem::create_directories(ro.out_dir);
+    ro.controller.mpc_time_cap_s = opt.mpc_time_cap_s;
+    ro.stop_requested = [] { return g_stop != 0; };
+    leg.summary = sim::run_scenario(sc, ro);
+    leg.rss_mb = rss_mb();
+    for (const sim::RunEvent& e : leg.summary.events) leg.obstacles_appeared += e.type == "obstacle_appeared";
+    sim_s += leg.summary.sim_time_s;
+    wall_s += leg.summary.wall_time_s;
+    const sim::RunSummary& s = leg.summary;
+    std::printf("  leg %3d %s-in %-4s %-10s %6.1f s, %d ES, %d replans, step max %5.1f ms, RSS %.1f MB\n", i,
+                leg.direction.c_str(), leg.space.c_str(), s.end_reason.c_str(), s.sim_time_s, s.emergency_stops,
+                s.replans, s.step_max_ms, leg.rss_mb);
+    std::fflush(stdout);
+    legs.push_back(leg);
+    if (s.end_reason == "interrupted") {
+      interrupted = true;
+      break;
+    }
+    if (s.collisions > 0 || s.end_reason == "error") break;  // nothing sensible to drive on from
+    // A leg that did not park is counted and the van is taken back to the
+    // start (the entrance), as a driver would get it out: the soak goes on.
+    failed_in_a_row = s.parked ? 0 : failed_in_a_row + 1;
+    if (failed_in_a_row >= 3) break;  // not even from the entrance: give up
+    start = s.parked ? std::optional<Pose2>(s.final_pose) : base.start;
+    if (!s.parked) ++restarts;
+  }
+  std::signal(SIGINT, SIG_DFL);
+  std::signal(SIGTERM, SIG_DFL);
+
+  // legs.csv: one row per leg.
+  std::ofstream csv(std::filesystem::path(opt.out_dir) / "legs.csv");
+  csv << "leg,space,direction,end_reason,parked,sim_time_s,wall_time_s,collisions,emergency_stops,replans,"
+         "obstacles_appeared,final_position_error_m,step_median_ms,step_p99_ms,step_max_ms,steps_over_50ms,"
+         "solve_max_ms,rss_mb\n";
+  std::map<std::string, int> reasons;
+  int parked = 0, collisions = 0, stops = 0, replans = 0, appeared = 0, over50 = 0;
+  double step_max = 0.0, step_p99_max = 0.0, solve_max = 0.0;
+  std::vector<double> plans_ms;
+  std::vector<double> step_medians;
+  for (const Leg& l : legs) {
+    const sim::RunSummary& s = l.summary;
+    char row[512];
+    std::snprintf(row, sizeof row, "%d,%s,%s,%s,%d,%.1f,%.2f,%d,%d,%d,%d,%.4f,%.3f,%.3f,%.3f,%d,%.3f,%.2f\n", l.index,
+                  l.space.c_str(), l.direction.c_str(), s.end_reason.c_str(), s.parked ? 1 : 0, s.sim_time_s,
+                  s.wall_time_s, s.collisions, s.emergency_stops, s.replans, l.obstacles_appeared,
+                  s.final_position_error_m, s.step_median_ms, s.step_p99_ms, s.step_max_ms, s.steps_over_50ms,
+                  s.solve_max_ms, l.rss_mb);
+    csv << row;
+    ++reasons[s.end_reason];
+    parked += s.parked;
+    collisions += s.collisions;
+    stops += s.emergency_stops;
+    replans += s.replans;
+    appeared += l.obstacles_appeared;
+    over50 += s.steps_over_50ms;
+    step_max = std::max(step_max, s.step_max_ms);
+    step_p99_max = std::max(step_p99_max, s.step_p99_ms);
+    solve_max = std::max(solve_max, s.solve_max_ms);
+    step_medians.push_back(s.step_median_ms);
+    plans_ms.insert(plans_ms.end(), s.planning_time_ms.begin(), s.planning_time_ms.end());
+  }
+  std::sort(plans_ms.begin(), plans_ms.end());
+  const double plan_median = plans_ms.empty() ? 0.0 : plans_ms[plans_ms.size() / 2];
+  const double plan_max = plans_ms.empty() ? 0.0 : plans_ms.back();
+  std::sort(step_medians.begin(), step_medians.end());
+  const std::size_t warm =
+      std::min<std::size_t>(static_cast<std::size_t>(std::max(opt.warmup_legs, 0)), legs.empty() ? 0 : legs.size() - 1);
+  double rss_warm = legs.empty() ? 0.0 : legs[warm].rss_mb, rss_after_max = rss_warm;
+  for (std::size_t i = warm; i < legs.size(); ++i) rss_after_max = std::max(rss_after_max, legs[i].rss_mb);
+  const double rss_end = legs.empty() ? 0.0 : legs.back().rss_mb;
+
+  nlohmann::json reasons_json = nlohmann::json::object();
+  for (const auto& [k, v] : reasons) reasons_json[k] = v;
+  const nlohmann::json j = {
+      {"scenario", base.name},
+      {"legs", legs.size()},
+      {"parked", parked},
+      {"end_reasons", reasons_json},
+      {"collisions", collisions},
+      {"emergency_stops", stops},
+      {"replans", replans},
+      {"obstacles_appeared", appeared},
+      {"sim_time_s", sim_s},
+      {"wall_time_s", wall_s},
+      {"real_time_factor", wall_s > 0.0 ? sim_s / wall_s : 0.0},
+      {"step_time_ms",
+       {{"median_of_legs", step_medians.empty() ? 0.0 : step_medians[step_medians.size() / 2]},
+        {"p99_worst_leg", step_p99_max},
+        {"max", step_max},
+        {"over_50", over50}}},
+      {"solve_max_ms", solve_max},
+      {"planning_time_ms", {{"plans", plans_ms.size()}, {"median", plan_median}, {"max", plan_max}}},
+      {"rss_mb",
+       {{"after_warmup", rss_warm},
+        {"max_after_warmup", rss_after_max},
+        {"end", rss_end},
+        {"growth_after_warmup", rss_after_max - rss_warm},
+        {"peak", peak_rss_mb()}}},
+      {"restarts_from_start", restarts},
+      {"interrupted", interrupted},
+  };
+  std::ofstream(std::filesystem::path(opt.out_dir) / "soak.json") << j.dump(2) << "\n";
+  if (opt.json) {
+    std::printf("%s\n", j.dump(2).c_str());
+  } else {
+    std::printf(
+        "soak: %zu legs, %.2f h simulated in %.0f s (%.0fx real time): %d parked, %d collisions, %d emergency "
+        "stops, %d replans, %d obstacles appeared; %d legs did not park (the next started from the start)\n",
+        legs.size(), sim_s / 3600.0, wall_s, wall_s > 0.0 ? sim_s / wall_s : 0.0, parked, collisions, stops, replans,
+        appeared, restarts);
+    std::printf(
+        "  control step compute (without the planner): max %.1f ms, worst leg's p99 %.1f ms, %d steps over 50 ms; "
+        "MPC solve max %.1f ms\n",
+        step_max, step_p99_max, over50, solve_max);
+    std::printf("  planner: %zu plans, median %.1f ms, max %.1f ms\n", plans_ms.size(), plan_median, plan_max);
+    std::printf(
+        "  resident memory: %.1f MB after %zu legs, at most %.1f MB after (growth %.1f MB), %.1f MB at the end\n",
+        rss_warm, warm + 1, rss_after_max, rss_after_max - rss_warm, rss_end);
+    std::printf("  %s/legs.csv, %s/soak.json\n", opt.out_dir.c_str(), opt.out_dir.c_str());
+  }
+  if (interrupted) return 130;
+  return collisions > 0 || reasons.count("error") > 0 ? 1 : 0;
+}
+
+}  // namespace autodrive::apps
