@@ -1,6 +1,7 @@
 #pragma once
-// Dynamic bicycle with linear tyres, eq. (17)-(21) of the seed paper, and its
-// linearisation, eq. (22)-(29).
+// Dynamic bicycle, eq. (17)-(21) of the seed paper, and its linearisation,
+// eq. (22)-(29): linear tyres (eq. 4) by default, or saturating axles
+// (saturated_axles) for the MPC's road-speed model.
 
 #include <array>
 
