@@ -11,6 +11,7 @@
 #include "autodrive/map/generators.hpp"
 #include "autodrive/vehicle/params.hpp"
 
+#include "bench_map_update.hpp"
 #include "bench_mpc.hpp"
 #include "bench_planner.hpp"
 #include "can_vectors.hpp"
@@ -156,6 +157,14 @@ int run(int argc, char** argv) {
   bench_mpc_cmd->add_option("--export-problems", bench_mpc.export_dir,
                             "Write MPC problems as JSON for scripts/casadi_crosscheck.py, then exit");
 
+  autodrive::apps::BenchMapUpdateOptions bench_map;
+  CLI::App* bench_map_cmd = bench_cmd->add_subcommand(
+      "map-update", "What an obstacle appearing costs: distance field rebuilt vs updated, checker, planner");
+  bench_map_cmd->add_option("--source", bench_map.source_dir, "Folder with config/ and maps/")
+      ->check(CLI::ExistingDirectory);
+  bench_map_cmd->add_option("--updates", bench_map.updates, "Boxes placed (and removed)")->check(CLI::Range(1, 100000));
+  bench_map_cmd->add_flag("--json", bench_map.json, "Print one JSON object");
+
   autodrive::apps::BenchPlannerOptions bench_planner;
   CLI::App* bench_planner_cmd =
       bench_cmd->add_subcommand("planner", "Hybrid A* on lot queries and TPCAP cases, side by side with OMPL's RRT*");
@@ -202,6 +211,7 @@ int run(int argc, char** argv) {
     if (*soak_cmd) return autodrive::apps::soak_command(soak);
     if (*plan_cmd) return autodrive::apps::run_plan(plan);
     if (*bench_planner_cmd) return autodrive::apps::run_bench_planner(bench_planner);
+    if (*bench_map_cmd) return autodrive::apps::run_bench_map_update(bench_map);
     if (*bench_mpc_cmd) return autodrive::apps::run_bench_mpc(bench_mpc);
     if (*tune_cmd) return autodrive::apps::run_pid_tuning(tuning_source);
     if (*maps_cmd) {

@@ -20,6 +20,7 @@ namespace autodrive::collision {
 
 void CollisionOptions::validate() const {
   require::in_range(distance_field_resolution_m, 0.01, 10.0, "collision.distance_field_resolution_m");
+  require::positive(distance_field_max_m, "collision.distance_field_max_m");
   if (covering_circles < 1 || covering_circles > 20) {
     throw Error("collision.covering_circles", "expected 1..20, got " + std::to_string(covering_circles));
   }
@@ -90,7 +91,8 @@ FclCollisionChecker::FclCollisionChecker(const Footprint& footprint, const map::
   impl_->box_height = 0.5 * options_.obstacle_height_m;
 
   if (grid_.width() > 0) {
-    field_ = DistanceField(grid_, upsample_for(grid_, options_), polygons_, options_.unknown_is_obstacle);
+    field_ = DistanceField(grid_, upsample_for(grid_, options_), polygons_, options_.unknown_is_obstacle,
+                           options_.distance_field_max_m);
     impl_->tree = std::make_shared<octomap::OcTree>(grid_.resolution_m());
     for (int iy = 0; iy < grid_.height(); ++iy) {
       for (int ix = 0; ix < grid_.width(); ++ix) {
@@ -112,7 +114,7 @@ FclCollisionChecker::FclCollisionChecker(const Footprint& footprint, const map::
     const int w = static_cast<int>(std::ceil((b.max.x_m - b.min.x_m + 2 * margin) / res));
     const int h = static_cast<int>(std::ceil((b.max.y_m - b.min.y_m + 2 * margin) / res));
     const map::OccupancyGrid empty(w, h, res, {b.min.x_m - margin, b.min.y_m - margin});
-    field_ = DistanceField(empty, 1, polygons_, options_.unknown_is_obstacle);
+    field_ = DistanceField(empty, 1, polygons_, options_.unknown_is_obstacle, options_.distance_field_max_m);
   }
 
   if (!polygons_.empty()) {
@@ -150,6 +152,24 @@ bool FclCollisionChecker::precheck_free(const Pose2& rear_axle) const noexcept {
     if (field_.lower_bound_m(rear_axle.transform(c.center)) <= c.radius_m) return false;
   }
   return true;
+}
+
+double FclCollisionChecker::clearance_bound_m(const Pose2& rear_axle) const noexcept {
+  if (field_.width() == 0 || !rear_axle.is_finite()) return 0.0;
+  // The outline's nearest point to an obstacle is within h/2 of a sample.
+  const double h = 0.5 * field_.resolution_m();
+  const map::Polygon poly = footprint_.polygon(rear_axle);
+  double nearest = std::numeric_limits<double>::infinity();
+  for (std::size_t i = 0; i < poly.vertices.size(); ++i) {
+    const Point2 a = poly.vertices[i], b = poly.vertices[(i + 1) % poly.vertices.size()];
+    const double len = std::hypot(b.x_m - a.x_m, b.y_m - a.y_m);
+    const int n = std::max(1, static_cast<int>(std::ceil(len / h)));
+    for (int k = 0; k < n; ++k) {
+      const double u = static_cast<double>(k) / n;
+      nearest = std::min(nearest, field_.lower_bound_m({a.x_m + u * (b.x_m - a.x_m), a.y_m + u * (b.y_m - a.y_m)}));
+    }
+  }
+  return std::max(0.0, nearest - 0.5 * h);
 }
 
 bool FclCollisionChecker::in_collision_exact(const Pose2& rear_axle) const noexcept {
@@ -230,7 +250,7 @@ void FclCollisionChecker::update_grid(const map::OccupancyGrid& grid, const std:
     impl_->set_cell(grid_, c.x, c.y, grid_.is_obstacle(c.x, c.y, options_.unknown_is_obstacle));
   }
   impl_->rebuild_tree_object(grid_);
-  field_ = DistanceField(grid_, upsample_for(grid_, options_), polygons_, options_.unknown_is_obstacle);
+  field_.update(grid_, changed, polygons_, options_.unknown_is_obstacle);
 }
 
 CollisionStats FclCollisionChecker::stats() const noexcept {

@@ -23,11 +23,22 @@ void SpeedProfileConfig::validate() const {
   require::in_range(standstill_steering_tolerance_rad, 0.0, 1.0, "speed_profile.standstill_steering_tolerance_rad");
 }
 
-ReferenceTrajectory::ReferenceTrajectory(Path path, const SpeedProfileConfig& config)
+ReferenceTrajectory::ReferenceTrajectory(Path path, const SpeedProfileConfig& config,
+                                         const std::vector<double>& speed_caps_mps)
     : path_(std::move(path)), config_(config) {
   config_.validate();
   if (path_.size() < 2) {
     throw Error("reference", "expected a path of at least 2 points, got " + std::to_string(path_.size()));
+  }
+  if (!speed_caps_mps.empty() && speed_caps_mps.size() != path_.size()) {
+    throw Error("reference.speed_caps", "expected one per path point (" + std::to_string(path_.size()) + "), got " +
+                                            std::to_string(speed_caps_mps.size()));
+  }
+  for (std::size_t i = 0; i < speed_caps_mps.size(); ++i) {
+    if (!(speed_caps_mps[i] > 0.0)) {  // NaN too
+      throw Error("reference.speed_caps[" + std::to_string(i) + "]",
+                  "expected > 0, got " + std::to_string(speed_caps_mps[i]));
+    }
   }
   const auto& pts = path_.points();
   std::size_t begin = 0;
@@ -40,6 +51,7 @@ ReferenceTrajectory::ReferenceTrajectory(Path path, const SpeedProfileConfig& co
   segments_.push_back({begin, pts.size() - 1});
 
   speed_.assign(pts.size(), config_.max_speed_mps);
+  for (std::size_t i = 0; i < speed_caps_mps.size(); ++i) speed_[i] = std::min(speed_[i], speed_caps_mps[i]);
   for (std::size_t si = 0; si < segments_.size(); ++si) {
     const Segment& seg = segments_[si];
     const bool stop_here = si + 1 < segments_.size() || config_.stop_at_end;
@@ -68,6 +80,8 @@ ReferenceTrajectory::ReferenceTrajectory(Path path, const SpeedProfileConfig& co
         const double change = dmax - dmin;  // over about 2 kHalf metres
         if (change > 1e-6) speed_[i] = std::min(speed_[i], 2.0 * kHalf * config_.max_steering_rate_radps / change);
       }
+    }
+    if (config_.max_steering_rate_radps > 0.0 || !speed_caps_mps.empty()) {
       // The ramps between the limits: forward (acceleration), backward (braking).
       for (std::size_t i = seg.begin + 1; i <= seg.end; ++i) {
         const double ds = pts[i].s_m - pts[i - 1].s_m;

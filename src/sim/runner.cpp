@@ -249,9 +249,10 @@ RunSummary run_scenario(const Scenario& sc, const RunOptions& opt) {
   control::Tracking truth_tracking;
   int plan_count = 0;
   double planning_in_step_ms = 0.0;  // the planner's share of this control step (not in step_ms)
+  double plan_margin_m = 0.0;        // the margin the current plan was made with
   auto plan_from = [&](const Pose2& from, double t) {
-    truth_tracking = control::Tracking{};
     if (on_route) {
+      truth_tracking = control::Tracking{};
       reference = control::ReferenceTrajectory(route_path, speed);
       event(t, "plan", "route " + route->name + ": " + std::to_string(route_path.length_m()) + " m");
       return true;
@@ -269,6 +270,8 @@ RunSummary run_scenario(const Scenario& sc, const RunOptions& opt) {
     event(t, plan_count == 0 ? "plan" : "replan",
           std::string(buf) + (r.solved() ? "" : ": " + r.message) + planned.note);
     if (!r.solved()) return false;
+    truth_tracking = control::Tracking{};
+    plan_margin_m = planned.margin_m;
     if (paths.is_open()) {
       for (std::size_t i = 0; i < r.path.size(); ++i) {
         const PathPoint& p = r.path[i];
@@ -277,7 +280,13 @@ RunSummary run_scenario(const Scenario& sc, const RunOptions& opt) {
       }
     }
     ++plan_count;
-    reference = control::ReferenceTrajectory(r.path, speed);
+    // The speed caps near obstacles are part of making the plan (timed with it).
+    const auto caps_start = Clock::now();
+    const std::vector<double> caps = close_speed_caps(r.path, *body_checker, sc.safety, speed.max_speed_mps);
+    const double caps_ms = std::chrono::duration<double, std::milli>(Clock::now() - caps_start).count();
+    planning_in_step_ms += caps_ms;
+    if (!opt.deterministic) sum.planning_time_ms.back() += caps_ms;
+    reference = control::ReferenceTrajectory(r.path, speed, caps);
     controller->reset();
     return true;
   };
@@ -358,7 +367,9 @@ RunSummary run_scenario(const Scenario& sc, const RunOptions& opt) {
   bool localized = true, rejecting = false;
   double steering_deviating_since = -1.0;
   control::ControlStatus last_status = control::ControlStatus::kOk;
-  auto emergency_stop = [&](double t, const std::string& why) {
+  bool full_brake = false;  // this emergency stop brakes with all the brakes have (a collision is imminent)
+  auto emergency_stop = [&](double t, const std::string& why, bool full = false) {
+    full_brake = full;
     mode = Mode::kEmergencyStop;
     ++sum.emergency_stops;
     event(t, "emergency_stop", why);
@@ -501,7 +512,8 @@ RunSummary run_scenario(const Scenario& sc, const RunOptions& opt) {
         // Collision imminent: the van's own motion (its speed and actual
         // steering, whatever the plan says) over its stopping distance plus
         // half a metre, against what the sensors saw (the bare body). Catches an actuator
-        // that does not follow and any deviation from the checked path.
+        // that does not follow and any deviation from the checked path; the
+        // van then brakes with all it has (other stops brake at safety.emergency_decel_mps2).
         double imminent_at = -1.0;
         if (body_checker && std::abs(odo_v) > 0.1) {
           // Not past the segment's end, where the van stops anyway (a space's end, a cusp).
@@ -517,7 +529,7 @@ RunSummary run_scenario(const Scenario& sc, const RunOptions& opt) {
           char b[128];
           std::snprintf(b, sizeof b, "collision imminent %.2f m ahead at steering %.2f rad (command %.2f)", imminent_at,
                         truth.steering_rad, out.command.steering_rad);
-          emergency_stop(t, b);
+          emergency_stop(t, b, true);
         } else if (std::abs(out.tracking.cross_track_m) > sc.safety.max_tracking_error_m) {
           char b[96];
           std::snprintf(b, sizeof b, "tracking error %.2f m (limit %.2f m)", out.tracking.cross_track_m,
@@ -530,19 +542,30 @@ RunSummary run_scenario(const Scenario& sc, const RunOptions& opt) {
           emergency_stop(t, b);
           steering_deviating_since = -1.0;
         }
-        // The path ahead against what the sensors saw.
+        // The path ahead against what the sensors saw (a way out planned
+        // with the bare body: against the bare body).
         const control::Tracking& tr = out.tracking;
         const Path& path = reference.path();
+        const bool escaping = planner && plan_margin_m < sc.safety.blocked_margin_m;
+        const collision::FclCollisionChecker* ahead_checker = escaping ? &*body_checker : &*blocked_checker;
         double blocked_at = -1.0;
         Pose2 blocked_pose;
         for (std::size_t i = tr.index; planner && i < path.size(); i += 3) {
           const double ahead = path[i].s_m - tr.s_m;
           if (ahead > sc.safety.lookahead_m) break;
-          if (blocked_checker->in_collision(path[i].pose)) {
+          if (ahead_checker->in_collision(path[i].pose)) {
             blocked_at = std::max(0.0, ahead);
             blocked_pose = path[i].pose;
             break;
           }
+        }
+        if (escaping && blocked_at < 0.0 && t >= next_retry && tr.s_m >= 1.0 &&
+            !blocked_checker->in_collision(est.pose)) {
+          // A metre out and clear of the thin margin: the rest of the way
+          // with the margins (the way out stays if that fails).
+          ++sum.replans;
+          event(t, "escaped", "clear of the thin margin: planning with the margins");
+          if (!plan_from(est.pose, t)) next_retry = t + 1.0;
         }
         if (blocked_at >= 0.0) {
           const double v = std::abs(truth.vx_mps);
@@ -603,7 +626,8 @@ RunSummary run_scenario(const Scenario& sc, const RunOptions& opt) {
         }
       }
       if (mode == Mode::kEmergencyStop) {
-        const double decel_pct = std::min(100.0, 100.0 * sc.safety.emergency_decel_mps2 / params.brakes.max_decel_mps2);
+        const double decel_pct =
+            full_brake ? 100.0 : std::min(100.0, 100.0 * sc.safety.emergency_decel_mps2 / params.brakes.max_decel_mps2);
         cmd = Command{truth.steering_rad, 0.0, decel_pct, cmd.gear};
         if (std::abs(truth.vx_mps) < 0.05) {
           if (stopped_since < 0.0) stopped_since = t;

@@ -24,6 +24,8 @@ void SafetyConfig::validate() const {
   require::in_range(max_tracking_error_m, 0.1, 100.0, "safety.max_tracking_error_m");
   require::in_range(max_steering_deviation_rad, 0.01, 2.0, "safety.max_steering_deviation_rad");
   require::in_range(steering_fault_time_s, 0.0, 10.0, "safety.steering_fault_time_s");
+  require::in_range(close_clearance_m, 0.0, 10.0, "safety.close_clearance_m");
+  require::in_range(close_speed_mps, 0.1, 50.0, "safety.close_speed_mps");
 }
 
 const char* to_string(FaultType t) noexcept {
@@ -299,7 +301,9 @@ Scenario load_scenario(const std::string& path) {
                                {"localization_timeout_s", set_number(s.safety.localization_timeout_s)},
                                {"max_tracking_error_m", set_number(s.safety.max_tracking_error_m)},
                                {"max_steering_deviation_rad", set_number(s.safety.max_steering_deviation_rad)},
-                               {"steering_fault_time_s", set_number(s.safety.steering_fault_time_s)}};
+                               {"steering_fault_time_s", set_number(s.safety.steering_fault_time_s)},
+                               {"close_clearance_m", set_number(s.safety.close_clearance_m)},
+                               {"close_speed_mps", set_number(s.safety.close_speed_mps)}};
     Randomization& rz = s.randomize;
     const FieldTable randomize = {{"start_xy_m", set_number(rz.start_xy_m)},
                                   {"start_yaw_rad", set_number(rz.start_yaw_rad)},

@@ -59,41 +59,75 @@ control::SpeedProfileConfig speed_profile(const Scenario& sc, const vehicle::Veh
   return speed;
 }
 
+std::vector<double> close_speed_caps(const Path& path, const collision::FclCollisionChecker& body,
+                                     const SafetyConfig& safety, double cruise_mps) {
+  const double near = safety.close_clearance_m;
+  if (near <= 0.0 || safety.close_speed_mps >= cruise_mps) return {};
+  std::vector<double> caps(path.size(), cruise_mps);
+  bool any = false;
+  for (std::size_t i = 0; i < path.size(); ++i) {
+    // The distance field's bound (never above the truth, within about 0.2 m
+    // of it): an FCL distance query per point would cost a plan 0.1-0.3 s.
+    const double c = body.clearance_bound_m(path[i].pose);
+    if (c >= near) continue;
+    caps[i] = safety.close_speed_mps + (cruise_mps - safety.close_speed_mps) * c / near;
+    any = true;
+  }
+  if (!any) caps.clear();
+  return caps;
+}
+
 std::vector<Pose2> target_goals(const Scenario& sc, const map::ParkingLot& lot, const vehicle::VehicleParams& params) {
   if (sc.target_pose) return {*sc.target_pose};
   return planning::parking_goals(lot.space(sc.target_space), sc.target_direction, planning_footprint(sc, params));
 }
 
 MarginPlanner::MarginPlanner(const Scenario& sc, const vehicle::VehicleParams& params, const map::OccupancyGrid& grid)
-    : config_(planner_config(sc, params)),
-      thin_(van_footprint(params)),
-      margin_m_(sc.safety.planning_margin_m),
-      grid_(grid),
-      primary_(config_, planning_footprint(sc, params), grid) {
-  thin_.margin_m = sc.safety.blocked_margin_m;
+    : config_(planner_config(sc, params)), van_(van_footprint(params)), grid_(grid) {
+  margins_.push_back(sc.safety.planning_margin_m);
+  if (sc.safety.blocked_margin_m < margins_.back()) margins_.push_back(sc.safety.blocked_margin_m);
+  if (margins_.back() > 0.0) {
+    escape_ = margins_.size();
+    margins_.push_back(0.0);
+  }
+  planners_.resize(margins_.size());
+  collision::Footprint f = van_;
+  f.margin_m = margins_.front();
+  planners_.front() = std::make_unique<planning::HybridAStar>(config_, f, grid_);
 }
 
 MarginPlanner::Outcome MarginPlanner::plan(const planning::PlanRequest& request) {
   Outcome o;
-  o.result = primary_.plan(request);
-  o.time_ms = o.result.stats.time_ms;
-  if (o.result.solved() || o.result.status == planning::PlanStatus::kCancelled || thin_.margin_m >= margin_m_) {
-    return o;
+  for (std::size_t i = 0; i < margins_.size(); ++i) {
+    if (i > 0) {
+      const planning::PlanStatus last = o.result.status;
+      // The bare body only to get out of where the thin margin already touches.
+      const bool next =
+          last != planning::PlanStatus::kCancelled && (i != escape_ || last == planning::PlanStatus::kInvalidStart);
+      if (!next) break;
+      if (!planners_[i]) {
+        collision::Footprint f = van_;
+        f.margin_m = margins_[i];
+        planners_[i] = std::make_unique<planning::HybridAStar>(config_, f, grid_);
+      }
+      char b[200];
+      std::snprintf(b, sizeof b, " (margin %.2f m; with %.2f m: %s)", margins_[i], margins_[i - 1],
+                    o.result.message.empty() ? planning::to_string(last) : o.result.message.c_str());
+      o.note = b + o.note;
+    }
+    o.result = planners_[i]->plan(request);
+    o.time_ms += o.result.stats.time_ms;
+    o.margin_m = margins_[i];
+    if (o.result.solved()) break;
   }
-  if (!thin_planner_) thin_planner_.emplace(config_, thin_, grid_);
-  char b[200];
-  std::snprintf(b, sizeof b, " (margin %.2f m; with %.2f m: %s)", thin_.margin_m, margin_m_,
-                o.result.message.empty() ? planning::to_string(o.result.status) : o.result.message.c_str());
-  o.note = b;
-  o.result = thin_planner_->plan(request);
-  o.time_ms += o.result.stats.time_ms;
   return o;
 }
 
 void MarginPlanner::update_grid(const map::OccupancyGrid& grid, const std::vector<map::CellIndex>& changed) {
   grid_ = grid;
-  primary_.update_grid(grid, changed);
-  if (thin_planner_) thin_planner_->update_grid(grid, changed);
+  for (auto& p : planners_) {
+    if (p) p->update_grid(grid, changed);
+  }
 }
 
 }  // namespace autodrive::sim

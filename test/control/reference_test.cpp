@@ -138,6 +138,35 @@ TEST(Reference, AStoppedVehicleTurnsTheWheelBeforeMovingOffOntoAnArc) {
   EXPECT_FALSE(ref_off.steer_before_moving(ref_off.track(VehicleState{}, Tracking{}), VehicleState{}).has_value());
 }
 
+TEST(Reference, SpeedCapsSlowThePathWhereTheyAreWithRampsAroundThem) {
+  SpeedProfileConfig c;
+  c.max_speed_mps = 2.0;
+  c.max_accel_mps2 = 0.5;
+  c.max_decel_mps2 = 0.5;
+  const Path path = there_and_back();
+  std::vector<double> caps(path.size(), 10.0);
+  const ReferenceTrajectory free(path, c, caps);         // caps above the cruise speed change nothing
+  for (std::size_t i = 45; i <= 55; ++i) caps[i] = 0.6;  // 1 m of the forward leg passes close by
+  const ReferenceTrajectory capped(path, c, caps);
+  for (std::size_t i = 45; i <= 55; ++i) EXPECT_LE(capped.speed_at(i), 0.6 + 1e-12) << i;
+  EXPECT_GT(free.speed_at(50), 1.5);
+  // Braking into the cap and accelerating out of it at the profile's rates.
+  EXPECT_NEAR(capped.speed_at(40), std::sqrt(0.6 * 0.6 + 2.0 * 0.5 * 0.5), 1e-9);
+  EXPECT_NEAR(capped.speed_at(60), std::sqrt(0.6 * 0.6 + 2.0 * 0.5 * 0.5), 1e-9);
+  // The reverse leg is untouched.
+  for (std::size_t i = 101; i < path.size(); ++i) EXPECT_DOUBLE_EQ(capped.speed_at(i), free.speed_at(i)) << i;
+}
+
+TEST(Reference, RejectsSpeedCapsThatDoNotFitThePath) {
+  const Path path = there_and_back();
+  EXPECT_THROW(ReferenceTrajectory(path, SpeedProfileConfig{}, std::vector<double>(3, 1.0)), Error);
+  std::vector<double> caps(path.size(), 1.0);
+  caps[7] = std::nan("");
+  EXPECT_THROW(ReferenceTrajectory(path, SpeedProfileConfig{}, caps), Error);
+  caps[7] = 0.0;
+  EXPECT_THROW(ReferenceTrajectory(path, SpeedProfileConfig{}, caps), Error);
+}
+
 TEST(Reference, RejectsEmptyPathsAndBadProfiles) {
   EXPECT_THROW(ReferenceTrajectory(Path{}, SpeedProfileConfig{}), Error);
   SpeedProfileConfig c;

@@ -301,5 +301,26 @@ TEST(Runner, NoPathWithThePlanningMarginIsRetriedWithTheThinnerOne) {
   EXPECT_TRUE(retried);
 }
 
+// The van stopped within the thin margin of a parked car (as after a
+// collision-imminent stop): the way out is planned with the bare body, and
+// once a metre out and clear, the rest with the margins.
+TEST(Runner, AVanStandingWithinTheThinMarginPlansItsWayOutWithTheBareBody) {
+  Scenario sc = load_scenario(kScenarios + "/soak.yaml");
+  sc.obstacles.clear();
+  sc.start = Pose2{20.339, 38.497, -1.523};  // where soak leg 13 stood still for 165 s before this
+  sc.target_space = "A10";
+  sc.target_direction = planning::ParkingChoice::kForwardIn;
+  const RunSummary s = run_scenario(sc, capped());
+  EXPECT_TRUE(s.parked) << s.end_reason;
+  EXPECT_EQ(s.collisions, 0);
+  ASSERT_GE(s.events.size(), 2u);
+  EXPECT_EQ(s.events[1].type, "plan");
+  EXPECT_NE(s.events[1].detail.find("(margin 0.00 m; with 0.10 m: start:"), std::string::npos) << s.events[1].detail;
+  const auto escaped =
+      std::find_if(s.events.begin(), s.events.end(), [](const RunEvent& e) { return e.type == "escaped"; });
+  ASSERT_NE(escaped, s.events.end());
+  EXPECT_NE(std::next(escaped)->detail.find("solved"), std::string::npos);
+}
+
 }  // namespace
 }  // namespace autodrive::sim

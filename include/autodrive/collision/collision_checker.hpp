@@ -31,6 +31,10 @@ struct CollisionOptions {
   /// Target cell size of the pre-check's distance field: a grid coarser than
   /// this is resampled by an integer factor (0.5 m map -> 0.1 m field).
   double distance_field_resolution_m{0.1};
+  /// The distance field's cap [m]: the pre-check needs distances up to the
+  /// covering circles' radius, the planner's free runs a few metres; a cap
+  /// lets a map update recompute only the field around the changed cells.
+  double distance_field_max_m{5.0};
   int covering_circles{3};  ///< circles covering the footprint in the pre-check
   bool unknown_is_obstacle{true};
   double touch_tolerance_m{1e-6};  ///< shapes closer than this are in contact
@@ -67,10 +71,16 @@ class FclCollisionChecker final : public CollisionChecker {
   bool in_collision_exact(const Pose2& rear_axle) const noexcept;
   /// True when the distance field alone proves the pose free.
   bool precheck_free(const Pose2& rear_axle) const noexcept;
+  /// A lower bound of clearance_m from the distance field alone, within
+  /// about two field cells of it (the footprint's outline sampled at half a
+  /// field cell; a few hundred look-ups instead of an FCL distance query);
+  /// at most the field's cap, 0 in contact.
+  double clearance_bound_m(const Pose2& rear_axle) const noexcept;
 
   /// Replaces the grid (e.g. static map plus the obstacle layer's projection);
-  /// only `changed` cells are updated in the octree, the distance field is
-  /// recomputed. Same size, resolution and origin as before.
+  /// only `changed` cells are updated in the octree and, within the field's
+  /// cap of them, in the distance field. Same size, resolution and origin as
+  /// before.
   void update_grid(const map::OccupancyGrid& grid, const std::vector<map::CellIndex>& changed);
 
   const Footprint& footprint() const noexcept { return footprint_; }

@@ -60,9 +60,12 @@ class ReferenceTrajectory {
   ReferenceTrajectory() = default;
   /// A path and its speed profile: within each segment, the lowest of the
   /// cruise speed, the lateral-acceleration limit, the acceleration ramp from
-  /// the segment's start and the braking ramp to its end. Throws
-  /// autodrive::Error for an empty path or an invalid config.
-  ReferenceTrajectory(Path path, const SpeedProfileConfig& config);
+  /// the segment's start and the braking ramp to its end, and
+  /// `speed_caps_mps[i]` at point i where given (one per point, > 0; e.g.
+  /// slower where the path passes close to obstacles), with the ramps
+  /// between the limits. Throws autodrive::Error for an empty path, an
+  /// invalid config or caps that do not fit the path.
+  ReferenceTrajectory(Path path, const SpeedProfileConfig& config, const std::vector<double>& speed_caps_mps = {});
 
   /// A reference at one constant speed to the end of the path (route
   /// tracking, lane change): no ramps except to stops at cusps.

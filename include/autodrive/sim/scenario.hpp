@@ -42,6 +42,12 @@ struct SafetyConfig {
   /// command for steering_fault_time_s stops the van (a saturated or failing EPS).
   double max_steering_deviation_rad{0.15};
   double steering_fault_time_s{0.5};
+  /// Slow where it is close: where a planned path brings the bare body
+  /// within close_clearance_m of an obstacle, the speed is capped, from
+  /// close_speed_mps at contact rising linearly to the cruise speed at
+  /// close_clearance_m (a driver creeps past a car's bumper). 0 = off.
+  double close_clearance_m{0.6};
+  double close_speed_mps{0.7};
   void validate() const;
 };
 

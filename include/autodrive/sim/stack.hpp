@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "autodrive/collision/collision_checker.hpp"
 #include "autodrive/collision/footprint.hpp"
 #include "autodrive/control/controller.hpp"
 #include "autodrive/control/mpc.hpp"
@@ -46,6 +47,13 @@ std::unique_ptr<control::Controller> make_controller(const Scenario& sc, const v
 /// plus (for planned paths, not routes) the steering-rate limit of the EPS.
 control::SpeedProfileConfig speed_profile(const Scenario& sc, const vehicle::VehicleParams& params);
 
+/// Speed caps along a planned path (one per point, for
+/// control::ReferenceTrajectory) from the bare body's clearance to what
+/// `body` knows (its distance field's bound, slightly below the truth): safety.close_speed_mps at contact rising to the
+/// cruise speed at safety.close_clearance_m; empty when the path passes nothing that close (or the caps are off).
+std::vector<double> close_speed_caps(const Path& path, const collision::FclCollisionChecker& body,
+                                     const SafetyConfig& safety, double cruise_mps);
+
 /// The candidate goals of the scenario's target on `lot` (a space: its
 /// direction choice; a pose: that pose).
 std::vector<Pose2> target_goals(const Scenario& sc, const map::ParkingLot& lot, const vehicle::VehicleParams& params);
@@ -54,28 +62,32 @@ std::vector<Pose2> target_goals(const Scenario& sc, const map::ParkingLot& lot, 
 /// by safety.planning_margin_m) and, where no path keeps that margin (a
 /// parallel space by a wall, a van that swerved close to an obstacle), a
 /// second attempt with the thinner safety.blocked_margin_m, as a driver
-/// squeezes in slowly. The second planner is made on first need.
+/// squeezes in slowly. Where even that footprint collides at the start (the
+/// van stopped within the thin margin of an obstacle), a third attempt with
+/// the bare body: a way out, to be replaced by a plan with the margins once
+/// the van is clear (the runner does). Further planners are made on first need.
 class MarginPlanner {
  public:
   MarginPlanner(const Scenario& sc, const vehicle::VehicleParams& params, const map::OccupancyGrid& grid);
 
   struct Outcome {
     planning::PlanResult result;
-    double time_ms{0.0};  ///< both attempts
-    std::string note;     ///< empty, or which margin planned and why
+    double time_ms{0.0};   ///< all attempts
+    double margin_m{0.0};  ///< the margin of the attempt that gave `result`
+    std::string note;      ///< empty, or which margin planned and why
   };
   Outcome plan(const planning::PlanRequest& request);
 
-  /// The perceived map changed (same frame): both planners follow.
+  /// The perceived map changed (same frame): every planner follows.
   void update_grid(const map::OccupancyGrid& grid, const std::vector<map::CellIndex>& changed);
 
  private:
   planning::PlannerConfig config_;
-  collision::Footprint thin_;
-  double margin_m_;
-  map::OccupancyGrid grid_;  // the latest map, for the second planner when it is made
-  planning::HybridAStar primary_;
-  std::optional<planning::HybridAStar> thin_planner_;
+  collision::Footprint van_;
+  std::vector<double> margins_;                                   ///< of the attempts, decreasing
+  std::size_t escape_{~std::size_t{0}};                           ///< index of the bare-body attempt, if any
+  map::OccupancyGrid grid_;                                       // the latest map, for planners made later
+  std::vector<std::unique_ptr<planning::HybridAStar>> planners_;  ///< one per margin, null until needed
 };
 
 }  // namespace autodrive::sim
