@@ -7,12 +7,12 @@
 #include <memory>
 
 #include <nlohmann/json.hpp>
-#include <sys/resource.h>
 
 #include "autodrive/core/error.hpp"
 
 #include "ompl_baseline.hpp"
 #include "planning_setup.hpp"
+#include "process.hpp"
 
 namespace autodrive::apps {
 namespace {
@@ -53,12 +53,6 @@ double percentile(std::vector<double> v, double p) {
   const double idx = p / 100.0 * static_cast<double>(v.size() - 1);
   const std::size_t lo = static_cast<std::size_t>(std::floor(idx)), hi = static_cast<std::size_t>(std::ceil(idx));
   return v[lo] + (idx - static_cast<double>(lo)) * (v[hi] - v[lo]);
-}
-
-double peak_rss_mb() {
-  rusage u{};
-  getrusage(RUSAGE_SELF, &u);
-  return static_cast<double>(u.ru_maxrss) / 1024.0;  // kB on Linux
 }
 
 /// Lot queries: from the entrance and from aisle positions to free spaces,

@@ -47,28 +47,21 @@ int run_can_vectors(const std::string& dbc_file, const std::string& out_dir, int
 
 }  // namespace autodrive::apps
 
-#include <csignal>
 #include <thread>
 
 #include "autodrive/hil/protocol.hpp"
 #include "autodrive/hil/transport.hpp"
 
-namespace autodrive::apps {
-namespace {
-volatile std::sig_atomic_t g_stop = 0;
-void on_signal(int) {
-  g_stop = 1;
-}
-}  // namespace
+#include "process.hpp"
 
+namespace autodrive::apps {
 int run_canhub(const std::string& host, int port, const std::string& bus, double seconds) {
   hil::CanHub hub(host, port, bus);
   std::printf("canhub: socketcand bus '%s' on %s:%d\n", bus.c_str(), host.c_str(), hub.port());
   std::fflush(stdout);
-  std::signal(SIGINT, on_signal);
-  std::signal(SIGTERM, on_signal);
+  const StopOnSignal stop;
   const auto t0 = std::chrono::steady_clock::now();
-  while (g_stop == 0) {
+  while (!StopOnSignal::requested()) {
     if (seconds > 0.0 && std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() > seconds) break;
     std::this_thread::sleep_for(std::chrono::milliseconds(50));
   }

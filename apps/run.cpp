@@ -1,6 +1,5 @@
 #include "run.hpp"
 
-#include <csignal>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -11,17 +10,9 @@
 #include "autodrive/planning/hybrid_astar.hpp"
 #include "autodrive/sim/runner.hpp"
 
-namespace autodrive::apps {
-namespace {
-// SIGINT / SIGTERM during a run: the run ends at the next control step as
-// "interrupted", with its files written (a second signal kills as usual).
-volatile std::sig_atomic_t g_stop = 0;
-extern "C" void on_stop_signal(int sig) {
-  g_stop = 1;
-  std::signal(sig, SIG_DFL);
-}
-}  // namespace
+#include "process.hpp"
 
+namespace autodrive::apps {
 int run_scenario_command(const RunCommandOptions& opt) {
   sim::Scenario sc = sim::load_scenario(opt.scenario_file);
   if (opt.seed >= 0) sc.seed = static_cast<std::uint32_t>(opt.seed);
@@ -53,13 +44,13 @@ int run_scenario_command(const RunCommandOptions& opt) {
                    width - done, "", t, total);
     };
   }
-  g_stop = 0;
-  ro.stop_requested = [] { return g_stop != 0; };
-  std::signal(SIGINT, on_stop_signal);
-  std::signal(SIGTERM, on_stop_signal);
-  const sim::RunSummary s = sim::run_scenario(sc, ro);
-  std::signal(SIGINT, SIG_DFL);
-  std::signal(SIGTERM, SIG_DFL);
+  // SIGINT / SIGTERM during a run: the run ends at the next control step as
+  // "interrupted", with its files written (a second signal kills as usual).
+  ro.stop_requested = [] { return StopOnSignal::requested(); };
+  const sim::RunSummary s = [&] {
+    const StopOnSignal stop;
+    return sim::run_scenario(sc, ro);
+  }();
   if (tty) std::fprintf(stderr, "\r%*s\r", 70, "");
 
   std::printf("%s: %s, final error %.3f m / %.2f deg, %d emergency stops, %d replans, %d collisions\n",

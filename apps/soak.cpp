@@ -1,7 +1,6 @@
 #include "soak.hpp"
 
 #include <algorithm>
-#include <csignal>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -10,41 +9,16 @@
 #include <optional>
 #include <vector>
 
-#include <malloc.h>
 #include <nlohmann/json.hpp>
-#include <sys/resource.h>
-#include <unistd.h>
 
 #include "autodrive/core/error.hpp"
 #include "autodrive/map/parking_lot.hpp"
 #include "autodrive/sim/runner.hpp"
 
+#include "process.hpp"
+
 namespace autodrive::apps {
 namespace {
-
-volatile std::sig_atomic_t g_stop = 0;
-extern "C" void on_soak_signal(int sig) {
-  g_stop = 1;
-  std::signal(sig, SIG_DFL);
-}
-
-/// Resident memory of this process now [MB] (/proc/self/statm), after
-/// handing the heap's free pages back to the system (malloc_trim): so the
-/// figure follows what is still allocated, not what glibc keeps cached after
-/// a large planner search.
-double rss_mb() {
-  malloc_trim(0);
-  std::ifstream f("/proc/self/statm");
-  long pages_total = 0, pages_resident = 0;
-  if (!(f >> pages_total >> pages_resident)) return 0.0;
-  return static_cast<double>(pages_resident) * static_cast<double>(sysconf(_SC_PAGESIZE)) / (1024.0 * 1024.0);
-}
-
-double peak_rss_mb() {
-  rusage u{};
-  getrusage(RUSAGE_SELF, &u);
-  return static_cast<double>(u.ru_maxrss) / 1024.0;  // kB on Linux
-}
 
 struct Leg {
   int index{0};
@@ -73,9 +47,7 @@ int soak_command(const SoakOptions& opt) {
   while (std::gcd(stride, free.size()) != 1) ++stride;
   std::filesystem::create_directories(opt.out_dir);
 
-  g_stop = 0;
-  std::signal(SIGINT, on_soak_signal);
-  std::signal(SIGTERM, on_soak_signal);
+  std::optional<StopOnSignal> stop(std::in_place);
   std::vector<Leg> legs;
   double sim_s = 0.0, wall_s = 0.0;
   std::optional<Pose2> start = base.start;
@@ -106,9 +78,9 @@ int soak_command(const SoakOptions& opt) {
     ro.out_dir = (std::filesystem::path(opt.out_dir) / dir).string();
     std::filesystem::create_directories(ro.out_dir);
     ro.controller.mpc_time_cap_s = opt.mpc_time_cap_s;
-    ro.stop_requested = [] { return g_stop != 0; };
+    ro.stop_requested = [] { return StopOnSignal::requested(); };
     leg.summary = sim::run_scenario(sc, ro);
-    leg.rss_mb = rss_mb();
+    leg.rss_mb = trimmed_rss_mb();
     for (const sim::RunEvent& e : leg.summary.events) leg.obstacles_appeared += e.type == "obstacle_appeared";
     sim_s += leg.summary.sim_time_s;
     wall_s += leg.summary.wall_time_s;
@@ -130,8 +102,7 @@ int soak_command(const SoakOptions& opt) {
     start = s.parked ? std::optional<Pose2>(s.final_pose) : base.start;
     if (!s.parked) ++restarts;
   }
-  std::signal(SIGINT, SIG_DFL);
-  std::signal(SIGTERM, SIG_DFL);
+  stop.reset();
 
   // legs.csv: one row per leg.
   std::ofstream csv(std::filesystem::path(opt.out_dir) / "legs.csv");

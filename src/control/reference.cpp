@@ -24,7 +24,7 @@ void SpeedProfileConfig::validate() const {
 }
 
 ReferenceTrajectory::ReferenceTrajectory(Path path, const SpeedProfileConfig& config,
-                                         const std::vector<double>& speed_caps_mps)
+                                         const std::vector<double>& speed_caps_mps, double initial_speed_mps)
     : path_(std::move(path)), config_(config) {
   config_.validate();
   if (path_.size() < 2) {
@@ -33,6 +33,10 @@ ReferenceTrajectory::ReferenceTrajectory(Path path, const SpeedProfileConfig& co
   if (!speed_caps_mps.empty() && speed_caps_mps.size() != path_.size()) {
     throw Error("reference.speed_caps", "expected one per path point (" + std::to_string(path_.size()) + "), got " +
                                             std::to_string(speed_caps_mps.size()));
+  }
+  if (!(initial_speed_mps >= 0.0) || !std::isfinite(initial_speed_mps)) {
+    throw Error("reference.initial_speed_mps",
+                "expected a finite speed >= 0, got " + std::to_string(initial_speed_mps));
   }
   for (std::size_t i = 0; i < speed_caps_mps.size(); ++i) {
     if (!(speed_caps_mps[i] > 0.0)) {  // NaN too
@@ -60,7 +64,7 @@ ReferenceTrajectory::ReferenceTrajectory(Path path, const SpeedProfileConfig& co
       if (k > 1e-9) speed_[i] = std::min(speed_[i], std::sqrt(config_.max_lat_accel_mps2 / k));
       const double from_start = pts[i].s_m - pts[seg.begin].s_m;
       const double to_end = pts[seg.end].s_m - pts[i].s_m;
-      const double v0 = config_.min_speed_mps;
+      const double v0 = si == 0 ? std::max(config_.min_speed_mps, initial_speed_mps) : config_.min_speed_mps;
       speed_[i] = std::min(speed_[i], std::sqrt(v0 * v0 + 2.0 * config_.max_accel_mps2 * from_start));
       if (stop_here) speed_[i] = std::min(speed_[i], std::sqrt(2.0 * config_.max_decel_mps2 * to_end));
     }

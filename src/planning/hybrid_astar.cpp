@@ -370,6 +370,7 @@ PlanResult HybridAStar::Impl::plan(const PlanRequest& req) {
     Node s;
     s.pose = req.start;
     s.cell = cell_key(req.start);
+    if (req.moving) s.dir = static_cast<std::int8_t>(direction_sign(*req.moving));
     const double h = heuristic(req.start, goals);
     s.f = h;
     nodes.push_back(s);

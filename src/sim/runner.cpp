@@ -250,6 +250,7 @@ RunSummary run_scenario(const Scenario& sc, const RunOptions& opt) {
   int plan_count = 0;
   double planning_in_step_ms = 0.0;  // the planner's share of this control step (not in step_ms)
   double plan_margin_m = 0.0;        // the margin the current plan was made with
+  double moving_mps = 0.0;           // the odometry's speed this step (signed), for plans made on the move
   auto plan_from = [&](const Pose2& from, double t) {
     if (on_route) {
       truth_tracking = control::Tracking{};
@@ -260,6 +261,7 @@ RunSummary run_scenario(const Scenario& sc, const RunOptions& opt) {
     planning::PlanRequest req;
     req.start = from;
     req.goals = goals;
+    if (std::abs(moving_mps) > 0.2) req.moving = moving_mps > 0.0 ? Direction::kForward : Direction::kReverse;
     const MarginPlanner::Outcome planned = planner->plan(req);
     const planning::PlanResult& r = planned.result;
     sum.planning_time_ms.push_back(opt.deterministic ? 0.0 : planned.time_ms);
@@ -286,7 +288,9 @@ RunSummary run_scenario(const Scenario& sc, const RunOptions& opt) {
     const double caps_ms = std::chrono::duration<double, std::milli>(Clock::now() - caps_start).count();
     planning_in_step_ms += caps_ms;
     if (!opt.deterministic) sum.planning_time_ms.back() += caps_ms;
-    reference = control::ReferenceTrajectory(r.path, speed, caps);
+    // On the move in the path's first direction: its profile starts at the van's speed.
+    const bool same_way = (moving_mps > 0.0) == (r.path.front().direction == Direction::kForward);
+    reference = control::ReferenceTrajectory(r.path, speed, caps, same_way ? std::abs(moving_mps) : 0.0);
     controller->reset();
     return true;
   };
@@ -419,6 +423,7 @@ RunSummary run_scenario(const Scenario& sc, const RunOptions& opt) {
       Pose2 fix;
       double odo_v = 0.0, odo_r = 0.0;
       sensors.odometry(truth, odo_v, odo_r);
+      moving_mps = odo_v;
       if (step > 0) est.predict(odo_v, truth.vy_mps - params.geometry.lr_m * truth.yaw_rate_radps, odo_r, dt);
       // Every sensor is sampled even when a fault drops its output, so that
       // the noise sequence (and a run without the fault) stays the same.
@@ -562,10 +567,13 @@ RunSummary run_scenario(const Scenario& sc, const RunOptions& opt) {
         if (escaping && blocked_at < 0.0 && t >= next_retry && tr.s_m >= 1.0 &&
             !blocked_checker->in_collision(est.pose)) {
           // A metre out and clear of the thin margin: the rest of the way
-          // with the margins (the way out stays if that fails).
+          // with the margins, or a stop (the way out is not a way to the goal).
           ++sum.replans;
           event(t, "escaped", "clear of the thin margin: planning with the margins");
-          if (!plan_from(est.pose, t)) next_retry = t + 1.0;
+          if (!plan_from(est.pose, t)) {
+            emergency_stop(t, "no path with the margins from where the way out led");
+            next_retry = t + 1.0;
+          }
         }
         if (blocked_at >= 0.0) {
           const double v = std::abs(truth.vx_mps);

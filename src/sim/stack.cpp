@@ -101,9 +101,11 @@ MarginPlanner::Outcome MarginPlanner::plan(const planning::PlanRequest& request)
   for (std::size_t i = 0; i < margins_.size(); ++i) {
     if (i > 0) {
       const planning::PlanStatus last = o.result.status;
-      // The bare body only to get out of where the thin margin already touches.
-      const bool next =
-          last != planning::PlanStatus::kCancelled && (i != escape_ || last == planning::PlanStatus::kInvalidStart);
+      // The bare body only to get out of where the thin margin touches or
+      // hems the van in (the search ended within a few expansions).
+      const bool hemmed = last == planning::PlanStatus::kInvalidStart ||
+                          (last == planning::PlanStatus::kNoPath && o.result.stats.expansions < kHemmedExpansions);
+      const bool next = last != planning::PlanStatus::kCancelled && (i != escape_ || hemmed);
       if (!next) break;
       if (!planners_[i]) {
         collision::Footprint f = van_;

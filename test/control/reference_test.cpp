@@ -157,6 +157,22 @@ TEST(Reference, SpeedCapsSlowThePathWhereTheyAreWithRampsAroundThem) {
   for (std::size_t i = 101; i < path.size(); ++i) EXPECT_DOUBLE_EQ(capped.speed_at(i), free.speed_at(i)) << i;
 }
 
+TEST(Reference, APathPlannedOnTheMoveStartsAtTheVehiclesSpeed) {
+  SpeedProfileConfig c;
+  c.max_speed_mps = 2.0;
+  c.max_accel_mps2 = 0.5;
+  c.max_decel_mps2 = 0.5;
+  const ReferenceTrajectory still(there_and_back(), c);
+  const ReferenceTrajectory moving(there_and_back(), c, {}, 1.5);
+  EXPECT_NEAR(still.speed_at(0), c.min_speed_mps, 1e-9);
+  EXPECT_NEAR(moving.speed_at(0), 1.5, 1e-9);
+  EXPECT_NEAR(moving.speed_at(10), std::sqrt(1.5 * 1.5 + 2.0 * 0.5 * 1.0), 1e-9);
+  EXPECT_NEAR(moving.speed_at(100), 0.0, 1e-12);                  // still stops at the cusp
+  EXPECT_NEAR(moving.speed_at(101), still.speed_at(101), 1e-12);  // the reverse leg starts from standstill
+  EXPECT_THROW(ReferenceTrajectory(there_and_back(), c, {}, std::nan("")), Error);
+  EXPECT_THROW(ReferenceTrajectory(there_and_back(), c, {}, -1.0), Error);
+}
+
 TEST(Reference, RejectsSpeedCapsThatDoNotFitThePath) {
   const Path path = there_and_back();
   EXPECT_THROW(ReferenceTrajectory(path, SpeedProfileConfig{}, std::vector<double>(3, 1.0)), Error);

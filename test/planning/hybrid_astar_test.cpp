@@ -74,6 +74,28 @@ TEST(HybridAStar, OnAnEmptyMapThePathIsTheReedsSheppOptimum) {
   }
 }
 
+TEST(HybridAStar, ARePlanOnTheMovePaysAGearSwitchToStartTheOtherWay) {
+  // 6 m straight behind the van: reverse is the way, unless it is moving
+  // forward, when reversing first costs a gear switch as well.
+  PlannerConfig c = van_config();
+  c.smooth = false;
+  HybridAStar planner(c, kVan, open_grid());
+  PlanRequest req;
+  req.start = {20, 20, 0};
+  req.goals = {{14, 20, 0}};
+  const PlanResult still = planner.plan(req);
+  expect_usable(still, req.goals[0], planner);
+  EXPECT_EQ(still.path.front().direction, Direction::kReverse);
+  req.moving = Direction::kReverse;
+  const PlanResult reversing = planner.plan(req);
+  expect_usable(reversing, req.goals[0], planner);
+  EXPECT_NEAR(reversing.cost, still.cost, 1e-9);
+  req.moving = Direction::kForward;
+  const PlanResult forward = planner.plan(req);
+  expect_usable(forward, req.goals[0], planner);
+  EXPECT_GE(forward.cost, still.cost + 0.5 * c.costs.gear_switch_m);
+}
+
 TEST(HybridAStar, ParksReverseInWhenForcedAndEndsReversing) {
   Lot l;
   const PlannerConfig c = van_config();

@@ -63,9 +63,13 @@ class ReferenceTrajectory {
   /// the segment's start and the braking ramp to its end, and
   /// `speed_caps_mps[i]` at point i where given (one per point, > 0; e.g.
   /// slower where the path passes close to obstacles), with the ramps
-  /// between the limits. Throws autodrive::Error for an empty path, an
-  /// invalid config or caps that do not fit the path.
-  ReferenceTrajectory(Path path, const SpeedProfileConfig& config, const std::vector<double>& speed_caps_mps = {});
+  /// between the limits. `initial_speed_mps`: the vehicle's speed at the
+  /// path's start when it already moves in the first segment's direction (a
+  /// re-plan on the move): the acceleration ramp starts there, not at the
+  /// creep speed. Throws autodrive::Error for an empty path, an invalid
+  /// config or caps that do not fit the path.
+  ReferenceTrajectory(Path path, const SpeedProfileConfig& config, const std::vector<double>& speed_caps_mps = {},
+                      double initial_speed_mps = 0.0);
 
   /// A reference at one constant speed to the end of the path (route
   /// tracking, lane change): no ramps except to stops at cusps.

@@ -10,6 +10,7 @@
 #include <cstdint>
 #include <functional>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -114,7 +115,10 @@ struct PlanRequest {
   Pose2 start;
   std::vector<Pose2> goals;      ///< one or more candidates; the search reaches one of them exactly
   std::function<bool()> cancel;  ///< polled during the search; true stops it
-  double max_time_ms{-1.0};      ///< overrides the config's budget when >= 0
+  /// The van moves this way at the start (a re-plan on the move): a path
+  /// that starts the other way pays a gear switch (costs.gear_switch_m).
+  std::optional<Direction> moving;
+  double max_time_ms{-1.0};  ///< overrides the config's budget when >= 0
 };
 
 class HybridAStar {

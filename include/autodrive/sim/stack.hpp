@@ -63,11 +63,15 @@ std::vector<Pose2> target_goals(const Scenario& sc, const map::ParkingLot& lot, 
 /// parallel space by a wall, a van that swerved close to an obstacle), a
 /// second attempt with the thinner safety.blocked_margin_m, as a driver
 /// squeezes in slowly. Where even that footprint collides at the start (the
-/// van stopped within the thin margin of an obstacle), a third attempt with
-/// the bare body: a way out, to be replaced by a plan with the margins once
-/// the van is clear (the runner does). Further planners are made on first need.
+/// van stopped within the thin margin of an obstacle) or hems the van in (no
+/// path after fewer than kHemmedExpansions expansions: leaving a parallel
+/// space between two cars), a third attempt with the bare body: a way out, to
+/// be replaced by a plan with the margins once the van is clear (the runner
+/// does). Further planners are made on first need.
 class MarginPlanner {
  public:
+  static constexpr long long kHemmedExpansions = 50;
+
   MarginPlanner(const Scenario& sc, const vehicle::VehicleParams& params, const map::OccupancyGrid& grid);
 
   struct Outcome {

@@ -1,0 +1,28 @@
+#pragma once
+// What the CLI's long-running commands share about their own process: a
+// stop request by SIGINT / SIGTERM, and its memory.
+
+namespace autodrive::apps {
+
+/// While alive, SIGINT and SIGTERM set a flag instead of killing (a second
+/// signal kills as usual); the previous handlers come back at destruction.
+/// One at a time.
+class StopOnSignal {
+ public:
+  StopOnSignal();
+  ~StopOnSignal();
+  StopOnSignal(const StopOnSignal&) = delete;
+  StopOnSignal& operator=(const StopOnSignal&) = delete;
+  /// A signal arrived since construction.
+  static bool requested() noexcept;
+};
+
+/// Peak resident memory of this process so far [MB] (getrusage).
+double peak_rss_mb();
+
+/// Resident memory now [MB] (/proc/self/statm), after handing the heap's
+/// free pages back to the system (malloc_trim): the figure follows what is
+/// still allocated, not what glibc keeps cached after a large planner search.
+double trimmed_rss_mb();
+
+}  // namespace autodrive::apps
