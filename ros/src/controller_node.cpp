@@ -83,7 +83,7 @@ class ControllerNode {
       publish_status(std::string("rejected path: ") + e.what());
       return;
     }
-    controller_->reset();
+    controller_->new_reference();
     parked_ = false;
     ROS_INFO("controller: new path of %.1f m", reference_->path().length_m());
   }

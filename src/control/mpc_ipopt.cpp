@@ -648,6 +648,13 @@ void MpcController::reset() noexcept {
   impl_->previous = Command{};
 }
 
+void MpcController::new_reference() noexcept {
+  // The vehicle's motion goes on: the last solution (states and inputs over
+  // the horizon) is a better start than the reference of a cold solve, and
+  // its shifted plan a fallback for the first steps.
+  impl_->tracking = Tracking{};
+}
+
 MpcSolution MpcController::solve(const VehicleState& state, const Command& previous,
                                  const std::vector<ReferencePoint>& window) {
   return impl_->solve(state, previous, window);

@@ -232,7 +232,7 @@ RunSummary run_scenario(const Scenario& sc, const RunOptions& opt) {
     if (!csv || !paths) throw Error(opt.out_dir, "cannot write the run folder");
     csv << "t,x,y,yaw,v,steering_rad,steering_cmd_rad,pedal_pct,brake_pct,gear,mode,ref_x,ref_y,ref_yaw,ref_v,"
            "cross_track_m,heading_error_rad,lat_accel_mps2,yaw_rate_radps,solve_time_ms,energy_wh,clearance_m,"
-           "controller_status\n";
+           "controller_status,mpc_iterations\n";
     paths << "plan,i,x,y,yaw,direction\n";
   }
 
@@ -291,7 +291,7 @@ RunSummary run_scenario(const Scenario& sc, const RunOptions& opt) {
     // On the move in the path's first direction: its profile starts at the van's speed.
     const bool same_way = (moving_mps > 0.0) == (r.path.front().direction == Direction::kForward);
     reference = control::ReferenceTrajectory(r.path, speed, caps, same_way ? std::abs(moving_mps) : 0.0);
-    controller->reset();
+    controller->new_reference();
     return true;
   };
 
@@ -367,6 +367,7 @@ RunSummary run_scenario(const Scenario& sc, const RunOptions& opt) {
   auto* mpc = dynamic_cast<control::MpcController*>(controller.get());
   const control::MpcSolverOptions mpc_solver = mpc ? mpc->config().solver : control::MpcSolverOptions{};
   bool mpc_forced = false;
+  std::uint64_t solves_logged = 0;
   double last_fix_t = 0.0, applied_steering = plant.snapshot().state.steering_rad;
   bool localized = true, rejecting = false;
   double steering_deviating_since = -1.0;
@@ -671,17 +672,23 @@ RunSummary run_scenario(const Scenario& sc, const RunOptions& opt) {
         sum.max_heading_error_rad = std::max(sum.max_heading_error_rad, std::abs(truth_tracking.heading_error_rad));
         solve_ms.push_back(out.compute_time_ms);
       }
+      // Ipopt's iterations of this step's solve (0: no solve this step, or no MPC).
+      int iterations = 0;
+      if (mpc && mpc->solve_count() != solves_logged) {
+        solves_logged = mpc->solve_count();
+        iterations = mpc->last_solution().iterations;
+      }
       if (csv.is_open()) {
         char row[640];
         std::snprintf(row, sizeof row,
                       "%.2f,%.4f,%.4f,%.5f,%.4f,%.5f,%.5f,%.2f,%.2f,%d,%s,%.4f,%.4f,%.5f,%.4f,%.4f,%.5f,%.4f,%.5f,%.3f,"
-                      "%.4f,%.3f,%s\n",
+                      "%.4f,%.3f,%s,%d\n",
                       t, truth.pose.x_m, truth.pose.y_m, truth.pose.yaw_rad, truth.vx_mps, truth.steering_rad,
                       cmd.steering_rad, cmd.pedal_pct, cmd.brake_pct, static_cast<int>(cmd.gear), to_string(mode),
                       rp.pose.x_m, rp.pose.y_m, rp.pose.yaw_rad, rp.v_mps,
                       tracking ? truth_tracking.cross_track_m : 0.0, tracking ? truth_tracking.heading_error_rad : 0.0,
                       lat, truth.yaw_rate_radps, opt.deterministic ? 0.0 : out.compute_time_ms, snap.energy_used_wh,
-                      clearance, tracking ? control::to_string(out.status) : "-");
+                      clearance, tracking ? control::to_string(out.status) : "-", iterations);
         csv << row;
       }
       if (clearance <= 0.0) {  // clearance_m is 0 exactly when the body collides

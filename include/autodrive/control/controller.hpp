@@ -34,6 +34,10 @@ class Controller {
   virtual ControlOutput step(const VehicleState& state, const ReferenceTrajectory& reference, double t_s) noexcept = 0;
   /// Forgets the internal state (integrators, warm starts, tracking).
   virtual void reset() noexcept = 0;
+  /// A new reference replaces the old one while the vehicle drives on (a
+  /// re-plan): forgets where it was on the old one; by default everything
+  /// (reset()), the MPC keeps its last solution as the next warm start.
+  virtual void new_reference() noexcept { reset(); }
   virtual std::string name() const = 0;
 };
 

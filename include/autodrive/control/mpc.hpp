@@ -146,6 +146,7 @@ class MpcController final : public Controller {
 
   ControlOutput step(const VehicleState& state, const ReferenceTrajectory& reference, double t_s) noexcept override;
   void reset() noexcept override;
+  void new_reference() noexcept override;
   std::string name() const override { return "mpc"; }
 
   /// The last solve (also when it failed).
