@@ -82,11 +82,12 @@ std::vector<Pose2> target_goals(const Scenario& sc, const map::ParkingLot& lot, 
   return planning::parking_goals(lot.space(sc.target_space), sc.target_direction, planning_footprint(sc, params));
 }
 
-MarginPlanner::MarginPlanner(const Scenario& sc, const vehicle::VehicleParams& params, const map::OccupancyGrid& grid)
+MarginPlanner::MarginPlanner(const Scenario& sc, const vehicle::VehicleParams& params, const map::OccupancyGrid& grid,
+                             bool bare_body_escape)
     : config_(planner_config(sc, params)), van_(van_footprint(params)), grid_(grid) {
   margins_.push_back(sc.safety.planning_margin_m);
   if (sc.safety.blocked_margin_m < margins_.back()) margins_.push_back(sc.safety.blocked_margin_m);
-  if (margins_.back() > 0.0) {
+  if (bare_body_escape && margins_.back() > 0.0) {
     escape_ = margins_.size();
     margins_.push_back(0.0);
   }

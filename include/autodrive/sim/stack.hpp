@@ -65,14 +65,16 @@ std::vector<Pose2> target_goals(const Scenario& sc, const map::ParkingLot& lot, 
 /// squeezes in slowly. Where even that footprint collides at the start (the
 /// van stopped within the thin margin of an obstacle) or hems the van in (no
 /// path after fewer than kHemmedExpansions expansions: leaving a parallel
-/// space between two cars), a third attempt with the bare body: a way out, to
-/// be replaced by a plan with the margins once the van is clear (the runner
-/// does). Further planners are made on first need.
+/// space between two cars), a third attempt with the bare body when
+/// `bare_body_escape` is on: a way out, to be replaced by a plan with the margins
+/// once the van is clear, which the caller must do (the runner does; the ROS
+/// planner node does not yet). Further planners are made on first need.
 class MarginPlanner {
  public:
   static constexpr long long kHemmedExpansions = 50;
 
-  MarginPlanner(const Scenario& sc, const vehicle::VehicleParams& params, const map::OccupancyGrid& grid);
+  MarginPlanner(const Scenario& sc, const vehicle::VehicleParams& params, const map::OccupancyGrid& grid,
+                bool bare_body_escape = false);
 
   struct Outcome {
     planning::PlanResult result;
