@@ -80,8 +80,11 @@ int soak_command(const SoakOptions& opt) {
     ro.controller.mpc_time_cap_s = opt.mpc_time_cap_s;
     ro.stop_requested = [] { return StopOnSignal::requested(); };
     leg.summary = sim::run_scenario(sc, ro);
-    leg.rss_mb = trimmed_rss_mb();
     for (const sim::RunEvent& e : leg.summary.events) leg.obstacles_appeared += e.type == "obstacle_appeared";
+    // The events are in the leg's summary.json; kept here they would grow the
+    // memory measured below by a few kB a leg.
+    std::vector<sim::RunEvent>().swap(leg.summary.events);
+    leg.rss_mb = trimmed_rss_mb();
     sim_s += leg.summary.sim_time_s;
     wall_s += leg.summary.wall_time_s;
     const sim::RunSummary& s = leg.summary;
