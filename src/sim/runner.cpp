@@ -645,6 +645,7 @@ RunSummary run_scenario(const Scenario& sc, const RunOptions& opt) {
             have_plan = plan_from(est.pose, t);
             if (have_plan) {
               mode = Mode::kAuto;
+              full_brake = false;  // the next stop that is not an emergency_stop() brakes as configured
               event(t, "mode", to_string(mode));
             } else {
               next_retry = t + 1.0;
