@@ -1,7 +1,7 @@
 #pragma once
 // `autodrive bench map-update`: what an obstacle appearing on the lot costs the
 // stack: the distance field rebuilt whole vs updated around the changed
-// cells, one collision checker, the planner, and the runner's whole set.
+// cells, one collision checker and one planner.
 
 #include <string>
 

@@ -5,8 +5,8 @@
 namespace autodrive::apps {
 
 /// While alive, SIGINT and SIGTERM set a flag instead of killing (a second
-/// signal kills as usual); the previous handlers come back at destruction.
-/// One at a time.
+/// signal kills as usual); at destruction both go back to the default
+/// action. One at a time.
 class StopOnSignal {
  public:
   StopOnSignal();

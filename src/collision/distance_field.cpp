@@ -141,7 +141,7 @@ void DistanceField::compute(int x0, int y0, int x1, int y1, int sx0, int sy0, in
     dt1d(in.data(), out.data(), w, v, z);
     std::copy(out.begin(), out.begin() + w, row);
   }
-  const float cap = static_cast<float>(std::min(max_distance_m_, 1e30));
+  const float cap = static_cast<float>(max_distance_m_);  // kNoCap fits a float
   for (int y = y0; y < y1; ++y) {
     for (int x = x0; x < x1; ++x) {
       const float sq = f[static_cast<std::size_t>(y - sy0) * w + static_cast<std::size_t>(x - sx0)];

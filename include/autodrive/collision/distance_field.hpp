@@ -27,8 +27,8 @@ class DistanceField {
   /// The grid changed in `changed` cells (same size, resolution and origin
   /// as at construction; the polygons are those given then): with a finite
   /// cap, only the cells within the cap of a changed cell are recomputed, and
-  /// the result equals a new field of `grid` exactly. Without a cap (or when
-  /// the changes span most of the map) the whole field is recomputed.
+  /// the result equals a new field of `grid` exactly. Without a cap, or with
+  /// polygons, the whole field is recomputed.
   /// Returns the number of sample cells recomputed.
   std::size_t update(const map::OccupancyGrid& grid, const std::vector<map::CellIndex>& changed,
                      const std::vector<map::Polygon>& polygons = {}, bool unknown_is_obstacle = true);
