@@ -45,7 +45,15 @@ MpcConfig load_mpc_config(const std::string& path) {
                                {"mumps_mem_percent", set_int(o.mumps_mem_percent)},
                                {"mumps_pivot_order", set_int(o.mumps_pivot_order)},
                                {"print_level", set_int(o.print_level)},
-                               {"mehrotra", set_bool(o.mehrotra)}};
+                               {"mehrotra", set_bool(o.mehrotra)},
+                               {"ipopt", [&o](const YAML::Node& n, const std::string& where) {
+                                  if (!n.IsMap())
+                                    throw Error(where + util::yaml_line(n), "expected a map of Ipopt options");
+                                  for (const auto& kv : n) {
+                                    const std::string name = kv.first.Scalar();
+                                    o.ipopt[name] = util::as_string(kv.second, where + "." + name);
+                                  }
+                                }}};
     const FieldTable top = {
         {"name", ignore_field()},
         {"description", ignore_field()},

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdlib>
 
 #include <IpIpoptApplication.hpp>
 #include <IpSolveStatistics.hpp>
@@ -233,6 +234,21 @@ void apply_solver_options(Ipopt::IpoptApplication& app, const MpcSolverOptions& 
   opt->SetIntegerValue("mumps_pivot_order", o.mumps_pivot_order);
 }
 
+// solver.ipopt: each value as an integer, a number or a string, whichever
+// the option takes (Ipopt refuses the others).
+void apply_extra_options(Ipopt::OptionsList& opt, const MpcSolverOptions& o) {
+  for (const auto& [name, value] : o.ipopt) {
+    char* end = nullptr;
+    const long i = std::strtol(value.c_str(), &end, 10);
+    const bool is_int = !value.empty() && *end == '\0';
+    const double d = std::strtod(value.c_str(), &end);
+    const bool is_number = !value.empty() && *end == '\0';
+    const bool ok = (is_int && opt.SetIntegerValue(name, static_cast<Ipopt::Index>(i))) ||
+                    (is_number && opt.SetNumericValue(name, d)) || opt.SetStringValue(name, value);
+    if (!ok) throw Error("mpc.solver.ipopt." + name, "Ipopt does not take '" + value + "' for this option");
+  }
+}
+
 MpcStatus map_status(Ipopt::SolverReturn s) {
   switch (s) {
     case Ipopt::SUCCESS:
@@ -422,11 +438,15 @@ struct MpcController::Impl {
   bool have_warm{false};
   bool warm_dynamic{false};
   // Structure of the last problem handed to Ipopt: equal structure allows
-  // ReOptimizeTNLP, which skips the set-up of a fresh solve.
+  // ReOptimizeTNLP, which skips the set-up of a fresh solve (Ipopt 3.11 still
+  // redoes MUMPS's symbolic analysis, even with warm_start_same_structure).
   struct Shape {
     int n{-1}, m{-1};
-    std::size_t nnz_jac{0}, nnz_h{0};
-    bool operator==(const Shape& o) const { return n == o.n && m == o.m && nnz_jac == o.nnz_jac && nnz_h == o.nnz_h; }
+    std::vector<int> jac_row, jac_col, hess_row, hess_col;
+    bool operator==(const Shape& o) const {
+      return n == o.n && m == o.m && jac_row == o.jac_row && jac_col == o.jac_col && hess_row == o.hess_row &&
+             hess_col == o.hess_col;
+    }
   } last_shape;
   std::vector<double> plan_steering, plan_pedal;  // inputs of the last good plan, for the fallback
   detail::LateralPlan lateral_plan;               // of the last solved dynamic plan
@@ -444,6 +464,7 @@ struct MpcController::Impl {
     opt->SetStringValue("jac_d_constant", "yes");
     opt->SetStringValue("linear_solver", "mumps");
     apply_solver_options(*app, c.solver);
+    apply_extra_options(*app->Options(), c.solver);
     // No options file: the configuration is the only source of options.
     if (app->Initialize("") != Ipopt::Solve_Succeeded) throw Error("mpc", "Ipopt failed to initialise");
     nlp = new QpNlp();
@@ -539,6 +560,7 @@ struct MpcController::Impl {
       opt->SetStringValue("warm_start_init_point", "no");
       opt->SetNumericValue("mu_init", 0.1);
     }
+    apply_extra_options(*opt, config.solver);
     nlp->qp = &qp;
     nlp->start = warm ? &warm_x : &guess;
     nlp->start_zl = warm ? &warm_zl : nullptr;
@@ -550,13 +572,20 @@ struct MpcController::Impl {
     nlp->deadline = t0 + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
                              std::chrono::duration<double>(config.solver.max_cpu_time_s));
     Ipopt::ApplicationReturnStatus rs = Ipopt::Internal_Error;
-    const Shape shape{qp.n, qp.m, qp.jac_val.size(), qp.hess_val.size()};
+    Shape shape{qp.n, qp.m, qp.jac_row, qp.jac_col, qp.hess_row, qp.hess_col};
+    const bool same = shape == last_shape;
     try {
-      rs = shape == last_shape ? app->ReOptimizeTNLP(Ipopt::SmartPtr<Ipopt::TNLP>(GetRawPtr(nlp)))
-                               : app->OptimizeTNLP(Ipopt::SmartPtr<Ipopt::TNLP>(GetRawPtr(nlp)));
-      last_shape = shape;
+      rs = same ? app->ReOptimizeTNLP(Ipopt::SmartPtr<Ipopt::TNLP>(GetRawPtr(nlp)))
+                : app->OptimizeTNLP(Ipopt::SmartPtr<Ipopt::TNLP>(GetRawPtr(nlp)));
+      last_shape = std::move(shape);
     } catch (...) {
       rs = Ipopt::NonIpopt_Exception_Thrown;
+    }
+    // A solve Ipopt refused or broke off may leave its structures half made:
+    // the next one sets them up afresh.
+    if (rs == Ipopt::NonIpopt_Exception_Thrown || rs == Ipopt::Invalid_Problem_Definition ||
+        rs == Ipopt::Invalid_Option || rs == Ipopt::Internal_Error || rs == Ipopt::Unrecoverable_Exception) {
+      last_shape = {};
     }
     out.solve_time_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
     Ipopt::SmartPtr<Ipopt::SolveStatistics> stats = app->Statistics();
@@ -634,6 +663,8 @@ void MpcController::set_solver_options(const MpcSolverOptions& o) {
   MpcConfig c = impl_->config;
   c.solver = o;
   c.validate();
+  Ipopt::OptionsList trial(*impl_->app->Options());  // Ipopt's refusal leaves the live options as they were
+  apply_extra_options(trial, o);
   impl_->config = c;
   apply_solver_options(*impl_->app, o);
 }

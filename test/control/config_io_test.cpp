@@ -56,6 +56,12 @@ TEST(ControlConfig, BadFilesNameTheField) {
   EXPECT_NE(
       error_of("solver: {mu_strategy: fast}\n").find("solver.mu_strategy (line 1): expected adaptive or monotone"),
       std::string::npos);
+  EXPECT_NE(error_of("solver: {ipopt: [mu_oracle]}\n").find("solver.ipopt (line 1): expected a map of Ipopt options"),
+            std::string::npos);
+  EXPECT_NE(
+      error_of("solver: {ipopt: {mu_oracle: [loqo]}}\n").find("solver.ipopt.mu_oracle (line 1): expected a string"),
+      std::string::npos);
+  EXPECT_EQ(error_of("solver: {ipopt: {mu_oracle: loqo, max_iter: 7}}\n"), "(no error)");
   EXPECT_THROW(load_pid_config("/nonexistent/pid.yaml"), Error);
 }
 

@@ -1,6 +1,7 @@
 #include "autodrive/control/mpc.hpp"
 
 #include <algorithm>
+#include <tuple>
 
 #include <Eigen/Dense>
 #include <gtest/gtest.h>
@@ -255,6 +256,35 @@ TEST(Mpc, BadConfigurationIsRejected) {
   MpcWeights w;
   w.w_et = std::nan("");
   EXPECT_THROW(ok.set_weights(w), Error);
+}
+
+TEST(Mpc, AnyIpoptOptionCanBeGivenByNameAndWinsOverTheFixedOnes) {
+  SmallCase c = small_case(20);
+  const Command prev{c.state.steering_rad, 5.0, 0.0, Gear::kDrive};
+  c.config.solver.ipopt = {{"mu_oracle", "loqo"}, {"quality_function_max_section_steps", "4"}};
+  MpcController loqo(c.vehicle, c.config);
+  EXPECT_EQ(loqo.solve(c.state, prev, c.window).status, MpcStatus::kSolved);
+  // max_iter is set from solver.max_iterations on every solve; the named one wins.
+  c.config.solver.ipopt = {{"max_iter", "1"}};
+  MpcController capped(c.vehicle, c.config);
+  EXPECT_EQ(capped.solve(c.state, prev, c.window).status, MpcStatus::kMaxIterations);
+  for (const auto& [name, value, what] : std::vector<std::tuple<std::string, std::string, std::string>>{
+           {"no_such_option", "1", "mpc.solver.ipopt.no_such_option"},
+           {"max_iter", "many", "mpc.solver.ipopt.max_iter"},
+           {"mu_oracle", "psychic", "mpc.solver.ipopt.mu_oracle"}}) {
+    c.config.solver.ipopt = {{name, value}};
+    try {
+      MpcController bad(c.vehicle, c.config);
+      ADD_FAILURE() << name;
+    } catch (const Error& e) {
+      EXPECT_NE(std::string(e.what()).find(what), std::string::npos) << e.what();
+    }
+  }
+  // Refused at run time too, and the controller keeps solving with what it had.
+  MpcSolverOptions o = c.config.solver;
+  o.ipopt = {{"no_such_option", "1"}};
+  EXPECT_THROW(loqo.set_solver_options(o), Error);
+  EXPECT_EQ(loqo.solve(c.state, prev, c.window).status, MpcStatus::kSolved);
 }
 
 TEST(Mpc, PaperSettingsSumToOneHundredPercent) {

@@ -6,6 +6,7 @@
 
 #include <array>
 #include <cstdint>
+#include <map>
 #include <memory>
 #include <string>
 #include <vector>
@@ -96,6 +97,11 @@ struct MpcSolverOptions {
   int print_level{0};    ///< Ipopt's print_level (0 = silent)
   bool mehrotra{false};  ///< Ipopt's mehrotra_algorithm (predictor-corrector for convex QPs)
   double stop_decel_mps2{2.5};
+  /// Any other Ipopt option by its name (https://coin-or.github.io/Ipopt/OPTIONS.html),
+  /// applied after the ones above on every solve, so it wins over them. A value
+  /// that reads as an integer or a number is passed as one; an option Ipopt does
+  /// not know, or a value of the wrong type, throws when the controller is made.
+  std::map<std::string, std::string> ipopt;
 };
 
 struct MpcConfig {
