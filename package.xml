@@ -19,6 +19,8 @@
   <depend>rosgraph_msgs</depend>
   <depend>tf2_ros</depend>
   <depend>interactive_markers</depend>
+  <depend>diagnostic_updater</depend>
+  <depend>dynamic_reconfigure</depend>
   <test_depend>rostest</test_depend>
 
   <export>

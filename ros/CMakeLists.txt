@@ -6,7 +6,7 @@ add_library(autodrive_ros_common STATIC src/conversions.cpp src/node_main.cpp)
 target_include_directories(autodrive_ros_common PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_include_directories(autodrive_ros_common SYSTEM PUBLIC ${catkin_INCLUDE_DIRS})
 target_link_libraries(autodrive_ros_common PUBLIC autodrive::sim ${catkin_LIBRARIES})
-add_dependencies(autodrive_ros_common ${PROJECT_NAME}_generate_messages_cpp)
+add_dependencies(autodrive_ros_common ${PROJECT_NAME}_generate_messages_cpp ${PROJECT_NAME}_gencfg)
 set_target_properties(autodrive_ros_common PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
 foreach(node sim planner controller hmi)

@@ -51,6 +51,7 @@ fail=0
 t0=$(date +%s)
 if rostest --text "$repo/ros/test/park.test" > "$work/rostest_park.log" 2>&1; then
   echo "== rostest park.test: passed, $(grep -a -o 'parked in.*' "$work/rostest_park.log" | tail -1) ($(( $(date +%s) - t0 )) s)"
+  grep -a -o -E '^(diagnostics|dynamic_reconfigure): .*' "$work/rostest_park.log" | sed 's/^/   /' || true
 else
   tail -40 "$work/rostest_park.log"; echo "== rostest park.test: FAILED"; fail=1
 fi

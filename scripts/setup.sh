@@ -37,6 +37,8 @@ PACKAGES=(
   python3-colcon-recursive-crawl python3-colcon-bash
   # RViz off-screen: the recorder (scripts/record_rviz.sh) and its checks
   rviz xvfb ffmpeg xdotool libinteractive-markers-dev
+  # the nodes' /diagnostics and the MPC weights at run time (dynamic_reconfigure)
+  libdiagnostic-updater-dev libdynamic-reconfigure-config-init-mutex-dev python3-dynamic-reconfigure
 )
 
 # CasADi, cantools and python-can (PyPI) for the cross-checks against independent

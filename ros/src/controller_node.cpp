@@ -3,23 +3,32 @@
 // in lockstep every step sees the state of its own period, on any machine).
 // In:  /drive_path (autodrive/DrivePath; a new path restarts the tracking), or
 //      /path (nav_msgs/Path from another planner: directions from the poses), /odom,
-//      /vehicle/status (the actual steering angle), /controller/set_weights
-//      (std_msgs/Float64MultiArray: the MPC's 8 weights in the order of eq. 30),
+//      /vehicle/status (the actual steering angle),
 //      /hmi/mode (std_msgs/String: commands only in AUTO, the default)
 // Out: /cmd (autodrive/DriveCommand, mode AUTO, then PARKED), /controller/status
-//      (ok, fallback, stopping, finished), /mpc/prediction (visualization_msgs/Marker).
+//      (ok, fallback, stopping, finished), /mpc/prediction (visualization_msgs/Marker),
+//      /diagnostics ("controller: control loop": rate, step and solve times, status,
+//      the weights in use).
+// Run time: the MPC's eight weights by dynamic_reconfigure (/controller, cfg/MpcWeights.cfg;
+//      the server starts at the scenario's weights).
 // Parameters: ~scenario (file: vehicle, controller, speed profile, control period),
 //      ~follow_nav_path (false: true follows /path instead of /drive_path),
 //      ~mpc_time_cap_s (0: the config's wall-clock cap per solve; tests on a
 //      loaded machine raise it, with the sim in lockstep the result then does
 //      not depend on the machine's speed).
 
+#include <algorithm>
+#include <chrono>
+#include <deque>
 #include <memory>
 #include <optional>
 
+#include <diagnostic_updater/diagnostic_updater.h>
+#include <dynamic_reconfigure/server.h>
 #include <ros/ros.h>
-#include <std_msgs/Float64MultiArray.h>
 #include <std_msgs/String.h>
+
+#include <autodrive/MpcWeightsConfig.h>
 
 #include "autodrive/core/error.hpp"
 #include "autodrive/sim/scenario.hpp"
@@ -51,9 +60,28 @@ class ControllerNode {
     }
     odom_sub_ = nh.subscribe("odom", 5, &ControllerNode::on_odom, this);
     status_sub_ = nh.subscribe("vehicle/status", 5, &ControllerNode::on_status, this);
-    weights_sub_ = nh.subscribe("controller/set_weights", 1, &ControllerNode::on_weights, this);
     mode_sub_ =
         nh.subscribe<std_msgs::String>("hmi/mode", 1, [this](const auto& m) { auto_mode_ = m->data == "AUTO"; });
+    if (auto* mpc = dynamic_cast<control::MpcController*>(controller_.get())) {
+      reconfigure_ =
+          std::make_unique<dynamic_reconfigure::Server<autodrive::MpcWeightsConfig>>(reconfigure_mutex_, pnh);
+      const control::MpcWeights& w = mpc->config().weights;
+      autodrive::MpcWeightsConfig c;
+      c.w_et = w.w_et, c.w_epsi = w.w_epsi, c.w_p = w.w_p, c.w_pdot = w.w_pdot;
+      c.w_delta = w.w_delta, c.w_ddelta = w.w_ddelta, c.w_vdelta = w.w_vdelta, c.w_v = w.w_v;
+      reconfigure_->updateConfig(c);  // before the callback: the scenario's weights, not the .cfg's defaults
+      reconfigure_->setCallback([this, mpc](const autodrive::MpcWeightsConfig& n, std::uint32_t) {
+        try {
+          mpc->set_weights(
+              control::MpcWeights{n.w_et, n.w_epsi, n.w_p, n.w_pdot, n.w_delta, n.w_ddelta, n.w_vdelta, n.w_v});
+        } catch (const Error& e) {
+          ROS_ERROR("controller: weights rejected: %s", e.what());
+        }
+      });
+    }
+    diagnostics_.setHardwareID("autodrive van");
+    diagnostics_.add("control loop", this, &ControllerNode::diagnose);
+    diagnostics_timer_ = nh.createTimer(ros::Duration(1.0), [this](const ros::TimerEvent&) { diagnostics_.update(); });
     ROS_INFO("controller: %s every %.0f ms", controller_->name().c_str(), 1000.0 * sc_.control_dt_s);
   }
 
@@ -95,22 +123,6 @@ class ControllerNode {
     step(o.header.stamp);
   }
   void on_status(const autodrive::DriveCommand& s) { steering_rad_ = s.steering_rad; }
-  void on_weights(const std_msgs::Float64MultiArray& m) {
-    auto* mpc = dynamic_cast<control::MpcController*>(controller_.get());
-    if (mpc == nullptr || m.data.size() != 8) {
-      ROS_ERROR(
-          "controller: set_weights needs the MPC and 8 numbers (w_et w_epsi w_p w_pdot w_delta w_ddelta w_vdelta w_v)");
-      return;
-    }
-    const auto& w = m.data;
-    try {
-      mpc->set_weights(control::MpcWeights{w[0], w[1], w[2], w[3], w[4], w[5], w[6], w[7]});
-      ROS_INFO("controller: new MPC weights");
-    } catch (const Error& e) {
-      ROS_ERROR("controller: weights rejected: %s", e.what());
-    }
-  }
-
   void publish_status(const std::string& s) {
     if (s == last_status_) return;
     std_msgs::String m;
@@ -126,7 +138,10 @@ class ControllerNode {
       cmd_pub_.publish(ros_bridge::to_msg(Command{state.steering_rad, 0.0, 100.0, Gear::kPark}, "PARKED", now));
       return;
     }
+    const auto t0 = std::chrono::steady_clock::now();
     const control::ControlOutput out = controller_->step(state, *reference_, now.toSec());
+    record_step(now.toSec(), std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count(),
+                out.status);
     parked_ = out.status == control::ControlStatus::kFinished && std::abs(state.vx_mps) < 0.05;
     cmd_pub_.publish(ros_bridge::to_msg(out.command, parked_ ? "PARKED" : "AUTO", now));
     publish_status(control::to_string(out.status));
@@ -148,6 +163,68 @@ class ControllerNode {
     }
   }
 
+  // The last steps, for the diagnostics: sim time, compute time, MPC solve time.
+  struct StepRecord {
+    double t_s, step_ms, solve_ms;
+    int iterations;
+    control::ControlStatus status;
+  };
+  void record_step(double t_s, double step_ms, control::ControlStatus status) {
+    StepRecord r{t_s, step_ms, -1.0, 0, status};
+    if (const auto* mpc = dynamic_cast<const control::MpcController*>(controller_.get())) {
+      r.solve_ms = mpc->last_solution().solve_time_ms;
+      r.iterations = mpc->last_solution().iterations;
+    }
+    steps_.push_back(r);
+    while (steps_.size() > 100) steps_.pop_front();
+  }
+  static double median_of(std::vector<double> v) {
+    if (v.empty()) return 0.0;
+    std::nth_element(v.begin(), v.begin() + static_cast<long>(v.size() / 2), v.end());
+    return v[v.size() / 2];
+  }
+  // Error: the controller is stopping the van (the solver failed repeatedly);
+  // warning: a fallback or a step over half the control period in the window.
+  void diagnose(diagnostic_updater::DiagnosticStatusWrapper& d) {
+    if (steps_.empty()) {
+      d.summary(diagnostic_msgs::DiagnosticStatus::OK, auto_mode_ ? "waiting for a path" : "MANUAL: no commands");
+      return;
+    }
+    std::vector<double> step_ms, solve_ms;
+    int fallbacks = 0;
+    for (const StepRecord& r : steps_) {
+      step_ms.push_back(r.step_ms);
+      if (r.solve_ms >= 0.0) solve_ms.push_back(r.solve_ms);
+      fallbacks += r.status == control::ControlStatus::kFallback;
+    }
+    const double step_max = *std::max_element(step_ms.begin(), step_ms.end());
+    const control::ControlStatus last = steps_.back().status;
+    if (last == control::ControlStatus::kStopping) {
+      d.summary(diagnostic_msgs::DiagnosticStatus::ERROR, "stopping: the controller has given up on the path");
+    } else if (fallbacks > 0 || step_max > 500.0 * sc_.control_dt_s) {
+      d.summary(diagnostic_msgs::DiagnosticStatus::WARN,
+                std::string(control::to_string(last)) +
+                    (fallbacks > 0 ? ": fallbacks in the last steps" : ": a step over half the period"));
+    } else {
+      d.summary(diagnostic_msgs::DiagnosticStatus::OK, control::to_string(last));
+    }
+    const double span = steps_.back().t_s - steps_.front().t_s;
+    d.add("controller", controller_->name());
+    d.add("control rate [Hz]", span > 0.0 ? static_cast<double>(steps_.size() - 1) / span : 0.0);
+    d.add("steps in window", static_cast<int>(steps_.size()));
+    d.add("step time median [ms]", median_of(step_ms));
+    d.add("step time max [ms]", step_max);
+    d.add("fallbacks in window", fallbacks);
+    if (const auto* mpc = dynamic_cast<const control::MpcController*>(controller_.get())) {
+      d.add("MPC solve median [ms]", median_of(solve_ms));
+      d.add("MPC solve max [ms]", solve_ms.empty() ? 0.0 : *std::max_element(solve_ms.begin(), solve_ms.end()));
+      d.add("MPC iterations (last)", steps_.back().iterations);
+      const control::MpcWeights& w = mpc->config().weights;
+      d.add("w_et", w.w_et), d.add("w_epsi", w.w_epsi), d.add("w_p", w.w_p), d.add("w_pdot", w.w_pdot);
+      d.add("w_delta", w.w_delta), d.add("w_ddelta", w.w_ddelta), d.add("w_vdelta", w.w_vdelta), d.add("w_v", w.w_v);
+    }
+  }
+
   sim::Scenario sc_;
   vehicle::VehicleParams params_;
   std::unique_ptr<control::Controller> controller_;
@@ -160,7 +237,12 @@ class ControllerNode {
   bool auto_mode_{true};  ///< from /hmi/mode; AUTO until an HMI says otherwise
   std::string last_status_;
   ros::Publisher cmd_pub_, status_pub_, prediction_pub_;
-  ros::Subscriber path_sub_, odom_sub_, status_sub_, weights_sub_, mode_sub_;
+  ros::Subscriber path_sub_, odom_sub_, status_sub_, mode_sub_;
+  boost::recursive_mutex reconfigure_mutex_;  // the server's, so that updateConfig() cannot deadlock it
+  std::unique_ptr<dynamic_reconfigure::Server<autodrive::MpcWeightsConfig>> reconfigure_;
+  diagnostic_updater::Updater diagnostics_;
+  ros::Timer diagnostics_timer_;
+  std::deque<StepRecord> steps_;
 };
 
 }  // namespace

@@ -5,13 +5,15 @@
 //      (autodrive/ParkingSpaceArray, latched), /parking_markers, /path
 //      (nav_msgs/Path, latched, for RViz), /drive_path (autodrive/DrivePath,
 //      latched: with directions and curvature, for the controller), /path_markers (footprints), /planner/goal
-//      (geometry_msgs/PoseStamped: the goal reached), /planner/status.
+//      (geometry_msgs/PoseStamped: the goal reached), /planner/status, /diagnostics
+//      ("planner: planning": the last plan's outcome and time, counts).
 // Parameters: ~scenario (file: lot, vehicle, planner config, safety margin,
 //      parking direction), ~direction (auto|forward|reverse, overrides the scenario's).
 
 #include <limits>
 #include <optional>
 
+#include <diagnostic_updater/diagnostic_updater.h>
 #include <geometry_msgs/PoseStamped.h>
 #include <ros/ros.h>
 #include <std_msgs/String.h>
@@ -57,14 +59,28 @@ class PlannerNode {
     spaces_pub_.publish(ros_bridge::to_msg(lot_, "map", now));
     space_markers_pub_.publish(ros_bridge::space_markers(lot_, "", "map", now));
     status("ready: select a space (select_space or 2D Nav Goal)");
+    diagnostics_.setHardwareID("autodrive van");
+    diagnostics_.add("planning", this, &PlannerNode::diagnose);
+    diagnostics_timer_ = nh.createTimer(ros::Duration(1.0), [this](const ros::TimerEvent&) { diagnostics_.update(); });
   }
 
  private:
   void status(const std::string& text) {
     std_msgs::String m;
     m.data = text;
+    last_status_ = text;
     status_pub_.publish(m);
     ROS_INFO("planner: %s", text.c_str());
+  }
+
+  // Error: the last request found no path (the van has none to follow).
+  void diagnose(diagnostic_updater::DiagnosticStatusWrapper& d) {
+    const bool failed = plans_ > 0 && !last_solved_;
+    d.summary(failed ? diagnostic_msgs::DiagnosticStatus::ERROR : diagnostic_msgs::DiagnosticStatus::OK, last_status_);
+    d.add("plans", plans_);
+    d.add("failed plans", failures_);
+    d.add("last planning time [ms]", last_time_ms_);
+    d.add("last path length [m]", last_length_m_);
   }
 
   void on_odom(const nav_msgs::Odometry& o) { pose_ = ros_bridge::to_pose2(o.pose.pose); }
@@ -99,6 +115,11 @@ class PlannerNode {
     req.goals = sim::target_goals(target, lot_, params_);
     const sim::MarginPlanner::Outcome planned = planner_.plan(req);
     const planning::PlanResult& r = planned.result;
+    ++plans_;
+    last_solved_ = r.solved();
+    failures_ += !last_solved_;
+    last_time_ms_ = planned.time_ms;
+    last_length_m_ = last_solved_ ? r.path.length_m() : 0.0;
     const ros::Time now = ros::Time::now();
     space_markers_pub_.publish(ros_bridge::space_markers(lot_, id, "map", now));
     char buf[200];
@@ -125,6 +146,12 @@ class PlannerNode {
   ros::Publisher map_pub_, spaces_pub_, space_markers_pub_, path_pub_, drive_path_pub_, path_markers_pub_, goal_pub_,
       status_pub_;
   ros::Subscriber odom_sub_, select_sub_, goal_sub_;
+  diagnostic_updater::Updater diagnostics_;
+  ros::Timer diagnostics_timer_;
+  std::string last_status_;
+  int plans_{0}, failures_{0};
+  bool last_solved_{false};
+  double last_time_ms_{0.0}, last_length_m_{0.0};
 };
 
 }  // namespace

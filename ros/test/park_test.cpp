@@ -4,10 +4,13 @@
 
 #include <atomic>
 #include <cmath>
+#include <map>
 #include <optional>
 #include <string>
 #include <vector>
 
+#include <diagnostic_msgs/DiagnosticArray.h>
+#include <dynamic_reconfigure/Reconfigure.h>
 #include <geometry_msgs/PoseStamped.h>
 #include <gtest/gtest.h>
 #include <nav_msgs/Odometry.h>
@@ -18,6 +21,14 @@
 #include <autodrive/ParkingSpaceArray.h>
 
 namespace {
+
+// The value of one key of a diagnostic status ("" if it has none).
+std::string value_of(const diagnostic_msgs::DiagnosticStatus& d, const std::string& key) {
+  for (const auto& kv : d.values) {
+    if (kv.key == key) return kv.value;
+  }
+  return "";
+}
 
 double yaw_of(const geometry_msgs::Quaternion& q) {
   return std::atan2(2.0 * (q.w * q.z + q.x * q.y), 1.0 - 2.0 * (q.y * q.y + q.z * q.z));
@@ -43,6 +54,10 @@ TEST(ParkThroughRos, SelectingASpaceParksTheVanInIt) {
   auto s4 = nh.subscribe<autodrive::DriveCommand>("cmd", 5, [&](const auto& m) { mode = m->mode; });
   auto s5 = nh.subscribe<std_msgs::String>("sim/events", 20, [&](const auto& m) { events.push_back(m->data); });
   auto s6 = nh.subscribe<std_msgs::String>("planner/status", 5, [&](const auto& m) { status = m->data; });
+  std::map<std::string, diagnostic_msgs::DiagnosticStatus> diagnostics;  // the latest of each name
+  auto s7 = nh.subscribe<diagnostic_msgs::DiagnosticArray>("diagnostics", 20, [&](const auto& m) {
+    for (const auto& d : m->status) diagnostics[d.name] = d;
+  });
   ros::Publisher select = nh.advertise<std_msgs::String>("select_space", 1, true);
 
   // The planner's latched space list, then the selection (re-sent until a goal comes back).
@@ -83,6 +98,49 @@ TEST(ParkThroughRos, SelectingASpaceParksTheVanInIt) {
   for (const std::string& e : events) EXPECT_EQ(e.find("collision"), std::string::npos) << e;
   std::printf("parked in %s: %.3f m, %.2f deg from the goal after %.1f s simulated\n", space.c_str(), err_m,
               std::abs(err_yaw) * 180.0 / M_PI, ros::Time::now().toSec() - start_s);
+
+  // Diagnostics: the planner's last plan and the controller's loop at its period.
+  const auto planner = diagnostics.find("planner: planning");
+  ASSERT_NE(planner, diagnostics.end()) << "no planner diagnostics";
+  EXPECT_EQ(planner->second.level, diagnostic_msgs::DiagnosticStatus::OK) << planner->second.message;
+  EXPECT_EQ(planner->second.message.rfind("solved to " + space, 0), 0u) << planner->second.message;
+  EXPECT_GT(std::stod(value_of(planner->second, "last planning time [ms]")), 0.0);
+  const auto control = diagnostics.find("controller: control loop");
+  ASSERT_NE(control, diagnostics.end()) << "no controller diagnostics";
+  const diagnostic_msgs::DiagnosticStatus& c = control->second;
+  EXPECT_NE(c.level, diagnostic_msgs::DiagnosticStatus::ERROR) << c.message;
+  EXPECT_NEAR(std::stod(value_of(c, "control rate [Hz]")), 10.0, 0.5);
+  EXPECT_GT(std::stod(value_of(c, "MPC solve median [ms]")), 0.0);
+  EXPECT_GT(std::stod(value_of(c, "w_et")), 0.0);
+  std::printf("diagnostics: planner '%s' in %s ms; controller '%s' at %s Hz, MPC solve median %s ms, w_et %s\n",
+              planner->second.message.c_str(), value_of(planner->second, "last planning time [ms]").c_str(),
+              c.message.c_str(), value_of(c, "control rate [Hz]").c_str(), value_of(c, "MPC solve median [ms]").c_str(),
+              value_of(c, "w_et").c_str());
+
+  // The MPC's weights at run time (dynamic_reconfigure): the controller takes
+  // the new value and says so in its next diagnostics.
+  dynamic_reconfigure::Reconfigure srv;
+  dynamic_reconfigure::DoubleParameter w_et;
+  w_et.name = "w_et";
+  w_et.value = 12.5;
+  srv.request.config.doubles.push_back(w_et);
+  ASSERT_TRUE(ros::service::waitForService("controller/set_parameters", ros::Duration(10.0)));
+  ASSERT_TRUE(ros::service::call("controller/set_parameters", srv));
+  double echoed = -1.0;
+  for (const auto& d : srv.response.config.doubles) {
+    if (d.name == "w_et") echoed = d.value;
+  }
+  EXPECT_DOUBLE_EQ(echoed, 12.5);
+  const double asked_s = ros::Time::now().toSec();
+  std::string in_use;
+  while (ros::ok() && ros::Time::now().toSec() - asked_s < 10.0) {
+    ros::spinOnce();
+    in_use = value_of(diagnostics["controller: control loop"], "w_et");
+    if (!in_use.empty() && std::stod(in_use) == 12.5) break;
+    ros::WallDuration(0.05).sleep();
+  }
+  EXPECT_EQ(std::stod(in_use), 12.5) << "the controller's diagnostics still show w_et " << in_use;
+  std::printf("dynamic_reconfigure: w_et 12.5 in use after %.1f s simulated\n", ros::Time::now().toSec() - asked_s);
 }
 
 }  // namespace
