@@ -1,7 +1,10 @@
 // sim: the plant, the world and the sensors of a scenario, stepped on a
 // simulated clock (published on /clock, optionally faster than real time).
 // In:  /cmd (autodrive/DriveCommand)
-// Out: /odom (nav_msgs/Odometry, true rear-axle state), tf map -> base_link,
+// Out: /odom (nav_msgs/Odometry, 50 Hz: the rear axle's pose estimated from the
+//      scenario's noisy GPS and wheel odometry by sim::Localizer, as `autodrive run`
+//      gives its controller; ~odom_source: truth publishes the true state instead),
+//      /sim/truth (nav_msgs/Odometry: the true state, for evaluation), tf map -> base_link (of /odom),
 //      /vehicle/status (actual steering and pedals), /lidar/points and
 //      /radar/points (sensor_msgs/PointCloud2, map frame), /vehicle/marker,
 //      /sim/events (obstacle appeared; a collision, after which the van stays put).
@@ -24,6 +27,7 @@
 #include "autodrive/core/error.hpp"
 #include "autodrive/map/map_io.hpp"
 #include "autodrive/map/parking_lot.hpp"
+#include "autodrive/sim/localizer.hpp"
 #include "autodrive/sim/scenario.hpp"
 #include "autodrive/sim/sensors.hpp"
 #include "autodrive/sim/stack.hpp"
@@ -64,12 +68,19 @@ class SimNode {
         plant_(params_, sc_.plant, initial_state()),
         world_(map::load_map(lot_.map_file), sc_.obstacles),
         sensors_(sc_.gps, sc_.odometry, sim::radar_config(sc_, params_), sc_.lidar, sc_.seed),
-        footprint_(sim::van_footprint(params_)) {
+        footprint_(sim::van_footprint(params_)),
+        localizer_(start_, sc_.gps, sc_.safety) {
     double rtf = 1.0;
     pnh.param("real_time_factor", rtf, 1.0);
     pnh.param("command_timeout_s", command_timeout_s_, 0.5);
     if (!(rtf > 0.0 && rtf <= 100.0)) throw Error(pnh.resolveName("real_time_factor"), "expected 0 < value <= 100");
     if (!(command_timeout_s_ > 0.0)) throw Error(pnh.resolveName("command_timeout_s"), "expected a positive time");
+    std::string odom_source = "estimate";
+    pnh.param("odom_source", odom_source, odom_source);
+    if (odom_source != "estimate" && odom_source != "truth") {
+      throw Error(pnh.resolveName("odom_source"), "expected estimate or truth, got '" + odom_source + "'");
+    }
+    odom_truth_ = odom_source == "truth";
     pnh.param("lockstep", lockstep_, true);
     pnh.param("lockstep_wait_s", lockstep_wait_s_, 1.0);
     if (!(lockstep_wait_s_ > 0.0)) throw Error(pnh.resolveName("lockstep_wait_s"), "expected a positive time");
@@ -78,6 +89,7 @@ class SimNode {
     ticks_per_control_ = std::max(1L, std::lround(sc_.control_dt_s / kTick));
     clock_pub_ = nh.advertise<rosgraph_msgs::Clock>("/clock", 10);
     odom_pub_ = nh.advertise<nav_msgs::Odometry>("odom", 10);
+    truth_pub_ = nh.advertise<nav_msgs::Odometry>("sim/truth", 10);
     status_pub_ = nh.advertise<autodrive::DriveCommand>("vehicle/status", 10);
     lidar_pub_ = nh.advertise<sensor_msgs::PointCloud2>("lidar/points", 2);
     radar_pub_ = nh.advertise<sensor_msgs::PointCloud2>("radar/points", 2);
@@ -160,12 +172,14 @@ class SimNode {
     const vehicle::PlantSnapshot snap = plant_.snapshot();
     for (const std::string& id : world_.update(t_, snap.state.pose.position())) event("obstacle_appeared " + id);
     if (ticks_ % 2 == 0) {  // 50 Hz
-      odom_pub_.publish(ros_bridge::to_odometry(snap.state, "map", "base_link", now));
+      const VehicleState odom = estimate(snap.state, 2.0 * kTick);
+      odom_pub_.publish(ros_bridge::to_odometry(odom, "map", "base_link", now));
+      truth_pub_.publish(ros_bridge::to_odometry(snap.state, "map", "base_link", now));
       geometry_msgs::TransformStamped tf;
       tf.header.stamp = now;
       tf.header.frame_id = "map";
       tf.child_frame_id = "base_link";
-      const geometry_msgs::Pose p = ros_bridge::to_msg(snap.state.pose);
+      const geometry_msgs::Pose p = ros_bridge::to_msg(odom.pose);
       tf.transform.translation.x = p.position.x;
       tf.transform.translation.y = p.position.y;
       tf.transform.rotation = p.orientation;
@@ -181,6 +195,31 @@ class SimNode {
     const bool hit = world_.collides(footprint_.polygon(snap.state.pose));
     if (hit && !crashed_) event("collision: the van stops here");
     crashed_ = crashed_ || hit;
+  }
+
+  // What the stack knows of the van: the Localizer's pose from this period's
+  // odometry and any GPS fix (both with the scenario's noise), the odometry's
+  // speed and yaw rate; the truth's other states (as the CLI's runner does).
+  VehicleState estimate(const VehicleState& truth, double dt_s) {
+    double odo_v = 0.0, odo_r = 0.0;
+    sensors_.odometry(truth, odo_v, odo_r);
+    if (odom_truth_) return truth;
+    localizer_.predict(odo_v, truth.vy_mps - params_.geometry.lr_m * truth.yaw_rate_radps, odo_r, dt_s);
+    Pose2 fix;
+    if (sensors_.gps(t_, truth.pose, fix)) {
+      const sim::Localizer::FixOutcome o = localizer_.offer_fix(t_, fix);
+      if (!o.accepted && !rejecting_) {
+        char b[96];
+        std::snprintf(b, sizeof b, "gps_rejected: fix %.2f m from the estimate (gate %.2f m)", o.offset_m, o.gate_m);
+        event(b);
+      }
+      rejecting_ = !o.accepted;
+    }
+    VehicleState e = truth;
+    e.pose = localizer_.pose();
+    e.vx_mps = odo_v;
+    e.yaw_rate_radps = odo_r;
+    return e;
   }
 
   // The van's body as a box (frame map: RViz needs no tf for it).
@@ -208,6 +247,8 @@ class SimNode {
   sim::World world_;
   sim::Sensors sensors_;
   collision::Footprint footprint_;
+  sim::Localizer localizer_;
+  bool odom_truth_{false}, rejecting_{false};
   Command cmd_{0.0, 0.0, 100.0, Gear::kDrive};
   std::string mode_{"MANUAL"};
   double t_{0.0}, last_cmd_t_{-1.0}, last_cmd_stamp_{-1.0}, command_timeout_s_{0.5};
@@ -216,7 +257,7 @@ class SimNode {
   long ticks_{0}, ticks_per_control_{10};
   int substeps_{5};
   bool crashed_{false};
-  ros::Publisher clock_pub_, odom_pub_, status_pub_, lidar_pub_, radar_pub_, events_pub_, marker_pub_;
+  ros::Publisher clock_pub_, odom_pub_, truth_pub_, status_pub_, lidar_pub_, radar_pub_, events_pub_, marker_pub_;
   ros::Subscriber cmd_sub_;
   tf2_ros::TransformBroadcaster tf_;
 };

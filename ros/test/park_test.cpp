@@ -51,6 +51,8 @@ TEST(ParkThroughRos, SelectingASpaceParksTheVanInIt) {
   auto s1 = nh.subscribe<autodrive::ParkingSpaceArray>("parking_spaces", 1, [&](const auto& m) { spaces = *m; });
   auto s2 = nh.subscribe<geometry_msgs::PoseStamped>("planner/goal", 1, [&](const auto& m) { goal = *m; });
   auto s3 = nh.subscribe<nav_msgs::Odometry>("odom", 5, [&](const auto& m) { odom = *m; });
+  std::optional<nav_msgs::Odometry> truth;  // where the van is; /odom is the stack's noisy estimate
+  auto s8 = nh.subscribe<nav_msgs::Odometry>("sim/truth", 5, [&](const auto& m) { truth = *m; });
   auto s4 = nh.subscribe<autodrive::DriveCommand>("cmd", 5, [&](const auto& m) { mode = m->mode; });
   auto s5 = nh.subscribe<std_msgs::String>("sim/events", 20, [&](const auto& m) { events.push_back(m->data); });
   auto s6 = nh.subscribe<std_msgs::String>("planner/status", 5, [&](const auto& m) { status = m->data; });
@@ -89,15 +91,21 @@ TEST(ParkThroughRos, SelectingASpaceParksTheVanInIt) {
   ASSERT_EQ(mode, "PARKED") << "not parked after " << sim_limit_s << " s of simulated time";
   ros::WallDuration(0.3).sleep();
   ros::spinOnce();
-  const auto& p = odom->pose.pose;
+  ASSERT_TRUE(truth.has_value()) << "no /sim/truth from the sim";
+  const auto& p = truth->pose.pose;
+  const auto& e = odom->pose.pose;
+  const double estimate_off_m = std::hypot(e.position.x - p.position.x, e.position.y - p.position.y);
+  EXPECT_GT(estimate_off_m, 0.0) << "/odom is the truth: the sim publishes no estimate";
+  EXPECT_LT(estimate_off_m, 0.1) << "/odom is far from the truth";
   const double err_m = std::hypot(p.position.x - goal->pose.position.x, p.position.y - goal->pose.position.y);
   const double err_yaw = std::remainder(yaw_of(p.orientation) - yaw_of(goal->pose.orientation), 2.0 * M_PI);
   EXPECT_LE(err_m, tol_m);
   EXPECT_LE(std::abs(err_yaw) * 180.0 / M_PI, tol_deg);
-  EXPECT_LT(std::abs(odom->twist.twist.linear.x), 0.05);
+  EXPECT_LT(std::abs(truth->twist.twist.linear.x), 0.05);
   for (const std::string& e : events) EXPECT_EQ(e.find("collision"), std::string::npos) << e;
-  std::printf("parked in %s: %.3f m, %.2f deg from the goal after %.1f s simulated\n", space.c_str(), err_m,
-              std::abs(err_yaw) * 180.0 / M_PI, ros::Time::now().toSec() - start_s);
+  std::printf("parked in %s: %.3f m, %.2f deg from the goal after %.1f s simulated (/odom %.3f m from the truth)\n",
+              space.c_str(), err_m, std::abs(err_yaw) * 180.0 / M_PI, ros::Time::now().toSec() - start_s,
+              estimate_off_m);
 
   // Diagnostics: the planner's last plan and the controller's loop at its period.
   const auto planner = diagnostics.find("planner: planning");

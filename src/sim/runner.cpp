@@ -22,6 +22,7 @@
 #include "autodrive/map/parking_lot.hpp"
 #include "autodrive/map/route.hpp"
 #include "autodrive/planning/reeds_shepp.hpp"
+#include "autodrive/sim/localizer.hpp"
 #include "autodrive/sim/stack.hpp"
 #include "autodrive/vehicle/params.hpp"
 
@@ -83,39 +84,6 @@ double percentile(std::vector<double> v, double p) {
   const std::size_t lo = static_cast<std::size_t>(std::floor(idx)), hi = static_cast<std::size_t>(std::ceil(idx));
   return v[lo] + (idx - static_cast<double>(lo)) * (v[hi] - v[lo]);
 }
-
-/// Pose estimate of the rear axle: dead reckoning with odometry (speed and
-/// yaw rate, trapezoidal over the step) and the rear axle's lateral velocity
-/// v_y - l_r psi_dot (the velocity state the controller is given too; on the
-/// van an IMU supplies it), corrected towards each GPS fix by fixed gains (a
-/// steady-state Kalman filter, GpsConfig::position_gain and yaw_gain).
-struct Estimator {
-  Pose2 pose;
-  double last_speed{0.0}, last_lateral{0.0}, last_yaw_rate{0.0};
-  bool have_last{false};
-  void predict(double speed_mps, double lateral_mps, double yaw_rate_radps, double dt_s) noexcept {
-    if (!have_last) {
-      last_speed = speed_mps;
-      last_lateral = lateral_mps;
-      last_yaw_rate = yaw_rate_radps;
-    }
-    const double v = 0.5 * (speed_mps + last_speed), vl = 0.5 * (lateral_mps + last_lateral);
-    const double r = 0.5 * (yaw_rate_radps + last_yaw_rate);
-    const double mid = pose.yaw_rad + 0.5 * r * dt_s;
-    pose.x_m += (v * std::cos(mid) - vl * std::sin(mid)) * dt_s;
-    pose.y_m += (v * std::sin(mid) + vl * std::cos(mid)) * dt_s;
-    pose.yaw_rad = wrap_angle(pose.yaw_rad + r * dt_s);
-    last_speed = speed_mps;
-    last_lateral = lateral_mps;
-    last_yaw_rate = yaw_rate_radps;
-    have_last = true;
-  }
-  void correct(const Pose2& fix, double position_gain, double yaw_gain) noexcept {
-    pose.x_m += position_gain * (fix.x_m - pose.x_m);
-    pose.y_m += position_gain * (fix.y_m - pose.y_m);
-    pose.yaw_rad = wrap_angle(pose.yaw_rad + yaw_gain * angle_diff(fix.yaw_rad, pose.yaw_rad));
-  }
-};
 
 /// Sensor returns that the static map explains (within `explained_m` of one
 /// of its obstacles, or outside it) are dropped: the layer is for what the map
@@ -305,7 +273,7 @@ RunSummary run_scenario(const Scenario& sc, const RunOptions& opt) {
     return best;
   };
 
-  Estimator est{start};
+  Localizer est(start, sc.gps, sc.safety);
   // MANUAL first when the scenario has a route for the driver, else AUTO.
   std::unique_ptr<DriverModel> driver;
   if (!sc.manual_route.empty()) {
@@ -326,7 +294,7 @@ RunSummary run_scenario(const Scenario& sc, const RunOptions& opt) {
     ++corrections;
     ++sum.replans;
     event(t, type, why);
-    have_plan = plan_from(est.pose, t);
+    have_plan = plan_from(est.pose(), t);
     return have_plan;
   };
   double prev_lat = 0.0, stopped_since = -1.0, next_retry = 0.0, last_progress = 0.0;
@@ -368,7 +336,7 @@ RunSummary run_scenario(const Scenario& sc, const RunOptions& opt) {
   const control::MpcSolverOptions mpc_solver = mpc ? mpc->config().solver : control::MpcSolverOptions{};
   bool mpc_forced = false;
   std::uint64_t solves_logged = 0;
-  double last_fix_t = 0.0, applied_steering = plant.snapshot().state.steering_rad;
+  double applied_steering = plant.snapshot().state.steering_rad;
   bool localized = true, rejecting = false;
   double steering_deviating_since = -1.0;
   control::ControlStatus last_status = control::ControlStatus::kOk;
@@ -431,24 +399,21 @@ RunSummary run_scenario(const Scenario& sc, const RunOptions& opt) {
       bool got_fix = sensors.gps(t, truth.pose, fix) && fault(FaultType::kGpsDropout, t) == nullptr;
       if (const Fault* jump = fault(FaultType::kGpsJump, t); got_fix && jump) fix.x_m += jump->magnitude;
       if (got_fix) {
-        const double gate = sc.safety.gps_gate_m + sc.safety.gps_gate_growth_mps * (t - last_fix_t);
-        const double off = std::hypot(fix.x_m - est.pose.x_m, fix.y_m - est.pose.y_m);
-        if (off <= gate) {
-          est.correct(fix, sc.gps.position_gain, sc.gps.yaw_gain);
-          last_fix_t = t;
+        const Localizer::FixOutcome o = est.offer_fix(t, fix);
+        if (o.accepted) {
           rejecting = false;
         } else {
           ++sum.gps_fixes_rejected;
           if (!rejecting) {
             char b[96];
-            std::snprintf(b, sizeof b, "fix %.2f m from the estimate (gate %.2f m)", off, gate);
+            std::snprintf(b, sizeof b, "fix %.2f m from the estimate (gate %.2f m)", o.offset_m, o.gate_m);
             event(t, "gps_rejected", b);
           }
           rejecting = true;
         }
       }
       const bool was_localized = localized;
-      localized = t - last_fix_t <= sc.safety.localization_timeout_s;
+      localized = est.localized(t);
       if (localized != was_localized) event(t, localized ? "localized" : "localization_lost", "");
       Scan scan;
       bool scanned = false;
@@ -481,7 +446,7 @@ RunSummary run_scenario(const Scenario& sc, const RunOptions& opt) {
       }
 
       VehicleState estimate = truth;
-      estimate.pose = est.pose;
+      estimate.pose = est.pose();
       estimate.vx_mps = odo_v;
 
       control::ControlOutput out;
@@ -492,13 +457,13 @@ RunSummary run_scenario(const Scenario& sc, const RunOptions& opt) {
           event(t, "handover", "driver stopped at the end of the manual route");
           mode = Mode::kAuto;
           event(t, "mode", to_string(mode));
-          have_plan = plan_from(est.pose, t);
+          have_plan = plan_from(est.pose(), t);
           if (!have_plan) sum.end_reason = "no_path";
         }
       }
       if (mode == Mode::kAuto && have_plan && !localized) {
         char b[96];
-        std::snprintf(b, sizeof b, "localization lost: no accepted GPS fix for %.1f s", t - last_fix_t);
+        std::snprintf(b, sizeof b, "localization lost: no accepted GPS fix for %.1f s", t - est.last_fix_s());
         emergency_stop(t, b);
       }
       if (mode == Mode::kAuto && have_plan) {
@@ -528,7 +493,7 @@ RunSummary run_scenario(const Scenario& sc, const RunOptions& opt) {
           const double kappa = std::tan(truth.steering_rad) / params.geometry.wheelbase_m;
           const double sign = odo_v > 0.0 ? 1.0 : -1.0;
           for (double s = 0.25; s <= reach + 1e-9 && imminent_at < 0.0; s += 0.25) {
-            if (body_checker->in_collision(planning::drive_arc(est.pose, kappa, sign * s))) imminent_at = s;
+            if (body_checker->in_collision(planning::drive_arc(est.pose(), kappa, sign * s))) imminent_at = s;
           }
         }
         if (imminent_at >= 0.0) {
@@ -566,12 +531,12 @@ RunSummary run_scenario(const Scenario& sc, const RunOptions& opt) {
           }
         }
         if (escaping && blocked_at < 0.0 && t >= next_retry && tr.s_m >= 1.0 &&
-            !blocked_checker->in_collision(est.pose)) {
+            !blocked_checker->in_collision(est.pose())) {
           // A metre out and clear of the thin margin: the rest of the way
           // with the margins, or a stop (the way out is not a way to the goal).
           ++sum.replans;
           event(t, "escaped", "clear of the thin margin: planning with the margins");
-          if (!plan_from(est.pose, t)) {
+          if (!plan_from(est.pose(), t)) {
             emergency_stop(t, "no path with the margins from where the way out led");
             next_retry = t + 1.0;
           }
@@ -586,7 +551,7 @@ RunSummary run_scenario(const Scenario& sc, const RunOptions& opt) {
             emergency_stop(t, buf);
           } else {
             ++sum.replans;
-            have_plan = plan_from(est.pose, t);
+            have_plan = plan_from(est.pose(), t);
             if (!have_plan) {
               mode = Mode::kEmergencyStop;
               next_retry = t + 1.0;
@@ -642,7 +607,7 @@ RunSummary run_scenario(const Scenario& sc, const RunOptions& opt) {
           if (stopped_since < 0.0) stopped_since = t;
           if (t - stopped_since >= sc.safety.resume_delay_s && t >= next_retry && localized) {
             ++sum.replans;
-            have_plan = plan_from(est.pose, t);
+            have_plan = plan_from(est.pose(), t);
             if (have_plan) {
               mode = Mode::kAuto;
               full_brake = false;  // the next stop that is not an emergency_stop() brakes as configured
