@@ -54,6 +54,7 @@ steering:
   max_angle_rad:   {value: 0.60, unit: rad,   source: "assumption: 34 deg road-wheel lock, rear-axle turning radius 3.6 m"}
   max_rate_radps:  {value: 0.60, unit: rad/s, source: "assumption: EPS at about 520 deg/s hand-wheel with a 15:1 ratio (CommonRoad vehicle 3 has 0.4)"}
   time_constant_s: {value: 0.10, unit: s,     source: "assumption: first-order lag of the EPS position loop"}
+  ratio:           {value: 15.0, unit: "1",   source: "assumption: hand wheel to road wheel, as the EPS rate above"}
 
 powertrain:
   rated_power_w:         {value: 45000.0, unit: W,     source: "paper sec. 2: 45 kW rated IPM motor"}

@@ -7,15 +7,18 @@
 
 namespace autodrive::hil {
 
-CanLoop::CanLoop(const DbcDatabase& db, const GateConfig& gate, const std::string& log_file, double rig_timeout_s)
+CanLoop::CanLoop(const DbcDatabase& db, const GateConfig& gate, const std::string& log_file, double rig_timeout_s,
+                 double steering_ratio)
     : bus_(std::make_shared<LoopbackBus>()),
       computer_(bus_->endpoint()),
       rig_(bus_->endpoint()),
       gate_(db, gate),
       computer_tx_(db),
       rig_protocol_(db),
-      rig_timeout_s_(rig_timeout_s) {
+      rig_timeout_s_(rig_timeout_s),
+      steering_ratio_(steering_ratio) {
   if (!(rig_timeout_s > 0.0)) throw Error("CAN loop", "rig_timeout_s must be > 0");
+  if (!(steering_ratio > 0.0)) throw Error("CAN loop", "steering_ratio must be > 0");
   if (!log_file.empty()) {
     log_.open(log_file);
     if (!log_) throw Error(log_file, "cannot write the CAN log");
@@ -43,6 +46,7 @@ void CanLoop::rig_report(const RigState& rig, double t_s) {
        rig_protocol_.encode(EpsStatus{rig.steering_rad, rig.steering_rate_radps, rig.driver_torque_nm, false, 0}), t_s);
   send(*rig_, rig_protocol_.encode(PedalStatus{rig.driver_accel_pct, rig.driver_accel_pct, rig.driver_brake_pct, 0}),
        t_s);
+  if (rig.driver_present) send(*rig_, rig_protocol_.encode(SteeringWheel{rig.driver_wheel_rad}), t_s);
 }
 
 void CanLoop::deliver_to_gate(double t_s) {
@@ -105,6 +109,10 @@ Command CanLoop::step(const Command& cmd, const RigState& rig, double t_s) {
   }
   if (stale && !watchdog_tripped_) ++rig_timeouts_;
   watchdog_tripped_ = stale;
+  if (rig.driver_present && gate_.mode() == GateMode::kManual) {
+    const DriverInputs d = gate_.driver_inputs();
+    return Command{d.wheel_rad / steering_ratio_, d.accel_pct, d.brake_pct, cmd.gear};
+  }
   return applied_;
 }
 

@@ -82,7 +82,9 @@ void DriveByWireGate::on_heartbeat(double t_s) {
 }
 
 void DriveByWireGate::on_frame(const CanFrame& f, double t_s) {
-  if (f.id != Protocol::kEpsStatus && f.id != Protocol::kPedalStatus) return;  // not ours to check
+  if (f.id != Protocol::kEpsStatus && f.id != Protocol::kPedalStatus && f.id != Protocol::kSteeringWheel) {
+    return;  // not ours to check
+  }
   const FrameCheck ch = protocol_.check(f);
   if (ch != FrameCheck::kOk) {
     ++rejected_;
@@ -111,6 +113,8 @@ void DriveByWireGate::on_frame(const CanFrame& f, double t_s) {
     } else {
       torque_since_ = -1.0;
     }
+  } else if (f.id == Protocol::kSteeringWheel) {
+    driver_wheel_ = protocol_.steering_wheel(f).angle_rad;
   } else {
     const PedalStatus s = protocol_.pedal_status(f);
     driver_accel_ = std::min(s.accel1_pct, s.accel2_pct);

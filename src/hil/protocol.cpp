@@ -66,6 +66,9 @@ CanFrame Protocol::encode(const PedalStatus& m) {
   return finish("PEDAL_STATUS",
                 {{"Accel1", m.accel1_pct}, {"Accel2", m.accel2_pct}, {"Brake", m.brake_pct}, {"Fault", m.fault}});
 }
+CanFrame Protocol::encode(const SteeringWheel& m) {
+  return finish("STEERING_WHEEL", {{"WheelAngle", m.angle_rad}});
+}
 CanFrame Protocol::encode(const ModeHeartbeat& m) {
   return finish("MODE_HEARTBEAT", {{"Mode", static_cast<int>(m.mode)}, {"Heartbeat", m.heartbeat & 0xFF}});
 }
@@ -109,6 +112,9 @@ PedalCommand Protocol::pedal_command(const CanFrame& f) const {
 PedalStatus Protocol::pedal_status(const CanFrame& f) const {
   const SignalValues v = decode_as(db_, f, kPedalStatus, "PEDAL_STATUS");
   return {v.at("Accel1"), v.at("Accel2"), v.at("Brake"), static_cast<int>(v.at("Fault"))};
+}
+SteeringWheel Protocol::steering_wheel(const CanFrame& f) const {
+  return {decode_as(db_, f, kSteeringWheel, "STEERING_WHEEL").at("WheelAngle")};
 }
 ModeHeartbeat Protocol::mode_heartbeat(const CanFrame& f) const {
   const SignalValues v = decode_as(db_, f, kModeHeartbeat, "MODE_HEARTBEAT");

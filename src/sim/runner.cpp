@@ -311,13 +311,18 @@ RunSummary run_scenario(const Scenario& sc, const RunOptions& opt) {
     gc.max_steer_rate_radps = params.steering.max_rate_radps;
     gc.command_timeout_s = 1.5 * sc.control_dt_s;  // one missed control step disengages
     can = std::make_unique<hil::CanLoop>(hil::DbcDatabase::load(sc.can_dbc), gc,
-                                         opt.out_dir.empty() ? "" : opt.out_dir + "/can.log");
-    hil::RigState rig;
-    rig.steering_rad = plant.snapshot().state.steering_rad;
-    if (!can->engage(rig, 0.0)) {
-      event(0.0, "gate", can->gate().reason());
-      sum.end_reason = "gate_refused";
-      have_plan = false;
+                                         opt.out_dir.empty() ? "" : opt.out_dir + "/can.log", 0.25,
+                                         params.steering.ratio);
+    // With a driver the gate stays in MANUAL (the driver drives through the
+    // rig's wheel and pedals) until the handover engages it.
+    if (mode != Mode::kManual) {
+      hil::RigState rig;
+      rig.steering_rad = plant.snapshot().state.steering_rad;
+      if (!can->engage(rig, 0.0)) {
+        event(0.0, "gate", can->gate().reason());
+        sum.end_reason = "gate_refused";
+        have_plan = false;
+      }
     }
     gate_mode = can->gate().mode();
     event(0.0, "gate", hil::to_string(gate_mode));
@@ -457,8 +462,16 @@ RunSummary run_scenario(const Scenario& sc, const RunOptions& opt) {
           event(t, "handover", "driver stopped at the end of the manual route");
           mode = Mode::kAuto;
           event(t, "mode", to_string(mode));
-          have_plan = plan_from(est.pose(), t);
-          if (!have_plan) sum.end_reason = "no_path";
+          if (can) {  // the driver lets go of the wheel and the pedals; the gate engages
+            hil::RigState rig;
+            rig.steering_rad = truth.steering_rad;
+            if (!can->engage(rig, t)) {
+              event(t, "gate", can->gate().reason());
+              sum.end_reason = "gate_refused";
+            }
+          }
+          have_plan = sum.end_reason.empty() && plan_from(est.pose(), t);
+          if (!have_plan && sum.end_reason.empty()) sum.end_reason = "no_path";
         }
       }
       if (mode == Mode::kAuto && have_plan && !localized) {
@@ -674,6 +687,12 @@ RunSummary run_scenario(const Scenario& sc, const RunOptions& opt) {
       if (can) {
         hil::RigState rig;
         rig.steering_rad = truth.steering_rad;
+        if (mode == Mode::kManual) {  // the driver model at the rig's wheel and pedals
+          rig.driver_present = true;
+          rig.driver_wheel_rad = cmd.steering_rad * params.steering.ratio;
+          rig.driver_accel_pct = cmd.pedal_pct;
+          rig.driver_brake_pct = cmd.brake_pct;
+        }
         const Fault* delay = fault(FaultType::kCanDelay, t);
         can->set_link_fault({fault(FaultType::kCanLoss, t) != nullptr, fault(FaultType::kCanCorrupt, t) != nullptr,
                              delay ? delay->magnitude : 0.0});

@@ -52,6 +52,7 @@ void VehicleParams::validate() const {
   in_range(steering.max_angle_rad, 0.05, 1.2, "steering.max_angle_rad");
   positive(steering.max_rate_radps, "steering.max_rate_radps");
   positive(steering.time_constant_s, "steering.time_constant_s");
+  positive(steering.ratio, "steering.ratio");
 
   const auto& pt = powertrain;
   positive(pt.rated_power_w, "powertrain.rated_power_w");

@@ -63,6 +63,7 @@ std::vector<NumberField> number_fields() {
       AD_FIELD(steering, max_angle_rad, "rad"),
       AD_FIELD(steering, max_rate_radps, "rad/s"),
       AD_FIELD(steering, time_constant_s, "s"),
+      AD_FIELD(steering, ratio, "1"),
       AD_FIELD(powertrain, rated_power_w, "W"),
       AD_FIELD(powertrain, max_torque_nm, "N*m"),
       AD_FIELD(powertrain, max_motor_speed_radps, "rad/s"),

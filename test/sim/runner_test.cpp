@@ -208,6 +208,52 @@ TEST(Runner, ParkingThroughTheCanLoopMatchesTheDirectRun) {
   }
 }
 
+// The integral test through the CAN loop (integral_hil.yaml): the driver
+// model's wheel and pedals reach the van only as frames on the bus, the gate
+// engages at the handover, and the KPIs match the direct run's within bounds.
+TEST(Runner, TheIntegralTestThroughTheCanLoopMatchesTheDirectRun) {
+  RunOptions o = capped();
+  const RunSummary a = run_scenario(load_scenario(kScenarios + "/integral.yaml"), o);
+  o.out_dir = (std::filesystem::temp_directory_path() / "autodrive_integral_hil_test").string();
+  const RunSummary b = run_scenario(load_scenario(kScenarios + "/integral_hil.yaml"), o);
+  ASSERT_TRUE(a.parked) << a.end_reason;
+  ASSERT_TRUE(b.parked) << b.end_reason;
+  EXPECT_EQ(b.collisions, 0);
+  EXPECT_EQ(b.emergency_stops, a.emergency_stops);
+  EXPECT_LE(b.final_position_error_m, 0.15);
+  EXPECT_LE(b.final_yaw_error_rad, 3.0 * M_PI / 180.0);
+  EXPECT_NEAR(b.max_cross_track_m, a.max_cross_track_m, 0.1);
+  EXPECT_NEAR(b.sim_time_s, a.sim_time_s, 10.0);
+  auto handover = [](const RunSummary& s) {
+    for (const RunEvent& e : s.events) {
+      if (e.type == "handover") return e.t_s;
+    }
+    return -1.0;
+  };
+  ASSERT_GT(handover(a), 0.0);
+  EXPECT_NEAR(handover(b), handover(a), 0.2);  // the same manual drive, through the rig
+  // The gate: MANUAL from the start, AUTO at the handover, never disengaged after.
+  std::vector<std::pair<double, std::string>> gate;
+  for (const RunEvent& e : b.events) {
+    if (e.type == "gate") gate.emplace_back(e.t_s, e.detail);
+  }
+  ASSERT_EQ(gate.size(), 2u);
+  EXPECT_EQ(gate[0].second, "MANUAL");
+  EXPECT_EQ(gate[1].second.rfind("AUTO", 0), 0u) << gate[1].second;
+  EXPECT_NEAR(gate[1].first, handover(b), 1e-9);
+  // The hand wheel is on the bus while the driver drives, and only then.
+  std::istringstream log(read(o.out_dir + "/can.log"));
+  int wheel_frames = 0;
+  double last_wheel_s = -1.0;
+  for (std::string line; std::getline(log, line);) {
+    if (line.find(" can0 120#") == std::string::npos) continue;
+    ++wheel_frames;
+    last_wheel_s = std::stod(line.substr(1));
+  }
+  EXPECT_GT(wheel_frames, 100);
+  EXPECT_LT(last_wheel_s, handover(b) + 1e-6);
+}
+
 }  // namespace
 }  // namespace autodrive::sim
 

@@ -3,8 +3,11 @@
 // drive-by-wire gate, is encoded as STEER_CMD / PEDAL_CMD / MODE_HEARTBEAT
 // frames, crosses a transport to an emulator of the rig (EPS and pedal box),
 // which decodes them into the command the plant receives and answers with
-// EPS_STATUS / PEDAL_STATUS frames from the plant's actual state. Every frame
-// is written to a candump log.
+// EPS_STATUS / PEDAL_STATUS frames from the plant's actual state. With a
+// driver at the rig (RigState::driver_present) the rig also reports the hand
+// wheel (STEERING_WHEEL), and while the gate is in MANUAL the van is driven by
+// what the car computer reads of the driver's wheel and pedals on the bus.
+// Every frame is written to a candump log.
 
 #include <fstream>
 #include <memory>
@@ -24,6 +27,8 @@ struct RigState {
   double driver_torque_nm{0.0};
   double driver_accel_pct{0.0};
   double driver_brake_pct{0.0};
+  double driver_wheel_rad{0.0};  ///< the hand wheel, reported when a driver is present
+  bool driver_present{false};    ///< a person (or the driver model) drives the van in MANUAL
 };
 
 /// Faults on the link from the car computer to the rig (fault injection).
@@ -38,14 +43,19 @@ class CanLoop {
   /// `log_file` may be empty (no log). `rig_timeout_s`: the rig's watchdog; with
   /// no valid command frame for this long it brakes and holds the wheel.
   /// Throws autodrive::Error.
-  CanLoop(const DbcDatabase& db, const GateConfig& gate, const std::string& log_file, double rig_timeout_s = 0.25);
+  /// `steering_ratio`: hand-wheel angle per road-wheel angle (VehicleParams::steering.ratio).
+  CanLoop(const DbcDatabase& db, const GateConfig& gate, const std::string& log_file, double rig_timeout_s = 0.25,
+          double steering_ratio = 15.0);
 
   /// Asks the gate for AUTO after the rig reported once; false with gate().reason().
   bool engage(const RigState& rig, double t_s);
 
   /// One control step: `cmd` from the controller at t_s, the rig's state; returns
-  /// the command the rig applies (what the emulator decoded from the bus). The
-  /// gear does not travel on this bus (no gear message): it is passed through.
+  /// the command the van gets: in AUTO (and stopping) what the rig's emulator
+  /// decoded from the command frames; in MANUAL with a driver present, the
+  /// driver's hand wheel (divided by the steering ratio) and pedals as the car
+  /// computer decoded them from the rig's frames. The gear does not travel on
+  /// this bus (no gear message): it is passed through from `cmd`.
   Command step(const Command& cmd, const RigState& rig, double t_s);
 
   const DriveByWireGate& gate() const noexcept { return gate_; }
@@ -73,6 +83,7 @@ class CanLoop {
   LinkFault fault_{};
   std::vector<std::pair<double, CanFrame>> held_;  ///< delayed frames and when they reach the bus
   double rig_timeout_s_{0.25};
+  double steering_ratio_{15.0};
   double last_valid_steer_s_{-1.0}, last_valid_pedal_s_{-1.0};
   bool watchdog_tripped_{false};
   int rig_timeouts_{0};

@@ -41,6 +41,13 @@ struct ActuatorRequest {
   PedalCommand pedals;
 };
 
+/// What the driver does on the rig, as last read from the bus.
+struct DriverInputs {
+  double wheel_rad{0.0};  ///< hand-wheel angle (STEERING_WHEEL)
+  double accel_pct{0.0};  ///< the lower of the two accelerator channels (PEDAL_STATUS)
+  double brake_pct{0.0};
+};
+
 class DriveByWireGate {
  public:
   DriveByWireGate(DbcDatabase db, const GateConfig& config = {});
@@ -55,7 +62,7 @@ class DriveByWireGate {
   /// The controller's command and the planner/controller heartbeat.
   void on_command(const Command& cmd, double t_s);
   void on_heartbeat(double t_s);
-  /// A frame from the bus (EPS or pedal status). Bad frames are counted.
+  /// A frame from the bus (EPS, pedal or hand-wheel status). Bad frames are counted.
   void on_frame(const CanFrame& f, double t_s);
 
   /// The request for this cycle (call at the bus rate); applies timeouts.
@@ -66,6 +73,7 @@ class DriveByWireGate {
   const std::string& reason() const noexcept { return reason_; }
   int rejected_frames() const noexcept { return rejected_; }
   bool override_latched() const noexcept { return override_latched_; }
+  DriverInputs driver_inputs() const noexcept { return {driver_wheel_, driver_accel_, driver_brake_}; }
   Protocol& protocol() noexcept { return protocol_; }
 
  private:
@@ -86,6 +94,7 @@ class DriveByWireGate {
   double measured_steer_{0.0};
   double driver_accel_{0.0};
   double driver_brake_{0.0};
+  double driver_wheel_{0.0};
   ActuatorRequest last_{};
   double last_t_{-1.0};
 };

@@ -32,6 +32,10 @@ struct PedalStatus {
   double brake_pct{0.0};
   int fault{0};
 };
+/// The hand wheel's angle (manual driving on the rig: the person's steering).
+struct SteeringWheel {
+  double angle_rad{0.0};
+};
 enum class BusMode : int { kManual = 0, kAuto = 1, kEmergencyStop = 2 };
 struct ModeHeartbeat {
   BusMode mode{BusMode::kManual};
@@ -52,6 +56,7 @@ class Protocol {
   CanFrame encode(const EpsStatus& m);
   CanFrame encode(const PedalCommand& m);
   CanFrame encode(const PedalStatus& m);
+  CanFrame encode(const SteeringWheel& m);
   CanFrame encode(const ModeHeartbeat& m);
 
   /// Checks a received frame (CRC over bytes 0-6 in byte 7; the counter must
@@ -62,6 +67,7 @@ class Protocol {
   EpsStatus eps_status(const CanFrame& f) const;
   PedalCommand pedal_command(const CanFrame& f) const;
   PedalStatus pedal_status(const CanFrame& f) const;
+  SteeringWheel steering_wheel(const CanFrame& f) const;
   ModeHeartbeat mode_heartbeat(const CanFrame& f) const;
 
   const DbcDatabase& database() const noexcept { return db_; }

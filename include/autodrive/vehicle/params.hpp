@@ -61,6 +61,7 @@ struct SteeringParams {
   double max_angle_rad{0.60};    ///< road-wheel lock
   double max_rate_radps{0.60};   ///< EPS rate limit at the road wheel
   double time_constant_s{0.10};  ///< first-order lag of the EPS
+  double ratio{15.0};            ///< hand-wheel angle per road-wheel angle (manual driving on the rig)
 };
 
 struct PowertrainParams {
