@@ -140,6 +140,7 @@ autodrive_add_module(sim
     src/sim/scenario.cpp
     src/sim/runner.cpp
     src/sim/stack.cpp
+    src/sim/perception.cpp
     src/sim/driver_model.cpp
   PUBLIC_DEPS autodrive::planning autodrive::control autodrive::hil
   PRIVATE_DEPS yaml-cpp nlohmann_json::nlohmann_json)

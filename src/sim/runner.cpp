@@ -15,7 +15,6 @@
 #include <nlohmann/json.hpp>
 
 #include "autodrive/collision/distance_field.hpp"
-#include "autodrive/collision/obstacle_layer.hpp"
 #include "autodrive/core/error.hpp"
 #include "autodrive/hil/can_loop.hpp"
 #include "autodrive/map/map_io.hpp"
@@ -23,6 +22,7 @@
 #include "autodrive/map/route.hpp"
 #include "autodrive/planning/reeds_shepp.hpp"
 #include "autodrive/sim/localizer.hpp"
+#include "autodrive/sim/perception.hpp"
 #include "autodrive/sim/stack.hpp"
 #include "autodrive/vehicle/params.hpp"
 
@@ -83,18 +83,6 @@ double percentile(std::vector<double> v, double p) {
   const double idx = p / 100.0 * static_cast<double>(v.size() - 1);
   const std::size_t lo = static_cast<std::size_t>(std::floor(idx)), hi = static_cast<std::size_t>(std::ceil(idx));
   return v[lo] + (idx - static_cast<double>(lo)) * (v[hi] - v[lo]);
-}
-
-/// Sensor returns that the static map explains (within `explained_m` of one
-/// of its obstacles, or outside it) are dropped: the layer is for what the map
-/// does not know. Without this, returns on a parked car's face fall into the
-/// free cell in front of it as often as into the car's own cell.
-std::vector<Point2> unexplained(const Scan& scan, const collision::DistanceField& static_field, double explained_m) {
-  std::vector<Point2> out;
-  for (const Point2& h : scan.hits) {
-    if (static_field.distance_m(h) > explained_m) out.push_back(h);
-  }
-  return out;
 }
 
 }  // namespace
@@ -168,16 +156,7 @@ RunSummary run_scenario(const Scenario& sc, const RunOptions& opt) {
   World world(static_map, drawn.obstacles);
   const RangeSensorConfig radar = radar_config(sc, params);
   Sensors sensors(sc.gps, sc.odometry, radar, sc.lidar, sc.seed);
-  collision::ObstacleLayerOptions layer_options;
-  layer_options.occluded_depth_m = sc.safety.assumed_obstacle_depth_m;
-  collision::ObstacleLayer layer(static_map, layer_options);
-  // At about 0.1 m, so that a return's distance to the map's obstacles is
-  // measured, not its cell's: 1.5 field cells plus four sigma of range noise.
-  const int upsample = std::max(1, static_cast<int>(std::lround(static_map.resolution_m() / 0.1)));
-  const collision::DistanceField static_field(static_map, upsample);
-  const double explained_m =
-      1.5 * static_field.resolution_m() + 4.0 * std::max(sc.lidar.range_noise_m, radar.range_noise_m);
-  map::OccupancyGrid perceived = static_map;
+  Perception perception(static_map, sc.safety, std::max(sc.lidar.range_noise_m, radar.range_noise_m));
   // The path ahead is checked with a thinner margin than it was planned with:
   // a cell the perception adds beside the path does not stop the van unless
   // it comes within blocked_margin_m of the body.
@@ -423,15 +402,16 @@ RunSummary run_scenario(const Scenario& sc, const RunOptions& opt) {
       Scan scan;
       bool scanned = false;
       if (sensors.lidar(t, truth.pose, world, scan) && fault(FaultType::kLidarMiss, t) == nullptr) {
-        layer.insert_scan(scan.origin, unexplained(scan, static_field, explained_m), t);
+        perception.insert(scan, t);
         scanned = true;
       }
       if (sensors.radar(t, truth.pose, world, scan) && fault(FaultType::kRadarMiss, t) == nullptr) {
-        layer.insert_scan(scan.origin, unexplained(scan, static_field, explained_m), t);
+        perception.insert(scan, t);
         scanned = true;
       }
       if (scanned) {
-        const std::vector<map::CellIndex> changed = layer.project(static_map, &perceived);
+        const std::vector<map::CellIndex> changed = perception.project();
+        const map::OccupancyGrid& perceived = perception.perceived();
         if (!changed.empty() && planner) {
           planner->update_grid(perceived, changed);
           blocked_checker->update_grid(perceived, changed);
