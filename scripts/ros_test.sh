@@ -4,7 +4,8 @@
 # src/ holds a symlink to this repository (the repository is one ROS package,
 # package.xml at its root). Then, in the catkin workspace: rostest park.test
 # (the whole simulated stack parks the van in a space selected on
-# /select_space), a real click in RViz under Xvfb selects a space and the
+# /select_space) and obstacle.test (the same with a box on the way: emergency
+# stop, re-plan, park), a real click in RViz under Xvfb selects a space and the
 # recorder's video and still show it, and nodes given bad parameters exit 2
 # with a clear message.
 # Usage: scripts/ros_test.sh [WORKDIR]   (needs scripts/setup.sh)
@@ -48,13 +49,21 @@ source "$work/catkin_ws/devel_isolated/setup.bash"
 set -u
 fail=0
 "$work/catkin_ws/devel_isolated/autodrive/lib/autodrive/conversions_test" --gtest_brief=1 || fail=1
-t0=$(date +%s)
-if rostest --text "$repo/ros/test/park.test" > "$work/rostest_park.log" 2>&1; then
-  echo "== rostest park.test: passed, $(grep -a -o 'parked in.*' "$work/rostest_park.log" | tail -1) ($(( $(date +%s) - t0 )) s)"
-  grep -a -o -E '^(diagnostics|dynamic_reconfigure): .*' "$work/rostest_park.log" | sed 's/^/   /' || true
-else
-  tail -40 "$work/rostest_park.log"; echo "== rostest park.test: FAILED"; fail=1
-fi
+# rostest --text exits 0 even when its gtest fails ("overall test result is not
+# accurate when --text is enabled"): the test's own verdict decides.
+run_rostest() {  # run_rostest NAME: ros/test/NAME.test, its log in $work/rostest_NAME.log
+  local name="$1" log="$work/rostest_$1.log" t0
+  t0=$(date +%s)
+  if rostest --text "$repo/ros/test/$name.test" > "$log" 2>&1 &&
+     grep -a -q '^\[  PASSED  \] 1 test' "$log" && ! grep -a -q '^\[  FAILED  \]' "$log"; then
+    echo "== rostest $name.test: passed, $(grep -a -o 'parked in.*' "$log" | tail -1) ($(( $(date +%s) - t0 )) s)"
+    grep -a -o -E '^(diagnostics|dynamic_reconfigure|emergency stop): .*' "$log" | sed 's/^/   /' || true
+  else
+    tail -40 "$log"; echo "== rostest $name.test: FAILED"; fail=1
+  fi
+}
+run_rostest park       # select B05, park; diagnostics; a weight by dynamic_reconfigure
+run_rostest obstacle   # A15 with a box on the way: emergency stop, re-plan, park
 
 # The GUI and the off-screen recorder in one run: real RViz under Xvfb, a real
 # click (xdotool) on the 2D Nav Goal tool and on space B05 selects it, a path to

@@ -4,8 +4,10 @@
 // In:  /drive_path (autodrive/DrivePath; a new path restarts the tracking), or
 //      /path (nav_msgs/Path from another planner: directions from the poses), /odom,
 //      /vehicle/status (the actual steering angle),
-//      /hmi/mode (std_msgs/String: commands only in AUTO, the default)
-// Out: /cmd (autodrive/DriveCommand, mode AUTO, then PARKED), /controller/status
+//      /hmi/mode (std_msgs/String: commands only in AUTO, the default),
+//      /emergency_stop (std_msgs/String, from the planner's watch: brake at
+//      safety.emergency_decel_mps2 until the next path)
+// Out: /cmd (autodrive/DriveCommand, mode AUTO, EMERGENCY_STOP, then PARKED), /controller/status
 //      (ok, fallback, stopping, finished), /mpc/prediction (visualization_msgs/Marker),
 //      /diagnostics ("controller: control loop": rate, step and solve times, status,
 //      the weights in use).
@@ -62,6 +64,11 @@ class ControllerNode {
     status_sub_ = nh.subscribe("vehicle/status", 5, &ControllerNode::on_status, this);
     mode_sub_ =
         nh.subscribe<std_msgs::String>("hmi/mode", 1, [this](const auto& m) { auto_mode_ = m->data == "AUTO"; });
+    stop_sub_ = nh.subscribe<std_msgs::String>("emergency_stop", 5, [this](const auto& m) {
+      if (!stopping_) ROS_WARN("controller: emergency stop: %s", m->data.c_str());
+      stopping_ = true;
+      publish_status("emergency_stop");
+    });
     if (auto* mpc = dynamic_cast<control::MpcController*>(controller_.get())) {
       reconfigure_ =
           std::make_unique<dynamic_reconfigure::Server<autodrive::MpcWeightsConfig>>(reconfigure_mutex_, pnh);
@@ -113,6 +120,7 @@ class ControllerNode {
     }
     controller_->new_reference();
     parked_ = false;
+    stopping_ = false;  // the new path is the way on
     ROS_INFO("controller: new path of %.1f m", reference_->path().length_m());
   }
   void on_odom(const nav_msgs::Odometry& o) {
@@ -138,11 +146,18 @@ class ControllerNode {
       cmd_pub_.publish(ros_bridge::to_msg(Command{state.steering_rad, 0.0, 100.0, Gear::kPark}, "PARKED", now));
       return;
     }
+    if (stopping_) {  // as the runner's emergency stop: the wheel where it is, the configured deceleration
+      const double brake_pct = std::min(100.0, 100.0 * sc_.safety.emergency_decel_mps2 / params_.brakes.max_decel_mps2);
+      cmd_pub_.publish(
+          ros_bridge::to_msg(Command{state.steering_rad, 0.0, brake_pct, last_gear_}, "EMERGENCY_STOP", now));
+      return;
+    }
     const auto t0 = std::chrono::steady_clock::now();
     const control::ControlOutput out = controller_->step(state, *reference_, now.toSec());
     record_step(now.toSec(), std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count(),
                 out.status);
     parked_ = out.status == control::ControlStatus::kFinished && std::abs(state.vx_mps) < 0.05;
+    last_gear_ = out.command.gear;
     cmd_pub_.publish(ros_bridge::to_msg(out.command, parked_ ? "PARKED" : "AUTO", now));
     publish_status(control::to_string(out.status));
     if (const auto* mpc = dynamic_cast<const control::MpcController*>(controller_.get())) {
@@ -234,10 +249,12 @@ class ControllerNode {
   double steering_rad_{0.0};
   double next_step_s_{0.0};
   bool parked_{false};
+  bool stopping_{false};  ///< an emergency stop from the planner, until the next path
+  Gear last_gear_{Gear::kDrive};
   bool auto_mode_{true};  ///< from /hmi/mode; AUTO until an HMI says otherwise
   std::string last_status_;
   ros::Publisher cmd_pub_, status_pub_, prediction_pub_;
-  ros::Subscriber path_sub_, odom_sub_, status_sub_, mode_sub_;
+  ros::Subscriber path_sub_, odom_sub_, status_sub_, mode_sub_, stop_sub_;
   boost::recursive_mutex reconfigure_mutex_;  // the server's, so that updateConfig() cannot deadlock it
   std::unique_ptr<dynamic_reconfigure::Server<autodrive::MpcWeightsConfig>> reconfigure_;
   diagnostic_updater::Updater diagnostics_;

@@ -1,11 +1,19 @@
-// planner: hybrid A* from the van's pose to a parking space of the lot.
+// planner: hybrid A* from the van's pose to a parking space of the lot, and
+// the path's watch: what the sensors see goes into the obstacle layer
+// (sim::Perception) and the planner's map; a path blocked within the stopping
+// distance is an emergency stop (/emergency_stop), then, stopped for
+// safety.resume_delay_s, a re-plan; blocked farther ahead, a re-plan on the move.
 // In:  /odom, /select_space (std_msgs/String: a space id), /move_base_simple/goal
-//      (RViz's 2D Nav Goal: the free space nearest to the click is selected)
+//      (RViz's 2D Nav Goal: the free space nearest to the click is selected),
+//      /lidar/points, /radar/points (sensor_msgs/PointCloud2, map frame; the
+//      sensors' origins from the scenario's mounts on the /odom pose)
 // Out: /map (nav_msgs/OccupancyGrid, latched), /parking_spaces
 //      (autodrive/ParkingSpaceArray, latched), /parking_markers, /path
 //      (nav_msgs/Path, latched, for RViz), /drive_path (autodrive/DrivePath,
 //      latched: with directions and curvature, for the controller), /path_markers (footprints), /planner/goal
-//      (geometry_msgs/PoseStamped: the goal reached), /planner/status, /diagnostics
+//      (geometry_msgs/PoseStamped: the goal reached), /planner/status, /emergency_stop
+//      (std_msgs/String: why; the controller brakes until the next path), /planner/events,
+//      /diagnostics
 //      ("planner: planning": the last plan's outcome and time, counts).
 // Parameters: ~scenario (file: lot, vehicle, planner config, safety margin,
 //      parking direction), ~direction (auto|forward|reverse, overrides the scenario's).
@@ -16,10 +24,14 @@
 #include <diagnostic_updater/diagnostic_updater.h>
 #include <geometry_msgs/PoseStamped.h>
 #include <ros/ros.h>
+#include <sensor_msgs/PointCloud2.h>
+#include <sensor_msgs/point_cloud2_iterator.h>
 #include <std_msgs/String.h>
 
+#include "autodrive/collision/collision_checker.hpp"
 #include "autodrive/core/error.hpp"
 #include "autodrive/map/map_io.hpp"
+#include "autodrive/sim/perception.hpp"
 #include "autodrive/sim/scenario.hpp"
 #include "autodrive/sim/stack.hpp"
 
@@ -38,7 +50,10 @@ class PlannerNode {
         lot_(map::load_parking_lot(sc_.lot_file.empty() ? throw Error("~scenario", "the planner needs a lot (map:)")
                                                         : sc_.lot_file)),
         grid_(map::load_map(lot_.map_file)),
-        planner_(sc_, params_, grid_) {
+        planner_(sc_, params_, grid_),
+        radar_(sim::radar_config(sc_, params_)),
+        perception_(grid_, sc_.safety, std::max(sc_.lidar.range_noise_m, radar_.range_noise_m)),
+        blocked_(blocked_footprint(), grid_, std::vector<map::Polygon>{}) {
     std::string direction;
     if (pnh.getParam("direction", direction) && !direction.empty()) {  // empty: the scenario's
       sc_.target_direction = planning::parse_parking_choice(direction, pnh.resolveName("direction"));
@@ -54,6 +69,12 @@ class PlannerNode {
     odom_sub_ = nh.subscribe("odom", 5, &PlannerNode::on_odom, this);
     select_sub_ = nh.subscribe("select_space", 5, &PlannerNode::on_select, this);
     goal_sub_ = nh.subscribe("move_base_simple/goal", 5, &PlannerNode::on_click, this);
+    stop_pub_ = nh.advertise<std_msgs::String>("emergency_stop", 5);
+    events_pub_ = nh.advertise<std_msgs::String>("planner/events", 20);
+    lidar_sub_ =
+        nh.subscribe<sensor_msgs::PointCloud2>("lidar/points", 2, [this](const auto& m) { on_scan(*m, sc_.lidar); });
+    radar_sub_ =
+        nh.subscribe<sensor_msgs::PointCloud2>("radar/points", 2, [this](const auto& m) { on_scan(*m, radar_); });
     const ros::Time now = ros::Time::now();
     map_pub_.publish(ros_bridge::to_msg(grid_, "map", now));
     spaces_pub_.publish(ros_bridge::to_msg(lot_, "map", now));
@@ -81,9 +102,106 @@ class PlannerNode {
     d.add("failed plans", failures_);
     d.add("last planning time [ms]", last_time_ms_);
     d.add("last path length [m]", last_length_m_);
+    d.add("emergency stops", emergency_stops_);
+    d.add("re-plans (blocked path)", replans_);
+    d.add("stopped for an obstacle", stopping_ ? "yes" : "no");
   }
 
-  void on_odom(const nav_msgs::Odometry& o) { pose_ = ros_bridge::to_pose2(o.pose.pose); }
+  collision::Footprint blocked_footprint() const {
+    collision::Footprint f = sim::van_footprint(params_);
+    f.margin_m = sc_.safety.blocked_margin_m;
+    return f;
+  }
+
+  void event(const std::string& type, const std::string& detail) {
+    std_msgs::String m;
+    m.data = type + ": " + detail;
+    events_pub_.publish(m);
+    ROS_INFO("planner: %s", m.data.c_str());
+  }
+
+  // A scan into the obstacle layer; changed cells reach the planner and the path's watch.
+  void on_scan(const sensor_msgs::PointCloud2& c, const sim::RangeSensorConfig& sensor) {
+    if (!pose_) return;
+    sim::Scan scan;
+    scan.origin = pose_->compose(sensor.mount).position();
+    for (sensor_msgs::PointCloud2ConstIterator<float> x(c, "x"), y(c, "y"); x != x.end(); ++x, ++y) {
+      scan.hits.push_back({*x, *y});
+    }
+    perception_.insert(scan, c.header.stamp.toSec());
+    const std::vector<map::CellIndex> changed = perception_.project();
+    if (changed.empty()) return;
+    planner_.update_grid(perception_.perceived(), changed);
+    blocked_.update_grid(perception_.perceived(), changed);
+    if (!seen_reported_) event("obstacle_detected", std::to_string(changed.size()) + " cells");
+    seen_reported_ = true;
+  }
+
+  void on_odom(const nav_msgs::Odometry& o) {
+    pose_ = ros_bridge::to_pose2(o.pose.pose);
+    speed_mps_ = o.twist.twist.linear.x;
+    const double t = o.header.stamp.toSec();
+    if (!path_ || t < next_watch_s_) return;
+    next_watch_s_ = t + 0.1;  // the control period
+    watch(t);
+  }
+
+  // Progress along the path (the nearest point, forward from the last), the
+  // path ahead against what the sensors saw; stopped after a stop: re-plan.
+  void watch(double t) {
+    const Path& path = *path_;
+    std::size_t best = progress_;
+    double best_d = std::numeric_limits<double>::infinity();
+    for (std::size_t i = progress_; i < std::min(path.size(), progress_ + 60); ++i) {
+      const double d = std::hypot(path[i].pose.x_m - pose_->x_m, path[i].pose.y_m - pose_->y_m);
+      if (d < best_d) best = i, best_d = d;
+    }
+    progress_ = best;
+    if (stopping_) {
+      if (std::abs(speed_mps_) >= 0.05) {
+        stopped_since_ = -1.0;
+      } else if (stopped_since_ < 0.0) {
+        stopped_since_ = t;
+      } else if (t - stopped_since_ >= sc_.safety.resume_delay_s && t >= next_retry_s_) {
+        ++replans_;
+        if (plan_to(target_)) {
+          stopping_ = false;
+        } else {
+          next_retry_s_ = t + 1.0;
+        }
+      }
+      return;
+    }
+    const auto blocked = sim::first_blocked(path, progress_, path[progress_].s_m, sc_.safety.lookahead_m, blocked_);
+    if (!blocked) return;
+    const double v = std::abs(speed_mps_);
+    const double stop = v * v / (2.0 * sc_.safety.emergency_decel_mps2) + sc_.safety.stop_margin_m;
+    char buf[160];
+    std::snprintf(buf, sizeof buf, "path blocked %.1f m ahead (pose %.2f, %.2f) at %.2f m/s", blocked->ahead_m,
+                  blocked->pose.x_m, blocked->pose.y_m, v);
+    if (blocked->ahead_m <= stop) {
+      ++emergency_stops_;
+      std_msgs::String m;
+      m.data = buf;
+      stop_pub_.publish(m);
+      event("emergency_stop", buf);
+      stopping_ = true;
+      stopped_since_ = -1.0;
+      next_retry_s_ = t;
+    } else {
+      ++replans_;
+      event("replan", buf);
+      if (!plan_to(target_, path[progress_].direction)) {  // no way round it on the move: stop first
+        std_msgs::String m;
+        m.data = std::string(buf) + "; no path around it";
+        stop_pub_.publish(m);
+        ++emergency_stops_;
+        stopping_ = true;
+        stopped_since_ = -1.0;
+        next_retry_s_ = t + 1.0;
+      }
+    }
+  }
 
   void on_click(const geometry_msgs::PoseStamped& g) {
     const Point2 p{g.pose.position.x, g.pose.position.y};
@@ -97,22 +215,28 @@ class PlannerNode {
     plan_to(best->id);
   }
 
-  void on_select(const std_msgs::String& m) { plan_to(m.data); }
+  void on_select(const std_msgs::String& m) {
+    stopping_ = false;  // a new selection: whatever stopped the van, this is the new plan
+    plan_to(m.data);
+  }
 
-  void plan_to(const std::string& id) {
-    if (!pose_) return status("no odometry yet: cannot plan to " + id);
+  // Plans from the van's pose to space `id` and publishes the path; false
+  // (and a status) when there is none.
+  bool plan_to(const std::string& id, std::optional<Direction> moving = std::nullopt) {
+    if (!pose_) return status("no odometry yet: cannot plan to " + id), false;
     const map::ParkingSpace* space = nullptr;
     for (const map::ParkingSpace& s : lot_.spaces) {
       if (s.id == id) space = &s;
     }
-    if (space == nullptr) return status("unknown parking space '" + id + "'");
-    if (space->occupied) return status("space " + id + " is occupied");
+    if (space == nullptr) return status("unknown parking space '" + id + "'"), false;
+    if (space->occupied) return status("space " + id + " is occupied"), false;
     sim::Scenario target = sc_;
     target.target_space = id;
     target.target_pose.reset();
     planning::PlanRequest req;
     req.start = *pose_;
     req.goals = sim::target_goals(target, lot_, params_);
+    req.moving = moving;
     const sim::MarginPlanner::Outcome planned = planner_.plan(req);
     const planning::PlanResult& r = planned.result;
     ++plans_;
@@ -125,7 +249,7 @@ class PlannerNode {
     char buf[200];
     std::snprintf(buf, sizeof buf, "%s to %s: %.1f m, %zu cusps, %.1f ms", planning::to_string(r.status), id.c_str(),
                   r.path.length_m(), r.path.cusp_count(), planned.time_ms);
-    if (!r.solved()) return status(std::string(buf) + ": " + r.message + planned.note);
+    if (!r.solved()) return status(std::string(buf) + ": " + r.message + planned.note), false;
     path_pub_.publish(ros_bridge::to_msg(r.path, "map", now));
     drive_path_pub_.publish(ros_bridge::to_drive_msg(r.path, "map", now));
     path_markers_pub_.publish(ros_bridge::footprint_markers(r.path, sim::van_footprint(params_), 2.0, "map", now));
@@ -135,6 +259,10 @@ class PlannerNode {
     goal.pose = ros_bridge::to_msg(req.goals[static_cast<std::size_t>(r.goal_index)]);
     goal_pub_.publish(goal);
     status(buf + planned.note);
+    target_ = id;
+    path_ = r.path;
+    progress_ = 0;
+    return true;
   }
 
   sim::Scenario sc_;
@@ -145,7 +273,17 @@ class PlannerNode {
   std::optional<Pose2> pose_;
   ros::Publisher map_pub_, spaces_pub_, space_markers_pub_, path_pub_, drive_path_pub_, path_markers_pub_, goal_pub_,
       status_pub_;
-  ros::Subscriber odom_sub_, select_sub_, goal_sub_;
+  ros::Subscriber odom_sub_, select_sub_, goal_sub_, lidar_sub_, radar_sub_;
+  ros::Publisher stop_pub_, events_pub_;
+  sim::RangeSensorConfig radar_;
+  sim::Perception perception_;
+  collision::FclCollisionChecker blocked_;  ///< the van grown by safety.blocked_margin_m, on the perceived map
+  std::optional<Path> path_;                ///< the path being driven
+  std::string target_;
+  std::size_t progress_{0};
+  double speed_mps_{0.0}, next_watch_s_{0.0}, stopped_since_{-1.0}, next_retry_s_{0.0};
+  bool stopping_{false}, seen_reported_{false};
+  int emergency_stops_{0}, replans_{0};
   diagnostic_updater::Updater diagnostics_;
   ros::Timer diagnostics_timer_;
   std::string last_status_;

@@ -18,6 +18,7 @@
 #include <std_msgs/String.h>
 
 #include <autodrive/DriveCommand.h>
+#include <autodrive/DrivePath.h>
 #include <autodrive/ParkingSpaceArray.h>
 
 namespace {
@@ -42,6 +43,9 @@ TEST(ParkThroughRos, SelectingASpaceParksTheVanInIt) {
   pnh.param("sim_time_limit_s", sim_limit_s, sim_limit_s);
   pnh.param("position_tolerance_m", tol_m, tol_m);
   pnh.param("yaw_tolerance_deg", tol_deg, tol_deg);
+  int min_stops = 0, max_stops = 0;  // emergency stops expected (an obstacle on the way: at least one)
+  pnh.param("min_emergency_stops", min_stops, min_stops);
+  pnh.param("max_emergency_stops", max_stops, max_stops);
 
   std::optional<autodrive::ParkingSpaceArray> spaces;
   std::optional<geometry_msgs::PoseStamped> goal;
@@ -60,6 +64,10 @@ TEST(ParkThroughRos, SelectingASpaceParksTheVanInIt) {
   auto s7 = nh.subscribe<diagnostic_msgs::DiagnosticArray>("diagnostics", 20, [&](const auto& m) {
     for (const auto& d : m->status) diagnostics[d.name] = d;
   });
+  std::vector<std::string> stops;
+  int paths = 0;
+  auto s9 = nh.subscribe<std_msgs::String>("emergency_stop", 20, [&](const auto& m) { stops.push_back(m->data); });
+  auto s10 = nh.subscribe<autodrive::DrivePath>("drive_path", 5, [&](const auto&) { ++paths; });
   ros::Publisher select = nh.advertise<std_msgs::String>("select_space", 1, true);
 
   // The planner's latched space list, then the selection (re-sent until a goal comes back).
@@ -103,6 +111,11 @@ TEST(ParkThroughRos, SelectingASpaceParksTheVanInIt) {
   EXPECT_LE(std::abs(err_yaw) * 180.0 / M_PI, tol_deg);
   EXPECT_LT(std::abs(truth->twist.twist.linear.x), 0.05);
   for (const std::string& e : events) EXPECT_EQ(e.find("collision"), std::string::npos) << e;
+  // Each emergency stop is followed by a new path (the planner's re-plan).
+  EXPECT_GE(static_cast<int>(stops.size()), min_stops);
+  EXPECT_LE(static_cast<int>(stops.size()), max_stops);
+  for (const std::string& s : stops) std::printf("emergency stop: %s\n", s.c_str());
+  EXPECT_GE(paths, 1 + static_cast<int>(stops.size())) << "a stop without a re-plan";
   std::printf("parked in %s: %.3f m, %.2f deg from the goal after %.1f s simulated (/odom %.3f m from the truth)\n",
               space.c_str(), err_m, std::abs(err_yaw) * 180.0 / M_PI, ros::Time::now().toSec() - start_s,
               estimate_off_m);

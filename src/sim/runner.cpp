@@ -514,13 +514,10 @@ RunSummary run_scenario(const Scenario& sc, const RunOptions& opt) {
         const collision::FclCollisionChecker* ahead_checker = escaping ? &*body_checker : &*blocked_checker;
         double blocked_at = -1.0;
         Pose2 blocked_pose;
-        for (std::size_t i = tr.index; planner && i < path.size(); i += 3) {
-          const double ahead = path[i].s_m - tr.s_m;
-          if (ahead > sc.safety.lookahead_m) break;
-          if (ahead_checker->in_collision(path[i].pose)) {
-            blocked_at = std::max(0.0, ahead);
-            blocked_pose = path[i].pose;
-            break;
+        if (planner) {
+          if (const auto b = first_blocked(path, tr.index, tr.s_m, sc.safety.lookahead_m, *ahead_checker)) {
+            blocked_at = b->ahead_m;
+            blocked_pose = b->pose;
           }
         }
         if (escaping && blocked_at < 0.0 && t >= next_retry && tr.s_m >= 1.0 &&

@@ -59,6 +59,16 @@ control::SpeedProfileConfig speed_profile(const Scenario& sc, const vehicle::Veh
   return speed;
 }
 
+std::optional<Blocked> first_blocked(const Path& path, std::size_t from_index, double s_now_m, double lookahead_m,
+                                     const collision::FclCollisionChecker& checker) {
+  for (std::size_t i = from_index; i < path.size(); i += 3) {
+    const double ahead = path[i].s_m - s_now_m;
+    if (ahead > lookahead_m) break;
+    if (checker.in_collision(path[i].pose)) return Blocked{std::max(0.0, ahead), path[i].pose};
+  }
+  return std::nullopt;
+}
+
 std::vector<double> close_speed_caps(const Path& path, const collision::FclCollisionChecker& body,
                                      const SafetyConfig& safety, double cruise_mps) {
   const double near = safety.close_clearance_m;

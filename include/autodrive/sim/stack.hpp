@@ -54,6 +54,15 @@ control::SpeedProfileConfig speed_profile(const Scenario& sc, const vehicle::Veh
 std::vector<double> close_speed_caps(const Path& path, const collision::FclCollisionChecker& body,
                                      const SafetyConfig& safety, double cruise_mps);
 
+/// Where the path ahead of the van first collides on `checker` (every third
+/// point from `from_index`, up to `lookahead_m` past arc length `s_now_m`).
+struct Blocked {
+  double ahead_m;  ///< from s_now_m (0 if the van stands in it)
+  Pose2 pose;      ///< the path's pose there
+};
+std::optional<Blocked> first_blocked(const Path& path, std::size_t from_index, double s_now_m, double lookahead_m,
+                                     const collision::FclCollisionChecker& checker);
+
 /// The candidate goals of the scenario's target on `lot` (a space: its
 /// direction choice; a pose: that pose).
 std::vector<Pose2> target_goals(const Scenario& sc, const map::ParkingLot& lot, const vehicle::VehicleParams& params);
