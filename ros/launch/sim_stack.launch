@@ -1,7 +1,8 @@
 <!-- The simulated stack: sim (plant, world, sensors, /clock), planner, controller,
      hmi; RViz optional. Select a space: click it in RViz (Interact tool), or
      rostopic pub -1 /select_space std_msgs/String B05, or a 2D Nav Goal near it.
-     Arguments: scenario (a scenario file of config/scenarios), rate (real-time factor), rviz. -->
+     Arguments: scenario (a scenario file of config/scenarios), rate (real-time factor), rviz,
+     search_tree (the planner publishes its search's tree). -->
 <launch>
   <arg name="scenario" default="$(find autodrive)/config/scenarios/reverse_parking.yaml"/>
   <arg name="rate" default="1.0"/>
@@ -9,6 +10,7 @@
   <arg name="mpc_time_cap" default="0"/>  <!-- > 0: the MPC's wall-clock cap per solve [s] -->
   <arg name="lockstep_wait" default="1.0"/>  <!-- wall seconds the sim waits for a command -->
   <arg name="direction" default=""/>  <!-- auto, forward, reverse; empty: the scenario's -->
+  <arg name="search_tree" default="false"/>  <!-- true: /planner/search_tree after each plan -->
   <param name="/use_sim_time" value="true"/>
 
   <node pkg="autodrive" type="sim" name="sim" output="screen" required="true">
@@ -19,6 +21,7 @@
   <node pkg="autodrive" type="planner" name="planner" output="screen" required="true">
     <param name="scenario" value="$(arg scenario)"/>
     <param name="direction" value="$(arg direction)"/>
+    <param name="search_tree" value="$(arg search_tree)"/>
   </node>
   <node pkg="autodrive" type="controller" name="controller" output="screen" required="true">
     <param name="scenario" value="$(arg scenario)"/>

@@ -2,7 +2,10 @@
 // the path's watch: what the sensors see goes into the obstacle layer
 // (sim::Perception) and the planner's map; a path blocked within the stopping
 // distance is an emergency stop (/emergency_stop), then, stopped for
-// safety.resume_delay_s, a re-plan; blocked farther ahead, a re-plan on the move.
+// safety.resume_delay_s, a re-plan; blocked farther ahead, a re-plan on the move;
+// standing still for 3 s outside the scenario's parking tolerance (stalled
+// beside the goal, or stopped off it), a new plan from there, at most 3 times.
+// A space selected before the first odometry is planned when it comes.
 // In:  /odom, /select_space (std_msgs/String: a space id), /move_base_simple/goal
 //      (RViz's 2D Nav Goal: the free space nearest to the click is selected),
 //      /lidar/points, /radar/points (sensor_msgs/PointCloud2, map frame; the
@@ -16,7 +19,9 @@
 //      /diagnostics
 //      ("planner: planning": the last plan's outcome and time, counts).
 // Parameters: ~scenario (file: lot, vehicle, planner config, safety margin,
-//      parking direction), ~direction (auto|forward|reverse, overrides the scenario's).
+//      parking direction), ~direction (auto|forward|reverse, overrides the scenario's),
+//      ~search_tree (false: true publishes each search's tree on /planner/search_tree,
+//      visualization_msgs/Marker LINE_LIST, latched).
 
 #include <limits>
 #include <optional>
@@ -29,6 +34,7 @@
 #include <std_msgs/String.h>
 
 #include "autodrive/collision/collision_checker.hpp"
+#include "autodrive/core/angles.hpp"
 #include "autodrive/core/error.hpp"
 #include "autodrive/map/map_io.hpp"
 #include "autodrive/sim/perception.hpp"
@@ -50,7 +56,7 @@ class PlannerNode {
         lot_(map::load_parking_lot(sc_.lot_file.empty() ? throw Error("~scenario", "the planner needs a lot (map:)")
                                                         : sc_.lot_file)),
         grid_(map::load_map(lot_.map_file)),
-        planner_(sc_, params_, grid_),
+        planner_(sc_, params_, grid_, sim::MarginPlannerOptions{false, search_tree_param(pnh)}),
         radar_(sim::radar_config(sc_, params_)),
         perception_(grid_, sc_.safety, std::max(sc_.lidar.range_noise_m, radar_.range_noise_m)),
         blocked_(blocked_footprint(), grid_, std::vector<map::Polygon>{}) {
@@ -70,6 +76,7 @@ class PlannerNode {
     select_sub_ = nh.subscribe("select_space", 5, &PlannerNode::on_select, this);
     goal_sub_ = nh.subscribe("move_base_simple/goal", 5, &PlannerNode::on_click, this);
     stop_pub_ = nh.advertise<std_msgs::String>("emergency_stop", 5);
+    if (search_tree_param(pnh)) tree_pub_ = nh.advertise<visualization_msgs::Marker>("planner/search_tree", 1, true);
     events_pub_ = nh.advertise<std_msgs::String>("planner/events", 20);
     lidar_sub_ =
         nh.subscribe<sensor_msgs::PointCloud2>("lidar/points", 2, [this](const auto& m) { on_scan(*m, sc_.lidar); });
@@ -107,6 +114,32 @@ class PlannerNode {
     d.add("stopped for an obstacle", stopping_ ? "yes" : "no");
   }
 
+  static bool search_tree_param(const ros::NodeHandle& pnh) {
+    bool on = false;
+    pnh.param("search_tree", on, false);
+    return on;
+  }
+
+  // The search's expansions as line segments (grey), for RViz.
+  void publish_tree(const planning::PlanResult& r, const ros::Time& now) {
+    visualization_msgs::Marker m;
+    m.header.frame_id = "map";
+    m.header.stamp = now;
+    m.ns = "search_tree";
+    m.type = visualization_msgs::Marker::LINE_LIST;
+    m.pose.orientation.w = 1.0;
+    m.scale.x = 0.03;
+    m.color.a = 0.6f, m.color.r = 0.6f, m.color.g = 0.6f, m.color.b = 0.6f;
+    for (const planning::TreeEdge& e : r.tree) {
+      geometry_msgs::Point a, b;
+      a.x = e.from.x_m, a.y = e.from.y_m, a.z = 0.02;
+      b.x = e.to.x_m, b.y = e.to.y_m, b.z = 0.02;
+      m.points.push_back(a);
+      m.points.push_back(b);
+    }
+    tree_pub_.publish(m);
+  }
+
   collision::Footprint blocked_footprint() const {
     collision::Footprint f = sim::van_footprint(params_);
     f.margin_m = sc_.safety.blocked_margin_m;
@@ -141,6 +174,11 @@ class PlannerNode {
     pose_ = ros_bridge::to_pose2(o.pose.pose);
     speed_mps_ = o.twist.twist.linear.x;
     const double t = o.header.stamp.toSec();
+    if (!pending_.empty()) {
+      const std::string id = pending_;
+      pending_.clear();
+      plan_to(id);
+    }
     if (!path_ || t < next_watch_s_) return;
     next_watch_s_ = t + 0.1;  // the control period
     watch(t);
@@ -157,6 +195,25 @@ class PlannerNode {
       if (d < best_d) best = i, best_d = d;
     }
     progress_ = best;
+    // Still for 3 s, and not where the van should be: a correction from here.
+    if (!stopping_ && std::abs(speed_mps_) < 0.05) {
+      if (still_since_s_ < 0.0) still_since_s_ = t;
+      const double off_m = std::hypot(pose_->x_m - goal_.x_m, pose_->y_m - goal_.y_m);
+      const double off_rad = std::abs(angle_diff(pose_->yaw_rad, goal_.yaw_rad));
+      if (t - still_since_s_ >= 3.0 && corrections_ < 3 &&
+          (off_m > sc_.parked.position_m || off_rad > sc_.parked.yaw_rad)) {
+        ++corrections_;
+        char b[120];
+        std::snprintf(b, sizeof b, "standing %.2f m / %.1f deg from the goal: a new plan from here", off_m,
+                      off_rad * 180.0 / M_PI);
+        event("correction", b);
+        still_since_s_ = -1.0;
+        plan_to(target_);
+        return;
+      }
+    } else {
+      still_since_s_ = -1.0;
+    }
     if (stopping_) {
       if (std::abs(speed_mps_) >= 0.05) {
         stopped_since_ = -1.0;
@@ -212,12 +269,19 @@ class PlannerNode {
       if (!s.occupied && d < best_d) best = &s, best_d = d;
     }
     if (best == nullptr) return status("no free space in the lot");
-    plan_to(best->id);
+    select(best->id);
   }
 
-  void on_select(const std_msgs::String& m) {
+  void on_select(const std_msgs::String& m) { select(m.data); }
+
+  void select(const std::string& id) {
     stopping_ = false;  // a new selection: whatever stopped the van, this is the new plan
-    plan_to(m.data);
+    corrections_ = 0;
+    if (!pose_) {
+      pending_ = id;
+      return status("no odometry yet: " + id + " will be planned when it comes");
+    }
+    plan_to(id);
   }
 
   // Plans from the van's pose to space `id` and publishes the path; false
@@ -245,6 +309,7 @@ class PlannerNode {
     last_time_ms_ = planned.time_ms;
     last_length_m_ = last_solved_ ? r.path.length_m() : 0.0;
     const ros::Time now = ros::Time::now();
+    if (tree_pub_) publish_tree(r, now);
     space_markers_pub_.publish(ros_bridge::space_markers(lot_, id, "map", now));
     char buf[200];
     std::snprintf(buf, sizeof buf, "%s to %s: %.1f m, %zu cusps, %.1f ms", planning::to_string(r.status), id.c_str(),
@@ -261,7 +326,9 @@ class PlannerNode {
     status(buf + planned.note);
     target_ = id;
     path_ = r.path;
+    goal_ = req.goals[static_cast<std::size_t>(r.goal_index)];
     progress_ = 0;
+    still_since_s_ = -1.0;
     return true;
   }
 
@@ -274,13 +341,16 @@ class PlannerNode {
   ros::Publisher map_pub_, spaces_pub_, space_markers_pub_, path_pub_, drive_path_pub_, path_markers_pub_, goal_pub_,
       status_pub_;
   ros::Subscriber odom_sub_, select_sub_, goal_sub_, lidar_sub_, radar_sub_;
-  ros::Publisher stop_pub_, events_pub_;
+  ros::Publisher stop_pub_, events_pub_, tree_pub_;
   sim::RangeSensorConfig radar_;
   sim::Perception perception_;
   collision::FclCollisionChecker blocked_;  ///< the van grown by safety.blocked_margin_m, on the perceived map
   std::optional<Path> path_;                ///< the path being driven
-  std::string target_;
+  std::string target_, pending_;            ///< the space being driven to; one selected before any odometry
+  Pose2 goal_;                              ///< the pose the path ends at
   std::size_t progress_{0};
+  double still_since_s_{-1.0};
+  int corrections_{0};
   double speed_mps_{0.0}, next_watch_s_{0.0}, stopped_since_{-1.0}, next_retry_s_{0.0};
   bool stopping_{false}, seen_reported_{false};
   int emergency_stops_{0}, replans_{0};

@@ -16,6 +16,7 @@
 #include <nav_msgs/Odometry.h>
 #include <ros/ros.h>
 #include <std_msgs/String.h>
+#include <visualization_msgs/Marker.h>
 
 #include <autodrive/DriveCommand.h>
 #include <autodrive/DrivePath.h>
@@ -43,6 +44,11 @@ TEST(ParkThroughRos, SelectingASpaceParksTheVanInIt) {
   pnh.param("sim_time_limit_s", sim_limit_s, sim_limit_s);
   pnh.param("position_tolerance_m", tol_m, tol_m);
   pnh.param("yaw_tolerance_deg", tol_deg, tol_deg);
+  bool expect_tree = false;
+  pnh.param("expect_search_tree", expect_tree, expect_tree);
+  std::size_t tree_points = 0;
+  auto s11 = nh.subscribe<visualization_msgs::Marker>("planner/search_tree", 1,
+                                                      [&](const auto& m) { tree_points = m->points.size(); });
   int min_stops = 0, max_stops = 0;  // emergency stops expected (an obstacle on the way: at least one)
   pnh.param("min_emergency_stops", min_stops, min_stops);
   pnh.param("max_emergency_stops", max_stops, max_stops);
@@ -64,6 +70,9 @@ TEST(ParkThroughRos, SelectingASpaceParksTheVanInIt) {
   auto s7 = nh.subscribe<diagnostic_msgs::DiagnosticArray>("diagnostics", 20, [&](const auto& m) {
     for (const auto& d : m->status) diagnostics[d.name] = d;
   });
+  std::string controller_status;
+  auto s12 =
+      nh.subscribe<std_msgs::String>("controller/status", 5, [&](const auto& m) { controller_status = m->data; });
   std::vector<std::string> stops;
   int paths = 0;
   auto s9 = nh.subscribe<std_msgs::String>("emergency_stop", 20, [&](const auto& m) { stops.push_back(m->data); });
@@ -89,6 +98,14 @@ TEST(ParkThroughRos, SelectingASpaceParksTheVanInIt) {
     ros::WallDuration(0.05).sleep();
   }
   ASSERT_TRUE(goal.has_value()) << "no path to " << space << "; planner status: " << status;
+  if (expect_tree) {
+    for (int i = 0; i < 100 && tree_points == 0; ++i) {
+      ros::spinOnce();
+      ros::WallDuration(0.05).sleep();
+    }
+    EXPECT_GT(tree_points, 100u) << "no search tree on /planner/search_tree";
+    std::printf("search tree: %zu segments\n", tree_points / 2);
+  }
 
   // Drive until the controller reports PARKED (or the simulated time runs out).
   const double start_s = ros::Time::now().toSec();
@@ -96,7 +113,12 @@ TEST(ParkThroughRos, SelectingASpaceParksTheVanInIt) {
     ros::spinOnce();
     ros::WallDuration(0.02).sleep();
   }
-  ASSERT_EQ(mode, "PARKED") << "not parked after " << sim_limit_s << " s of simulated time";
+  ASSERT_EQ(mode, "PARKED") << "not parked after " << sim_limit_s
+                            << " s of simulated time; controller: " << controller_status << "; the van at "
+                            << (truth ? std::to_string(truth->pose.pose.position.x) + ", " +
+                                            std::to_string(truth->pose.pose.position.y)
+                                      : std::string("?"))
+                            << ", the goal at " << goal->pose.position.x << ", " << goal->pose.position.y;
   ros::WallDuration(0.3).sleep();
   ros::spinOnce();
   ASSERT_TRUE(truth.has_value()) << "no /sim/truth from the sim";

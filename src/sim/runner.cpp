@@ -140,7 +140,7 @@ RunSummary run_scenario(const Scenario& sc, const RunOptions& opt) {
   const auto& geo = params.geometry;
   const collision::Footprint footprint = van_footprint(params);
   std::optional<MarginPlanner> planner;
-  if (!on_route) planner.emplace(sc, params, static_map, /*bare_body_escape=*/true);
+  if (!on_route) planner.emplace(sc, params, static_map, MarginPlannerOptions{/*bare_body_escape=*/true, false});
   const std::unique_ptr<control::Controller> controller = make_controller(sc, params, opt.controller);
 
   const Path route_path = on_route ? route->to_path() : Path{};

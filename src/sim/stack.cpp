@@ -93,11 +93,12 @@ std::vector<Pose2> target_goals(const Scenario& sc, const map::ParkingLot& lot, 
 }
 
 MarginPlanner::MarginPlanner(const Scenario& sc, const vehicle::VehicleParams& params, const map::OccupancyGrid& grid,
-                             bool bare_body_escape)
+                             const MarginPlannerOptions& options)
     : config_(planner_config(sc, params)), van_(van_footprint(params)), grid_(grid) {
+  config_.record_tree = config_.record_tree || options.record_tree;
   margins_.push_back(sc.safety.planning_margin_m);
   if (sc.safety.blocked_margin_m < margins_.back()) margins_.push_back(sc.safety.blocked_margin_m);
-  if (bare_body_escape && margins_.back() > 0.0) {
+  if (options.bare_body_escape && margins_.back() > 0.0) {
     escape_ = margins_.size();
     margins_.push_back(0.0);
   }

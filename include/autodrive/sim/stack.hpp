@@ -75,15 +75,20 @@ std::vector<Pose2> target_goals(const Scenario& sc, const map::ParkingLot& lot, 
 /// van stopped within the thin margin of an obstacle) or hems the van in (no
 /// path after fewer than kHemmedExpansions expansions: leaving a parallel
 /// space between two cars), a third attempt with the bare body when
-/// `bare_body_escape` is on: a way out, to be replaced by a plan with the margins
+/// `options.bare_body_escape` is on: a way out, to be replaced by a plan with the margins
 /// once the van is clear, which the caller must do (the runner does; the ROS
 /// planner node does not yet). Further planners are made on first need.
+struct MarginPlannerOptions {
+  bool bare_body_escape{false};  ///< the third, bare-body attempt (see MarginPlanner)
+  bool record_tree{false};       ///< keep each search's tree in the result (PlannerConfig::record_tree)
+};
+
 class MarginPlanner {
  public:
   static constexpr long long kHemmedExpansions = 50;
 
   MarginPlanner(const Scenario& sc, const vehicle::VehicleParams& params, const map::OccupancyGrid& grid,
-                bool bare_body_escape = false);
+                const MarginPlannerOptions& options = {});
 
   struct Outcome {
     planning::PlanResult result;
