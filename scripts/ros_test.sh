@@ -4,8 +4,9 @@
 # src/ holds a symlink to this repository (the repository is one ROS package,
 # package.xml at its root). Then, in the catkin workspace: rostest park.test
 # (the whole simulated stack parks the van in a space selected on
-# /select_space) and obstacle.test (the same with a box on the way: emergency
-# stop, re-plan, park), a real click in RViz under Xvfb selects a space and the
+# /select_space), obstacle.test (the same with a box on the way: emergency
+# stop, re-plan, park) and integral.test (the paper's integral test: MANUAL
+# with the sim's driver to the entrance first), a real click in RViz under Xvfb selects a space and the
 # recorder's video and still show it, and nodes given bad parameters exit 2
 # with a clear message.
 # Usage: scripts/ros_test.sh [WORKDIR]   (needs scripts/setup.sh)
@@ -57,13 +58,15 @@ run_rostest() {  # run_rostest NAME: ros/test/NAME.test, its log in $work/rostes
   if rostest --text "$repo/ros/test/$name.test" > "$log" 2>&1 &&
      grep -a -q '^\[  PASSED  \] 1 test' "$log" && ! grep -a -q '^\[  FAILED  \]' "$log"; then
     echo "== rostest $name.test: passed, $(grep -a -o 'parked in.*' "$log" | tail -1) ($(( $(date +%s) - t0 )) s)"
-    grep -a -o -E '^(diagnostics|dynamic_reconfigure|emergency stop): .*' "$log" | sed 's/^/   /' || true
+    grep -a -o -E '^(diagnostics|dynamic_reconfigure|emergency stop|handover after|search tree): .*' "$log" |
+      sed 's/^/   /' || true
   else
     tail -40 "$log"; echo "== rostest $name.test: FAILED"; fail=1
   fi
 }
 run_rostest park       # select B05, park; diagnostics; a weight by dynamic_reconfigure
 run_rostest obstacle   # A15 with a box on the way: emergency stop, re-plan, park
+run_rostest integral   # the integral test: the driver to the entrance, B05, the box, stop, re-plan, park
 
 # The GUI and the off-screen recorder in one run: real RViz under Xvfb, a real
 # click (xdotool) on the 2D Nav Goal tool and on space B05 selects it, a path to

@@ -2,7 +2,7 @@
 // the path's watch: what the sensors see goes into the obstacle layer
 // (sim::Perception) and the planner's map; a path blocked within the stopping
 // distance is an emergency stop (/emergency_stop), then, stopped for
-// safety.resume_delay_s, a re-plan; blocked farther ahead, a re-plan on the move;
+// safety.resume_delay_s, a re-plan (farther ahead too: a stop, then a re-plan);
 // standing still for 3 s outside the scenario's parking tolerance (stalled
 // beside the goal, or stopped off it), a new plan from there, at most 3 times.
 // A space selected before the first odometry is planned when it comes.
@@ -110,7 +110,7 @@ class PlannerNode {
     d.add("last planning time [ms]", last_time_ms_);
     d.add("last path length [m]", last_length_m_);
     d.add("emergency stops", emergency_stops_);
-    d.add("re-plans (blocked path)", replans_);
+    d.add("re-plans after stops", replans_);
     d.add("stopped for an obstacle", stopping_ ? "yes" : "no");
   }
 
@@ -236,28 +236,19 @@ class PlannerNode {
     char buf[160];
     std::snprintf(buf, sizeof buf, "path blocked %.1f m ahead (pose %.2f, %.2f) at %.2f m/s", blocked->ahead_m,
                   blocked->pose.x_m, blocked->pose.y_m, v);
-    if (blocked->ahead_m <= stop) {
-      ++emergency_stops_;
-      std_msgs::String m;
-      m.data = buf;
-      stop_pub_.publish(m);
-      event("emergency_stop", buf);
-      stopping_ = true;
-      stopped_since_ = -1.0;
-      next_retry_s_ = t;
-    } else {
-      ++replans_;
-      event("replan", buf);
-      if (!plan_to(target_, path[progress_].direction)) {  // no way round it on the move: stop first
-        std_msgs::String m;
-        m.data = std::string(buf) + "; no path around it";
-        stop_pub_.publish(m);
-        ++emergency_stops_;
-        stopping_ = true;
-        stopped_since_ = -1.0;
-        next_retry_s_ = t + 1.0;
-      }
-    }
+    // Blocked farther ahead than the stopping distance, the runner re-plans on
+    // the move; here a search runs in wall time beside the moving van (1.7 s
+    // of it is 7 s of a 4x simulation) and its path would start behind the
+    // van (a test drove into a parked car so): stop, then re-plan.
+    const std::string why = blocked->ahead_m <= stop ? std::string(buf) : std::string(buf) + ": stopping to re-plan";
+    ++emergency_stops_;
+    std_msgs::String m;
+    m.data = why;
+    stop_pub_.publish(m);
+    event("emergency_stop", why);
+    stopping_ = true;
+    stopped_since_ = -1.0;
+    next_retry_s_ = t;
   }
 
   void on_click(const geometry_msgs::PoseStamped& g) {
@@ -286,7 +277,7 @@ class PlannerNode {
 
   // Plans from the van's pose to space `id` and publishes the path; false
   // (and a status) when there is none.
-  bool plan_to(const std::string& id, std::optional<Direction> moving = std::nullopt) {
+  bool plan_to(const std::string& id) {
     if (!pose_) return status("no odometry yet: cannot plan to " + id), false;
     const map::ParkingSpace* space = nullptr;
     for (const map::ParkingSpace& s : lot_.spaces) {
@@ -300,7 +291,6 @@ class PlannerNode {
     planning::PlanRequest req;
     req.start = *pose_;
     req.goals = sim::target_goals(target, lot_, params_);
-    req.moving = moving;
     const sim::MarginPlanner::Outcome planned = planner_.plan(req);
     const planning::PlanResult& r = planned.result;
     ++plans_;

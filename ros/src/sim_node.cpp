@@ -8,6 +8,10 @@
 //      /vehicle/status (actual steering and pedals), /lidar/points and
 //      /radar/points (sensor_msgs/PointCloud2, map frame), /vehicle/marker,
 //      /sim/events (obstacle appeared; a collision, after which the van stays put).
+// MANUAL: a scenario with a `manual:` route has a driver (sim::DriverModel) who
+//      drives the van down it while no controller commands, stops at its end and
+//      says so on /sim/events ("handover: ..."); then the van waits, braked, for
+//      the commands of AUTO (the paper's integral test: a space is picked at the entrance).
 // Parameters: ~scenario (file), ~real_time_factor (1.0), ~command_timeout_s (0.5),
 //      ~lockstep (true: while a controller is active, each control period waits
 //      for its command, stamped with the period's odometry, for up to
@@ -27,6 +31,7 @@
 #include "autodrive/core/error.hpp"
 #include "autodrive/map/map_io.hpp"
 #include "autodrive/map/parking_lot.hpp"
+#include "autodrive/sim/driver_model.hpp"
 #include "autodrive/sim/localizer.hpp"
 #include "autodrive/sim/scenario.hpp"
 #include "autodrive/sim/sensors.hpp"
@@ -84,6 +89,10 @@ class SimNode {
     pnh.param("lockstep", lockstep_, true);
     pnh.param("lockstep_wait_s", lockstep_wait_s_, 1.0);
     if (!(lockstep_wait_s_ > 0.0)) throw Error(pnh.resolveName("lockstep_wait_s"), "expected a positive time");
+    if (!sc_.manual_route.empty()) {
+      driver_ = std::make_unique<sim::DriverModel>(sc_.manual_route, params_.geometry.wheelbase_m,
+                                                   params_.steering.max_angle_rad, sc_.driver);
+    }
     period_ = kTick / rtf;
     substeps_ = static_cast<int>(std::lround(kTick / sc_.plant_dt_s));
     ticks_per_control_ = std::max(1L, std::lround(sc_.control_dt_s / kTick));
@@ -153,10 +162,21 @@ class SimNode {
   }
 
   void tick() {
-    // Without a fresh command (none yet, or the controller stopped): brake.
+    // Without a fresh command (none yet, or the controller stopped): the
+    // driver drives while there is one with a route left, else brake.
     Command applied = cmd_;
     if (last_cmd_t_ < 0.0 || t_ - last_cmd_t_ > command_timeout_s_) {
       applied = Command{plant_.snapshot().state.steering_rad, 0.0, 100.0, cmd_.gear};
+      if (driver_ && !handed_over_) {
+        const VehicleState s = plant_.snapshot().state;
+        if (ticks_ % ticks_per_control_ == 0) driver_cmd_ = driver_->step(s, sc_.control_dt_s);
+        applied = driver_cmd_;
+        mode_ = "MANUAL";
+        if (driver_->arrived(s)) {
+          handed_over_ = true;
+          event("handover: the driver stopped at the end of the manual route");
+        }
+      }
     }
     // After a collision the van stays where it hit (as a run of autodrive run ends there).
     if (!crashed_) {
@@ -248,6 +268,9 @@ class SimNode {
   sim::Sensors sensors_;
   collision::Footprint footprint_;
   sim::Localizer localizer_;
+  std::unique_ptr<sim::DriverModel> driver_;  ///< MANUAL: the scenario's driver, if it has a route
+  Command driver_cmd_{0.0, 0.0, 100.0, Gear::kDrive};
+  bool handed_over_{false};
   bool odom_truth_{false}, rejecting_{false};
   Command cmd_{0.0, 0.0, 100.0, Gear::kDrive};
   std::string mode_{"MANUAL"};

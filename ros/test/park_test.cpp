@@ -2,6 +2,7 @@
 // the HMI's topic (/select_space), within the scenario's parking tolerance,
 // without a collision, within a limit of simulated time.
 
+#include <algorithm>
 #include <atomic>
 #include <cmath>
 #include <map>
@@ -49,6 +50,8 @@ TEST(ParkThroughRos, SelectingASpaceParksTheVanInIt) {
   std::size_t tree_points = 0;
   auto s11 = nh.subscribe<visualization_msgs::Marker>("planner/search_tree", 1,
                                                       [&](const auto& m) { tree_points = m->points.size(); });
+  bool wait_for_handover = false;  // a scenario with a driver: select once the driver has stopped at the entrance
+  pnh.param("wait_for_handover", wait_for_handover, wait_for_handover);
   int min_stops = 0, max_stops = 0;  // emergency stops expected (an obstacle on the way: at least one)
   pnh.param("min_emergency_stops", min_stops, min_stops);
   pnh.param("max_emergency_stops", max_stops, max_stops);
@@ -90,6 +93,19 @@ TEST(ParkThroughRos, SelectingASpaceParksTheVanInIt) {
   bool listed = false;
   for (const auto& s : spaces->spaces) listed = listed || s.id == space;
   ASSERT_TRUE(listed) << space << " is not in /parking_spaces";
+  if (wait_for_handover) {
+    auto handed_over = [&] {
+      return std::any_of(events.begin(), events.end(),
+                         [](const std::string& e) { return e.rfind("handover", 0) == 0; });
+    };
+    const double manual_s = ros::Time::now().toSec();
+    while (ros::ok() && !handed_over() && ros::Time::now().toSec() - manual_s < 60.0) {
+      ros::spinOnce();
+      ros::WallDuration(0.02).sleep();
+    }
+    ASSERT_TRUE(handed_over()) << "the driver did not reach the end of the manual route";
+    std::printf("handover after %.1f s simulated\n", ros::Time::now().toSec() - manual_s);
+  }
   std_msgs::String msg;
   msg.data = space;
   select.publish(msg);

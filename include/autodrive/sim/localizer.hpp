@@ -3,6 +3,8 @@
 // runner and the ROS sim node): dead reckoning with wheel odometry, corrected
 // by GPS fixes that pass a gate.
 
+#include <cmath>
+
 #include "autodrive/core/angles.hpp"
 #include "autodrive/core/types.hpp"
 #include "autodrive/sim/scenario.hpp"
