@@ -128,8 +128,11 @@ class SimNode {
  private:
   static constexpr double kTick = 0.01;  // simulated seconds per timer tick (= /clock resolution)
 
+  // The start, and the scenario's Monte Carlo draw from its seed (`randomize`:
+  // start and obstacles moved), as `autodrive run` draws them.
   VehicleState initial_state() {
     start_ = sc_.start ? *sc_.start : lot_.entrance;
+    sc_ = sim::randomized(sc_, &start_);
     VehicleState s;
     s.pose = start_;
     return s;
