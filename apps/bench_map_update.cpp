@@ -10,6 +10,7 @@
 
 #include "autodrive/collision/collision_checker.hpp"
 #include "autodrive/collision/distance_field.hpp"
+#include "autodrive/core/stats.hpp"
 #include "autodrive/planning/hybrid_astar.hpp"
 
 #include "planning_setup.hpp"
@@ -21,11 +22,7 @@ struct Figures {
   std::string name;
   std::vector<double> ms;
   double median() const { return at(0.5); }
-  double at(double q) const {
-    std::vector<double> v = ms;
-    std::sort(v.begin(), v.end());
-    return v.empty() ? 0.0 : v[static_cast<std::size_t>(q * static_cast<double>(v.size() - 1) + 0.5)];
-  }
+  double at(double q) const { return percentile(ms, 100.0 * q); }
 };
 
 double time_ms(const std::function<void()>& f) {

@@ -14,6 +14,7 @@
 #include "autodrive/control/config_io.hpp"
 #include "autodrive/control/mpc.hpp"
 #include "autodrive/core/angles.hpp"
+#include "autodrive/core/stats.hpp"
 #include "autodrive/map/route.hpp"
 #include "autodrive/vehicle/params.hpp"
 #include "autodrive/vehicle/plant.hpp"
@@ -100,11 +101,9 @@ double mean(const std::vector<double>& v) {
   return v.empty() ? 0.0 : s / static_cast<double>(v.size());
 }
 
-double percentile(std::vector<double> v, double q) {
-  if (v.empty()) return 0.0;
-  std::sort(v.begin(), v.end());
-  const std::size_t i = static_cast<std::size_t>(std::ceil(q * static_cast<double>(v.size()))) - 1;
-  return v[std::min(i, v.size() - 1)];
+// q in 0..1.
+double percentile(const std::vector<double>& v, double q) {
+  return autodrive::percentile(v, 100.0 * q);
 }
 
 // One MPC problem on the lane change (0.3 m off the line, at speed, before the

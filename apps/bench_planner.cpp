@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 
 #include "autodrive/core/error.hpp"
+#include "autodrive/core/stats.hpp"
 
 #include "ompl_baseline.hpp"
 #include "planning_setup.hpp"
@@ -40,19 +41,12 @@ struct Row {
   std::vector<OmplRun> ompl;
 };
 
-double median(std::vector<double> v) {
-  if (v.empty()) return NAN;
-  std::sort(v.begin(), v.end());
-  const std::size_t n = v.size();
-  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+// No value: NaN (null in the JSON), not a time.
+double median(const std::vector<double>& v) {
+  return autodrive::median(v, NAN);
 }
-
-double percentile(std::vector<double> v, double p) {
-  if (v.empty()) return NAN;
-  std::sort(v.begin(), v.end());
-  const double idx = p / 100.0 * static_cast<double>(v.size() - 1);
-  const std::size_t lo = static_cast<std::size_t>(std::floor(idx)), hi = static_cast<std::size_t>(std::ceil(idx));
-  return v[lo] + (idx - static_cast<double>(lo)) * (v[hi] - v[lo]);
+double percentile(const std::vector<double>& v, double p) {
+  return autodrive::percentile(v, p, NAN);
 }
 
 /// Lot queries: from the entrance and from aisle positions to free spaces,

@@ -16,6 +16,7 @@ function(autodrive_add_test module name)
 endfunction()
 
 autodrive_add_test(core angles_test)
+autodrive_add_test(core stats_test)
 autodrive_add_test(core pose_test)
 autodrive_add_test(core path_test)
 autodrive_add_test(core error_test)

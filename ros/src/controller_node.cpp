@@ -33,6 +33,7 @@
 #include <autodrive/MpcWeightsConfig.h>
 
 #include "autodrive/core/error.hpp"
+#include "autodrive/core/stats.hpp"
 #include "autodrive/sim/scenario.hpp"
 #include "autodrive/sim/stack.hpp"
 
@@ -193,11 +194,6 @@ class ControllerNode {
     steps_.push_back(r);
     while (steps_.size() > 100) steps_.pop_front();
   }
-  static double median_of(std::vector<double> v) {
-    if (v.empty()) return 0.0;
-    std::nth_element(v.begin(), v.begin() + static_cast<long>(v.size() / 2), v.end());
-    return v[v.size() / 2];
-  }
   // Error: the controller is stopping the van (the solver failed repeatedly);
   // warning: a fallback or a step over half the control period in the window.
   void diagnose(diagnostic_updater::DiagnosticStatusWrapper& d) {
@@ -227,11 +223,11 @@ class ControllerNode {
     d.add("controller", controller_->name());
     d.add("control rate [Hz]", span > 0.0 ? static_cast<double>(steps_.size() - 1) / span : 0.0);
     d.add("steps in window", static_cast<int>(steps_.size()));
-    d.add("step time median [ms]", median_of(step_ms));
+    d.add("step time median [ms]", median(step_ms));
     d.add("step time max [ms]", step_max);
     d.add("fallbacks in window", fallbacks);
     if (const auto* mpc = dynamic_cast<const control::MpcController*>(controller_.get())) {
-      d.add("MPC solve median [ms]", median_of(solve_ms));
+      d.add("MPC solve median [ms]", median(solve_ms));
       d.add("MPC solve max [ms]", solve_ms.empty() ? 0.0 : *std::max_element(solve_ms.begin(), solve_ms.end()));
       d.add("MPC iterations (last)", steps_.back().iterations);
       const control::MpcWeights& w = mpc->config().weights;

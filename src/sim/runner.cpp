@@ -16,6 +16,7 @@
 
 #include "autodrive/collision/distance_field.hpp"
 #include "autodrive/core/error.hpp"
+#include "autodrive/core/stats.hpp"
 #include "autodrive/hil/can_loop.hpp"
 #include "autodrive/map/map_io.hpp"
 #include "autodrive/map/parking_lot.hpp"
@@ -76,14 +77,6 @@ std::vector<std::string> RunSummary::failed_checks(const KpiChecks& c) const {
 namespace {
 
 using Clock = std::chrono::steady_clock;
-
-double percentile(std::vector<double> v, double p) {
-  if (v.empty()) return 0.0;
-  std::sort(v.begin(), v.end());
-  const double idx = p / 100.0 * static_cast<double>(v.size() - 1);
-  const std::size_t lo = static_cast<std::size_t>(std::floor(idx)), hi = static_cast<std::size_t>(std::ceil(idx));
-  return v[lo] + (idx - static_cast<double>(lo)) * (v[hi] - v[lo]);
-}
 
 }  // namespace
 
