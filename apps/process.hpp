@@ -24,5 +24,9 @@ double peak_rss_mb();
 /// free pages back to the system (malloc_trim): the figure follows what is
 /// still allocated, not what glibc keeps cached after a large planner search.
 double trimmed_rss_mb();
+/// What malloc has handed out and not had back (glibc's mallinfo2: arena and
+/// mmapped blocks in use), in MB: grows with retained allocations, not with
+/// the fragmentation that resident memory also shows.
+double heap_in_use_mb();
 
 }  // namespace autodrive::apps
