@@ -2,6 +2,7 @@
 
 #include <csignal>
 #include <fstream>
+#include <string>
 
 #include <malloc.h>
 #include <sys/resource.h>
@@ -43,6 +44,15 @@ double trimmed_rss_mb() {
   long pages_total = 0, pages_resident = 0;
   if (!(f >> pages_total >> pages_resident)) return 0.0;
   return static_cast<double>(pages_resident) * static_cast<double>(sysconf(_SC_PAGESIZE)) / (1024.0 * 1024.0);
+}
+
+double resident_anon_mb() {
+  malloc_trim(0);
+  std::ifstream f("/proc/self/status");
+  for (std::string line; std::getline(f, line);) {
+    if (line.rfind("RssAnon:", 0) == 0) return std::stod(line.substr(8)) / 1024.0;  // "RssAnon:   1234 kB"
+  }
+  return 0.0;
 }
 
 double heap_in_use_mb() {

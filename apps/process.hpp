@@ -28,5 +28,10 @@ double trimmed_rss_mb();
 /// mmapped blocks in use), in MB: grows with retained allocations, not with
 /// the fragmentation that resident memory also shows.
 double heap_in_use_mb();
+/// The anonymous part of the resident memory (RssAnon in /proc/self/status,
+/// after malloc_trim) [MB]: heap, stacks and anonymous mappings, without the
+/// pages of the program's and its libraries' files, which grow as code paths
+/// run for the first time.
+double resident_anon_mb();
 
 }  // namespace autodrive::apps

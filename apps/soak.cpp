@@ -26,6 +26,7 @@ struct Leg {
   sim::RunSummary summary;
   double rss_mb{0.0};
   double heap_mb{0.0};  ///< malloc's blocks in use after the leg
+  double anon_mb{0.0};  ///< the anonymous resident memory after the leg
   int obstacles_appeared{0};
 };
 
@@ -87,12 +88,15 @@ int soak_command(const SoakOptions& opt) {
     std::vector<sim::RunEvent>().swap(leg.summary.events);
     leg.rss_mb = trimmed_rss_mb();
     leg.heap_mb = heap_in_use_mb();
+    leg.anon_mb = resident_anon_mb();
     sim_s += leg.summary.sim_time_s;
     wall_s += leg.summary.wall_time_s;
     const sim::RunSummary& s = leg.summary;
-    std::printf("  leg %3d %s-in %-4s %-10s %6.1f s, %d ES, %d replans, step max %5.1f ms, RSS %.1f MB, heap %.2f MB\n",
-                i, leg.direction.c_str(), leg.space.c_str(), s.end_reason.c_str(), s.sim_time_s, s.emergency_stops,
-                s.replans, s.step_max_ms, leg.rss_mb, leg.heap_mb);
+    std::printf(
+        "  leg %3d %s-in %-4s %-10s %6.1f s, %d ES, %d replans, step max %5.1f ms, RSS %.1f MB (anon %.2f), heap %.2f "
+        "MB\n",
+        i, leg.direction.c_str(), leg.space.c_str(), s.end_reason.c_str(), s.sim_time_s, s.emergency_stops, s.replans,
+        s.step_max_ms, leg.rss_mb, leg.anon_mb, leg.heap_mb);
     std::fflush(stdout);
     legs.push_back(leg);
     if (s.end_reason == "interrupted") {
@@ -113,7 +117,7 @@ int soak_command(const SoakOptions& opt) {
   std::ofstream csv(std::filesystem::path(opt.out_dir) / "legs.csv");
   csv << "leg,space,direction,end_reason,parked,sim_time_s,wall_time_s,collisions,emergency_stops,replans,"
          "obstacles_appeared,final_position_error_m,step_median_ms,step_p99_ms,step_max_ms,steps_over_50ms,"
-         "solve_max_ms,rss_mb,heap_mb\n";
+         "solve_max_ms,rss_mb,anon_mb,heap_mb\n";
   std::map<std::string, int> reasons;
   int parked = 0, collisions = 0, stops = 0, replans = 0, appeared = 0, over50 = 0;
   double step_max = 0.0, step_p99_max = 0.0, solve_max = 0.0;
@@ -122,11 +126,11 @@ int soak_command(const SoakOptions& opt) {
   for (const Leg& l : legs) {
     const sim::RunSummary& s = l.summary;
     char row[512];
-    std::snprintf(row, sizeof row, "%d,%s,%s,%s,%d,%.1f,%.2f,%d,%d,%d,%d,%.4f,%.3f,%.3f,%.3f,%d,%.3f,%.2f,%.3f\n",
+    std::snprintf(row, sizeof row, "%d,%s,%s,%s,%d,%.1f,%.2f,%d,%d,%d,%d,%.4f,%.3f,%.3f,%.3f,%d,%.3f,%.2f,%.2f,%.3f\n",
                   l.index, l.space.c_str(), l.direction.c_str(), s.end_reason.c_str(), s.parked ? 1 : 0, s.sim_time_s,
                   s.wall_time_s, s.collisions, s.emergency_stops, s.replans, l.obstacles_appeared,
                   s.final_position_error_m, s.step_median_ms, s.step_p99_ms, s.step_max_ms, s.steps_over_50ms,
-                  s.solve_max_ms, l.rss_mb, l.heap_mb);
+                  s.solve_max_ms, l.rss_mb, l.anon_mb, l.heap_mb);
     csv << row;
     ++reasons[s.end_reason];
     parked += s.parked;
@@ -153,6 +157,9 @@ int soak_command(const SoakOptions& opt) {
   double heap_after_max = legs.empty() ? 0.0 : legs[warm].heap_mb;
   for (std::size_t i = warm; i < legs.size(); ++i) heap_after_max = std::max(heap_after_max, legs[i].heap_mb);
   const double heap_warm = legs.empty() ? 0.0 : legs[warm].heap_mb;
+  double anon_after_max = legs.empty() ? 0.0 : legs[warm].anon_mb;
+  for (std::size_t i = warm; i < legs.size(); ++i) anon_after_max = std::max(anon_after_max, legs[i].anon_mb);
+  const double anon_warm = legs.empty() ? 0.0 : legs[warm].anon_mb;
 
   nlohmann::json reasons_json = nlohmann::json::object();
   for (const auto& [k, v] : reasons) reasons_json[k] = v;
@@ -181,6 +188,11 @@ int soak_command(const SoakOptions& opt) {
         {"end", rss_end},
         {"growth_after_warmup", rss_after_max - rss_warm},
         {"peak", peak_rss_mb()}}},
+      {"anon_rss_mb",
+       {{"after_warmup", anon_warm},
+        {"max_after_warmup", anon_after_max},
+        {"end", legs.empty() ? 0.0 : legs.back().anon_mb},
+        {"growth_after_warmup", anon_after_max - anon_warm}}},
       {"heap_in_use_mb",
        {{"after_warmup", heap_warm},
         {"max_after_warmup", heap_after_max},
@@ -206,8 +218,10 @@ int soak_command(const SoakOptions& opt) {
     std::printf(
         "  resident memory: %.1f MB after %zu legs, at most %.1f MB after (growth %.1f MB), %.1f MB at the end\n",
         rss_warm, warm + 1, rss_after_max, rss_after_max - rss_warm, rss_end);
-    std::printf("  heap in use (malloc): %.2f MB after the warm-up, at most %.2f MB after (growth %.2f MB)\n",
-                heap_warm, heap_after_max, heap_after_max - heap_warm);
+    std::printf(
+        "  of it anonymous (heap, stacks): %.2f MB after the warm-up, at most %.2f MB after (growth %.2f MB); "
+        "malloc's blocks in use %.2f MB, at most %.2f MB (growth %.2f MB)\n",
+        anon_warm, anon_after_max, anon_after_max - anon_warm, heap_warm, heap_after_max, heap_after_max - heap_warm);
     std::printf("  %s/legs.csv, %s/soak.json\n", opt.out_dir.c_str(), opt.out_dir.c_str());
   }
   if (interrupted) return 130;
