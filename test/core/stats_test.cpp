@@ -11,7 +11,7 @@ namespace {
 // diagnostics report by: linear between the closest ranks.
 TEST(Stats, PercentilesInterpolateBetweenTheClosestRanks) {
   const std::vector<double> v = {4.0, 1.0, 3.0, 2.0};  // unsorted on purpose
-  EXPECT_DOUBLE_EQ(median(v), 2.5);                     // the mean of the middle two
+  EXPECT_DOUBLE_EQ(median(v), 2.5);                    // the mean of the middle two
   EXPECT_DOUBLE_EQ(percentile(v, 0.0), 1.0);
   EXPECT_DOUBLE_EQ(percentile(v, 100.0), 4.0);
   EXPECT_DOUBLE_EQ(percentile(v, 25.0), 1.75);  // numpy.percentile([1, 2, 3, 4], 25)
