@@ -162,20 +162,7 @@ class ControllerNode {
     cmd_pub_.publish(ros_bridge::to_msg(out.command, parked_ ? "PARKED" : "AUTO", now));
     publish_status(control::to_string(out.status));
     if (const auto* mpc = dynamic_cast<const control::MpcController*>(controller_.get())) {
-      visualization_msgs::Marker m;
-      m.header.frame_id = "map";
-      m.header.stamp = now;
-      m.ns = "mpc_prediction";
-      m.type = visualization_msgs::Marker::LINE_STRIP;
-      m.pose.orientation.w = 1.0;
-      m.scale.x = 0.12;
-      m.color.a = 1.0f, m.color.r = 1.0f, m.color.g = 0.1f, m.color.b = 0.8f;
-      for (const Pose2& p : mpc->last_solution().predicted_poses) {
-        geometry_msgs::Point g;
-        g.x = p.x_m, g.y = p.y_m, g.z = 0.05;
-        m.points.push_back(g);
-      }
-      prediction_pub_.publish(m);
+      prediction_pub_.publish(ros_bridge::prediction_marker(mpc->last_solution().predicted_poses, "map", now));
     }
   }
 

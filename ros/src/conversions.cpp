@@ -1,5 +1,6 @@
 #include "conversions.hpp"
 
+#include <array>
 #include <cmath>
 
 #include "autodrive/core/angles.hpp"
@@ -187,6 +188,20 @@ geometry_msgs::Point point(const Point2& p, double z = 0.0) {
   return g;
 }
 
+// A line marker (LINE_LIST or LINE_STRIP) without points, identity pose.
+visualization_msgs::Marker line_marker(const std::string& ns, int type, double width, std::array<float, 4> rgba,
+                                       const std::string& frame, const ros::Time& stamp) {
+  visualization_msgs::Marker m;
+  m.header.frame_id = frame;
+  m.header.stamp = stamp;
+  m.ns = ns;
+  m.type = type;
+  m.pose.orientation.w = 1.0;
+  m.scale.x = width;
+  m.color.r = rgba[0], m.color.g = rgba[1], m.color.b = rgba[2], m.color.a = rgba[3];
+  return m;
+}
+
 void outline(visualization_msgs::Marker& m, const map::Polygon& poly) {
   for (std::size_t i = 0; i < poly.vertices.size(); ++i) {
     m.points.push_back(point(poly.vertices[i], 0.02));
@@ -236,21 +251,33 @@ visualization_msgs::MarkerArray space_markers(const map::ParkingLot& lot, const 
 
 visualization_msgs::Marker footprint_markers(const Path& path, const collision::Footprint& fp, double every_m,
                                              const std::string& frame, const ros::Time& stamp) {
-  visualization_msgs::Marker m;
-  m.header.frame_id = frame;
-  m.header.stamp = stamp;
-  m.ns = "footprints";
-  m.type = visualization_msgs::Marker::LINE_LIST;
-  m.pose.orientation.w = 1.0;
-  m.scale.x = 0.03;
-  m.color.a = 0.8f;
-  m.color.r = 0.2f, m.color.g = 0.5f, m.color.b = 1.0f;
+  visualization_msgs::Marker m =
+      line_marker("footprints", visualization_msgs::Marker::LINE_LIST, 0.03, {0.2f, 0.5f, 1.0f, 0.8f}, frame, stamp);
   double next = 0.0;
   for (std::size_t i = 0; i < path.size(); ++i) {
     if (path[i].s_m + 1e-9 < next && i + 1 != path.size()) continue;
     outline(m, fp.polygon(path[i].pose));
     next = path[i].s_m + every_m;
   }
+  return m;
+}
+
+visualization_msgs::Marker tree_marker(const std::vector<planning::TreeEdge>& tree, const std::string& frame,
+                                       const ros::Time& stamp) {
+  visualization_msgs::Marker m =
+      line_marker("search_tree", visualization_msgs::Marker::LINE_LIST, 0.03, {0.6f, 0.6f, 0.6f, 0.6f}, frame, stamp);
+  for (const planning::TreeEdge& e : tree) {
+    m.points.push_back(point(e.from, 0.02));
+    m.points.push_back(point(e.to, 0.02));
+  }
+  return m;
+}
+
+visualization_msgs::Marker prediction_marker(const std::vector<Pose2>& poses, const std::string& frame,
+                                             const ros::Time& stamp) {
+  visualization_msgs::Marker m = line_marker("mpc_prediction", visualization_msgs::Marker::LINE_STRIP, 0.12,
+                                             {1.0f, 0.1f, 0.8f, 1.0f}, frame, stamp);
+  for (const Pose2& p : poses) m.points.push_back(point(p.position(), 0.05));
   return m;
 }
 

@@ -3,6 +3,7 @@
 // where both meet (the core never includes ROS).
 
 #include <string>
+#include <vector>
 
 #include <geometry_msgs/Pose.h>
 #include <nav_msgs/OccupancyGrid.h>
@@ -22,6 +23,7 @@
 #include "autodrive/core/state.hpp"
 #include "autodrive/map/occupancy_grid.hpp"
 #include "autodrive/map/parking_lot.hpp"
+#include "autodrive/planning/hybrid_astar.hpp"
 
 namespace autodrive::ros_bridge {
 
@@ -60,5 +62,11 @@ visualization_msgs::MarkerArray space_markers(const map::ParkingLot& lot, const 
 /// The footprint every `every_m` metres along a path.
 visualization_msgs::Marker footprint_markers(const Path& path, const collision::Footprint& fp, double every_m,
                                              const std::string& frame, const ros::Time& stamp);
+/// A planner search's expansions as grey line segments.
+visualization_msgs::Marker tree_marker(const std::vector<planning::TreeEdge>& tree, const std::string& frame,
+                                       const ros::Time& stamp);
+/// The MPC's predicted poses as a magenta line.
+visualization_msgs::Marker prediction_marker(const std::vector<Pose2>& poses, const std::string& frame,
+                                             const ros::Time& stamp);
 
 }  // namespace autodrive::ros_bridge

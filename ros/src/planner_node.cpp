@@ -120,26 +120,6 @@ class PlannerNode {
     return on;
   }
 
-  // The search's expansions as line segments (grey), for RViz.
-  void publish_tree(const planning::PlanResult& r, const ros::Time& now) {
-    visualization_msgs::Marker m;
-    m.header.frame_id = "map";
-    m.header.stamp = now;
-    m.ns = "search_tree";
-    m.type = visualization_msgs::Marker::LINE_LIST;
-    m.pose.orientation.w = 1.0;
-    m.scale.x = 0.03;
-    m.color.a = 0.6f, m.color.r = 0.6f, m.color.g = 0.6f, m.color.b = 0.6f;
-    for (const planning::TreeEdge& e : r.tree) {
-      geometry_msgs::Point a, b;
-      a.x = e.from.x_m, a.y = e.from.y_m, a.z = 0.02;
-      b.x = e.to.x_m, b.y = e.to.y_m, b.z = 0.02;
-      m.points.push_back(a);
-      m.points.push_back(b);
-    }
-    tree_pub_.publish(m);
-  }
-
   collision::Footprint blocked_footprint() const {
     collision::Footprint f = sim::van_footprint(params_);
     f.margin_m = sc_.safety.blocked_margin_m;
@@ -299,7 +279,7 @@ class PlannerNode {
     last_time_ms_ = planned.time_ms;
     last_length_m_ = last_solved_ ? r.path.length_m() : 0.0;
     const ros::Time now = ros::Time::now();
-    if (tree_pub_) publish_tree(r, now);
+    if (tree_pub_) tree_pub_.publish(ros_bridge::tree_marker(r.tree, "map", now));
     space_markers_pub_.publish(ros_bridge::space_markers(lot_, id, "map", now));
     char buf[200];
     std::snprintf(buf, sizeof buf, "%s to %s: %.1f m, %zu cusps, %.1f ms", planning::to_string(r.status), id.c_str(),

@@ -73,5 +73,24 @@ TEST(Conversions, CommandsFromOutsideAreClampedAndNeverNaN) {
   EXPECT_EQ(c.gear, Gear::kPark);
 }
 
+// The search tree and the MPC's prediction as RViz lines in the map frame.
+TEST(Conversions, TreeAndPredictionBecomeLinesOfTheirPoints) {
+  const ros::Time stamp(12.5);
+  const visualization_msgs::Marker tree =
+      tree_marker({{{0.0, 0.0}, {1.0, 0.5}}, {{1.0, 0.5}, {2.0, 1.5}}}, "map", stamp);
+  EXPECT_EQ(tree.type, visualization_msgs::Marker::LINE_LIST);
+  ASSERT_EQ(tree.points.size(), 4u);  // two points per edge
+  EXPECT_DOUBLE_EQ(tree.points[3].x, 2.0);
+  EXPECT_DOUBLE_EQ(tree.points[3].y, 1.5);
+  EXPECT_EQ(tree.header.frame_id, "map");
+  EXPECT_EQ(tree.header.stamp, stamp);
+  const visualization_msgs::Marker line = prediction_marker({{0.0, 0.0, 0.0}, {0.5, 0.1, 0.2}}, "map", stamp);
+  EXPECT_EQ(line.type, visualization_msgs::Marker::LINE_STRIP);
+  ASSERT_EQ(line.points.size(), 2u);
+  EXPECT_DOUBLE_EQ(line.points[1].x, 0.5);
+  EXPECT_EQ(line.ns, "mpc_prediction");
+  EXPECT_GT(line.color.a, 0.0f);
+}
+
 }  // namespace
 }  // namespace autodrive::ros_bridge
