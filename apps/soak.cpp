@@ -30,6 +30,76 @@ struct Leg {
   int obstacles_appeared{0};
 };
 
+/// What the soak keeps of the legs: counts, and per leg only the few numbers
+/// its report needs, in vectors reserved up front. Each leg's row is written
+/// to legs.csv when it ends (and its run folder holds the rest), so that the
+/// soak's own bookkeeping neither grows the memory it measures nor loses the
+/// legs so far when the process dies.
+struct Tally {
+  std::ofstream csv;
+  std::map<std::string, int> reasons;
+  std::size_t legs{0};
+  int parked{0}, collisions{0}, stops{0}, replans{0}, appeared{0}, over50{0};
+  double step_max{0.0}, step_p99_max{0.0}, solve_max{0.0};
+  std::vector<double> plans_ms, step_medians, rss_mb, anon_mb, heap_mb;
+
+  Tally(const std::filesystem::path& csv_file, std::size_t expected_legs) : csv(csv_file) {
+    if (!csv) throw Error(csv_file.string(), "cannot be written");
+    csv << "leg,space,direction,end_reason,parked,sim_time_s,wall_time_s,collisions,emergency_stops,replans,"
+           "obstacles_appeared,final_position_error_m,step_median_ms,step_p99_ms,step_max_ms,steps_over_50ms,"
+           "solve_max_ms,rss_mb,anon_mb,heap_mb\n";
+    csv.flush();
+    for (std::vector<double>* v : {&step_medians, &rss_mb, &anon_mb, &heap_mb}) v->reserve(expected_legs);
+    plans_ms.reserve(4 * expected_legs);
+  }
+
+  void add(const Leg& l) {
+    const sim::RunSummary& s = l.summary;
+    char row[512];
+    std::snprintf(row, sizeof row, "%d,%s,%s,%s,%d,%.1f,%.2f,%d,%d,%d,%d,%.4f,%.3f,%.3f,%.3f,%d,%.3f,%.2f,%.2f,%.3f\n",
+                  l.index, l.space.c_str(), l.direction.c_str(), s.end_reason.c_str(), s.parked ? 1 : 0, s.sim_time_s,
+                  s.wall_time_s, s.collisions, s.emergency_stops, s.replans, l.obstacles_appeared,
+                  s.final_position_error_m, s.step_median_ms, s.step_p99_ms, s.step_max_ms, s.steps_over_50ms,
+                  s.solve_max_ms, l.rss_mb, l.anon_mb, l.heap_mb);
+    csv << row << std::flush;
+    ++legs;
+    ++reasons[s.end_reason];
+    parked += s.parked;
+    collisions += s.collisions;
+    stops += s.emergency_stops;
+    replans += s.replans;
+    appeared += l.obstacles_appeared;
+    over50 += s.steps_over_50ms;
+    step_max = std::max(step_max, s.step_max_ms);
+    step_p99_max = std::max(step_p99_max, s.step_p99_ms);
+    solve_max = std::max(solve_max, s.solve_max_ms);
+    step_medians.push_back(s.step_median_ms);
+    plans_ms.insert(plans_ms.end(), s.planning_time_ms.begin(), s.planning_time_ms.end());
+    rss_mb.push_back(l.rss_mb);
+    anon_mb.push_back(l.anon_mb);
+    heap_mb.push_back(l.heap_mb);
+  }
+};
+
+/// A memory series after the warm-up: its value then, its maximum after, its end.
+struct Growth {
+  double after_warmup{0.0}, max_after_warmup{0.0}, end{0.0};
+  Growth(const std::vector<double>& v, std::size_t warm) {
+    if (v.empty()) return;
+    warm = std::min(warm, v.size() - 1);
+    after_warmup = max_after_warmup = v[warm];
+    for (std::size_t i = warm; i < v.size(); ++i) max_after_warmup = std::max(max_after_warmup, v[i]);
+    end = v.back();
+  }
+  double growth() const { return max_after_warmup - after_warmup; }
+  nlohmann::json json() const {
+    return {{"after_warmup", after_warmup},
+            {"max_after_warmup", max_after_warmup},
+            {"end", end},
+            {"growth_after_warmup", growth()}};
+  }
+};
+
 }  // namespace
 
 int soak_command(const SoakOptions& opt) {
@@ -50,7 +120,9 @@ int soak_command(const SoakOptions& opt) {
   std::filesystem::create_directories(opt.out_dir);
 
   std::optional<StopOnSignal> stop(std::in_place);
-  std::vector<Leg> legs;
+  // A leg is 30-60 s of simulated time; the reserve only has to be generous.
+  Tally tally(std::filesystem::path(opt.out_dir) / "legs.csv",
+              static_cast<std::size_t>(opt.hours * 3600.0 / 10.0) + 16);
   double sim_s = 0.0, wall_s = 0.0;
   std::optional<Pose2> start = base.start;
   int failed_in_a_row = 0, restarts = 0;
@@ -98,7 +170,7 @@ int soak_command(const SoakOptions& opt) {
         i, leg.direction.c_str(), leg.space.c_str(), s.end_reason.c_str(), s.sim_time_s, s.emergency_stops, s.replans,
         s.step_max_ms, leg.rss_mb, leg.anon_mb, leg.heap_mb);
     std::fflush(stdout);
-    legs.push_back(leg);
+    tally.add(leg);
     if (s.end_reason == "interrupted") {
       interrupted = true;
       break;
@@ -113,59 +185,23 @@ int soak_command(const SoakOptions& opt) {
   }
   stop.reset();
 
-  // legs.csv: one row per leg.
-  std::ofstream csv(std::filesystem::path(opt.out_dir) / "legs.csv");
-  csv << "leg,space,direction,end_reason,parked,sim_time_s,wall_time_s,collisions,emergency_stops,replans,"
-         "obstacles_appeared,final_position_error_m,step_median_ms,step_p99_ms,step_max_ms,steps_over_50ms,"
-         "solve_max_ms,rss_mb,anon_mb,heap_mb\n";
-  std::map<std::string, int> reasons;
-  int parked = 0, collisions = 0, stops = 0, replans = 0, appeared = 0, over50 = 0;
-  double step_max = 0.0, step_p99_max = 0.0, solve_max = 0.0;
-  std::vector<double> plans_ms;
-  std::vector<double> step_medians;
-  for (const Leg& l : legs) {
-    const sim::RunSummary& s = l.summary;
-    char row[512];
-    std::snprintf(row, sizeof row, "%d,%s,%s,%s,%d,%.1f,%.2f,%d,%d,%d,%d,%.4f,%.3f,%.3f,%.3f,%d,%.3f,%.2f,%.2f,%.3f\n",
-                  l.index, l.space.c_str(), l.direction.c_str(), s.end_reason.c_str(), s.parked ? 1 : 0, s.sim_time_s,
-                  s.wall_time_s, s.collisions, s.emergency_stops, s.replans, l.obstacles_appeared,
-                  s.final_position_error_m, s.step_median_ms, s.step_p99_ms, s.step_max_ms, s.steps_over_50ms,
-                  s.solve_max_ms, l.rss_mb, l.anon_mb, l.heap_mb);
-    csv << row;
-    ++reasons[s.end_reason];
-    parked += s.parked;
-    collisions += s.collisions;
-    stops += s.emergency_stops;
-    replans += s.replans;
-    appeared += l.obstacles_appeared;
-    over50 += s.steps_over_50ms;
-    step_max = std::max(step_max, s.step_max_ms);
-    step_p99_max = std::max(step_p99_max, s.step_p99_ms);
-    solve_max = std::max(solve_max, s.solve_max_ms);
-    step_medians.push_back(s.step_median_ms);
-    plans_ms.insert(plans_ms.end(), s.planning_time_ms.begin(), s.planning_time_ms.end());
-  }
+  std::vector<double>& plans_ms = tally.plans_ms;
   std::sort(plans_ms.begin(), plans_ms.end());
   const double plan_median = plans_ms.empty() ? 0.0 : plans_ms[plans_ms.size() / 2];
   const double plan_max = plans_ms.empty() ? 0.0 : plans_ms.back();
+  std::vector<double>& step_medians = tally.step_medians;
   std::sort(step_medians.begin(), step_medians.end());
-  const std::size_t warm =
-      std::min<std::size_t>(static_cast<std::size_t>(std::max(opt.warmup_legs, 0)), legs.empty() ? 0 : legs.size() - 1);
-  double rss_warm = legs.empty() ? 0.0 : legs[warm].rss_mb, rss_after_max = rss_warm;
-  for (std::size_t i = warm; i < legs.size(); ++i) rss_after_max = std::max(rss_after_max, legs[i].rss_mb);
-  const double rss_end = legs.empty() ? 0.0 : legs.back().rss_mb;
-  double heap_after_max = legs.empty() ? 0.0 : legs[warm].heap_mb;
-  for (std::size_t i = warm; i < legs.size(); ++i) heap_after_max = std::max(heap_after_max, legs[i].heap_mb);
-  const double heap_warm = legs.empty() ? 0.0 : legs[warm].heap_mb;
-  double anon_after_max = legs.empty() ? 0.0 : legs[warm].anon_mb;
-  for (std::size_t i = warm; i < legs.size(); ++i) anon_after_max = std::max(anon_after_max, legs[i].anon_mb);
-  const double anon_warm = legs.empty() ? 0.0 : legs[warm].anon_mb;
+  const std::size_t warm = static_cast<std::size_t>(std::max(opt.warmup_legs, 0));
+  const Growth rss(tally.rss_mb, warm), anon(tally.anon_mb, warm), heap(tally.heap_mb, warm);
+  const int parked = tally.parked, collisions = tally.collisions, stops = tally.stops, replans = tally.replans;
+  const int appeared = tally.appeared;
+  const std::size_t legs = tally.legs;
 
   nlohmann::json reasons_json = nlohmann::json::object();
-  for (const auto& [k, v] : reasons) reasons_json[k] = v;
+  for (const auto& [k, v] : tally.reasons) reasons_json[k] = v;
   const nlohmann::json j = {
       {"scenario", base.name},
-      {"legs", legs.size()},
+      {"legs", legs},
       {"parked", parked},
       {"end_reasons", reasons_json},
       {"collisions", collisions},
@@ -177,27 +213,19 @@ int soak_command(const SoakOptions& opt) {
       {"real_time_factor", wall_s > 0.0 ? sim_s / wall_s : 0.0},
       {"step_time_ms",
        {{"median_of_legs", step_medians.empty() ? 0.0 : step_medians[step_medians.size() / 2]},
-        {"p99_worst_leg", step_p99_max},
-        {"max", step_max},
-        {"over_50", over50}}},
-      {"solve_max_ms", solve_max},
+        {"p99_worst_leg", tally.step_p99_max},
+        {"max", tally.step_max},
+        {"over_50", tally.over50}}},
+      {"solve_max_ms", tally.solve_max},
       {"planning_time_ms", {{"plans", plans_ms.size()}, {"median", plan_median}, {"max", plan_max}}},
       {"rss_mb",
-       {{"after_warmup", rss_warm},
-        {"max_after_warmup", rss_after_max},
-        {"end", rss_end},
-        {"growth_after_warmup", rss_after_max - rss_warm},
-        {"peak", peak_rss_mb()}}},
-      {"anon_rss_mb",
-       {{"after_warmup", anon_warm},
-        {"max_after_warmup", anon_after_max},
-        {"end", legs.empty() ? 0.0 : legs.back().anon_mb},
-        {"growth_after_warmup", anon_after_max - anon_warm}}},
-      {"heap_in_use_mb",
-       {{"after_warmup", heap_warm},
-        {"max_after_warmup", heap_after_max},
-        {"end", legs.empty() ? 0.0 : legs.back().heap_mb},
-        {"growth_after_warmup", heap_after_max - heap_warm}}},
+       [&] {
+         nlohmann::json r = rss.json();
+         r["peak"] = peak_rss_mb();
+         return r;
+       }()},
+      {"anon_rss_mb", anon.json()},
+      {"heap_in_use_mb", heap.json()},
       {"restarts_from_start", restarts},
       {"interrupted", interrupted},
   };
@@ -208,24 +236,25 @@ int soak_command(const SoakOptions& opt) {
     std::printf(
         "soak: %zu legs, %.2f h simulated in %.0f s (%.0fx real time): %d parked, %d collisions, %d emergency "
         "stops, %d replans, %d obstacles appeared; %d legs did not park (the next started from the start)\n",
-        legs.size(), sim_s / 3600.0, wall_s, wall_s > 0.0 ? sim_s / wall_s : 0.0, parked, collisions, stops, replans,
-        appeared, restarts);
+        legs, sim_s / 3600.0, wall_s, wall_s > 0.0 ? sim_s / wall_s : 0.0, parked, collisions, stops, replans, appeared,
+        restarts);
     std::printf(
         "  control step compute (without the planner): max %.1f ms, worst leg's p99 %.1f ms, %d steps over 50 ms; "
         "MPC solve max %.1f ms\n",
-        step_max, step_p99_max, over50, solve_max);
+        tally.step_max, tally.step_p99_max, tally.over50, tally.solve_max);
     std::printf("  planner: %zu plans, median %.1f ms, max %.1f ms\n", plans_ms.size(), plan_median, plan_max);
     std::printf(
         "  resident memory: %.1f MB after %zu legs, at most %.1f MB after (growth %.1f MB), %.1f MB at the end\n",
-        rss_warm, warm + 1, rss_after_max, rss_after_max - rss_warm, rss_end);
+        rss.after_warmup, std::min(warm, legs == 0 ? 0 : legs - 1) + 1, rss.max_after_warmup, rss.growth(), rss.end);
     std::printf(
         "  of it anonymous (heap, stacks): %.2f MB after the warm-up, at most %.2f MB after (growth %.2f MB); "
         "malloc's blocks in use %.2f MB, at most %.2f MB (growth %.2f MB)\n",
-        anon_warm, anon_after_max, anon_after_max - anon_warm, heap_warm, heap_after_max, heap_after_max - heap_warm);
+        anon.after_warmup, anon.max_after_warmup, anon.growth(), heap.after_warmup, heap.max_after_warmup,
+        heap.growth());
     std::printf("  %s/legs.csv, %s/soak.json\n", opt.out_dir.c_str(), opt.out_dir.c_str());
   }
   if (interrupted) return 130;
-  return collisions > 0 || reasons.count("error") > 0 ? 1 : 0;
+  return collisions > 0 || tally.reasons.count("error") > 0 ? 1 : 0;
 }
 
 }  // namespace autodrive::apps
