@@ -1,6 +1,11 @@
 #include "autodrive/sim/stack.hpp"
 
+#include <algorithm>
+#include <atomic>
+#include <chrono>
 #include <cstdio>
+#include <future>
+#include <string>
 
 #include "autodrive/control/config_io.hpp"
 #include "autodrive/control/pid.hpp"
@@ -108,31 +113,111 @@ MarginPlanner::MarginPlanner(const Scenario& sc, const vehicle::VehicleParams& p
   planners_.front() = std::make_unique<planning::HybridAStar>(config_, f, grid_);
 }
 
-MarginPlanner::Outcome MarginPlanner::plan(const planning::PlanRequest& request) {
+planning::HybridAStar& MarginPlanner::attempt(std::size_t i) {
+  if (!planners_[i]) {
+    collision::Footprint f = van_;
+    f.margin_m = margins_[i];
+    planners_[i] = std::make_unique<planning::HybridAStar>(config_, f, grid_);
+  }
+  return *planners_[i];
+}
+
+namespace {
+
+// The search polls its cancel function every 32 expansions.
+constexpr long long kPollExpansions = 32;
+
+std::string attempt_note(double margin_m, double previous_m, const planning::PlanResult& previous) {
+  char b[200];
+  std::snprintf(b, sizeof b, " (margin %.2f m; with %.2f m: %s)", margin_m, previous_m,
+                previous.message.empty() ? planning::to_string(previous.status) : previous.message.c_str());
+  return b;
+}
+
+}  // namespace
+
+MarginPlanner::Outcome MarginPlanner::race(const planning::PlanRequest& request) {
+  // The rule, on expansion counts only (so that a run repeats exactly however
+  // the threads are scheduled): the planning margin's path wins if it took at
+  // most max(kRaceFloorExpansions, kRaceRatio x the thin margin's count).
+  // Each search is cancelled as soon as it can no longer change the outcome.
+  planning::HybridAStar& wide = attempt(0);
+  planning::HybridAStar& thin = attempt(1);
+  std::atomic<long long> wide_solved_at{-1}, thin_solved_at{-1};
+  std::atomic<bool> abandon{false};
+  const auto t0 = std::chrono::steady_clock::now();
+  auto caller_cancelled = [&request] { return request.cancel && request.cancel(); };
+  planning::PlanRequest thin_request = request;
+  thin_request.cancel = [&, polls = 0LL]() mutable {
+    if (abandon.load() || caller_cancelled()) return true;
+    const long long done = ++polls * kPollExpansions, w = wide_solved_at.load();
+    return w >= 0 && (w <= kRaceFloorExpansions || kRaceRatio * done > w);
+  };
+  std::future<planning::PlanResult> thin_future =
+      std::async(std::launch::async, [&thin, &thin_request, &thin_solved_at] {
+        planning::PlanResult r = thin.plan(thin_request);
+        if (r.solved()) thin_solved_at.store(r.stats.expansions);
+        return r;
+      });
+  planning::PlanRequest wide_request = request;
+  wide_request.cancel = [&, polls = 0LL]() mutable {
+    if (caller_cancelled()) return true;
+    const long long done = ++polls * kPollExpansions, e = thin_solved_at.load();
+    return e >= 0 && done > std::max(kRaceFloorExpansions, kRaceRatio * e);
+  };
+  planning::PlanResult w;
+  try {
+    w = wide.plan(wide_request);
+  } catch (...) {
+    abandon.store(true);
+    thin_future.wait();
+    throw;
+  }
+  if (w.solved()) wide_solved_at.store(w.stats.expansions);
+  planning::PlanResult t = thin_future.get();
   Outcome o;
-  for (std::size_t i = 0; i < margins_.size(); ++i) {
-    if (i > 0) {
-      const planning::PlanStatus last = o.result.status;
-      // The bare body only to get out of where the thin margin touches or
-      // hems the van in (the search ended within a few expansions).
-      const bool hemmed = last == planning::PlanStatus::kInvalidStart ||
-                          (last == planning::PlanStatus::kNoPath && o.result.stats.expansions < kHemmedExpansions);
-      const bool next = last != planning::PlanStatus::kCancelled && (i != escape_ || hemmed);
-      if (!next) break;
-      if (!planners_[i]) {
-        collision::Footprint f = van_;
-        f.margin_m = margins_[i];
-        planners_[i] = std::make_unique<planning::HybridAStar>(config_, f, grid_);
-      }
-      char b[200];
-      std::snprintf(b, sizeof b, " (margin %.2f m; with %.2f m: %s)", margins_[i], margins_[i - 1],
-                    o.result.message.empty() ? planning::to_string(last) : o.result.message.c_str());
-      o.note = b + o.note;
-    }
-    o.result = planners_[i]->plan(request);
+  o.time_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+  const bool wide_wins = w.solved() && (!t.solved() || w.stats.expansions <= std::max(kRaceFloorExpansions,
+                                                                                      kRaceRatio * t.stats.expansions));
+  // Without a thin path the wide search was cancelled only by the caller.
+  if (wide_wins || (w.status == planning::PlanStatus::kCancelled && !t.solved())) {
+    o.result = std::move(w);
+    o.margin_m = margins_[0];
+    return o;
+  }
+  if (w.status == planning::PlanStatus::kCancelled || w.solved()) {
+    w.message = "no path within " + std::to_string(std::max(kRaceFloorExpansions, kRaceRatio * t.stats.expansions)) +
+                " expansions (" + std::to_string(kRaceRatio) + "x what the thinner margin needed)";
+  }
+  o.note = attempt_note(margins_[1], margins_[0], w);
+  o.result = std::move(t);
+  o.margin_m = margins_[1];
+  return o;
+}
+
+MarginPlanner::Outcome MarginPlanner::plan(const planning::PlanRequest& request) {
+  // The planning margin and the thin one search side by side (two cores: the
+  // wall time of the faster that wins); the bare body only after both.
+  const bool racing = margins_.size() > 1 && escape_ != 1;
+  Outcome o;
+  if (racing) {
+    o = race(request);
+  } else {
+    o.result = attempt(0).plan(request);
+    o.time_ms = o.result.stats.time_ms;
+    o.margin_m = margins_[0];
+  }
+  for (std::size_t i = racing ? 2 : 1; i < margins_.size() && !o.result.solved(); ++i) {
+    const planning::PlanStatus last = o.result.status;
+    // The bare body only to get out of where the thin margin touches or
+    // hems the van in (the search ended within a few expansions).
+    const bool hemmed = last == planning::PlanStatus::kInvalidStart ||
+                        (last == planning::PlanStatus::kNoPath && o.result.stats.expansions < kHemmedExpansions);
+    if (last == planning::PlanStatus::kCancelled || (i == escape_ && !hemmed)) break;
+    o.note = attempt_note(margins_[i], margins_[i - 1], o.result) + o.note;
+    o.result = attempt(i).plan(request);
     o.time_ms += o.result.stats.time_ms;
     o.margin_m = margins_[i];
-    if (o.result.solved()) break;
   }
   return o;
 }

@@ -1,8 +1,15 @@
 #include "autodrive/sim/stack.hpp"
 
+#include <algorithm>
+#include <string>
 #include <vector>
 
 #include <gtest/gtest.h>
+
+#include "autodrive/map/map_io.hpp"
+#include "autodrive/map/parking_lot.hpp"
+#include "autodrive/sim/scenario.hpp"
+#include "autodrive/vehicle/params.hpp"
 
 namespace autodrive::sim {
 namespace {
@@ -44,6 +51,47 @@ TEST(Stack, APathPastAnObstacleIsSlowWhereTheBodyComesClose) {
   EXPECT_TRUE(close_speed_caps(straight(4.0), checker, safety, 2.0).empty());
   safety.close_clearance_m = 0.0;
   EXPECT_TRUE(close_speed_caps(close, checker, safety, 2.0).empty());
+}
+
+// Leaving space D13 (reverse-in, between two parked vans) for P4 in the
+// soak: with the planning margin (0.3 m) there is no way out, and that search
+// ran to its budget (100,000 expansions, 5-7 s) before the thin margin found
+// a path in about seventy. Side by side, the wide search stops at the race's
+// bound and the thin margin's path is taken; the outcome repeats exactly.
+TEST(Stack, WhereThePlanningMarginLeavesNoWayOutTheThinMarginsPathComesAfterABoundedSearch) {
+  Scenario sc = load_scenario(std::string(AUTODRIVE_SOURCE_DIR) + "/config/scenarios/soak.yaml");
+  sc.target_space = "P4";
+  sc.target_direction = planning::ParkingChoice::kForwardIn;
+  const vehicle::VehicleParams params = vehicle::load_vehicle_params(sc.vehicle_file);
+  const map::ParkingLot lot = map::load_parking_lot(sc.lot_file);
+  MarginPlanner planner(sc, params, map::load_map(lot.map_file));
+  planning::PlanRequest req;
+  req.start = {40.2447, 35.0079, -1.5517};
+  req.goals = target_goals(sc, lot, params);
+  const MarginPlanner::Outcome a = planner.plan(req);
+  ASSERT_TRUE(a.result.solved()) << a.result.message;
+  EXPECT_DOUBLE_EQ(a.margin_m, sc.safety.blocked_margin_m);
+  const long long bound =
+      std::max(MarginPlanner::kRaceFloorExpansions, MarginPlanner::kRaceRatio * a.result.stats.expansions);
+  EXPECT_NE(a.note.find("no path within " + std::to_string(bound) + " expansions"), std::string::npos) << a.note;
+  for (int i = 0; i < 3; ++i) {
+    const MarginPlanner::Outcome b = planner.plan(req);
+    EXPECT_EQ(b.note, a.note);
+    EXPECT_EQ(b.result.stats.expansions, a.result.stats.expansions);
+    ASSERT_EQ(b.result.path.size(), a.result.path.size());
+    EXPECT_EQ(b.result.path.back().pose.x_m, a.result.path.back().pose.x_m);
+  }
+  // From the entrance to B05, reverse-in, the planning margin has room: its path.
+  // (To P4 it has none: from the entrance too the planning margin's search
+  // ran to its budget, 5.8 s, where the thin margin's took 4,884 expansions.)
+  sc.target_space = "B05";
+  sc.target_direction = planning::ParkingChoice::kReverseIn;
+  req.start = lot.entrance;
+  req.goals = target_goals(sc, lot, params);
+  const MarginPlanner::Outcome c = planner.plan(req);
+  ASSERT_TRUE(c.result.solved()) << c.result.message;
+  EXPECT_DOUBLE_EQ(c.margin_m, sc.safety.planning_margin_m);
+  EXPECT_EQ(c.note, "");
 }
 
 }  // namespace autodrive::sim

@@ -78,6 +78,10 @@ std::vector<Pose2> target_goals(const Scenario& sc, const map::ParkingLot& lot, 
 /// `options.bare_body_escape` is on: a way out, to be replaced by a plan with the margins
 /// once the van is clear, which the caller must do (the runner does; the ROS
 /// planner node does not yet). Further planners are made on first need.
+/// The first two attempts run side by side (see race()): where the planning
+/// margin leaves no way (out of a space between two cars) its search would
+/// otherwise run to its budget (100,000 expansions, 5-7 s in the soak) before
+/// the thin margin's found a path in a few hundred.
 struct MarginPlannerOptions {
   bool bare_body_escape{false};  ///< the third, bare-body attempt (see MarginPlanner)
   bool record_tree{false};       ///< keep each search's tree in the result (PlannerConfig::record_tree)
@@ -86,6 +90,11 @@ struct MarginPlannerOptions {
 class MarginPlanner {
  public:
   static constexpr long long kHemmedExpansions = 50;
+  /// The planning margin's path is taken if its search needed at most the
+  /// larger of these: kRaceFloorExpansions, or kRaceRatio times what the thin
+  /// margin's needed; else the thin margin's path.
+  static constexpr long long kRaceFloorExpansions = 5000;
+  static constexpr long long kRaceRatio = 4;
 
   MarginPlanner(const Scenario& sc, const vehicle::VehicleParams& params, const map::OccupancyGrid& grid,
                 const MarginPlannerOptions& options = {});
@@ -102,6 +111,11 @@ class MarginPlanner {
   void update_grid(const map::OccupancyGrid& grid, const std::vector<map::CellIndex>& changed);
 
  private:
+  planning::HybridAStar& attempt(std::size_t i);  ///< the planner of margin i (made on first need)
+  /// Attempts 0 and 1 on two threads, decided by expansion counts (the run
+  /// repeats exactly however the threads are scheduled).
+  Outcome race(const planning::PlanRequest& request);
+
   planning::PlannerConfig config_;
   collision::Footprint van_;
   std::vector<double> margins_;                                   ///< of the attempts, decreasing
