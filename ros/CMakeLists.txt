@@ -9,7 +9,7 @@ target_link_libraries(autodrive_ros_common PUBLIC autodrive::sim ${catkin_LIBRAR
 add_dependencies(autodrive_ros_common ${PROJECT_NAME}_generate_messages_cpp ${PROJECT_NAME}_gencfg)
 set_target_properties(autodrive_ros_common PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
-foreach(node sim planner controller hmi)
+foreach(node sim planner controller hmi can_bridge)
   add_executable(autodrive_${node}_node src/${node}_node.cpp)
   target_link_libraries(autodrive_${node}_node PRIVATE autodrive_ros_common)
   # rosrun autodrive <node>: catkin's package bin folder, and beside it once installed.

@@ -58,7 +58,7 @@ run_rostest() {  # run_rostest NAME: ros/test/NAME.test, its log in $work/rostes
   if rostest --text "$repo/ros/test/$name.test" > "$log" 2>&1 &&
      grep -a -q '^\[  PASSED  \] 1 test' "$log" && ! grep -a -q '^\[  FAILED  \]' "$log"; then
     echo "== rostest $name.test: passed, $(grep -a -o 'parked in.*' "$log" | tail -1) ($(( $(date +%s) - t0 )) s)"
-    grep -a -o -E '^(diagnostics|dynamic_reconfigure|emergency stop|handover after|search tree): .*' "$log" |
+    grep -a -o -E '^(diagnostics|dynamic_reconfigure|emergency stop|handover after|search tree|CAN gate|rig|can_bridge): .*' "$log" |
       sed 's/^/   /' || true
   else
     tail -40 "$log"; echo "== rostest $name.test: FAILED"; fail=1
@@ -67,6 +67,7 @@ run_rostest() {  # run_rostest NAME: ros/test/NAME.test, its log in $work/rostes
 run_rostest park       # select B05, park; diagnostics; a weight by dynamic_reconfigure
 run_rostest obstacle   # A15 with a box on the way: emergency stop, re-plan, park
 run_rostest integral   # the integral test: the driver to the entrance, B05, the box, stop, re-plan, park
+run_rostest can        # park.test through the can_bridge's gate and a CAN bus, the sim as the rig
 
 # The GUI and the off-screen recorder in one run: real RViz under Xvfb, a real
 # click (xdotool) on the 2D Nav Goal tool and on space B05 selects it, a path to
@@ -111,4 +112,5 @@ expect_exit2 "mpc.weights.w_v" controller _scenario:="$repo/test/data/bad_weight
 expect_exit2 "cannot open parking-lot file" planner _scenario:="$repo/test/data/missing_map_scenario.yaml"
 expect_exit2 "missing parameter" sim
 expect_exit2 "real_time_factor" sim _scenario:="$repo/config/scenarios/reverse_parking.yaml" _real_time_factor:=-1
+expect_exit2 "unknown scheme" can_bridge _scenario:="$repo/config/scenarios/reverse_parking.yaml" _bus:=vcan0
 exit $fail

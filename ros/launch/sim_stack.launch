@@ -2,7 +2,9 @@
      hmi; RViz optional. Select a space: click it in RViz (Interact tool), or
      rostopic pub -1 /select_space std_msgs/String B05, or a 2D Nav Goal near it.
      Arguments: scenario (a scenario file of config/scenarios), rate (real-time factor), rviz,
-     search_tree (the planner publishes its search's tree). -->
+     search_tree (the planner publishes its search's tree), can (true: the commands
+     go through the drive-by-wire gate of the can_bridge node and a CAN bus, a
+     socketcand hub on 127.0.0.1:can_port that the sim joins as the rig). -->
 <launch>
   <arg name="scenario" default="$(find autodrive)/config/scenarios/reverse_parking.yaml"/>
   <arg name="rate" default="1.0"/>
@@ -11,12 +13,20 @@
   <arg name="lockstep_wait" default="1.0"/>  <!-- wall seconds the sim waits for a command -->
   <arg name="direction" default=""/>  <!-- auto, forward, reverse; empty: the scenario's -->
   <arg name="search_tree" default="false"/>  <!-- true: /planner/search_tree after each plan -->
+  <arg name="can" default="false"/>
+  <arg name="can_port" default="29536"/>
   <param name="/use_sim_time" value="true"/>
 
   <node pkg="autodrive" type="sim" name="sim" output="screen" required="true">
     <param name="scenario" value="$(arg scenario)"/>
     <param name="real_time_factor" value="$(arg rate)"/>
     <param name="lockstep_wait_s" value="$(arg lockstep_wait)"/>
+    <param if="$(arg can)" name="hub_port" value="$(arg can_port)"/>
+    <param if="$(arg can)" name="rig_bus" value="socketcand://127.0.0.1:$(arg can_port)/can0"/>
+  </node>
+  <node if="$(arg can)" pkg="autodrive" type="can_bridge" name="can_bridge" output="screen" required="true">
+    <param name="scenario" value="$(arg scenario)"/>
+    <param name="bus" value="socketcand://127.0.0.1:$(arg can_port)/can0"/>
   </node>
   <node pkg="autodrive" type="planner" name="planner" output="screen" required="true">
     <param name="scenario" value="$(arg scenario)"/>

@@ -7,17 +7,30 @@
 //      /sim/truth (nav_msgs/Odometry: the true state, for evaluation), tf map -> base_link (of /odom),
 //      /vehicle/status (actual steering and pedals), /lidar/points and
 //      /radar/points (sensor_msgs/PointCloud2, map frame), /vehicle/marker,
-//      /sim/events (obstacle appeared; a collision, after which the van stays put).
+//      /sim/events (obstacle appeared; a collision, after which the van stays put),
+//      with the rig /sim/rig (std_msgs/String: command frames accepted, rejected, watchdog trips).
 // MANUAL: a scenario with a `manual:` route has a driver (sim::DriverModel) who
 //      drives the van down it while no controller commands, stops at its end and
 //      says so on /sim/events ("handover: ..."); then the van waits, braked, for
 //      the commands of AUTO (the paper's integral test: a space is picked at the entrance).
+// The rig (~rig_bus): the sim is also the emulator of the EPS and the pedal box
+//      on a CAN bus (hil::RigEmulator): it reports the steering angle and the
+//      pedals (and, while the driver drives, the hand wheel) every tick, and in
+//      AUTO the van gets the steering and pedals it decoded from the command
+//      frames (sent by the can_bridge node), not those of /cmd (whose gear it
+//      takes: the bus has no gear message). In MANUAL the driver model still
+//      drives the van directly; its wheel and pedals go on the bus (the
+//      bridge's /can/driver shows what the car computer read).
 // Parameters: ~scenario (file), ~real_time_factor (1.0), ~command_timeout_s (0.5),
 //      ~lockstep (true: while a controller is active, each control period waits
 //      for its command, stamped with the period's odometry, for up to
 //      ~lockstep_wait_s of wall time, so that a slow machine slows the
-//      simulation instead of delaying the commands).
+//      simulation instead of delaying the commands; with the rig also for
+//      the command frames), ~rig_bus ("": no rig; socketcand://127.0.0.1:29536/can0),
+//      ~hub_port (0: none; else a socketcand hub on 127.0.0.1 at this port, bus
+//      can0, that the rig, the bridge and other tools join), ~rig_timeout_s (0.25).
 
+#include <filesystem>
 #include <memory>
 
 #include <geometry_msgs/TransformStamped.h>
@@ -29,6 +42,8 @@
 #include <tf2_ros/transform_broadcaster.h>
 
 #include "autodrive/core/error.hpp"
+#include "autodrive/hil/can_loop.hpp"
+#include "autodrive/hil/transport.hpp"
 #include "autodrive/map/map_io.hpp"
 #include "autodrive/map/parking_lot.hpp"
 #include "autodrive/sim/driver_model.hpp"
@@ -93,6 +108,7 @@ class SimNode {
       driver_ = std::make_unique<sim::DriverModel>(sc_.manual_route, params_.geometry.wheelbase_m,
                                                    params_.steering.max_angle_rad, sc_.driver);
     }
+    open_rig(pnh);
     period_ = kTick / rtf;
     substeps_ = static_cast<int>(std::lround(kTick / sc_.plant_dt_s));
     ticks_per_control_ = std::max(1L, std::lround(sc_.control_dt_s / kTick));
@@ -138,6 +154,53 @@ class SimNode {
     return s;
   }
 
+  void open_rig(ros::NodeHandle& pnh) {
+    int hub_port = 0;
+    pnh.param("hub_port", hub_port, 0);
+    if (hub_port < 0 || hub_port > 65535) throw Error(pnh.resolveName("hub_port"), "expected 0 (none) or a TCP port");
+    if (hub_port > 0) {
+      hub_ = std::make_unique<hil::CanHub>("127.0.0.1", hub_port, "can0");
+      ROS_INFO("sim: CAN hub (socketcand) on 127.0.0.1:%d, bus can0", hub_->port());
+    }
+    std::string url;
+    pnh.param("rig_bus", url, url);
+    if (url.empty()) return;
+    double timeout_s = 0.25;
+    pnh.param("rig_timeout_s", timeout_s, timeout_s);
+    const std::string dbc = sc_.can_dbc.empty()
+                                ? (std::filesystem::path(sc_.vehicle_file).parent_path() / "evan.dbc").string()
+                                : sc_.can_dbc;
+    rig_ = std::make_unique<hil::RigEmulator>(hil::DbcDatabase::load(dbc), timeout_s);
+    bus_ = hil::open_bus(url);
+    rig_pub_ = ros::NodeHandle().advertise<std_msgs::String>("sim/rig", 2, true);
+    ROS_INFO("sim: the rig (EPS, pedals, hand wheel) on %s, DBC %s", url.c_str(), dbc.c_str());
+  }
+
+  // What the rig's sensors report: the EPS's angle, the pedals, and while the
+  // driver drives, the hand wheel (the road-wheel angle times the steering ratio).
+  hil::RigState rig_state() const {
+    const vehicle::PlantSnapshot snap = plant_.snapshot();
+    hil::RigState r;
+    r.steering_rad = snap.state.steering_rad;
+    r.driver_present = driver_ && !handed_over_;
+    if (r.driver_present) {
+      r.driver_wheel_rad = driver_cmd_.steering_rad * params_.steering.ratio;
+      r.driver_accel_pct = driver_cmd_.pedal_pct;
+      r.driver_brake_pct = driver_cmd_.brake_pct;
+    }
+    return r;
+  }
+
+  // The command frames that have arrived, into the rig.
+  void drain_rig(double wait_s = 0.0) {
+    hil::CanFrame f;
+    const hil::RigState r = rig_state();
+    while (bus_->receive(f, wait_s)) {
+      rig_->on_frame(f, r, t_);
+      wait_s = 0.0;
+    }
+  }
+
   void on_command(const autodrive::DriveCommand& m) {
     cmd_ = ros_bridge::to_command(m);
     mode_ = m.mode;
@@ -154,6 +217,11 @@ class SimNode {
     while (ros::ok() && last_cmd_stamp_ + 1e-6 < t_ && ros::WallTime::now() < deadline) {
       ros::spinOnce();
       ros::WallDuration(0.0002).sleep();
+    }
+    // With the rig: the bridge's three frames for that command, too.
+    if (rig_) {
+      while (ros::ok() && rig_->accepted() < rig_frames_seen_ + 3 && ros::WallTime::now() < deadline) drain_rig(0.0005);
+      rig_frames_seen_ = rig_->accepted();
     }
   }
 
@@ -180,6 +248,13 @@ class SimNode {
           event("handover: the driver stopped at the end of the manual route");
         }
       }
+    }
+    if (rig_) {
+      for (const hil::CanFrame& f : rig_->report(rig_state())) bus_->send(f);
+      drain_rig();
+      // In AUTO the actuators do what the rig decoded from the bus.
+      if (last_cmd_t_ >= 0.0 && t_ - last_cmd_t_ <= command_timeout_s_)
+        applied = rig_->applied(rig_state(), cmd_.gear, t_);
     }
     // After a collision the van stays where it hit (as a run of autodrive run ends there).
     if (!crashed_) {
@@ -211,6 +286,12 @@ class SimNode {
       status_pub_.publish(ros_bridge::to_msg(actual, mode_, now));
     }
     if (ticks_ % 10 == 0) marker_pub_.publish(van_marker(snap.state.pose, now));
+    if (rig_ && ticks_ % 100 == 0) {
+      std_msgs::String m;
+      m.data = "accepted " + std::to_string(rig_->accepted()) + ", rejected " + std::to_string(rig_->rejected()) +
+               ", watchdog trips " + std::to_string(rig_->timeouts());
+      rig_pub_.publish(m);
+    }
     if (ticks_ % ticks_per_control_ == 0) wait_for_command();
     sim::Scan scan;
     if (sensors_.lidar(t_, snap.state.pose, world_, scan)) lidar_pub_.publish(to_cloud(scan, now));
@@ -283,6 +364,11 @@ class SimNode {
   long ticks_{0}, ticks_per_control_{10};
   int substeps_{5};
   bool crashed_{false};
+  std::unique_ptr<hil::CanHub> hub_;       ///< ~hub_port: the bus the rig and the bridge share
+  std::unique_ptr<hil::RigEmulator> rig_;  ///< ~rig_bus: the sim is the rig
+  std::unique_ptr<hil::CanTransport> bus_;
+  std::uint64_t rig_frames_seen_{0};
+  ros::Publisher rig_pub_;  ///< sim/rig: the rig's counts of command frames, each simulated second
   ros::Publisher clock_pub_, odom_pub_, truth_pub_, status_pub_, lidar_pub_, radar_pub_, events_pub_, marker_pub_;
   ros::Subscriber cmd_sub_;
   tf2_ros::TransformBroadcaster tf_;

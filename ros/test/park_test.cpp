@@ -56,6 +56,13 @@ TEST(ParkThroughRos, SelectingASpaceParksTheVanInIt) {
   pnh.param("min_emergency_stops", min_stops, min_stops);
   pnh.param("max_emergency_stops", max_stops, max_stops);
 
+  bool expect_gate_auto = false;  // through the CAN bridge: its gate must have engaged
+  pnh.param("expect_gate_auto", expect_gate_auto, expect_gate_auto);
+  std::vector<std::string> gate_states;
+  auto s13 = nh.subscribe<std_msgs::String>("can/gate", 10, [&](const auto& m) { gate_states.push_back(m->data); });
+  std::string rig_counts;  // the sim as the rig: what it took from the bus
+  auto s14 = nh.subscribe<std_msgs::String>("sim/rig", 2, [&](const auto& m) { rig_counts = m->data; });
+
   std::optional<autodrive::ParkingSpaceArray> spaces;
   std::optional<geometry_msgs::PoseStamped> goal;
   std::optional<nav_msgs::Odometry> odom;
@@ -157,6 +164,32 @@ TEST(ParkThroughRos, SelectingASpaceParksTheVanInIt) {
   std::printf("parked in %s: %.3f m, %.2f deg from the goal after %.1f s simulated (/odom %.3f m from the truth)\n",
               space.c_str(), err_m, std::abs(err_yaw) * 180.0 / M_PI, ros::Time::now().toSec() - start_s,
               estimate_off_m);
+
+  if (expect_gate_auto) {
+    // The drive went through the bridge's gate: it engaged, and the bus carried
+    // the frames both ways without a bad one.
+    std::string states;
+    for (const std::string& g : gate_states) states += " [" + g + "]";
+    std::printf("CAN gate:%s\n", states.c_str());
+    EXPECT_NE(std::find(gate_states.begin(), gate_states.end(), "AUTO"), gate_states.end()) << states;
+    const auto bridge = diagnostics.find("can_bridge: drive-by-wire gate");
+    ASSERT_NE(bridge, diagnostics.end()) << "no can_bridge diagnostics";
+    EXPECT_EQ(value_of(bridge->second, "rejected frames"), "0");
+    EXPECT_GT(std::stod(value_of(bridge->second, "frames sent")), 300.0);
+    EXPECT_GT(std::stod(value_of(bridge->second, "frames received")), 1000.0);
+    // The rig (the sim) drove the van with what it decoded: command frames taken, none bad, no watchdog trip.
+    unsigned long accepted = 0, rejected = 1, trips = 1;
+    EXPECT_EQ(
+        std::sscanf(rig_counts.c_str(), "accepted %lu, rejected %lu, watchdog trips %lu", &accepted, &rejected, &trips),
+        3)
+        << "/sim/rig: '" << rig_counts << "'";
+    EXPECT_GT(accepted, 300u);
+    EXPECT_EQ(rejected, 0u);
+    EXPECT_EQ(trips, 0u);
+    std::printf("rig: %s\n", rig_counts.c_str());
+    std::printf("can_bridge: %s; frames sent %s, received %s\n", bridge->second.message.c_str(),
+                value_of(bridge->second, "frames sent").c_str(), value_of(bridge->second, "frames received").c_str());
+  }
 
   // Diagnostics: the planner's last plan and the controller's loop at its period.
   const auto planner = diagnostics.find("planner: planning");

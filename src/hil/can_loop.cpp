@@ -20,6 +20,10 @@ bool CarComputerLink::engage(double t_s) {
 std::array<CanFrame, 3> CarComputerLink::step(const Command& cmd, double t_s) {
   gate_.on_command(cmd, t_s);
   gate_.on_heartbeat(t_s);
+  return frames(t_s);
+}
+
+std::array<CanFrame, 3> CarComputerLink::frames(double t_s) {
   const ActuatorRequest req = gate_.update(t_s);
   const BusMode mode = gate_.mode() == GateMode::kAuto       ? BusMode::kAuto
                        : gate_.mode() == GateMode::kStopping ? BusMode::kEmergencyStop
@@ -50,6 +54,7 @@ void RigEmulator::on_frame(const CanFrame& f, const RigState& rig, double t_s) {
     ++rejected_;
     return;
   }
+  ++accepted_;
   if (f.id == Protocol::kSteerCmd) {
     last_valid_steer_s_ = t_s;
     const SteerCommand s = protocol_.steer_command(f);

@@ -4,6 +4,7 @@
 #include <cerrno>
 #include <chrono>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <sstream>
 
@@ -265,8 +266,9 @@ class SocketcandClient final : public CanTransport {
       while (buffer_.next(msg)) {
         if (msg.rfind("< frame ", 0) == 0 && parse_frame(msg, f)) return true;
       }
+      // A zero timeout still polls the socket once: what has arrived is read.
       const double left = std::chrono::duration<double>(until - std::chrono::steady_clock::now()).count();
-      if (left <= 0.0 || !wait_readable(fd_, left)) return false;
+      if (!wait_readable(fd_, std::max(left, 0.0))) return false;
       read_some();
     }
   }
@@ -315,6 +317,43 @@ class SocketcandClient final : public CanTransport {
 std::unique_ptr<CanTransport> open_socketcand(const std::string& host, int port, const std::string& bus,
                                               double timeout_s) {
   return std::make_unique<SocketcandClient>(host, port, bus, timeout_s);
+}
+
+BusAddress parse_bus_address(const std::string& url) {
+  const auto bad = [&url](const std::string& why) {
+    return Error(url, why + " (expected socketcan://IFACE or socketcand://HOST:PORT/BUS)");
+  };
+  BusAddress a;
+  a.url = url;
+  if (url.rfind("socketcan://", 0) == 0) {
+    a.kind = BusAddress::kSocketCan;
+    a.name = url.substr(12);
+    if (a.name.empty()) throw bad("no interface");
+    return a;
+  }
+  if (url.rfind("socketcand://", 0) != 0) throw bad("unknown scheme");
+  a.kind = BusAddress::kSocketcand;
+  const std::string rest = url.substr(13);
+  const std::size_t colon = rest.find(':'), slash = rest.find('/');
+  if (colon == std::string::npos || slash == std::string::npos || slash < colon) throw bad("no port or bus");
+  a.name = rest.substr(0, colon);
+  a.bus = rest.substr(slash + 1);
+  const std::string port_text = rest.substr(colon + 1, slash - colon - 1);
+  if (a.name.empty() || a.bus.empty()) throw bad("empty host or bus");
+  char* end = nullptr;
+  const long port = std::strtol(port_text.c_str(), &end, 10);
+  if (port_text.empty() || *end != '\0' || port < 1 || port > 65535)
+    throw bad("port '" + port_text + "' is not 1-65535");
+  a.port = static_cast<int>(port);
+  return a;
+}
+
+std::unique_ptr<CanTransport> open_bus(const BusAddress& a, double timeout_s) {
+  return a.kind == BusAddress::kSocketCan ? open_socketcan(a.name) : open_socketcand(a.name, a.port, a.bus, timeout_s);
+}
+
+std::unique_ptr<CanTransport> open_bus(const std::string& url, double timeout_s) {
+  return open_bus(parse_bus_address(url), timeout_s);
 }
 
 // ---------------------------------------------------------------------------

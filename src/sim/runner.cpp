@@ -278,11 +278,7 @@ RunSummary run_scenario(const Scenario& sc, const RunOptions& opt) {
   std::unique_ptr<hil::CanLoop> can;
   hil::GateMode gate_mode = hil::GateMode::kManual;
   if (!sc.can_dbc.empty()) {
-    hil::GateConfig gc;
-    gc.max_steer_rad = params.steering.max_angle_rad;
-    gc.max_steer_rate_radps = params.steering.max_rate_radps;
-    gc.command_timeout_s = 1.5 * sc.control_dt_s;  // one missed control step disengages
-    can = std::make_unique<hil::CanLoop>(hil::DbcDatabase::load(sc.can_dbc), gc,
+    can = std::make_unique<hil::CanLoop>(hil::DbcDatabase::load(sc.can_dbc), gate_config(sc, params),
                                          opt.out_dir.empty() ? "" : opt.out_dir + "/can.log", 0.25,
                                          params.steering.ratio);
     // With a driver the gate stays in MANUAL (the driver drives through the

@@ -64,6 +64,14 @@ control::SpeedProfileConfig speed_profile(const Scenario& sc, const vehicle::Veh
   return speed;
 }
 
+hil::GateConfig gate_config(const Scenario& sc, const vehicle::VehicleParams& params) {
+  hil::GateConfig gc;
+  gc.max_steer_rad = params.steering.max_angle_rad;
+  gc.max_steer_rate_radps = params.steering.max_rate_radps;
+  gc.command_timeout_s = 1.5 * sc.control_dt_s;
+  return gc;
+}
+
 std::optional<Blocked> first_blocked(const Path& path, std::size_t from_index, double s_now_m, double lookahead_m,
                                      const collision::FclCollisionChecker& checker) {
   for (std::size_t i = from_index; i < path.size(); i += 3) {

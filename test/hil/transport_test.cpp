@@ -1,5 +1,10 @@
 #include "autodrive/hil/transport.hpp"
 
+#include <chrono>
+#include <string>
+#include <thread>
+#include <vector>
+
 #include <gtest/gtest.h>
 
 #include "autodrive/core/error.hpp"
@@ -49,6 +54,31 @@ TEST(CanHub, SocketcandClientsShareOneBusOverTcp) {
   EXPECT_EQ(got.id, 0x7u);
   EXPECT_EQ(got.dlc, 0);
   EXPECT_GE(hub.frames_relayed(), 51u);
+}
+
+// A node that polls the bus (receive with a zero timeout, as the ROS bridge
+// and the sim's rig do every tick) gets what has arrived, and the address
+// form of open_bus reaches the same hub.
+TEST(CanHub, PollingWithAZeroTimeoutReadsWhatHasArrived) {
+  CanHub hub("127.0.0.1", 0);
+  auto sender = open_bus("socketcand://127.0.0.1:" + std::to_string(hub.port()) + "/can0");
+  auto poller = open_socketcand("127.0.0.1", hub.port(), "can0");
+  for (int i = 0; i < 3; ++i) sender->send(frame(0x100 + i, static_cast<std::uint8_t>(i)));
+  std::vector<CanFrame> got;
+  for (int tries = 0; tries < 2000 && got.size() < 3; ++tries) {
+    CanFrame f;
+    if (poller->receive(f, 0.0)) {
+      got.push_back(f);
+    } else {
+      std::this_thread::sleep_for(std::chrono::milliseconds(1));
+    }
+  }
+  ASSERT_EQ(got.size(), 3u);
+  for (int i = 0; i < 3; ++i)
+    EXPECT_EQ(got[static_cast<std::size_t>(i)], frame(0x100 + i, static_cast<std::uint8_t>(i)));
+  CanFrame none;
+  EXPECT_FALSE(poller->receive(none, 0.0));
+  EXPECT_EQ(parse_bus_address("socketcan://can1").name, "can1");
 }
 
 TEST(CanHub, WrongBusAndDeadServerAreErrors) {

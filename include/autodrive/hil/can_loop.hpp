@@ -55,6 +55,9 @@ class CarComputerLink {
   /// One control step: `cmd` from the controller at t_s through the gate;
   /// returns the three frames to send, in order.
   std::array<CanFrame, 3> step(const Command& cmd, double t_s);
+  /// The frames for t_s without a new command or heartbeat (a bus that keeps
+  /// its rate while the controller is silent: the gate's timeouts apply).
+  std::array<CanFrame, 3> frames(double t_s);
   /// What the driver does at the rig as the car computer read it: the hand
   /// wheel over the steering ratio and the pedals (for MANUAL).
   Command driver_command(Gear gear) const;
@@ -89,6 +92,8 @@ class RigEmulator {
   Command applied(const RigState& rig, Gear gear, double t_s);
 
   int rejected() const noexcept { return rejected_; }
+  /// Command frames that passed the checks.
+  std::uint64_t accepted() const noexcept { return accepted_; }
   /// How often the watchdog tripped.
   int timeouts() const noexcept { return timeouts_; }
 
@@ -99,6 +104,7 @@ class RigEmulator {
   double last_valid_steer_s_{-1.0}, last_valid_pedal_s_{-1.0};
   bool tripped_{false};
   int rejected_{0}, timeouts_{0};
+  std::uint64_t accepted_{0};
 };
 
 class CanLoop {

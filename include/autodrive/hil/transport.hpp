@@ -44,6 +44,20 @@ std::unique_ptr<CanTransport> open_socketcan(const std::string& iface);
 std::unique_ptr<CanTransport> open_socketcand(const std::string& host, int port, const std::string& bus,
                                               double timeout_s = 2.0);
 
+/// A bus by its address: "socketcan://can0" or "socketcand://127.0.0.1:29536/can0".
+struct BusAddress {
+  enum Kind { kSocketCan, kSocketcand } kind{kSocketcand};
+  std::string name;  ///< the interface (SocketCAN) or the host (socketcand)
+  int port{0};
+  std::string bus;
+  std::string url;
+};
+/// Throws autodrive::Error naming the address and what is wrong with it.
+BusAddress parse_bus_address(const std::string& url);
+/// Throws autodrive::Error when the bus cannot be opened (a malformed address: see parse_bus_address).
+std::unique_ptr<CanTransport> open_bus(const BusAddress& address, double timeout_s = 2.0);
+std::unique_ptr<CanTransport> open_bus(const std::string& url, double timeout_s = 2.0);
+
 /// A socketcand-protocol hub: accepts clients on host:port, answers
 /// `< open bus >` and `< rawmode >`, and relays every `< send ... >` to all
 /// other clients as `< frame ... >`. Runs in its own thread until destroyed.

@@ -12,6 +12,7 @@
 #include "autodrive/control/controller.hpp"
 #include "autodrive/control/mpc.hpp"
 #include "autodrive/control/reference.hpp"
+#include "autodrive/hil/gate.hpp"
 #include "autodrive/map/occupancy_grid.hpp"
 #include "autodrive/map/parking_lot.hpp"
 #include "autodrive/planning/hybrid_astar.hpp"
@@ -28,6 +29,10 @@ struct ControllerOverrides {
 
 /// The scenario's radar, or the default one at the van's front bumper.
 RangeSensorConfig radar_config(const Scenario& sc, const vehicle::VehicleParams& params);
+
+/// The drive-by-wire gate for this van and control period: its steering
+/// limits, and a command timeout of 1.5 control periods (one missed step disengages).
+hil::GateConfig gate_config(const Scenario& sc, const vehicle::VehicleParams& params);
 
 /// The van's footprint from its geometry (margin 0).
 collision::Footprint van_footprint(const vehicle::VehicleParams& params);
