@@ -81,22 +81,31 @@ struct Tally {
   }
 };
 
-/// A memory series after the warm-up: its value then, its maximum after, its end.
+/// A memory series after the warm-up: its value then, its maximum after, its
+/// end, and the trend: the second half's maximum less the first half's (a
+/// creep shows there; a one-time step to a high-water mark, such as a second
+/// thread's malloc arena first holding a large search, does not).
 struct Growth {
-  double after_warmup{0.0}, max_after_warmup{0.0}, end{0.0};
+  double after_warmup{0.0}, max_after_warmup{0.0}, end{0.0}, second_half{0.0};
   Growth(const std::vector<double>& v, std::size_t warm) {
     if (v.empty()) return;
     warm = std::min(warm, v.size() - 1);
     after_warmup = max_after_warmup = v[warm];
     for (std::size_t i = warm; i < v.size(); ++i) max_after_warmup = std::max(max_after_warmup, v[i]);
     end = v.back();
+    const std::size_t mid = warm + (v.size() - warm) / 2;
+    double first = v[warm], second = v[mid];
+    for (std::size_t i = warm; i < mid; ++i) first = std::max(first, v[i]);
+    for (std::size_t i = mid; i < v.size(); ++i) second = std::max(second, v[i]);
+    second_half = second - first;
   }
   double growth() const { return max_after_warmup - after_warmup; }
   nlohmann::json json() const {
     return {{"after_warmup", after_warmup},
             {"max_after_warmup", max_after_warmup},
             {"end", end},
-            {"growth_after_warmup", growth()}};
+            {"growth_after_warmup", growth()},
+            {"growth_second_half", second_half}};
   }
 };
 
@@ -244,13 +253,16 @@ int soak_command(const SoakOptions& opt) {
         tally.step_max, tally.step_p99_max, tally.over50, tally.solve_max);
     std::printf("  planner: %zu plans, median %.1f ms, max %.1f ms\n", plans_ms.size(), plan_median, plan_max);
     std::printf(
-        "  resident memory: %.1f MB after %zu legs, at most %.1f MB after (growth %.1f MB), %.1f MB at the end\n",
-        rss.after_warmup, std::min(warm, legs == 0 ? 0 : legs - 1) + 1, rss.max_after_warmup, rss.growth(), rss.end);
+        "  resident memory: %.1f MB after %zu legs, at most %.1f MB after (growth %.1f MB), %.1f MB at the end; "
+        "second half's maximum over the first's %+.2f MB\n",
+        rss.after_warmup, std::min(warm, legs == 0 ? 0 : legs - 1) + 1, rss.max_after_warmup, rss.growth(), rss.end,
+        rss.second_half);
     std::printf(
         "  of it anonymous (heap, stacks): %.2f MB after the warm-up, at most %.2f MB after (growth %.2f MB); "
-        "malloc's blocks in use %.2f MB, at most %.2f MB (growth %.2f MB)\n",
-        anon.after_warmup, anon.max_after_warmup, anon.growth(), heap.after_warmup, heap.max_after_warmup,
-        heap.growth());
+        "second half over the first %+.2f MB; malloc's blocks in use %.2f MB, at most %.2f MB (growth %.2f MB, "
+        "second half over the first %+.2f MB)\n",
+        anon.after_warmup, anon.max_after_warmup, anon.growth(), anon.second_half, heap.after_warmup,
+        heap.max_after_warmup, heap.growth(), heap.second_half);
     std::printf("  %s/legs.csv, %s/soak.json\n", opt.out_dir.c_str(), opt.out_dir.c_str());
   }
   if (interrupted) return 130;

@@ -226,10 +226,11 @@ std::vector<ReferencePoint> ReferenceTrajectory::window(const Tracking& tracking
   return out;
 }
 
-std::optional<double> ReferenceTrajectory::steer_before_moving(const Tracking& tracking,
+std::optional<double> ReferenceTrajectory::steer_before_moving(Tracking& tracking,
                                                                const VehicleState& state) const noexcept {
   if (config_.standstill_steering_tolerance_rad <= 0.0 || tracking.finished || path_.empty()) return std::nullopt;
   const std::size_t segment = std::min(tracking.segment, segments_.size() - 1);
+  if (tracking.steered_segment == segment) return std::nullopt;
   const double s_begin = path_.points()[segments_[segment].begin].s_m;
   if (tracking.s_m - s_begin > config_.stop_tolerance_m || std::abs(state.vx_mps) > config_.stopped_speed_mps) {
     return std::nullopt;
@@ -237,7 +238,10 @@ std::optional<double> ReferenceTrajectory::steer_before_moving(const Tracking& t
   // The steering the wheel has to reach: the path's, 0.2 m ahead.
   const ReferencePoint r = point_at(std::min(tracking.s_m + 0.2, path_.points()[segments_[segment].end].s_m), segment);
   const double delta = std::atan(config_.wheelbase_m * r.steering_curvature_1pm);
-  if (std::abs(state.steering_rad - delta) <= config_.standstill_steering_tolerance_rad) return std::nullopt;
+  if (std::abs(state.steering_rad - delta) <= config_.standstill_steering_tolerance_rad) {
+    tracking.steered_segment = segment;
+    return std::nullopt;
+  }
   return delta;
 }
 

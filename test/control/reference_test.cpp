@@ -126,6 +126,14 @@ TEST(Reference, AStoppedVehicleTurnsTheWheelBeforeMovingOffOntoAnArc) {
   EXPECT_NEAR(*ref.steer_before_moving(t, s), delta, 1e-3);
   s.steering_rad = delta - 0.04;  // within the tolerance: drive
   EXPECT_FALSE(ref.steer_before_moving(t, s).has_value());
+  // From then on the controller steers, even if it turns the wheel away at
+  // standstill: holding the van to turn back on every other step kept it on
+  // the brake for good (the MPC wanted 0.46 rad, the path 0.54: B07 in the
+  // all-spaces sweep stood through three corrections to its timeout).
+  s.steering_rad = delta - 0.08;
+  EXPECT_FALSE(ref.steer_before_moving(t, s).has_value());
+  Tracking fresh = ref.track(s, Tracking{});  // a new path: its start is held again
+  EXPECT_TRUE(ref.steer_before_moving(fresh, s).has_value());
   s.steering_rad = 0.0;
   s.vx_mps = 0.5;  // already rolling: the controller steers
   EXPECT_FALSE(ref.steer_before_moving(t, s).has_value());
@@ -135,7 +143,8 @@ TEST(Reference, AStoppedVehicleTurnsTheWheelBeforeMovingOffOntoAnArc) {
   EXPECT_FALSE(ref.steer_before_moving(t, s).has_value());
   SpeedProfileConfig off;  // the default: off
   const ReferenceTrajectory ref_off(Path::from_poses(poses, dirs), off);
-  EXPECT_FALSE(ref_off.steer_before_moving(ref_off.track(VehicleState{}, Tracking{}), VehicleState{}).has_value());
+  Tracking t_off = ref_off.track(VehicleState{}, Tracking{});
+  EXPECT_FALSE(ref_off.steer_before_moving(t_off, VehicleState{}).has_value());
 }
 
 TEST(Reference, SpeedCapsSlowThePathWhereTheyAreWithRampsAroundThem) {

@@ -53,6 +53,9 @@ struct Tracking {
   double heading_error_rad{0.0};  ///< vehicle yaw - path yaw
   double remaining_in_segment_m{0.0};
   bool finished{false};  ///< last segment done: arrived and stopped
+  /// The segment whose start the wheel was turned for (steer_before_moving):
+  /// from then on the controller steers it, however the wheel moves.
+  std::size_t steered_segment{static_cast<std::size_t>(-1)};
 };
 
 class ReferenceTrajectory {
@@ -93,8 +96,11 @@ class ReferenceTrajectory {
 
   /// The path's steering angle atan(L kappa) to turn the wheel to before
   /// moving off (standstill_steering_tolerance_rad above), or nothing: the
-  /// vehicle may drive.
-  std::optional<double> steer_before_moving(const Tracking& tracking, const VehicleState& state) const noexcept;
+  /// vehicle may drive. Once the wheel got there the segment is marked in
+  /// `tracking` and not held again: the controller's own steering at
+  /// standstill may differ from the path's by more than the tolerance, and
+  /// turning back to it on every other step held the van on the brake.
+  std::optional<double> steer_before_moving(Tracking& tracking, const VehicleState& state) const noexcept;
 
  private:
   struct Segment {

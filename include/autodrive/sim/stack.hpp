@@ -98,7 +98,7 @@ class MarginPlanner {
   /// The planning margin's path is taken if its search needed at most the
   /// larger of these: kRaceFloorExpansions, or kRaceRatio times what the thin
   /// margin's needed; else the thin margin's path.
-  static constexpr long long kRaceFloorExpansions = 5000;
+  static constexpr long long kRaceFloorExpansions = 20000;
   static constexpr long long kRaceRatio = 4;
 
   MarginPlanner(const Scenario& sc, const vehicle::VehicleParams& params, const map::OccupancyGrid& grid,
