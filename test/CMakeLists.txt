@@ -172,9 +172,9 @@ if(AUTODRIVE_BUILD_APPS)
   add_test(NAME experiment.integral_monte_carlo
     COMMAND sh -c "\"$<TARGET_FILE:autodrive_cli>\" sweep ${PROJECT_SOURCE_DIR}/config/sweeps/integral_monte_carlo.yaml --out ${_exp}/integral_monte_carlo --jobs 2 --mpc-time-cap 2 && ${_report} sweep ${_exp}/integral_monte_carlo --name integral_monte_carlo --min-success 0.9 --out ${_exp}/report --check")
   # Every free space, forward-in and reverse-in: at least 95 % park. The
-  # bound is the state measured (87 of 88 = 98.9 %: B07 reverse-in runs out
-  # of time) less three runs of slack; a regression guard, not a target
-  # (that is 100 %).
+  # bound is the state measured (88 of 88 since session 9; 87 before, B07
+  # reverse-in held on the brake) less four runs of slack for the machine; a
+  # regression guard, not a target (that is 100 %).
   add_test(NAME experiment.parking_all_spaces
     COMMAND sh -c "\"$<TARGET_FILE:autodrive_cli>\" sweep ${PROJECT_SOURCE_DIR}/config/sweeps/parking_all_spaces.yaml --out ${_exp}/parking_all_spaces --jobs 2 --mpc-time-cap 2 && ${_report} sweep ${_exp}/parking_all_spaces --name parking_all_spaces --min-success 0.95 --out ${_exp}/report --check")
   # The soak, six simulated minutes of it (the hour is `autodrive soak`, README):

@@ -142,7 +142,8 @@ class PlannerNode {
       scan.hits.push_back({*x, *y});
     }
     perception_.insert(scan, c.header.stamp.toSec());
-    const std::vector<map::CellIndex> changed = perception_.project();
+    const map::Polygon body = sim::van_footprint(params_).polygon(*pose_);  // where the van stands is free
+    const std::vector<map::CellIndex> changed = perception_.project(&body);
     if (changed.empty()) return;
     planner_.update_grid(perception_.perceived(), changed);
     blocked_.update_grid(perception_.perceived(), changed);

@@ -2,6 +2,7 @@
 
 #include "autodrive/collision/obstacle_layer.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <unordered_map>
 
@@ -105,7 +106,8 @@ void ObstacleLayer::decay(double now_s) {
   }
 }
 
-std::vector<map::CellIndex> ObstacleLayer::project(const map::OccupancyGrid& static_map, map::OccupancyGrid* out) {
+std::vector<map::CellIndex> ObstacleLayer::project(const map::OccupancyGrid& static_map, map::OccupancyGrid* out,
+                                                   const map::Polygon* keep_free) {
   const map::OccupancyGrid& f = impl_->frame;
   if (static_map.width() != f.width() || static_map.height() != f.height() ||
       static_map.resolution_m() != f.resolution_m()) {
@@ -122,6 +124,20 @@ std::vector<map::CellIndex> ObstacleLayer::project(const map::OccupancyGrid& sta
     for (int iy = lo.y; iy <= hi.y; ++iy) {
       for (int ix = lo.x; ix <= hi.x; ++ix) {
         if (out->in_bounds(ix, iy)) out->set(ix, iy, map::OccupancyGrid::kOccupied);
+      }
+    }
+  }
+  if (keep_free != nullptr && keep_free->vertices.size() >= 3) {
+    // The cells the body overlaps go back to the static map's state.
+    const map::BoundingBox b = keep_free->bounds();
+    const map::CellIndex lo = f.cell_of(b.min), hi = f.cell_of(b.max);
+    const double r = f.resolution_m();
+    for (int iy = std::max(lo.y, 0); iy <= std::min(hi.y, f.height() - 1); ++iy) {
+      for (int ix = std::max(lo.x, 0); ix <= std::min(hi.x, f.width() - 1); ++ix) {
+        if (static_map.is_obstacle(ix, iy) || !out->is_obstacle(ix, iy)) continue;
+        const Point2 c = f.cell_center(ix, iy);
+        const map::Polygon cell = map::Polygon::rectangle({c.x_m, c.y_m, 0.0}, r, r);
+        if (map::polygons_intersect(cell, *keep_free)) out->set(ix, iy, static_map.at(ix, iy));
       }
     }
   }

@@ -36,8 +36,8 @@ void Perception::insert(const Scan& scan, double t_s) {
   layer_.insert_scan(scan.origin, unexplained, t_s);
 }
 
-std::vector<map::CellIndex> Perception::project() {
-  return layer_.project(static_map_, &perceived_);
+std::vector<map::CellIndex> Perception::project(const map::Polygon* body) {
+  return layer_.project(static_map_, &perceived_, body);
 }
 
 }  // namespace autodrive::sim

@@ -399,7 +399,8 @@ RunSummary run_scenario(const Scenario& sc, const RunOptions& opt) {
         scanned = true;
       }
       if (scanned) {
-        const std::vector<map::CellIndex> changed = perception.project();
+        const map::Polygon body = footprint.polygon(est.pose());  // where the van stands is free
+        const std::vector<map::CellIndex> changed = perception.project(&body);
         const map::OccupancyGrid& perceived = perception.perceived();
         if (!changed.empty() && planner) {
           planner->update_grid(perceived, changed);

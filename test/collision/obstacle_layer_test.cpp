@@ -33,6 +33,31 @@ TEST(ObstacleLayer, ScanMarksHitsAndProjectsChangedCells) {
   EXPECT_TRUE(layer.project(base, &combined).empty());  // nothing new
 }
 
+// The van stopped 0.05 m short of a wall's face at x = 15.15 m: its body's
+// front at x = 15.1 lies inside the face's cells (x in [15, 15.5)). Projected with
+// the body as known free space, those cells stay free, so that a plan can
+// start from where the van stands; the rest of the wall is kept, and so is a
+// static obstacle under the body (the map's own cells are not the layer's).
+TEST(ObstacleLayer, TheBodyWhereTheVanStandsIsNeverCoveredByPerceivedCells) {
+  map::OccupancyGrid base = empty_lot();
+  base.set(27, 20, map::OccupancyGrid::kOccupied);  // a static cell under the body (x 13.5-14)
+  ObstacleLayer layer(base);
+  std::vector<Point2> face;
+  for (double y = 6.0; y <= 14.0; y += 0.1) face.push_back({15.15, y});
+  layer.insert_scan({10.0, 10.0}, face, 0.0);
+  const map::Polygon into = map::Polygon::rectangle({13.1, 10.0, 0.0}, 4.0, 2.0);  // front at x = 15.1
+  map::OccupancyGrid plain, cleared;
+  ObstacleLayer other(base);
+  other.insert_scan({10.0, 10.0}, face, 0.0);
+  other.project(base, &plain);
+  layer.project(base, &cleared, &into);
+  EXPECT_TRUE(plain.is_obstacle(30, 20));     // y 10-10.5: in front of the body, covered by it
+  EXPECT_FALSE(cleared.is_obstacle(30, 20));  // kept free: the body is there
+  EXPECT_FALSE(cleared.is_obstacle(30, 18));  // y 9-9.5: also under the body
+  EXPECT_TRUE(cleared.is_obstacle(30, 14));   // y 7-7.5: beside the body, still the wall
+  EXPECT_TRUE(cleared.is_obstacle(27, 20));   // the static map's cell is not the layer's to clear
+}
+
 TEST(ObstacleLayer, RaysClearCellsThatAreNoLongerThere) {
   const map::OccupancyGrid base = empty_lot();
   ObstacleLayer layer(base);

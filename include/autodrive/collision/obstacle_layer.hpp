@@ -8,6 +8,7 @@
 
 #include "autodrive/core/pose.hpp"
 #include "autodrive/map/occupancy_grid.hpp"
+#include "autodrive/map/polygon.hpp"
 
 namespace autodrive::collision {
 
@@ -43,8 +44,13 @@ class ObstacleLayer {
 
   /// Writes static ∪ layer into `out` (a copy of `static_map` with the
   /// layer's occupied cells set) and returns the cells whose obstacle state
-  /// changed since the previous projection.
-  std::vector<map::CellIndex> project(const map::OccupancyGrid& static_map, map::OccupancyGrid* out);
+  /// changed since the previous projection. `keep_free`, if given (the
+  /// vehicle's body where it stands: space known to be free), is never
+  /// marked by the layer: a 0.5 m cell holding an obstacle's face a few
+  /// centimetres from the body would otherwise cover part of the body, and no
+  /// plan could start from there, not even the bare body's.
+  std::vector<map::CellIndex> project(const map::OccupancyGrid& static_map, map::OccupancyGrid* out,
+                                      const map::Polygon* keep_free = nullptr);
 
   std::size_t occupied_cells() const;
   std::size_t skipped_points() const noexcept { return skipped_points_; }

@@ -26,7 +26,9 @@ class Perception {
   void insert(const Scan& scan, double t_s);
   /// Writes the static map with the layer's obstacles into perceived(); the
   /// cells that changed since the last call (for the planners' update_grid).
-  std::vector<map::CellIndex> project();
+  /// `body`: the van's body where it stands, which no perceived cell may
+  /// cover (ObstacleLayer::project's keep_free).
+  std::vector<map::CellIndex> project(const map::Polygon* body = nullptr);
 
   const map::OccupancyGrid& perceived() const noexcept { return perceived_; }
   const map::OccupancyGrid& static_map() const noexcept { return static_map_; }
