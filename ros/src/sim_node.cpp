@@ -221,6 +221,12 @@ class SimNode {
     // With the rig: the bridge's three frames for that command, too.
     if (rig_) {
       while (ros::ok() && rig_->accepted() < rig_frames_seen_ + 3 && ros::WallTime::now() < deadline) drain_rig(0.0005);
+      if (rig_->accepted() < rig_frames_seen_ + 3) {
+        ROS_WARN_THROTTLE(5.0,
+                          "sim: no command frames on the bus for the controller's command at t = %.2f s (%d rejected): "
+                          "is the can_bridge running?",
+                          t_, rig_->rejected());
+      }
       rig_frames_seen_ = rig_->accepted();
     }
   }

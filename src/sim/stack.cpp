@@ -195,7 +195,8 @@ MarginPlanner::Outcome MarginPlanner::race(const planning::PlanRequest& request)
   }
   if (w.status == planning::PlanStatus::kCancelled || w.solved()) {
     w.message = "no path within " + std::to_string(std::max(kRaceFloorExpansions, kRaceRatio * t.stats.expansions)) +
-                " expansions (" + std::to_string(kRaceRatio) + "x what the thinner margin needed)";
+                " expansions (the larger of " + std::to_string(kRaceFloorExpansions) + " and " +
+                std::to_string(kRaceRatio) + "x the thinner margin's " + std::to_string(t.stats.expansions) + ")";
   }
   o.note = attempt_note(margins_[1], margins_[0], w);
   o.result = std::move(t);

@@ -110,6 +110,8 @@ class MarginPlanner {
     double margin_m{0.0};  ///< the margin of the attempt that gave `result`
     std::string note;      ///< empty, or which margin planned and why
   };
+  /// `request.cancel`, if set, is called from two threads at once (the race):
+  /// it must be thread-safe (e.g. read an atomic flag).
   Outcome plan(const planning::PlanRequest& request);
 
   /// The perceived map changed (same frame): every planner follows.
