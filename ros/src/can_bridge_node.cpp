@@ -17,7 +17,6 @@
 //      ~bus (socketcand://127.0.0.1:29536/can0, or socketcan://can0 for a real rig),
 //      ~connect_timeout_s (10: wall seconds to wait for the bus to come up).
 
-#include <filesystem>
 #include <memory>
 
 #include <diagnostic_updater/diagnostic_updater.h>
@@ -37,11 +36,6 @@
 namespace {
 
 using namespace autodrive;
-
-std::string dbc_file(const sim::Scenario& sc) {
-  if (!sc.can_dbc.empty()) return sc.can_dbc;
-  return (std::filesystem::path(sc.vehicle_file).parent_path() / "evan.dbc").string();
-}
 
 // Connects, retrying while the bus (a hub started beside this node) is not up yet.
 std::unique_ptr<hil::CanTransport> connect(const std::string& url, double timeout_s) {
@@ -63,7 +57,7 @@ class CanBridgeNode {
   CanBridgeNode(ros::NodeHandle& nh, ros::NodeHandle& pnh)
       : sc_(sim::load_scenario(ros_bridge::scenario_file(pnh))),
         params_(vehicle::load_vehicle_params(sc_.vehicle_file)),
-        link_(hil::DbcDatabase::load(dbc_file(sc_)), sim::gate_config(sc_, params_), params_.steering.ratio) {
+        link_(hil::DbcDatabase::load(sim::can_dbc_file(sc_)), sim::gate_config(sc_, params_), params_.steering.ratio) {
     const std::string url = ros_bridge::required_string(pnh, "bus");
     double connect_timeout_s = 10.0;
     pnh.param("connect_timeout_s", connect_timeout_s, connect_timeout_s);
@@ -82,7 +76,7 @@ class CanBridgeNode {
     diagnostics_.add("drive-by-wire gate", this, &CanBridgeNode::diagnose);
     diagnostics_timer_ = nh.createTimer(ros::Duration(1.0), [this](const ros::TimerEvent&) { diagnostics_.update(); });
     publish_gate();
-    ROS_INFO("can_bridge: on %s, DBC %s, command timeout %.2f s", url.c_str(), dbc_file(sc_).c_str(),
+    ROS_INFO("can_bridge: on %s, DBC %s, command timeout %.2f s", url.c_str(), sim::can_dbc_file(sc_).c_str(),
              sim::gate_config(sc_, params_).command_timeout_s);
   }
 

@@ -30,7 +30,6 @@
 //      ~hub_port (0: none; else a socketcand hub on 127.0.0.1 at this port, bus
 //      can0, that the rig, the bridge and other tools join), ~rig_timeout_s (0.25).
 
-#include <filesystem>
 #include <memory>
 
 #include <geometry_msgs/TransformStamped.h>
@@ -167,9 +166,7 @@ class SimNode {
     if (url.empty()) return;
     double timeout_s = 0.25;
     pnh.param("rig_timeout_s", timeout_s, timeout_s);
-    const std::string dbc = sc_.can_dbc.empty()
-                                ? (std::filesystem::path(sc_.vehicle_file).parent_path() / "evan.dbc").string()
-                                : sc_.can_dbc;
+    const std::string dbc = sim::can_dbc_file(sc_);
     rig_ = std::make_unique<hil::RigEmulator>(hil::DbcDatabase::load(dbc), timeout_s);
     bus_ = hil::open_bus(url);
     rig_pub_ = ros::NodeHandle().advertise<std_msgs::String>("sim/rig", 2, true);

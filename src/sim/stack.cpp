@@ -4,6 +4,7 @@
 #include <atomic>
 #include <chrono>
 #include <cstdio>
+#include <filesystem>
 #include <future>
 #include <string>
 
@@ -70,6 +71,11 @@ hil::GateConfig gate_config(const Scenario& sc, const vehicle::VehicleParams& pa
   gc.max_steer_rate_radps = params.steering.max_rate_radps;
   gc.command_timeout_s = 1.5 * sc.control_dt_s;
   return gc;
+}
+
+std::string can_dbc_file(const Scenario& sc) {
+  if (!sc.can_dbc.empty()) return sc.can_dbc;
+  return (std::filesystem::path(sc.vehicle_file).parent_path() / "evan.dbc").string();
 }
 
 std::optional<Blocked> first_blocked(const Path& path, std::size_t from_index, double s_now_m, double lookahead_m,

@@ -34,6 +34,9 @@ RangeSensorConfig radar_config(const Scenario& sc, const vehicle::VehicleParams&
 /// limits, and a command timeout of 1.5 control periods (one missed step disengages).
 hil::GateConfig gate_config(const Scenario& sc, const vehicle::VehicleParams& params);
 
+/// The scenario's DBC (`can: {dbc: ...}`), or config/evan.dbc beside its vehicle file.
+std::string can_dbc_file(const Scenario& sc);
+
 /// The van's footprint from its geometry (margin 0).
 collision::Footprint van_footprint(const vehicle::VehicleParams& params);
 
