@@ -114,8 +114,9 @@ class CanBridgeNode {
     const bool auto_now = m.mode == "AUTO";
     if (auto_now && !controller_auto_ && link_.gate().mode() == hil::GateMode::kManual) engage(t, "the controller");
     controller_auto_ = auto_now;
-    gear_ = ros_bridge::to_command(m).gear;
-    send(link_.step(ros_bridge::to_command(m), t));
+    const Command cmd = ros_bridge::to_command(m);
+    gear_ = cmd.gear;
+    send(link_.step(cmd, t));
     last_cmd_t_ = t;
     publish_gate();
   }

@@ -189,9 +189,8 @@ class SimNode {
   }
 
   // The command frames that have arrived, into the rig.
-  void drain_rig(double wait_s = 0.0) {
+  void drain_rig(const hil::RigState& r, double wait_s = 0.0) {
     hil::CanFrame f;
-    const hil::RigState r = rig_state();
     while (bus_->receive(f, wait_s)) {
       rig_->on_frame(f, r, t_);
       wait_s = 0.0;
@@ -217,7 +216,10 @@ class SimNode {
     }
     // With the rig: the bridge's three frames for that command, too.
     if (rig_) {
-      while (ros::ok() && rig_->accepted() < rig_frames_seen_ + 3 && ros::WallTime::now() < deadline) drain_rig(0.0005);
+      const hil::RigState r = rig_state();
+      while (ros::ok() && rig_->accepted() < rig_frames_seen_ + 3 && ros::WallTime::now() < deadline) {
+        drain_rig(r, 0.0005);
+      }
       if (rig_->accepted() < rig_frames_seen_ + 3) {
         ROS_WARN_THROTTLE(5.0,
                           "sim: no command frames on the bus for the controller's command at t = %.2f s (%d rejected): "
@@ -253,11 +255,11 @@ class SimNode {
       }
     }
     if (rig_) {
-      for (const hil::CanFrame& f : rig_->report(rig_state())) bus_->send(f);
-      drain_rig();
+      const hil::RigState r = rig_state();
+      for (const hil::CanFrame& f : rig_->report(r)) bus_->send(f);
+      drain_rig(r);
       // In AUTO the actuators do what the rig decoded from the bus.
-      if (last_cmd_t_ >= 0.0 && t_ - last_cmd_t_ <= command_timeout_s_)
-        applied = rig_->applied(rig_state(), cmd_.gear, t_);
+      if (last_cmd_t_ >= 0.0 && t_ - last_cmd_t_ <= command_timeout_s_) applied = rig_->applied(r, cmd_.gear, t_);
     }
     // After a collision the van stays where it hit (as a run of autodrive run ends there).
     if (!crashed_) {
