@@ -120,6 +120,7 @@ autodrive_add_module(planning
     src/planning/hybrid_astar.cpp
     src/planning/config_io.cpp
     src/planning/smoother.cpp
+    src/planning/escape.cpp
   PUBLIC_DEPS autodrive::collision
   PRIVATE_DEPS autodrive_ompl yaml-cpp)
 

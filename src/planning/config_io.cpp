@@ -38,7 +38,8 @@ PlannerConfig from_yaml(const YAML::Node& root, const std::string& origin) {
                                   {"max_expansions", set_int(c.max_expansions)},
                                   {"record_tree", set_bool(c.record_tree)},
                                   {"smooth", set_bool(c.smooth)},
-                                  {"smooth_waypoint_spacing_m", set_number(c.smooth_waypoint_spacing_m)}};
+                                  {"smooth_waypoint_spacing_m", set_number(c.smooth_waypoint_spacing_m)},
+                                  {"escape_trigger_m", set_number(c.escape_trigger_m)}};
     util::apply_fields(root, "", top);
     c.validate();
   } catch (const Error& e) {

@@ -12,6 +12,7 @@
 #include "autodrive/core/validate.hpp"
 #include "autodrive/planning/reeds_shepp.hpp"
 
+#include "escape.hpp"
 #include "heuristics.hpp"
 #include "smoother.hpp"
 
@@ -55,6 +56,7 @@ void PlannerConfig::validate() const {
   require::non_negative(rs_table_radius_m, "rs_table_radius_m");
   require::non_negative(free_space_margin_m, "free_space_margin_m");
   require::in_range(smooth_waypoint_spacing_m, 0.2, 20.0, "smooth_waypoint_spacing_m");
+  require::in_range(escape_trigger_m, 0.0, 10.0, "escape_trigger_m");
   require::positive(max_time_ms, "max_time_ms");
   if (max_expansions < 1) throw Error("max_expansions", "must be at least 1");
 }
@@ -207,12 +209,18 @@ struct HybridAStar::Impl {
     return {};
   }
 
-  double clearance_cost(const Pose2& p) const noexcept {
-    if (config.costs.clearance_factor <= 0.0) return 0.0;
+  /// The covering circles' clearance on the distance field (a lower bound of the body's).
+  double body_clearance(const Pose2& p) const noexcept {
     double c = std::numeric_limits<double>::infinity();
     for (const auto& circle : circles) {
       c = std::min(c, checker.distance_field().distance_m(p.transform(circle.center)) - circle.radius_m);
     }
+    return c;
+  }
+
+  double clearance_cost(const Pose2& p) const noexcept {
+    if (config.costs.clearance_factor <= 0.0) return 0.0;
+    const double c = body_clearance(p);
     const double ref = config.costs.clearance_ref_m;
     return config.costs.clearance_factor * std::max(0.0, (ref - c) / ref);
   }
@@ -230,10 +238,46 @@ struct HybridAStar::Impl {
     return cost;
   }
 
-  double heuristic(const Pose2& p, const std::vector<Pose2>& goals) const noexcept {
+  /// goal_extra: the cost of a goal's tail (0 for a goal itself, the moves
+  /// back into the slot for a staging pose).
+  double heuristic(const Pose2& p, const std::vector<Pose2>& goals,
+                   const std::vector<double>& goal_extra) const noexcept {
     double h_rs = std::numeric_limits<double>::infinity();
-    for (const Pose2& g : goals) h_rs = std::min(h_rs, rs_table.distance(g.relative(p), rs));
+    for (std::size_t i = 0; i < goals.size(); ++i) {
+      h_rs = std::min(h_rs, rs_table.distance(goals[i].relative(p), rs) + goal_extra[i]);
+    }
     return config.heuristic_weight * std::max(h_rs, h2d.at(p.position()));
+  }
+
+  /// Staging poses of the hemmed-in goals, appended to `goals` with their
+  /// tails and tail costs (see PlannerConfig::escape_trigger_m).
+  void add_escapes(std::vector<Pose2>& goals, std::vector<int>& goal_ids, std::vector<double>& goal_extra,
+                   std::vector<std::vector<ArcSegment>>& goal_tail) const {
+    if (config.escape_trigger_m <= 0.0) return;
+    detail::EscapeLimits lim;
+    lim.max_curvature_1pm = kappa_max;
+    lim.trigger_m = config.escape_trigger_m;
+    lim.sample_spacing_m = config.path_spacing_m;
+    lim.in_collision = [this](const Pose2& q) { return !in_lattice(q) || checker.in_collision(q); };
+    lim.clearance_m = [this](const Pose2& q) { return body_clearance(q); };
+    lim.free_run = [this](const Pose2& q, double k) { return std::max(0.0, free_run(q, k)); };
+    const std::size_t n = goals.size();
+    for (std::size_t i = 0; i < n; ++i) {
+      for (detail::Staging& st : detail::goal_escapes(goals[i], lim)) {
+        double cost = 0.0, prev_k = 0.0;
+        int prev_dir = 0;
+        for (const ArcSegment& a : st.to_goal) {
+          const int dir = a.length_m < 0.0 ? -1 : 1;
+          cost += motion_cost(std::abs(a.length_m), a.steering_curvature_1pm, dir, prev_k, prev_dir);
+          prev_k = a.steering_curvature_1pm;
+          prev_dir = dir;
+        }
+        goals.push_back(st.pose);
+        goal_ids.push_back(goal_ids[i]);
+        goal_extra.push_back(cost);
+        goal_tail.push_back(std::move(st.to_goal));
+      }
+    }
   }
 
   /// How far [m] the rear axle can drive from `p` with steering curvature k
@@ -331,6 +375,9 @@ PlanResult HybridAStar::Impl::plan(const PlanRequest& req) {
     }
   }
   if (goals.empty()) return finish(PlanStatus::kInvalidGoal, goal_problems);
+  std::vector<double> goal_extra(goals.size(), 0.0);
+  std::vector<std::vector<ArcSegment>> goal_tail(goals.size());
+  add_escapes(goals, goal_ids, goal_extra, goal_tail);
 
   if (static_cast<double>(lattice.cells()) * lattice.bins >= 4.0e9) {
     return finish(PlanStatus::kInvalidStart, "the search lattice (" + std::to_string(lattice.nx) + " x " +
@@ -371,7 +418,7 @@ PlanResult HybridAStar::Impl::plan(const PlanRequest& req) {
     s.pose = req.start;
     s.cell = cell_key(req.start);
     if (req.moving) s.dir = static_cast<std::int8_t>(direction_sign(*req.moving));
-    const double h = heuristic(req.start, goals);
+    const double h = heuristic(req.start, goals, goal_extra);
     s.f = h;
     nodes.push_back(s);
     set_node(s.cell, 0);
@@ -381,7 +428,7 @@ PlanResult HybridAStar::Impl::plan(const PlanRequest& req) {
   const double budget_ms = req.max_time_ms >= 0.0 ? req.max_time_ms : config.max_time_ms;
   const int dirs = config.allow_reverse ? 2 : 1;
   std::int64_t since_shot = std::numeric_limits<std::int32_t>::max();
-  std::vector<ArcSegment> arcs, best_arcs;
+  std::vector<ArcSegment> arcs;
 
   while (!open.empty()) {
     const HeapItem top = open.top();
@@ -412,13 +459,18 @@ PlanResult HybridAStar::Impl::plan(const PlanRequest& req) {
       const double prev_k = cur.steer >= 0 ? kappas[static_cast<std::size_t>(cur.steer)] : 0.0;
       // Goals in order of their Reeds-Shepp distance.
       std::vector<std::pair<double, int>> order;
-      for (std::size_t i = 0; i < goals.size(); ++i) order.emplace_back(rs.distance(cur.pose, goals[i]), int(i));
+      for (std::size_t i = 0; i < goals.size(); ++i) {
+        order.emplace_back(rs.distance(cur.pose, goals[i]) + goal_extra[i], int(i));
+      }
       std::sort(order.begin(), order.end());
       for (const auto& [d, gi] : order) {
         ++out.stats.shots_tried;
         double cost = 0.0;
         if (shot(cur.pose, goals[static_cast<std::size_t>(gi)], prev_k, cur.dir, arcs, cost,
                  out.stats.collision_checks)) {
+          const auto& tail = goal_tail[static_cast<std::size_t>(gi)];
+          arcs.insert(arcs.end(), tail.begin(), tail.end());
+          cost += goal_extra[static_cast<std::size_t>(gi)];
           out.raw_path = reconstruct(top.node, cur.pose, arcs);
           out.path = out.raw_path;
           out.stats.segments = static_cast<int>(out.path.cusp_count()) + 1;
@@ -457,7 +509,7 @@ PlanResult HybridAStar::Impl::plan(const PlanRequest& req) {
         Node n;
         n.pose = end;
         n.g = g;
-        const double h = heuristic(end, goals);
+        const double h = heuristic(end, goals, goal_extra);
         if (!std::isfinite(h)) continue;
         n.f = g + h;
         n.parent = top.node;

@@ -278,7 +278,9 @@ TEST(HybridAStar, IsDeterministic) {
 }
 
 TEST(HybridAStar, BudgetsAndCancellationStopTheSearch) {
-  const map::TpcapCase tc = map::load_tpcap(kSource + "/maps/tpcap/Case7.csv");  // not solved by this planner
+  // Without its pull-out manoeuvres (escape_trigger_m 0) case 7's slot is
+  // out of the search's reach: the search runs until a budget stops it.
+  const map::TpcapCase tc = map::load_tpcap(kSource + "/maps/tpcap/Case7.csv");
   using V = map::TpcapVehicle;
   const auto fp =
       collision::Footprint::from_dimensions(V::kWheelbaseM, V::kFrontOverhangM, V::kRearOverhangM, V::kWidthM);
@@ -286,6 +288,7 @@ TEST(HybridAStar, BudgetsAndCancellationStopTheSearch) {
   c.wheelbase_m = V::kWheelbaseM;
   c.max_steering_rad = 0.7;
   c.xy_resolution_m = 0.25;
+  c.escape_trigger_m = 0.0;
   HybridAStar planner(c, fp, map::OccupancyGrid(), tc.obstacles);
   PlanRequest req;
   req.start = tc.start;
@@ -310,7 +313,9 @@ TEST(HybridAStar, SolvesTpcapCasesExactlyAndCollisionFree) {
   using V = map::TpcapVehicle;
   const auto fp =
       collision::Footprint::from_dimensions(V::kWheelbaseM, V::kFrontOverhangM, V::kRearOverhangM, V::kWidthM);
-  for (const char* name : {"Case1", "Case4", "Case12", "Case18"}) {
+  // Case 7: a parallel slot 0.46 m longer than the car, reached through the
+  // pull-out manoeuvres of a hemmed-in goal (many cusps).
+  for (const char* name : {"Case1", "Case4", "Case7", "Case12", "Case18"}) {
     const map::TpcapCase tc = map::load_tpcap(kSource + "/maps/tpcap/" + name + ".csv");
     PlannerConfig c;
     c.wheelbase_m = V::kWheelbaseM;
@@ -319,6 +324,9 @@ TEST(HybridAStar, SolvesTpcapCasesExactlyAndCollisionFree) {
     HybridAStar planner(c, fp, map::OccupancyGrid(), tc.obstacles);
     const PlanResult r = planner.plan(tc.start, tc.goal);
     ASSERT_TRUE(r.solved()) << name << ": " << r.message;
+    if (std::string(name) == "Case7") {
+      EXPECT_GE(r.path.cusp_count(), 5u);
+    }
     EXPECT_LT(distance(r.path.back().pose, tc.goal), 0.05) << name;
     EXPECT_LT(std::abs(angle_diff(r.path.back().pose.yaw_rad, tc.goal.yaw_rad)), M_PI / 180) << name;
     for (std::size_t i = 0; i < r.path.size(); ++i) {

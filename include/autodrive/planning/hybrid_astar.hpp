@@ -70,6 +70,14 @@ struct PlannerConfig {
   /// within the curvature limit; otherwise the segment stays as searched.
   bool smooth{true};
   double smooth_waypoint_spacing_m{2.0};
+  /// A goal is hemmed in when no straight or full-lock move from it, forward
+  /// or in reverse, gets `escape_trigger_m` far (a parallel slot barely
+  /// longer than the van). For such a goal the search also aims at the poses
+  /// of pull-out manoeuvres driven backwards from it (alternate forward and
+  /// reverse full-lock moves, each as far as the body stays free) and appends
+  /// the moves back into the slot (TPCAP case 7: a slot 0.46 m longer than
+  /// the van, 19 cusps). 0 turns this off.
+  double escape_trigger_m{0.5};
 
   double path_steering_rad() const noexcept { return (1.0 - steering_reserve) * max_steering_rad; }
   double min_turning_radius_m() const noexcept;  ///< of the paths: wheelbase / tan(path_steering_rad())
