@@ -27,6 +27,7 @@ int run_plan(const PlanOptions& opt) {
   PlanningWorld w;
   planning::PlanRequest req;
   req.max_time_ms = opt.time_limit_ms;
+  req.final_straight_m = opt.final_straight_m;
   if (!opt.tpcap_file.empty()) {
     map::TpcapCase tc;
     w = tpcap_world(opt.tpcap_file, opt.steering_limit_rad, opt.config_file, tc);

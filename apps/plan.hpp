@@ -17,6 +17,7 @@ struct PlanOptions {
   std::string direction{"auto"};
   double steering_limit_rad{0.7};
   double time_limit_ms{-1.0};
+  double final_straight_m{0.0};  ///< PlanRequest::final_straight_m
   bool json{false};
   std::string png_file;
 };

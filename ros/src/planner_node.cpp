@@ -189,7 +189,9 @@ class PlannerNode {
                       off_rad * 180.0 / M_PI);
         event("correction", b);
         still_since_s_ = -1.0;
-        plan_to(target_);
+        // At the end of the path: come back in straight (sim::kCorrectionStraightM).
+        const bool at_end = progress_ + 5 >= path.size();
+        plan_to(target_, at_end ? sim::kCorrectionStraightM : 0.0);
         return;
       }
     } else {
@@ -258,7 +260,7 @@ class PlannerNode {
 
   // Plans from the van's pose to space `id` and publishes the path; false
   // (and a status) when there is none.
-  bool plan_to(const std::string& id) {
+  bool plan_to(const std::string& id, double final_straight_m = 0.0) {
     if (!pose_) return status("no odometry yet: cannot plan to " + id), false;
     const map::ParkingSpace* space = nullptr;
     for (const map::ParkingSpace& s : lot_.spaces) {
@@ -272,6 +274,7 @@ class PlannerNode {
     planning::PlanRequest req;
     req.start = *pose_;
     req.goals = sim::target_goals(target, lot_, params_);
+    req.final_straight_m = final_straight_m;
     const sim::MarginPlanner::Outcome planned = planner_.plan(req);
     const planning::PlanResult& r = planned.result;
     ++plans_;

@@ -251,9 +251,22 @@ struct HybridAStar::Impl {
 
   /// Staging poses of the hemmed-in goals, appended to `goals` with their
   /// tails and tail costs (see PlannerConfig::escape_trigger_m).
-  void add_escapes(std::vector<Pose2>& goals, std::vector<int>& goal_ids, std::vector<double>& goal_extra,
-                   std::vector<std::vector<ArcSegment>>& goal_tail) const {
-    if (config.escape_trigger_m <= 0.0) return;
+  /// The goals the search aims at: the request's (those usable), or poses
+  /// from which a tail of arcs leads into one of them.
+  struct Targets {
+    std::vector<Pose2> poses;
+    std::vector<int> ids;                        ///< index into the request's goals
+    std::vector<double> extra;                   ///< cost of the tail
+    std::vector<std::vector<ArcSegment>> tails;  ///< arcs from the pose into the goal
+    void add(const Pose2& p, int id, std::vector<ArcSegment> tail, double cost) {
+      poses.push_back(p);
+      ids.push_back(id);
+      extra.push_back(cost);
+      tails.push_back(std::move(tail));
+    }
+  };
+
+  detail::EscapeLimits escape_limits() const {
     detail::EscapeLimits lim;
     lim.max_curvature_1pm = kappa_max;
     lim.trigger_m = config.escape_trigger_m;
@@ -261,21 +274,52 @@ struct HybridAStar::Impl {
     lim.in_collision = [this](const Pose2& q) { return !in_lattice(q) || checker.in_collision(q); };
     lim.clearance_m = [this](const Pose2& q) { return body_clearance(q); };
     lim.free_run = [this](const Pose2& q, double k) { return std::max(0.0, free_run(q, k)); };
-    const std::size_t n = goals.size();
+    return lim;
+  }
+
+  double tail_cost(const std::vector<ArcSegment>& tail) const noexcept {
+    double cost = 0.0, prev_k = 0.0;
+    int prev_dir = 0;
+    for (const ArcSegment& a : tail) {
+      const int dir = a.length_m < 0.0 ? -1 : 1;
+      cost += motion_cost(std::abs(a.length_m), a.steering_curvature_1pm, dir, prev_k, prev_dir);
+      prev_k = a.steering_curvature_1pm;
+      prev_dir = dir;
+    }
+    return cost;
+  }
+
+  /// PlanRequest::final_straight_m: each goal with room for at least half the
+  /// straight ahead of or behind it becomes the poses that far out (up to
+  /// the full length), with the straight move back in as their tail.
+  Targets straight_approaches(const Targets& in, double length_m) const {
+    const detail::EscapeLimits lim = escape_limits();
+    Targets out;
+    for (std::size_t i = 0; i < in.poses.size(); ++i) {
+      const std::size_t before = out.poses.size();
+      for (int dir : {1, -1}) {
+        const double len = detail::free_length(in.poses[i], 0.0, dir, length_m, lim);
+        if (len < 0.5 * length_m) continue;
+        std::vector<ArcSegment> tail{{0.0, -dir * len}};
+        const double cost = tail_cost(tail);
+        out.add(drive_arc(in.poses[i], 0.0, dir * len), in.ids[i], std::move(tail), cost);
+      }
+      if (out.poses.size() == before) out.add(in.poses[i], in.ids[i], in.tails[i], in.extra[i]);
+    }
+    return out;
+  }
+
+  /// Staging poses of the hemmed-in goals with their tails (see
+  /// PlannerConfig::escape_trigger_m), added to the targets.
+  void add_escapes(Targets& t) const {
+    if (config.escape_trigger_m <= 0.0) return;
+    const detail::EscapeLimits lim = escape_limits();
+    const std::size_t n = t.poses.size();
     for (std::size_t i = 0; i < n; ++i) {
-      for (detail::Staging& st : detail::goal_escapes(goals[i], lim)) {
-        double cost = 0.0, prev_k = 0.0;
-        int prev_dir = 0;
-        for (const ArcSegment& a : st.to_goal) {
-          const int dir = a.length_m < 0.0 ? -1 : 1;
-          cost += motion_cost(std::abs(a.length_m), a.steering_curvature_1pm, dir, prev_k, prev_dir);
-          prev_k = a.steering_curvature_1pm;
-          prev_dir = dir;
-        }
-        goals.push_back(st.pose);
-        goal_ids.push_back(goal_ids[i]);
-        goal_extra.push_back(cost);
-        goal_tail.push_back(std::move(st.to_goal));
+      if (!t.tails[i].empty()) continue;  // a staging already
+      for (detail::Staging& st : detail::goal_escapes(t.poses[i], lim)) {
+        const double cost = tail_cost(st.to_goal);
+        t.add(st.pose, t.ids[i], std::move(st.to_goal), cost);
       }
     }
   }
@@ -362,22 +406,21 @@ PlanResult HybridAStar::Impl::plan(const PlanRequest& req) {
   if (const std::string p = pose_problem(req.start); !p.empty()) {
     return finish(PlanStatus::kInvalidStart, "start: " + p);
   }
-  std::vector<Pose2> goals;
-  std::vector<int> goal_ids;
+  Targets targets;
   std::string goal_problems;
   for (std::size_t i = 0; i < req.goals.size(); ++i) {
     const std::string p = pose_problem(req.goals[i]);
     if (p.empty()) {
-      goals.push_back(req.goals[i]);
-      goal_ids.push_back(static_cast<int>(i));
+      targets.add(req.goals[i], static_cast<int>(i), {}, 0.0);
     } else {
       goal_problems += (goal_problems.empty() ? "" : "; ") + std::string("goal ") + std::to_string(i) + ": " + p;
     }
   }
-  if (goals.empty()) return finish(PlanStatus::kInvalidGoal, goal_problems);
-  std::vector<double> goal_extra(goals.size(), 0.0);
-  std::vector<std::vector<ArcSegment>> goal_tail(goals.size());
-  add_escapes(goals, goal_ids, goal_extra, goal_tail);
+  if (targets.poses.empty()) return finish(PlanStatus::kInvalidGoal, goal_problems);
+  if (req.final_straight_m > 0.0) targets = straight_approaches(targets, req.final_straight_m);
+  add_escapes(targets);
+  const std::vector<Pose2>& goals = targets.poses;
+  const std::vector<double>& goal_extra = targets.extra;
 
   if (static_cast<double>(lattice.cells()) * lattice.bins >= 4.0e9) {
     return finish(PlanStatus::kInvalidStart, "the search lattice (" + std::to_string(lattice.nx) + " x " +
@@ -468,7 +511,7 @@ PlanResult HybridAStar::Impl::plan(const PlanRequest& req) {
         double cost = 0.0;
         if (shot(cur.pose, goals[static_cast<std::size_t>(gi)], prev_k, cur.dir, arcs, cost,
                  out.stats.collision_checks)) {
-          const auto& tail = goal_tail[static_cast<std::size_t>(gi)];
+          const auto& tail = targets.tails[static_cast<std::size_t>(gi)];
           arcs.insert(arcs.end(), tail.begin(), tail.end());
           cost += goal_extra[static_cast<std::size_t>(gi)];
           out.raw_path = reconstruct(top.node, cur.pose, arcs);
@@ -484,7 +527,7 @@ PlanResult HybridAStar::Impl::plan(const PlanRequest& req) {
             };
             out.stats.smoothed_segments = detail::smooth_path(out.path, lim);
           }
-          out.goal_index = goal_ids[static_cast<std::size_t>(gi)];
+          out.goal_index = targets.ids[static_cast<std::size_t>(gi)];
           out.cost = cur.g + cost;
           finish(PlanStatus::kSolved, goal_problems.empty() ? "" : "unusable goals skipped: " + goal_problems);
           return out;

@@ -191,7 +191,7 @@ RunSummary run_scenario(const Scenario& sc, const RunOptions& opt) {
   double planning_in_step_ms = 0.0;  // the planner's share of this control step (not in step_ms)
   double plan_margin_m = 0.0;        // the margin the current plan was made with
   double moving_mps = 0.0;           // the odometry's speed this step (signed), for plans made on the move
-  auto plan_from = [&](const Pose2& from, double t) {
+  auto plan_from = [&](const Pose2& from, double t, double final_straight_m = 0.0) {
     if (on_route) {
       truth_tracking = control::Tracking{};
       reference = control::ReferenceTrajectory(route_path, speed);
@@ -201,6 +201,7 @@ RunSummary run_scenario(const Scenario& sc, const RunOptions& opt) {
     planning::PlanRequest req;
     req.start = from;
     req.goals = goals;
+    req.final_straight_m = final_straight_m;
     if (std::abs(moving_mps) > 0.2) req.moving = moving_mps > 0.0 ? Direction::kForward : Direction::kReverse;
     const MarginPlanner::Outcome planned = planner->plan(req);
     const planning::PlanResult& r = planned.result;
@@ -261,12 +262,13 @@ RunSummary run_scenario(const Scenario& sc, const RunOptions& opt) {
   std::vector<double> cross, solve_ms, speed_error, step_ms;
   double stalled_since = -1.0;  // AUTO, not finished, standing still
   int corrections = 0;          // re-plans from where the van stands (stalled, stopped off the goal): at most three
-  // A correction: a new plan from where the van stands, counted as a re-plan.
+  // A correction: a new plan from where the van stands, counted as a re-plan
+  // (off the goal at the end of a path: with a straight final approach).
   auto correct = [&](double t, const char* type, const std::string& why) {
     ++corrections;
     ++sum.replans;
     event(t, type, why);
-    have_plan = plan_from(est.pose(), t);
+    have_plan = plan_from(est.pose(), t, std::string(type) == "off_target" ? kCorrectionStraightM : 0.0);
     return have_plan;
   };
   double prev_lat = 0.0, stopped_since = -1.0, next_retry = 0.0, last_progress = 0.0;

@@ -115,6 +115,34 @@ TEST(HybridAStar, ParksReverseInWhenForcedAndEndsReversing) {
   for (std::size_t i = 1; i < segs.size(); ++i) EXPECT_NE(segs[i].front().direction, segs[i - 1].front().direction);
 }
 
+// A second try from beside the goal (the van stopped 0.1 m and 3.4 deg off):
+// the plain plan is a short shuffle; with a final straight the van pulls out
+// and comes back in along a segment of about that length.
+TEST(HybridAStar, AFinalStraightEndsThePathWithALongMoveIntoTheGoal) {
+  Lot l;
+  HybridAStar planner(van_config(), kVan, l.grid);
+  const map::ParkingSpace& space = first_free(l.lot, 'B');
+  PlanRequest req;
+  req.goals = parking_goals(space, ParkingChoice::kReverseIn, kVan);
+  req.start = req.goals[0].compose({0.05, 0.1, 0.06});
+  const PlanResult shuffle = planner.plan(req);
+  expect_usable(shuffle, req.goals[0], planner);
+  EXPECT_LT(shuffle.path.length_m(), 2.0);
+  req.final_straight_m = 3.0;
+  const PlanResult r = planner.plan(req);
+  expect_usable(r, req.goals[0], planner);
+  EXPECT_EQ(r.goal_index, 0);
+  // (Out of the space and back, or back into the free space behind it and
+  // forward again: at least half the straight either way.)
+  EXPECT_GE(r.segments().back().length_m(), 1.5);
+  EXPECT_GE(r.path.length_m(), 3.0);
+  // A goal with no room for half of it ahead or behind is aimed at as it is.
+  req.final_straight_m = 60.0;
+  const PlanResult as_is = planner.plan(req);
+  expect_usable(as_is, req.goals[0], planner);
+  EXPECT_LT(as_is.path.length_m(), 2.0);
+}
+
 TEST(HybridAStar, SmoothingKeepsEndsCuspsAndLimits) {
   Lot l;
   HybridAStar planner(van_config(), kVan, l.grid);

@@ -127,6 +127,11 @@ struct PlanRequest {
   /// that starts the other way pays a gear switch (costs.gear_switch_m).
   std::optional<Direction> moving;
   double max_time_ms{-1.0};  ///< overrides the config's budget when >= 0
+  /// > 0: the path ends with a straight move of up to this length into its
+  /// goal (a driver's second try: pull out straight and come back in with the
+  /// heading settled). A goal with less than half of it free ahead and
+  /// behind is aimed at as it is.
+  double final_straight_m{0.0};
 };
 
 class HybridAStar {

@@ -40,6 +40,12 @@ std::string can_dbc_file(const Scenario& sc);
 /// The van's footprint from its geometry (margin 0).
 collision::Footprint van_footprint(const vehicle::VehicleParams& params);
 
+/// A correction plan from where the van stopped at the end of its path,
+/// off the goal, ends with a straight move this long into the goal
+/// (planning::PlanRequest::final_straight_m): a short plan from beside the
+/// goal (0.3-1.7 m, one cusp) ends about as far off in heading as the van stood.
+inline constexpr double kCorrectionStraightM = 3.0;
+
 /// The planner's configuration: the scenario's planner file (or defaults)
 /// with the van's wheelbase and steering lock.
 planning::PlannerConfig planner_config(const Scenario& sc, const vehicle::VehicleParams& params);
