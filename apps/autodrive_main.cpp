@@ -63,8 +63,9 @@ int run(int argc, char** argv) {
       ->check(CLI::Range(0.1, 1.0));
   plan_cmd->add_option("--time-limit-ms", plan.time_limit_ms, "Planning time budget [ms]")->check(CLI::Range(1.0, 1e6));
   plan_cmd->add_flag("--json", plan.json, "Print one JSON object");
-  plan_cmd->add_option("--final-straight", plan.final_straight_m,
-                       "End with a straight move of up to this length into the goal [m] (0 = off)")
+  plan_cmd
+      ->add_option("--final-straight", plan.final_straight_m,
+                   "End with a straight move of up to this length into the goal [m] (0 = off)")
       ->check(CLI::Range(0.0, 50.0));
   plan_cmd->add_option("--png", plan.png_file, "Draw the map, search tree and path into this PNG");
 

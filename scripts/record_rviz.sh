@@ -63,11 +63,17 @@ if [[ "$select_by" == "space" || "$select_by" == "goal" ]]; then
   # then the space. The space's pixel follows from ros/rviz/autodrive.rviz's view (top-down, centre
   # (33, 21.5) m, 15 px/m) and the render panel's centre in the 1280 x 800
   # window (640, 417: below the menu and tool bars, measured on a still).
+  # The point is a quarter of the space's length from its centre: RViz picks
+  # the topmost object under the pointer, and at the centre that is the
+  # planner's text label (a marker, not interactive), so a click there does
+  # not reach the interactive marker beneath it.
   read -r px py < <(python3 - "$repo/maps/parking_lot.lot.yaml" "$space" <<'PY'
-import sys, yaml
+import math, sys, yaml
 lot = yaml.safe_load(open(sys.argv[1]))
 s = [s for s in lot["spaces"] if s["id"] == sys.argv[2]][0]
-print(round(640 + (s["x"] - 33.0) * 15), round(417 - (s["y"] - 21.5) * 15))
+x = s["x"] + 0.25 * s["length_m"] * math.cos(s["yaw"])
+y = s["y"] + 0.25 * s["length_m"] * math.sin(s["yaw"])
+print(round(640 + (x - 33.0) * 15), round(417 - (y - 21.5) * 15))
 PY
 )
   # Until the planner answers for the space (RViz may not have the interactive

@@ -69,25 +69,33 @@ run_rostest obstacle   # A15 with a box on the way: emergency stop, re-plan, par
 run_rostest integral   # the integral test: the driver to the entrance, B05, the box, stop, re-plan, park
 run_rostest can        # park.test through the can_bridge's gate and a CAN bus, the sim as the rig
 
-# The GUI and the off-screen recorder in one run: real RViz under Xvfb, a real
-# click (xdotool) on the 2D Nav Goal tool and on space B05 selects it, a path to
-# it appears (the planner's status) and the van parks; the recording has frames
-# and its final still shows the map and the path (pixel colours).
-t0=$(date +%s)
-rec="$work/record"
-rm -rf "$rec"
-if AUTODRIVE_ROS_SETUP="$work/catkin_ws/devel_isolated/setup.bash" AUTODRIVE_RATE=2 AUTODRIVE_SELECT_BY=goal \
-   "$repo/scripts/record_rviz.sh" "$rec" B05 "6" > "$work/record.log" 2>&1; then
-  frames=$(ffprobe -v error -count_frames -select_streams v:0 -show_entries stream=nb_read_frames -of csv=p=0 "$rec/rviz.mp4")
-  if grep -q "solved to B05" "$rec/planner_status.txt" && [[ "$frames" -ge 50 ]] &&
-     python3 "$repo/scripts/check_still.py" "$rec/still_final.png"; then
-    echo "== GUI click on B05 in RViz: path to B05, parked; recorder: $frames frames, still with map and path ($(( $(date +%s) - t0 )) s)"
+# The GUI and the off-screen recorder: real RViz under Xvfb. A real click
+# (xdotool) on space B05's interactive marker (the hmi node's, RViz's Interact
+# tool) selects it, a path to it appears (the planner's status) and the van
+# parks; the recording has frames and its still at 8 s shows the map and the
+# path (pixel colours; the final still may show only a correction's short
+# path). Then the same with RViz's 2D Nav Goal tool: a click on the tool and
+# on B05.
+gui_test() {  # gui_test SELECT_BY what
+  local by="$1" what="$2" t0 rec frames
+  t0=$(date +%s)
+  rec="$work/record_$by"
+  rm -rf "$rec"
+  if AUTODRIVE_ROS_SETUP="$work/catkin_ws/devel_isolated/setup.bash" AUTODRIVE_RATE=2 AUTODRIVE_SELECT_BY="$by" \
+     "$repo/scripts/record_rviz.sh" "$rec" B05 "8" > "$work/record_$by.log" 2>&1; then
+    frames=$(ffprobe -v error -count_frames -select_streams v:0 -show_entries stream=nb_read_frames -of csv=p=0 "$rec/rviz.mp4")
+    if grep -q "solved to B05" "$rec/planner_status.txt" && [[ "$frames" -ge 50 ]] &&
+       python3 "$repo/scripts/check_still.py" "$rec/still_8.png"; then
+      echo "== GUI: $what in RViz: path to B05, parked; recorder: $frames frames, still with map and path ($(grep -c 'record_rviz.sh: click' "$work/record_$by.log") click(s), $(( $(date +%s) - t0 )) s)"
+    else
+      echo "== GUI ($what): FAILED (planner: $(cat "$rec/planner_status.txt"), $frames frames)"; fail=1
+    fi
   else
-    echo "== GUI/recorder: FAILED (planner: $(cat "$rec/planner_status.txt"), $frames frames)"; fail=1
+    tail -20 "$work/record_$by.log"; echo "== GUI ($what): FAILED"; fail=1
   fi
-else
-  tail -20 "$work/record.log"; echo "== GUI/recorder: FAILED"; fail=1
-fi
+}
+gui_test space "a click on space B05's interactive marker"
+gui_test goal "2D Nav Goal and a click on space B05"
 
 # Bad parameters: one clear message and exit code 2, with a real master up.
 port=$(( 20000 + RANDOM % 20000 ))
