@@ -6,6 +6,8 @@
 #include <queue>
 #include <set>
 
+#include "autodrive/core/angles.hpp"
+
 namespace autodrive::planning::detail {
 
 double free_length(const Pose2& from, double k, int dir, double cap_m, const EscapeLimits& limits) {
@@ -61,14 +63,11 @@ bool hemmed_in(const Pose2& p, const EscapeLimits& limits) {
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
-
 struct Move {
   Pose2 pose;
   int parent{-1};
   ArcSegment arc;  ///< from the parent's pose to this one
-  double length_m{0.0};
-  int depth{0};
+  int depth{0};    ///< moves from the goal
 };
 
 struct Open {
@@ -85,12 +84,12 @@ std::vector<Staging> goal_escapes(const Pose2& goal, const EscapeLimits& limits)
   std::vector<Staging> out;
   if (!hemmed_in(goal, limits)) return out;
   const double kmax = limits.max_curvature_1pm;
-  std::vector<Move> moves{{goal, -1, {}, 0.0}};
+  std::vector<Move> moves{{goal, -1, {}, 0}};
   std::set<std::array<long, 3>> seen;
   auto key = [](const Pose2& p) {
-    const double bin = 0.5 * kPi / 180.0;
+    const double bin = deg_to_rad(0.5);
     return std::array<long, 3>{std::lround(p.x_m / 0.02), std::lround(p.y_m / 0.02),
-                               std::lround(std::remainder(p.yaw_rad, 2.0 * kPi) / bin)};
+                               std::lround(std::remainder(p.yaw_rad, kTwoPi) / bin)};
   };
   seen.insert(key(goal));
   std::priority_queue<Open> open;
@@ -100,23 +99,19 @@ std::vector<Staging> goal_escapes(const Pose2& goal, const EscapeLimits& limits)
     const int cur = open.top().move;
     open.pop();
     const Pose2 p = moves[static_cast<std::size_t>(cur)].pose;
-    struct Child {
-      ArcSegment arc;
-      double length_m;
-    };
-    std::vector<Child> children;
+    std::vector<ArcSegment> children;
     bool free = false;
     for (int dir : {1, -1}) {
       for (double k : {kmax, 0.0, -kmax}) {
         const double len = free_length(p, k, dir, limits.trigger_m, limits);
         if (len >= limits.trigger_m - 1e-9) free = true;
-        if (len >= limits.min_move_m) children.push_back({{k, dir * len}, len});
+        if (len >= limits.min_move_m) children.push_back({k, dir * len});
       }
     }
     if (free && cur > 0) {
       const bool near_one = std::any_of(out.begin(), out.end(), [&](const Staging& o) {
         return std::hypot(o.pose.x_m - p.x_m, o.pose.y_m - p.y_m) < limits.staging_spacing_m &&
-               std::abs(std::remainder(o.pose.yaw_rad - p.yaw_rad, 2.0 * kPi)) < limits.staging_spacing_rad;
+               std::abs(std::remainder(o.pose.yaw_rad - p.yaw_rad, kTwoPi)) < limits.staging_spacing_rad;
       });
       if (near_one) continue;
       Staging s;
@@ -133,13 +128,12 @@ std::vector<Staging> goal_escapes(const Pose2& goal, const EscapeLimits& limits)
       if (out.size() == 1) budget = std::min(budget, expanded + 1 + limits.extra_expansions);
       continue;  // its moves lead out: no need to search on from here
     }
-    for (const Child& c : children) {
-      const Pose2 q = drive_arc(p, c.arc.steering_curvature_1pm, c.arc.length_m);
+    const int depth = moves[static_cast<std::size_t>(cur)].depth + 1;
+    for (const ArcSegment& c : children) {
+      const Pose2 q = drive_arc(p, c.steering_curvature_1pm, c.length_m);
       if (!seen.insert(key(q)).second) continue;
-      moves.push_back({q, cur, c.arc, moves[static_cast<std::size_t>(cur)].length_m + c.length_m});
-      moves.back().depth = moves[static_cast<std::size_t>(cur)].depth + 1;
-      open.push(
-          {limits.clearance_m(q) - limits.move_penalty_m * moves.back().depth, static_cast<int>(moves.size()) - 1});
+      moves.push_back({q, cur, c, depth});
+      open.push({limits.clearance_m(q) - limits.move_penalty_m * depth, static_cast<int>(moves.size()) - 1});
     }
   }
   return out;

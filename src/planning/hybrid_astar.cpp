@@ -249,8 +249,6 @@ struct HybridAStar::Impl {
     return config.heuristic_weight * std::max(h_rs, h2d.at(p.position()));
   }
 
-  /// Staging poses of the hemmed-in goals, appended to `goals` with their
-  /// tails and tail costs (see PlannerConfig::escape_trigger_m).
   /// The goals the search aims at: the request's (those usable), or poses
   /// from which a tail of arcs leads into one of them.
   struct Targets {

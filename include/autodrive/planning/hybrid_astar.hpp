@@ -73,10 +73,10 @@ struct PlannerConfig {
   /// A goal is hemmed in when no straight or full-lock move from it, forward
   /// or in reverse, gets `escape_trigger_m` far (a parallel slot barely
   /// longer than the van). For such a goal the search also aims at the poses
-  /// of pull-out manoeuvres driven backwards from it (alternate forward and
-  /// reverse full-lock moves, each as far as the body stays free) and appends
-  /// the moves back into the slot (TPCAP case 7: a slot 0.46 m longer than
-  /// the van, 19 cusps). 0 turns this off.
+  /// of pull-out manoeuvres driven backwards from it (moves forward and in
+  /// reverse, at full lock or straight, each as far as the body stays free)
+  /// and appends the moves back into the slot (TPCAP case 7: a slot 0.46 m
+  /// longer than the van, 19 cusps). 0 turns this off.
   double escape_trigger_m{0.5};
 
   double path_steering_rad() const noexcept { return (1.0 - steering_reserve) * max_steering_rad; }
