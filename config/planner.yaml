@@ -35,3 +35,4 @@ max_expansions: 100000  # about 2.5 s here; lot queries need 100-10,000, a narro
 record_tree: false
 smooth: true              # splines per segment, re-checked for collision and curvature
 smooth_waypoint_spacing_m: 2.0
+escape_trigger_m: 0.5     # a goal from which no straight or full-lock move gets this far (a tight slot) gets pull-out manoeuvres (0 = off)
