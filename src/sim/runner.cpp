@@ -264,11 +264,11 @@ RunSummary run_scenario(const Scenario& sc, const RunOptions& opt) {
   int corrections = 0;          // re-plans from where the van stands (stalled, stopped off the goal): at most three
   // A correction: a new plan from where the van stands, counted as a re-plan
   // (off the goal at the end of a path: with a straight final approach).
-  auto correct = [&](double t, const char* type, const std::string& why) {
+  auto correct = [&](double t, const char* type, const std::string& why, double final_straight_m = 0.0) {
     ++corrections;
     ++sum.replans;
     event(t, type, why);
-    have_plan = plan_from(est.pose(), t, std::string(type) == "off_target" ? kCorrectionStraightM : 0.0);
+    have_plan = plan_from(est.pose(), t, final_straight_m);
     return have_plan;
   };
   double prev_lat = 0.0, stopped_since = -1.0, next_retry = 0.0, last_progress = 0.0;
@@ -577,7 +577,9 @@ RunSummary run_scenario(const Scenario& sc, const RunOptions& opt) {
             char buf[96];
             std::snprintf(buf, sizeof buf, "stopped %.2f m / %.1f deg from the goal", best_pos,
                           best_yaw * 180.0 / M_PI);
-            if (corrections >= 3 || !correct(t, "off_target", buf)) sum.end_reason = "finished_off_target";
+            if (corrections >= 3 || !correct(t, "off_target", buf, kCorrectionStraightM)) {
+              sum.end_reason = "finished_off_target";
+            }
           }
         }
       }
