@@ -275,17 +275,21 @@ struct HybridAStar::Impl {
     return lim;
   }
 
-  double tail_cost(const std::vector<ArcSegment>& tail) const noexcept {
-    double cost = 0.0, prev_k = 0.0;
-    int prev_dir = 0;
-    for (const ArcSegment& a : tail) {
+  /// Cost of driving `arcs` after a motion with (prev_k, prev_dir), plus
+  /// `clearance_per_m` for every metre (a shot's clearance cost at its start).
+  double arcs_cost(const std::vector<ArcSegment>& arcs, double prev_k, int prev_dir,
+                   double clearance_per_m) const noexcept {
+    double cost = 0.0;
+    for (const ArcSegment& a : arcs) {
       const int dir = a.length_m < 0.0 ? -1 : 1;
-      cost += motion_cost(std::abs(a.length_m), a.steering_curvature_1pm, dir, prev_k, prev_dir);
+      cost += motion_cost(std::abs(a.length_m), a.steering_curvature_1pm, dir, prev_k, prev_dir) +
+              clearance_per_m * std::abs(a.length_m);
       prev_k = a.steering_curvature_1pm;
       prev_dir = dir;
     }
     return cost;
   }
+  double tail_cost(const std::vector<ArcSegment>& tail) const noexcept { return arcs_cost(tail, 0.0, 0, 0.0); }
 
   /// PlanRequest::final_straight_m: each goal with room for at least half the
   /// straight ahead of or behind it becomes the poses that far out (up to
@@ -369,14 +373,7 @@ struct HybridAStar::Impl {
   bool shot(const Pose2& from, const Pose2& goal, double prev_k, int prev_dir, std::vector<ArcSegment>& arcs,
             double& cost, std::int64_t& checks) const {
     arcs = rs.path(from, goal);
-    cost = 0.0;
-    for (const ArcSegment& a : arcs) {
-      const int dir = a.length_m < 0.0 ? -1 : 1;
-      cost += motion_cost(std::abs(a.length_m), a.steering_curvature_1pm, dir, prev_k, prev_dir) +
-              clearance_cost(from) * std::abs(a.length_m);
-      prev_k = a.steering_curvature_1pm;
-      prev_dir = dir;
-    }
+    cost = arcs_cost(arcs, prev_k, prev_dir, clearance_cost(from));
     Pose2 p = from;
     for (const ArcSegment& a : arcs) {
       if (!motion_free(p, a.steering_curvature_1pm, a.length_m, samples_for(a.length_m), checks)) return false;
