@@ -63,9 +63,12 @@ void BM_FootprintCheck_NearObstacle(benchmark::State& state) {
 }
 BENCHMARK(BM_FootprintCheck_NearObstacle);
 
-// The exact check alone (no pre-check) against the octree, anywhere in the lot.
-void BM_FootprintCheck_OctreeExact(benchmark::State& state) {
-  const auto& c = lot_checker();
+// The exact check alone (no pre-check) against the lot's cells, anywhere in
+// the lot: arg 0 = the 2D row test (the default), 1 = FCL's octree.
+void BM_FootprintCheck_GridExact(benchmark::State& state) {
+  ad::collision::CollisionOptions o;
+  o.exact_through_fcl = state.range(0) != 0;
+  const FclCollisionChecker c(kVan, lot_grid(), {}, o);
   std::mt19937 rng(2);
   std::uniform_real_distribution<double> ux(8.0, 60.0), uy(2.0, 42.0), uyaw(-3.1, 3.1);
   std::vector<ad::Pose2> poses;
@@ -73,21 +76,29 @@ void BM_FootprintCheck_OctreeExact(benchmark::State& state) {
   std::size_t i = 0;
   for (auto _ : state) benchmark::DoNotOptimize(c.in_collision_exact(poses[i++ & 255]));
 }
-BENCHMARK(BM_FootprintCheck_OctreeExact);
+BENCHMARK(BM_FootprintCheck_GridExact)->Arg(0)->Arg(1);
 
-// Exact check against TPCAP Case 1's polygons (extruded meshes).
-void BM_FootprintCheck_PolygonsExact(benchmark::State& state) {
-  const auto tc = ad::map::load_tpcap(kSource + "/maps/tpcap/Case1.csv");
+// Exact check against a TPCAP case's polygons: arg 0 = the 2D test (the
+// default), 1 = FCL's extruded meshes; poses within 4 m of an obstacle vertex.
+void BM_FootprintCheck_PolygonsExact(benchmark::State& state, const std::string& name) {
+  const auto tc = ad::map::load_tpcap(kSource + "/maps/tpcap/" + name + ".csv");
+  ad::collision::CollisionOptions o;
+  o.exact_through_fcl = state.range(0) != 0;
   const FclCollisionChecker c(Footprint::from_dimensions(2.8, 0.96, 0.929, 1.942), ad::map::OccupancyGrid{},
-                              tc.obstacles);
+                              tc.obstacles, o);
   std::mt19937 rng(3);
-  std::uniform_real_distribution<double> u(-5.0, 10.0), uyaw(-3.1, 3.1);
+  std::uniform_real_distribution<double> u(-4.0, 4.0), uyaw(-3.1, 3.1);
+  std::uniform_int_distribution<std::size_t> pick(0, tc.obstacles.size() - 1);
   std::vector<ad::Pose2> poses;
-  for (int i = 0; i < 256; ++i) poses.push_back({u(rng), u(rng) * 0.5, uyaw(rng)});
+  for (int i = 0; i < 256; ++i) {
+    const auto v = tc.obstacles[pick(rng)].vertices.front();
+    poses.push_back({v.x_m + u(rng), v.y_m + u(rng), uyaw(rng)});
+  }
   std::size_t i = 0;
   for (auto _ : state) benchmark::DoNotOptimize(c.in_collision_exact(poses[i++ & 255]));
 }
-BENCHMARK(BM_FootprintCheck_PolygonsExact);
+BENCHMARK_CAPTURE(BM_FootprintCheck_PolygonsExact, Case1, std::string("Case1"))->Arg(0)->Arg(1);
+BENCHMARK_CAPTURE(BM_FootprintCheck_PolygonsExact, Case19, std::string("Case19"))->Arg(0)->Arg(1);
 
 void BM_Clearance_Lot(benchmark::State& state) {
   const auto& c = lot_checker();

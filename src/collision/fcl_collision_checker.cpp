@@ -174,21 +174,26 @@ double FclCollisionChecker::clearance_bound_m(const Pose2& rear_axle) const noex
 
 bool FclCollisionChecker::in_collision_exact(const Pose2& rear_axle) const noexcept {
   if (!rear_axle.is_finite()) return true;
-  const map::Polygon poly = footprint_.polygon(rear_axle);
   if (grid_.width() > 0) {
     // Leaving the map is a collision (the footprint is convex: check corners).
     const double x0 = grid_.origin().x_m, y0 = grid_.origin().y_m;
     const double x1 = x0 + grid_.width_m(), y1 = y0 + grid_.height_m();
-    for (const Point2& v : poly.vertices) {
+    for (const Point2& v : footprint_.polygon(rear_axle).vertices) {
       if (v.x_m < x0 || v.y_m < y0 || v.x_m > x1 || v.y_m > y1) return true;
     }
   }
-  // A footprint entirely inside an obstacle polygon crosses no mesh triangle.
-  const Point2 corner = poly.vertices.front();
-  for (std::size_t i = 0; i < polygons_.size(); ++i) {
-    const map::BoundingBox& b = polygon_boxes_[i];
-    if (corner.x_m < b.min.x_m || corner.y_m < b.min.y_m || corner.x_m > b.max.x_m || corner.y_m > b.max.y_m) continue;
-    if (polygons_[i].contains(corner)) return true;
+  if (!options_.exact_through_fcl) return cells_in_contact(rear_axle) || polygons_in_contact(rear_axle);
+  const bool mesh = static_cast<bool>(impl_->mesh_object);
+  if (mesh) {
+    // A footprint entirely inside an obstacle polygon crosses no mesh triangle.
+    const Point2 corner = footprint_.polygon(rear_axle).vertices.front();
+    for (std::size_t i = 0; i < polygons_.size(); ++i) {
+      const map::BoundingBox& b = polygon_boxes_[i];
+      if (corner.x_m < b.min.x_m || corner.y_m < b.min.y_m || corner.x_m > b.max.x_m || corner.y_m > b.max.y_m) {
+        continue;
+      }
+      if (polygons_[i].contains(corner)) return true;
+    }
   }
   const fcl::CollisionObjectd box = impl_->box_at(footprint_, rear_axle, options_.touch_tolerance_m);
   fcl::CollisionRequestd req;
@@ -196,9 +201,111 @@ bool FclCollisionChecker::in_collision_exact(const Pose2& rear_axle) const noexc
     fcl::CollisionResultd res;
     if (fcl::collide(&box, impl_->tree_object.get(), req, res) > 0) return true;
   }
-  if (impl_->mesh_object) {
+  if (mesh) {
     fcl::CollisionResultd res;
     if (fcl::collide(&box, impl_->mesh_object.get(), req, res) > 0) return true;
+  }
+  return false;
+}
+
+namespace {
+// Segment pq against the box [-a, a] x [-b, b] (separating axes: x, y and
+// the segment's normal); touching counts.
+bool segment_meets_box(Point2 p, Point2 q, double a, double b) noexcept {
+  if (std::max(p.x_m, q.x_m) < -a || std::min(p.x_m, q.x_m) > a) return false;
+  if (std::max(p.y_m, q.y_m) < -b || std::min(p.y_m, q.y_m) > b) return false;
+  const double nx = p.y_m - q.y_m, ny = q.x_m - p.x_m;   // normal of pq
+  const double d = nx * p.x_m + ny * p.y_m;              // the segment's offset along it
+  const double r = a * std::abs(nx) + b * std::abs(ny);  // the box's half extent along it
+  return std::abs(d) <= r;
+}
+}  // namespace
+
+bool FclCollisionChecker::cells_in_contact(const Pose2& rear_axle) const noexcept {
+  if (grid_.width() == 0) return false;
+  // Row by row: the footprint's x-extent within the row's band of y, then
+  // the cells of the row under it (a convex shape meets every cell of a band
+  // that overlaps its extent there).
+  const double t = options_.touch_tolerance_m;
+  const Pose2 c = footprint_.center_pose(rear_axle);
+  const double a = footprint_.half_length_m() + t, b = footprint_.half_width_m() + t;
+  const double cs = std::cos(c.yaw_rad), sn = std::sin(c.yaw_rad);
+  const Point2 corner[4] = {{c.x_m + a * cs - b * sn, c.y_m + a * sn + b * cs},
+                            {c.x_m - a * cs - b * sn, c.y_m - a * sn + b * cs},
+                            {c.x_m - a * cs + b * sn, c.y_m - a * sn - b * cs},
+                            {c.x_m + a * cs + b * sn, c.y_m + a * sn - b * cs}};
+  double y_lo = corner[0].y_m, y_hi = corner[0].y_m;
+  for (const Point2& p : corner) {
+    y_lo = std::min(y_lo, p.y_m);
+    y_hi = std::max(y_hi, p.y_m);
+  }
+  const double r = grid_.resolution_m(), ox = grid_.origin().x_m, oy = grid_.origin().y_m;
+  const int w = grid_.width(), h = grid_.height();
+  const int row0 = std::max(0, static_cast<int>(std::floor((y_lo - oy) / r)));
+  const int row1 = std::min(h - 1, static_cast<int>(std::floor((y_hi - oy) / r)));
+  const std::int8_t* cells = grid_.data().data();
+  const bool unknown = options_.unknown_is_obstacle;
+  for (int iy = row0; iy <= row1; ++iy) {
+    const double b0 = oy + iy * r, b1 = b0 + r;
+    double x_lo = std::numeric_limits<double>::infinity(), x_hi = -x_lo;
+    for (int e = 0; e < 4; ++e) {
+      const Point2 p = corner[e], q = corner[(e + 1) % 4];
+      const double dy = q.y_m - p.y_m;
+      double s0 = 0.0, s1 = 1.0;  // the part of pq inside the band
+      if (dy == 0.0) {
+        if (p.y_m < b0 || p.y_m > b1) continue;
+      } else {
+        s0 = (b0 - p.y_m) / dy;
+        s1 = (b1 - p.y_m) / dy;
+        if (s0 > s1) std::swap(s0, s1);
+        s0 = std::max(s0, 0.0);
+        s1 = std::min(s1, 1.0);
+        if (s0 > s1) continue;
+      }
+      const double dx = q.x_m - p.x_m;
+      x_lo = std::min({x_lo, p.x_m + s0 * dx, p.x_m + s1 * dx});
+      x_hi = std::max({x_hi, p.x_m + s0 * dx, p.x_m + s1 * dx});
+    }
+    if (x_lo > x_hi) continue;
+    const int col0 = std::max(0, static_cast<int>(std::floor((x_lo - ox) / r)));
+    const int col1 = std::min(w - 1, static_cast<int>(std::floor((x_hi - ox) / r)));
+    const std::int8_t* row = cells + static_cast<std::ptrdiff_t>(iy) * w;
+    for (int ix = col0; ix <= col1; ++ix) {
+      const std::int8_t v = row[ix];
+      if (v >= map::OccupancyGrid::kObstacleThreshold || (v < 0 && unknown)) return true;
+    }
+  }
+  return false;
+}
+
+bool FclCollisionChecker::polygons_in_contact(const Pose2& rear_axle) const noexcept {
+  if (polygons_.empty()) return false;
+  // In the body's frame the footprint (grown by the tolerance) is the box
+  // [-a, a] x [-b, b]: it meets a polygon if an edge meets the box or the
+  // polygon contains the box (then also its centre).
+  const double t = options_.touch_tolerance_m;
+  const double a = footprint_.half_length_m() + t, b = footprint_.half_width_m() + t;
+  const Pose2 c = footprint_.center_pose(rear_axle);
+  const double cs = std::cos(c.yaw_rad), sn = std::sin(c.yaw_rad), reach = std::hypot(a, b);
+  auto local = [&](Point2 v) {
+    const double dx = v.x_m - c.x_m, dy = v.y_m - c.y_m;
+    return Point2{cs * dx + sn * dy, -sn * dx + cs * dy};
+  };
+  for (std::size_t i = 0; i < polygons_.size(); ++i) {
+    const map::BoundingBox& bb = polygon_boxes_[i];
+    if (c.x_m + reach < bb.min.x_m || c.x_m - reach > bb.max.x_m || c.y_m + reach < bb.min.y_m ||
+        c.y_m - reach > bb.max.y_m) {
+      continue;
+    }
+    const std::vector<Point2>& v = polygons_[i].vertices;
+    const Point2 first = local(v.front());
+    Point2 prev = first;
+    for (std::size_t j = 1; j <= v.size(); ++j) {
+      const Point2 cur = j < v.size() ? local(v[j]) : first;
+      if (segment_meets_box(prev, cur, a, b)) return true;
+      prev = cur;
+    }
+    if (polygons_[i].contains(c.position())) return true;
   }
   return false;
 }

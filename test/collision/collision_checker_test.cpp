@@ -61,16 +61,88 @@ void check_probes(const FclCollisionChecker& checker, const char* world) {
 }  // namespace
 
 TEST(FclCollisionChecker, HandComputedCasesAgainstAPolygon) {
-  const FclCollisionChecker checker(kBox, map::OccupancyGrid{}, {kObstacle});
-  check_probes(checker, "polygon");
-  // A footprint entirely inside a large obstacle crosses no edge: still a collision.
-  const FclCollisionChecker big(kBox, map::OccupancyGrid{}, {map::Polygon::rectangle({0, 0, 0}, 50, 50)});
-  EXPECT_TRUE(big.in_collision({0, 0, 0.2}));
+  for (bool fcl : {false, true}) {
+    CollisionOptions o;
+    o.exact_through_fcl = fcl;
+    const FclCollisionChecker checker(kBox, map::OccupancyGrid{}, {kObstacle}, o);
+    check_probes(checker, fcl ? "polygon (FCL mesh)" : "polygon (2D test)");
+    // A footprint entirely inside a large obstacle crosses no edge: still a collision.
+    const FclCollisionChecker big(kBox, map::OccupancyGrid{}, {map::Polygon::rectangle({0, 0, 0}, 50, 50)}, o);
+    EXPECT_TRUE(big.in_collision({0, 0, 0.2})) << fcl;
+  }
 }
 
-TEST(FclCollisionChecker, HandComputedCasesAgainstGridCellsInTheOctree) {
-  const FclCollisionChecker checker(kBox, grid_with_obstacle_cells(), {});
-  check_probes(checker, "grid");
+TEST(FclCollisionChecker, The2dPolygonTestAgreesWithFclOnEveryTpcapCase) {
+  // Random poses near each case's obstacles (a third or more of them in
+  // contact): the planner's default 2D test and FCL's meshes must agree.
+  const Footprint f = Footprint::from_dimensions(map::TpcapVehicle::kWheelbaseM, map::TpcapVehicle::kFrontOverhangM,
+                                                 map::TpcapVehicle::kRearOverhangM, map::TpcapVehicle::kWidthM);
+  CollisionOptions through_fcl;
+  through_fcl.exact_through_fcl = true;
+  int cases = 0, contacts = 0, poses = 0;
+  for (const auto& e : std::filesystem::directory_iterator(std::string(AUTODRIVE_SOURCE_DIR) + "/maps/tpcap")) {
+    if (e.path().extension() != ".csv") continue;
+    const map::TpcapCase c = map::load_tpcap(e.path().string());
+    const FclCollisionChecker fast(f, map::OccupancyGrid{}, c.obstacles);
+    const FclCollisionChecker ref(f, map::OccupancyGrid{}, c.obstacles, through_fcl);
+    std::mt19937 rng(static_cast<unsigned>(100 + cases));
+    std::uniform_real_distribution<double> u(-4.0, 4.0), uyaw(-kPi, kPi);
+    std::uniform_int_distribution<std::size_t> pick(0, c.obstacles.size() - 1);
+    for (int i = 0; i < 400; ++i) {
+      const Point2 v = c.obstacles[pick(rng)].vertices.front();
+      const Pose2 p{v.x_m + u(rng), v.y_m + u(rng), uyaw(rng)};
+      const bool expected = ref.in_collision_exact(p);
+      ASSERT_EQ(fast.in_collision_exact(p), expected)
+          << c.name << " pose " << p.x_m << ", " << p.y_m << ", " << p.yaw_rad;
+      contacts += expected;
+      ++poses;
+    }
+    ++cases;
+  }
+  EXPECT_EQ(cases, 15);
+  EXPECT_GT(contacts, poses / 3);
+  EXPECT_LT(contacts, poses);
+}
+
+TEST(FclCollisionChecker, HandComputedCasesAgainstGridCells) {
+  for (bool fcl : {false, true}) {
+    CollisionOptions o;
+    o.exact_through_fcl = fcl;
+    const FclCollisionChecker checker(kBox, grid_with_obstacle_cells(), {}, o);
+    check_probes(checker, fcl ? "grid (FCL octree)" : "grid (2D rows)");
+  }
+}
+
+TEST(FclCollisionChecker, The2dGridTestAgreesWithFclsOctreeOnTheLot) {
+  // Random poses in the shipped lot (walls, parked cars, unknown cells
+  // outside), with and without unknown-as-obstacle and a safety margin.
+  const auto lot = map::load_parking_lot(std::string(AUTODRIVE_SOURCE_DIR) + "/maps/parking_lot.lot.yaml");
+  map::OccupancyGrid grid = map::load_map(lot.map_file);
+  for (int iy = 40; iy < 50; ++iy) {
+    for (int ix = 60; ix < 64; ++ix) grid.set(ix, iy, map::OccupancyGrid::kUnknown);
+  }
+  for (bool unknown : {true, false}) {
+    for (double margin : {0.0, 0.3}) {
+      CollisionOptions o;
+      o.unknown_is_obstacle = unknown;
+      const Footprint f{4.569, 1.844, 1.048, margin};
+      const FclCollisionChecker fast(f, grid, {}, o);
+      o.exact_through_fcl = true;
+      const FclCollisionChecker ref(f, grid, {}, o);
+      std::mt19937 rng(7);
+      std::uniform_real_distribution<double> ux(0.0, 65.0), uy(0.0, 45.0), uyaw(-kPi, kPi);
+      int contacts = 0;
+      const int n = 5000;
+      for (int i = 0; i < n; ++i) {
+        const Pose2 p{ux(rng), uy(rng), uyaw(rng)};
+        const bool expected = ref.in_collision_exact(p);
+        ASSERT_EQ(fast.in_collision_exact(p), expected) << "pose " << p.x_m << ", " << p.y_m << ", " << p.yaw_rad;
+        contacts += expected;
+      }
+      EXPECT_GT(contacts, n / 5);
+      EXPECT_LT(contacts, n - n / 5);
+    }
+  }
 }
 
 TEST(FclCollisionChecker, LeavingTheMapIsACollision) {

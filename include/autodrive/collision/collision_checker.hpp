@@ -39,6 +39,13 @@ struct CollisionOptions {
   bool unknown_is_obstacle{true};
   double touch_tolerance_m{1e-6};  ///< shapes closer than this are in contact
   double obstacle_height_m{2.0};   ///< extrusion of 2D obstacles for FCL
+  /// The exact check: false = 2D tests of the footprint grown by
+  /// touch_tolerance_m (grid: the cells under it, row by row; polygons: edge
+  /// crossings and containment), true = FCL's box against the octree and the
+  /// extruded meshes. The same answers (tests compare them on the lot and on
+  /// every TPCAP case); the 2D tests are 10-18x faster (bench_collision).
+  /// clearance_m always uses FCL.
+  bool exact_through_fcl{false};
 
   /// Throws autodrive::Error naming the field.
   void validate() const;
@@ -47,13 +54,14 @@ struct CollisionOptions {
 struct CollisionStats {
   std::uint64_t queries{0};
   std::uint64_t precheck_free{0};  ///< answered by the distance field alone
-  std::uint64_t exact{0};          ///< went to FCL
+  std::uint64_t exact{0};          ///< went to the exact check
 };
 
-/// Exact checks with FCL: the footprint as a box against the grid's obstacle
-/// cells (an OctoMap octree through FCL's octree support) and against
-/// obstacle polygons (extruded triangle meshes), behind a pre-check on the
-/// distance field (covering circles).
+/// The footprint against the grid's obstacle cells (kept in an OctoMap
+/// octree for FCL) and obstacle polygons (extruded triangle meshes for FCL):
+/// a pre-check on the distance field (covering circles), then the exact
+/// check, by 2D tests or by FCL (CollisionOptions::exact_through_fcl);
+/// distances by FCL.
 class FclCollisionChecker final : public CollisionChecker {
  public:
   /// `grid` may be empty (0 x 0) when the world is polygons only; then the
@@ -88,6 +96,10 @@ class FclCollisionChecker final : public CollisionChecker {
   CollisionStats stats() const noexcept;
 
  private:
+  // The 2D exact tests (CollisionOptions::exact_through_fcl false).
+  bool cells_in_contact(const Pose2& rear_axle) const noexcept;
+  bool polygons_in_contact(const Pose2& rear_axle) const noexcept;
+
   struct Impl;
   Footprint footprint_;
   CollisionOptions options_;
