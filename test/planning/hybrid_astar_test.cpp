@@ -336,19 +336,22 @@ TEST(HybridAStar, BudgetsAndCancellationStopTheSearch) {
 }
 
 // TPCAP cases the planner was not tuned on, checked by the exact polygon
-// test of map/ (independent of FCL) at every output pose.
+// test of map/ (independent of the checker's own 2D and FCL tests) at every
+// output pose. Time is the benchmark's business: no budget here.
 TEST(HybridAStar, SolvesTpcapCasesExactlyAndCollisionFree) {
   using V = map::TpcapVehicle;
   const auto fp =
       collision::Footprint::from_dimensions(V::kWheelbaseM, V::kFrontOverhangM, V::kRearOverhangM, V::kWidthM);
   // Case 7: a parallel slot 0.46 m longer than the car, reached through the
-  // pull-out manoeuvres of a hemmed-in goal (many cusps).
-  for (const char* name : {"Case1", "Case4", "Case7", "Case12", "Case18"}) {
+  // pull-out manoeuvres of a hemmed-in goal (many cusps). Case 19: the van
+  // reverses a 35 m aisle into a fan of angled slots (~12,700 expansions).
+  for (const char* name : {"Case1", "Case4", "Case7", "Case12", "Case18", "Case19"}) {
     const map::TpcapCase tc = map::load_tpcap(kSource + "/maps/tpcap/" + name + ".csv");
     PlannerConfig c;
     c.wheelbase_m = V::kWheelbaseM;
     c.max_steering_rad = 0.7;
     c.xy_resolution_m = 0.25;
+    c.max_time_ms = 1e6;  // the expansion limit ends a search
     HybridAStar planner(c, fp, map::OccupancyGrid(), tc.obstacles);
     const PlanResult r = planner.plan(tc.start, tc.goal);
     ASSERT_TRUE(r.solved()) << name << ": " << r.message;
