@@ -31,6 +31,7 @@ solver:
   mu_strategy: adaptive           # quality-function oracle; bench mpc: ~40 % fewer iterations than monotone
   mu_init: 1.0e-4                # monotone warm starts only
   warm_start: true
+  condensed: false               # true: the states eliminated (README: 0.84x at N = 20, 1.36x at N = 40)
   max_consecutive_failures: 3
   stop_decel_mps2: 2.5
   mumps_mem_percent: 10

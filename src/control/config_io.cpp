@@ -40,6 +40,7 @@ MpcConfig load_mpc_config(const std::string& path) {
                                                                                 {"monotone", MuStrategy::kMonotone}})},
                                {"mu_init", set_number(o.mu_init)},
                                {"warm_start", set_bool(o.warm_start)},
+                               {"condensed", set_bool(o.condensed)},
                                {"max_consecutive_failures", set_int(o.max_consecutive_failures)},
                                {"stop_decel_mps2", set_number(o.stop_decel_mps2)},
                                {"mumps_mem_percent", set_int(o.mumps_mem_percent)},

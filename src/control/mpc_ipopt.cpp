@@ -561,18 +561,40 @@ struct MpcController::Impl {
       opt->SetNumericValue("mu_init", 0.1);
     }
     apply_extra_options(*opt, config.solver);
-    nlp->qp = &qp;
-    nlp->start = warm ? &warm_x : &guess;
-    nlp->start_zl = warm ? &warm_zl : nullptr;
-    nlp->start_zu = warm ? &warm_zu : nullptr;
-    nlp->start_lambda = warm ? &warm_lambda : nullptr;
+    // The condensed form solves over the inputs and slacks only; starts and
+    // results stay in the full problem's variables.
+    const bool condensed = config.solver.condensed;
+    detail::CondensedQp cq;
+    std::vector<double> cstart, czl, czu, clambda;
+    if (condensed) {
+      cq = detail::condense(qp, problem);
+      cstart = cq.reduce(warm ? warm_x : guess);
+      if (warm) {
+        czl = cq.reduce(warm_zl);
+        czu = cq.reduce(warm_zu);
+        clambda.assign(warm_lambda.begin() + cq.dynamics_rows, warm_lambda.end());
+      }
+    }
+    const Qp& solved = condensed ? cq.qp : qp;
+    nlp->qp = &solved;
+    if (condensed) {
+      nlp->start = &cstart;
+      nlp->start_zl = warm ? &czl : nullptr;
+      nlp->start_zu = warm ? &czu : nullptr;
+      nlp->start_lambda = warm && static_cast<int>(clambda.size()) == solved.m ? &clambda : nullptr;
+    } else {
+      nlp->start = warm ? &warm_x : &guess;
+      nlp->start_zl = warm ? &warm_zl : nullptr;
+      nlp->start_zu = warm ? &warm_zu : nullptr;
+      nlp->start_lambda = warm ? &warm_lambda : nullptr;
+    }
     nlp->status = Ipopt::INTERNAL_ERROR;
     const auto t0 = std::chrono::steady_clock::now();
     nlp->timed_out = false;
     nlp->deadline = t0 + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
                              std::chrono::duration<double>(config.solver.max_cpu_time_s));
     Ipopt::ApplicationReturnStatus rs = Ipopt::Internal_Error;
-    Shape shape{qp.n, qp.m, qp.jac_row, qp.jac_col, qp.hess_row, qp.hess_col};
+    Shape shape{solved.n, solved.m, solved.jac_row, solved.jac_col, solved.hess_row, solved.hess_col};
     const bool same = shape == last_shape;
     try {
       rs = same ? app->ReOptimizeTNLP(Ipopt::SmartPtr<Ipopt::TNLP>(GetRawPtr(nlp)))
@@ -592,9 +614,28 @@ struct MpcController::Impl {
     out.iterations = IsValid(stats) ? stats->IterationCount() : 0;
     out.status = rs == Ipopt::NonIpopt_Exception_Thrown ? MpcStatus::kFailed : map_status(nlp->status);
     if (nlp->timed_out) out.status = MpcStatus::kTimeout;
-    if (static_cast<int>(nlp->x.size()) != qp.n) out.status = MpcStatus::kFailed;
+    // The solution in the full problem's variables.
+    std::vector<double> z, zl, zu, lambda;
+    if (static_cast<int>(nlp->x.size()) == solved.n) {
+      if (condensed) {
+        z = cq.expand(nlp->x);
+        zl.assign(static_cast<std::size_t>(qp.n), 0.0);
+        zu.assign(static_cast<std::size_t>(qp.n), 0.0);
+        for (std::size_t j = 0; j < cq.kept.size(); ++j) {
+          zl[static_cast<std::size_t>(cq.kept[j])] = nlp->zl[j];
+          zu[static_cast<std::size_t>(cq.kept[j])] = nlp->zu[j];
+        }
+        lambda.assign(static_cast<std::size_t>(cq.dynamics_rows), 0.0);
+        lambda.insert(lambda.end(), nlp->lambda.begin(), nlp->lambda.end());
+      } else {
+        z = nlp->x;
+        zl = nlp->zl;
+        zu = nlp->zu;
+        lambda = nlp->lambda;
+      }
+    }
+    if (static_cast<int>(z.size()) != qp.n) out.status = MpcStatus::kFailed;
     if (out.status == MpcStatus::kSolved) {
-      const std::vector<double>& z = nlp->x;
       out.cost = qp.objective(z.data());
       out.cost_terms = qp.terms(z.data());
       const int N = static_cast<int>(ref.size());
@@ -610,9 +651,9 @@ struct MpcController::Impl {
     if (out.status == MpcStatus::kSolved && dynamic) {
       const int N = static_cast<int>(ref.size());
       for (int k = 0; k < N; ++k) {
-        lateral_plan.vy_mps.push_back(nlp->x[qp.x_index(k + 1, vehicle::DynamicBicycle::kVy)]);
-        lateral_plan.yaw_rate_radps.push_back(nlp->x[qp.x_index(k + 1, vehicle::DynamicBicycle::kYawRate)]);
-        lateral_plan.steering_rad.push_back(nlp->x[qp.x_index(k + 1, qp.nx - 1)]);  // the EPS-lag state
+        lateral_plan.vy_mps.push_back(z[qp.x_index(k + 1, vehicle::DynamicBicycle::kVy)]);
+        lateral_plan.yaw_rate_radps.push_back(z[qp.x_index(k + 1, vehicle::DynamicBicycle::kYawRate)]);
+        lateral_plan.steering_rad.push_back(z[qp.x_index(k + 1, qp.nx - 1)]);  // the EPS-lag state
       }
     }
     // The next solve starts from this one's iterate: after a solution, and
@@ -620,14 +661,14 @@ struct MpcController::Impl {
     // optimum (the solve continues across control steps; from scratch it would
     // time out again, as it did at standstill after a reset).
     const bool unfinished = out.status == MpcStatus::kTimeout || out.status == MpcStatus::kMaxIterations;
-    const bool usable = static_cast<int>(nlp->x.size()) == qp.n &&
-                        std::all_of(nlp->x.begin(), nlp->x.end(), [](double v) { return std::isfinite(v); });
+    const bool usable = static_cast<int>(z.size()) == qp.n &&
+                        std::all_of(z.begin(), z.end(), [](double v) { return std::isfinite(v); });
     have_warm = (out.status == MpcStatus::kSolved || unfinished) && usable;
     if (have_warm) {
-      warm_x = nlp->x;
-      warm_zl = nlp->zl;
-      warm_zu = nlp->zu;
-      warm_lambda = nlp->lambda;
+      warm_x = std::move(z);
+      warm_zl = std::move(zl);
+      warm_zu = std::move(zu);
+      warm_lambda = std::move(lambda);
       warm_dynamic = dynamic;
     }
     nlp->qp = nullptr;

@@ -154,7 +154,121 @@ Qp assemble(const MpcProblem& p) {
     q.linear[static_cast<std::size_t>(q.s_index(k + 1))] = p.slack_linear_weight;
   }
 
-  // Hessian (constant): 2 sum w a a', lower triangle, accumulated densely.
+  hessian_from_residuals(q);
+  return q;
+}
+
+CondensedQp condense(const Qp& full, const MpcProblem& p) {
+  const int nx = full.nx, nu = full.nu, N = static_cast<int>(p.stages.size());
+  const int stride = nu + nx + 1, ny = N * (nu + 1);
+  CondensedQp c;
+  c.full_n = full.n;
+  c.dynamics_rows = nx * N;
+  // Which y variable a full u or s index is (-1 for states), and the stage
+  // up to which a full variable depends on the inputs (for a fixed pattern).
+  std::vector<int> y_of(static_cast<std::size_t>(full.n), -1), depth(static_cast<std::size_t>(full.n), 0);
+  for (int k = 0; k < N; ++k) {
+    for (int i = 0; i < nu; ++i) {
+      y_of[static_cast<std::size_t>(full.u_index(k, i))] = k * (nu + 1) + i;
+      c.kept.push_back(full.u_index(k, i));
+    }
+    y_of[static_cast<std::size_t>(full.s_index(k + 1))] = k * (nu + 1) + nu;
+    c.kept.push_back(full.s_index(k + 1));
+    for (int i = 0; i < nx; ++i) depth[static_cast<std::size_t>(full.x_index(k + 1, i))] = k;
+  }
+  // T and t: identity on u and s; x_{k+1} = Ad_k x_k + Bd_k u_k + cd_k with x_0 given.
+  c.T = Eigen::MatrixXd::Zero(full.n, ny);
+  c.t = Eigen::VectorXd::Zero(full.n);
+  for (int j = 0; j < ny; ++j) c.T(c.kept[static_cast<std::size_t>(j)], j) = 1.0;
+  Eigen::MatrixXd Tx = Eigen::MatrixXd::Zero(nx, ny);
+  Eigen::VectorXd tx = p.x0;
+  for (int k = 0; k < N; ++k) {
+    const StageModel& st = p.stages[static_cast<std::size_t>(k)];
+    Eigen::MatrixXd next = st.Ad * Tx;
+    next.middleCols(k * (nu + 1), nu) += st.Bd;
+    tx = st.Ad * tx + st.cd;
+    Tx = std::move(next);
+    c.T.middleRows(k * stride + nu, nx) = Tx;
+    c.t.segment(k * stride + nu, nx) = tx;
+  }
+  // A sparse row over z as a row over y: constant part returned.
+  auto rewrite = [&](const std::vector<std::pair<int, double>>& a, std::vector<std::pair<int, double>>& out) {
+    std::vector<double> dense(static_cast<std::size_t>(ny), 0.0);
+    std::vector<bool> used(static_cast<std::size_t>(ny), false);
+    double constant = 0.0;
+    for (const auto& [i, ai] : a) {
+      const int yi = y_of[static_cast<std::size_t>(i)];
+      if (yi >= 0) {
+        dense[static_cast<std::size_t>(yi)] += ai;
+        used[static_cast<std::size_t>(yi)] = true;
+        continue;
+      }
+      constant += ai * c.t(i);
+      for (int k = 0; k <= depth[static_cast<std::size_t>(i)]; ++k) {
+        for (int j = 0; j < nu; ++j) {
+          const int yj = k * (nu + 1) + j;
+          dense[static_cast<std::size_t>(yj)] += ai * c.T(i, yj);
+          used[static_cast<std::size_t>(yj)] = true;
+        }
+      }
+    }
+    out.clear();
+    for (int j = 0; j < ny; ++j) {
+      if (used[static_cast<std::size_t>(j)]) out.emplace_back(j, dense[static_cast<std::size_t>(j)]);
+    }
+    return constant;
+  };
+
+  Qp& q = c.qp;
+  q.nu = nu;
+  q.nx = 0;
+  q.n = ny;
+  for (int j : c.kept) {
+    q.x_l.push_back(full.x_l[static_cast<std::size_t>(j)]);
+    q.x_u.push_back(full.x_u[static_cast<std::size_t>(j)]);
+    q.linear.push_back(full.linear[static_cast<std::size_t>(j)]);
+  }
+  // The full Jacobian's rows after the dynamics, gathered per row.
+  std::vector<std::vector<std::pair<int, double>>> rows(static_cast<std::size_t>(full.m));
+  for (std::size_t e = 0; e < full.jac_row.size(); ++e) {
+    rows[static_cast<std::size_t>(full.jac_row[e])].emplace_back(full.jac_col[e], full.jac_val[e]);
+  }
+  std::vector<std::pair<int, double>> a;
+  for (int r = c.dynamics_rows; r < full.m; ++r) {
+    const double constant = rewrite(rows[static_cast<std::size_t>(r)], a);
+    for (const auto& [j, v] : a) {
+      q.jac_row.push_back(r - c.dynamics_rows);
+      q.jac_col.push_back(j);
+      q.jac_val.push_back(v);
+    }
+    q.g_l.push_back(full.g_l[static_cast<std::size_t>(r)] - constant);
+    q.g_u.push_back(full.g_u[static_cast<std::size_t>(r)] - constant);
+  }
+  q.m = full.m - c.dynamics_rows;
+  for (const Residual& res : full.residuals) {
+    Residual out = res;
+    out.b = res.b - rewrite(res.a, out.a);
+    q.residuals.push_back(std::move(out));
+  }
+  hessian_from_residuals(q);
+  return c;
+}
+
+std::vector<double> CondensedQp::expand(const std::vector<double>& y) const {
+  const Eigen::Map<const Eigen::VectorXd> yv(y.data(), static_cast<Eigen::Index>(y.size()));
+  const Eigen::VectorXd z = T * yv + t;
+  return {z.data(), z.data() + z.size()};
+}
+
+std::vector<double> CondensedQp::reduce(const std::vector<double>& z) const {
+  std::vector<double> y;
+  y.reserve(kept.size());
+  for (int j : kept) y.push_back(z[static_cast<std::size_t>(j)]);
+  return y;
+}
+
+void hessian_from_residuals(Qp& q) {
+  // Constant: 2 sum w a a', lower triangle, accumulated densely.
   Eigen::MatrixXd h = Eigen::MatrixXd::Zero(q.n, q.n);
   Eigen::Matrix<bool, Eigen::Dynamic, Eigen::Dynamic> pattern =
       Eigen::Matrix<bool, Eigen::Dynamic, Eigen::Dynamic>::Constant(q.n, q.n, false);
@@ -176,7 +290,6 @@ Qp assemble(const MpcProblem& p) {
       }
     }
   }
-  return q;
 }
 
 }  // namespace autodrive::control::detail

@@ -79,6 +79,29 @@ struct Qp {
 };
 
 Qp assemble(const MpcProblem& p);
+/// Fills q's Hessian (2 sum w a a', lower triangle) from its residuals.
+void hessian_from_residuals(Qp& q);
+
+/// The same QP with the states eliminated through the dynamics (x = M u + m,
+/// the condensed form): variables [u_k (nu), s_{k+1}] per stage, the
+/// dynamics rows dropped (the full QP's first nx N rows), the other rows and
+/// every residual rewritten over them; the objective at y equals the full
+/// one at z = expand(y). Smaller (3 instead of nu + nx + 1 variables per
+/// stage) but denser: a state depends on every earlier input.
+struct CondensedQp {
+  Qp qp;
+  int full_n{0};
+  int dynamics_rows{0};
+  Eigen::MatrixXd T;  ///< z = T y + t
+  Eigen::VectorXd t;
+  std::vector<int> kept;  ///< full index of each y variable
+
+  std::vector<double> expand(const std::vector<double>& y) const;
+  /// The y entries of a full vector (u and s; states dropped).
+  std::vector<double> reduce(const std::vector<double>& z) const;
+};
+
+CondensedQp condense(const Qp& full, const MpcProblem& p);
 
 /// The lateral states x_1 .. x_N of the last plan of the dynamic model.
 struct LateralPlan {

@@ -154,6 +154,58 @@ TEST(Mpc, ActiveBoundsAreRespectedWhenTheReferenceAsksForMore) {
   EXPECT_GT(max_delta, cfg.max_steering_rad - 1e-3);  // the lock binds
 }
 
+TEST(Mpc, TheCondensedFormSolvesTheSameProblem) {
+  // solver.condensed eliminates the states: the same optimum, cold and warm
+  // (the second solve starts from the first's shifted solution), with the
+  // kinematic model (bounds binding in a turn tighter than the lock) and
+  // the dynamic model at road speed.
+  const vehicle::VehicleParams p;
+  std::vector<Pose2> poses;
+  std::vector<Direction> dirs;
+  for (double a = 0.0; a < 3.0; a += 0.02) {
+    poses.push_back({2.0 * std::sin(a), 2.0 * (1 - std::cos(a)), a});
+    dirs.push_back(Direction::kForward);
+  }
+  SpeedProfileConfig sp;
+  sp.max_speed_mps = 1.0;
+  const ReferenceTrajectory tight(Path::from_poses(poses, dirs), sp);
+  poses.clear();
+  dirs.clear();
+  for (double x = 0.0; x <= 200.0; x += 0.2) {
+    poses.push_back({x, 2.0 * std::sin(x / 30.0), std::atan(2.0 / 30.0 * std::cos(x / 30.0))});
+    dirs.push_back(Direction::kForward);
+  }
+  sp.max_speed_mps = 12.0;
+  sp.min_speed_mps = 12.0;
+  const ReferenceTrajectory road(Path::from_poses(poses, dirs), sp);
+  for (bool dynamic : {false, true}) {
+    MpcConfig cfg = test_config();
+    cfg.model = dynamic ? PredictionModel::kDynamic : PredictionModel::kKinematic;
+    MpcConfig ccfg = cfg;
+    ccfg.solver.condensed = true;
+    MpcController sparse(p, cfg), condensed(p, ccfg);
+    const ReferenceTrajectory& ref = dynamic ? road : tight;
+    VehicleState s;
+    s.vx_mps = dynamic ? 12.0 : 1.0;
+    s.pose.y_m = 0.3;
+    for (int step = 0; step < 2; ++step) {
+      const auto window = ref.window(ref.track(s, Tracking{}), 30, 0.1);
+      const MpcSolution a = sparse.solve(s, Command{}, window), b = condensed.solve(s, Command{}, window);
+      ASSERT_EQ(a.status, MpcStatus::kSolved);
+      ASSERT_EQ(b.status, MpcStatus::kSolved);
+      EXPECT_NEAR(a.cost, b.cost, 1e-6 * std::max(1.0, std::abs(a.cost))) << dynamic << " step " << step;
+      ASSERT_EQ(a.steering_rad.size(), b.steering_rad.size());
+      for (std::size_t k = 0; k < a.steering_rad.size(); ++k) {
+        EXPECT_NEAR(a.steering_rad[k], b.steering_rad[k], 1e-5) << dynamic << " k " << k;
+        EXPECT_NEAR(a.pedal_pct[k], b.pedal_pct[k], 1e-3) << dynamic << " k " << k;
+        EXPECT_NEAR(a.predicted_poses[k].x_m, b.predicted_poses[k].x_m, 1e-5) << dynamic << " k " << k;
+        EXPECT_NEAR(a.predicted_poses[k].y_m, b.predicted_poses[k].y_m, 1e-5) << dynamic << " k " << k;
+      }
+      s.pose.x_m += 0.1 * s.vx_mps;  // one period on
+    }
+  }
+}
+
 TEST(Mpc, ClosedLoopConvergesOntoAStraightLineForwardAndInReverse) {
   // From 1 m beside a straight path at 2 m/s, against the four-wheel plant
   // (not the MPC's model). Bounds: within 5 cm after 30 s of the 40 m path

@@ -96,6 +96,9 @@ struct MpcSolverOptions {
   int mumps_pivot_order{0};
   int print_level{0};    ///< Ipopt's print_level (0 = silent)
   bool mehrotra{false};  ///< Ipopt's mehrotra_algorithm (predictor-corrector for convex QPs)
+  /// Solve the condensed QP (states eliminated through the dynamics: 3
+  /// variables per stage instead of 7-10, denser) instead of the sparse one.
+  bool condensed{false};
   double stop_decel_mps2{2.5};
   /// Any other Ipopt option by its name (https://coin-or.github.io/Ipopt/OPTIONS.html),
   /// applied after the ones above on every solve, so it wins over them. A value
