@@ -52,6 +52,7 @@ struct Run {
   std::vector<int> iterations;
   std::vector<int> shadow_iterations;
   int failures{0};
+  int shadow_failures{0};  ///< the comparison's solves that did not solve
   double max_cross_track_m{0.0};
   bool finished{false};
 };
@@ -75,6 +76,7 @@ Run closed_loop(const vehicle::VehicleParams& p, const control::MpcConfig& cfg, 
       if (shadow->solve_count() != before) {
         run.shadow_ms.push_back(shadow->last_solution().solve_time_ms);
         run.shadow_iterations.push_back(shadow->last_solution().iterations);
+        if (shadow->last_solution().status != control::MpcStatus::kSolved) ++run.shadow_failures;
       }
     }
     const std::uint64_t before = mpc.solve_count();
@@ -258,6 +260,7 @@ int run_bench_mpc(const BenchMpcOptions& opt) {
         c["p99_ms"] = percentile(r.shadow_ms, 0.99);
         c["max_ms"] = percentile(r.shadow_ms, 1.0);
         c["mean_iterations"] = mean(sit);
+        c["failures"] = r.shadow_failures;
         c["median_ratio"] = c["median_ms"].get<double>() / std::max(1e-9, h["median_ms"].get<double>());
         c["p99_ratio"] = c["p99_ms"].get<double>() / std::max(1e-9, h["p99_ms"].get<double>());
         h["compare"] = c;
@@ -270,10 +273,12 @@ int run_bench_mpc(const BenchMpcOptions& opt) {
         if (shadow_cfg != nullptr) {
           const nlohmann::json& c = h["compare"];
           std::printf(
-              "  compared config: median %.2f ms (%.2fx), p99 %.2f (%.2fx), max %.2f; mean iterations %.2f vs %.2f\n",
+              "  compared config: median %.2f ms (%.2fx), p99 %.2f (%.2fx), max %.2f; mean iterations %.2f vs %.2f; "
+              "failures %d of %zu%s\n",
               c["median_ms"].get<double>(), c["median_ratio"].get<double>(), c["p99_ms"].get<double>(),
               c["p99_ratio"].get<double>(), c["max_ms"].get<double>(), c["mean_iterations"].get<double>(),
-              h["mean_iterations"].get<double>());
+              h["mean_iterations"].get<double>(), r.shadow_failures, r.shadow_ms.size(),
+              r.shadow_failures > 0 ? " (its times are not comparable)" : "");
         }
       }
     }
