@@ -9,7 +9,6 @@
 #include <memory>
 #include <mutex>
 #include <queue>
-#include <thread>
 #include <tuple>
 #include <utility>
 
@@ -96,39 +95,21 @@ struct TableKey {
   }
 };
 
-std::shared_ptr<const std::vector<float>> build_table(const ReedsShepp& rs, int n, double spacing, int bins) {
-  auto table = std::make_shared<std::vector<float>>(static_cast<std::size_t>(n) * n * bins);
-  // Rows of x in two threads: OMPL's solver is the cost (a few microseconds each).
-  auto rows = [&](int first, int step) {
-    const Pose2 goal{};
-    for (int ix = first; ix < n; ix += step) {
-      for (int iy = 0; iy < n; ++iy) {
-        for (int b = 0; b < bins; ++b) {
-          const Pose2 p{ix * spacing, iy * spacing, 2.0 * M_PI * b / bins};
-          (*table)[(static_cast<std::size_t>(ix) * n + iy) * bins + b] = static_cast<float>(rs.distance(p, goal));
-        }
-      }
-    }
-  };
-  std::thread other(rows, 1, 2);
-  rows(0, 2);
-  other.join();
-  return table;
-}
-
 }  // namespace
 
 ReedsSheppTable::ReedsSheppTable(const ReedsShepp& rs, double radius_m, double spacing_m, int bins)
     : radius_m_(radius_m), spacing_m_(spacing_m), bins_(bins) {
   static std::mutex mutex;
-  static std::map<TableKey, std::weak_ptr<const std::vector<float>>> cache;
+  static std::map<TableKey, std::weak_ptr<std::vector<std::atomic<float>>>> cache;
   const auto t0 = std::chrono::steady_clock::now();
   n_ = static_cast<int>(std::floor(radius_m / spacing_m)) + 1;
   const TableKey key{rs.turning_radius_m(), radius_m, spacing_m, bins};
   std::lock_guard<std::mutex> lock(mutex);
   table_ = cache[key].lock();
   if (!table_) {
-    table_ = build_table(rs, n_, spacing_m_, bins_);
+    auto table = std::make_shared<std::vector<std::atomic<float>>>(static_cast<std::size_t>(n_) * n_ * bins_);
+    for (auto& v : *table) v.store(kUnset, std::memory_order_relaxed);
+    table_ = table;
     cache[key] = table_;
   }
   build_ms_ = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
@@ -152,7 +133,15 @@ double ReedsSheppTable::distance(const Pose2& p, const ReedsShepp& rs) const noe
   if (!table_) return rs.distance(p, Pose2{});
   if (ix >= n_ || iy >= n_) return std::hypot(p.x_m, p.y_m);
   const int b = nearest_bin(yaw, bins_);
-  return (*table_)[(static_cast<std::size_t>(ix) * n_ + iy) * bins_ + b];
+  std::atomic<float>& entry = (*table_)[(static_cast<std::size_t>(ix) * n_ + iy) * bins_ + b];
+  float d = entry.load(std::memory_order_relaxed);
+  if (d == kUnset) {
+    // Filled on first use (the same value whichever planner or thread gets
+    // here first): a search reads a few thousand of the entries.
+    d = static_cast<float>(rs.distance(Pose2{ix * spacing_m_, iy * spacing_m_, 2.0 * M_PI * b / bins_}, Pose2{}));
+    entry.store(d, std::memory_order_relaxed);
+  }
+  return d;
 }
 
 // ---------------------------------------------------------------------------

@@ -1,6 +1,7 @@
 #pragma once
 // The two admissible parts of the hybrid A* heuristic (private to planning).
 
+#include <atomic>
 #include <cstdint>
 #include <memory>
 #include <vector>
@@ -53,8 +54,9 @@ class CellMap {
 
 /// Reeds-Shepp distance to the goal from a pose in the goal's frame,
 /// tabulated on one quadrant (the distance is symmetric under
-/// (x, y, yaw) -> (x, -y, -yaw) and (-x, y, -yaw)) and computed exactly beyond
-/// the table's radius.
+/// (x, y, yaw) -> (x, -y, -yaw) and (-x, y, -yaw)), each entry computed by
+/// OMPL when first read; beyond the table's radius the straight-line distance
+/// (a lower bound: the 2D heuristic dominates there).
 class ReedsSheppTable {
  public:
   ReedsSheppTable() = default;
@@ -62,14 +64,17 @@ class ReedsSheppTable {
 
   /// Distance from `pose` to the goal at the origin with yaw 0.
   double distance(const Pose2& pose_in_goal_frame, const ReedsShepp& rs) const noexcept;
-  double build_ms() const noexcept { return build_ms_; }  ///< 0-ish when another planner built it
+  double build_ms() const noexcept { return build_ms_; }  ///< its set-up (entries are filled on use)
 
  private:
   double radius_m_{0.0};
   double spacing_m_{1.0};
   int n_{0};
   int bins_{1};
-  std::shared_ptr<const std::vector<float>> table_;  ///< shared by planners with the same parameters
+  static constexpr float kUnset = -1.0f;
+  /// Shared by planners with the same parameters (also across threads),
+  /// filled on first use.
+  std::shared_ptr<std::vector<std::atomic<float>>> table_;
   double build_ms_{0.0};
 };
 
