@@ -572,7 +572,9 @@ struct MpcController::Impl {
       if (warm) {
         czl = cq.reduce(warm_zl);
         czu = cq.reduce(warm_zu);
-        clambda.assign(warm_lambda.begin() + cq.dynamics_rows, warm_lambda.end());
+        if (static_cast<int>(warm_lambda.size()) == qp.m) {
+          clambda.assign(warm_lambda.begin() + cq.dynamics_rows, warm_lambda.end());
+        }
       }
     }
     const Qp& solved = condensed ? cq.qp : qp;
