@@ -183,6 +183,8 @@ int run(int argc, char** argv) {
   bench_planner_cmd->add_option("--tpcap-config", bench_planner.tpcap_config, "Planner config for the TPCAP cases")
       ->check(CLI::ExistingFile);
   bench_planner_cmd->add_option("--only", bench_planner.only, "Run only queries whose name contains this");
+  bench_planner_cmd->add_flag("--compare-fcl", bench_planner.compare_fcl,
+                              "Also plan every query with FCL's exact check, interleaved, and print the time ratio");
 
   std::string tuning_source = ".";
   CLI::App* tune_cmd = bench_cmd->add_subcommand("pid-tuning", "The grid search behind config/pid.yaml");

@@ -38,6 +38,8 @@ struct Row {
   bool collision_free{false};
   double pos_err_m{0.0};
   double yaw_err_rad{0.0};
+  double fcl_time_ms{0.0};    ///< --compare-fcl: the same query with FCL's exact check
+  bool fcl_same_path{false};  ///< ... and whether it found the same path
   std::vector<OmplRun> ompl;
 };
 
@@ -124,6 +126,17 @@ int run_bench_planner(const BenchPlannerOptions& opt) {
   // after the lot queries is of the lot's planner alone.
   double table_ms = 0.0;
   planners.resize(worlds.size());
+  std::vector<std::unique_ptr<planning::HybridAStar>> fcl_planners(worlds.size());
+  auto fcl_planner_for = [&](int world) -> planning::HybridAStar& {
+    auto& p = fcl_planners[static_cast<std::size_t>(world)];
+    if (!p) {
+      const PlanningWorld& w = worlds[static_cast<std::size_t>(world)];
+      collision::CollisionOptions co;
+      co.exact_through_fcl = true;
+      p = std::make_unique<planning::HybridAStar>(w.config, w.footprint, w.grid, w.polygons, co);
+    }
+    return *p;
+  };
   auto planner_for = [&](int world) -> planning::HybridAStar& {
     auto& p = planners[static_cast<std::size_t>(world)];
     if (!p) {
@@ -142,11 +155,20 @@ int run_bench_planner(const BenchPlannerOptions& opt) {
     planning::HybridAStar& planner = planner_for(q.world);
     Row row;
     row.q = q;
-    std::vector<double> times;
-    planning::PlanResult r;
+    std::vector<double> times, fcl_times;
+    planning::PlanResult r, rf;
     for (int k = 0; k < opt.repeat; ++k) {
       r = planner.plan(q.start, q.goal);
       times.push_back(r.stats.time_ms);
+      if (opt.compare_fcl) {
+        rf = fcl_planner_for(q.world).plan(q.start, q.goal);
+        fcl_times.push_back(rf.stats.time_ms);
+      }
+    }
+    if (opt.compare_fcl) {
+      row.fcl_time_ms = median(fcl_times);
+      row.fcl_same_path = rf.status == r.status && rf.path.size() == r.path.size() &&
+                          (!r.solved() || std::abs(rf.path.length_m() - r.path.length_m()) < 1e-9);
     }
     row.solved = r.solved();
     row.status = planning::to_string(r.status);
@@ -163,9 +185,14 @@ int run_bench_planner(const BenchPlannerOptions& opt) {
     }
     rows.push_back(row);
     if (!opt.json) {
-      std::fprintf(stderr, "  %-34s %-8s %8.2f ms %7lld exp %7.2f m %2zu cusps clr %.2f m%s\n", q.name.c_str(),
+      std::fprintf(stderr, "  %-34s %-8s %8.2f ms %7lld exp %7.2f m %2zu cusps clr %.2f m%s", q.name.c_str(),
                    row.status.c_str(), row.time_ms, row.expansions, row.length_m, row.cusps, row.min_clearance_m,
                    row.solved && !row.collision_free ? " COLLIDES" : "");
+      if (opt.compare_fcl) {
+        std::fprintf(stderr, " | FCL %8.2f ms (%.1fx)%s", row.fcl_time_ms,
+                     row.fcl_time_ms / std::max(1e-9, row.time_ms), row.fcl_same_path ? "" : " DIFFERENT PATH");
+      }
+      std::fprintf(stderr, "\n");
     }
   }
   if (lot_rss_mb == 0.0) lot_rss_mb = peak_rss_mb();
@@ -185,9 +212,15 @@ int run_bench_planner(const BenchPlannerOptions& opt) {
   }
 
   // Summary.
-  std::vector<double> lot_ms, tpcap_ms, time_ratio;
+  std::vector<double> lot_ms, tpcap_ms, time_ratio, fcl_lot_ms, fcl_ratio;
+  int fcl_same = 0;
   int lot_solved = 0, tpcap_solved = 0, tpcap_total = 0, shorter = 0, compared = 0;
   for (const Row& r : rows) {
+    if (opt.compare_fcl) {
+      if (!r.q.tpcap) fcl_lot_ms.push_back(r.fcl_time_ms);
+      fcl_ratio.push_back(r.fcl_time_ms / std::max(1e-9, r.time_ms));
+      fcl_same += r.fcl_same_path ? 1 : 0;
+    }
     if (r.q.tpcap) {
       ++tpcap_total;
       tpcap_ms.push_back(r.time_ms);
@@ -222,6 +255,12 @@ int run_bench_planner(const BenchPlannerOptions& opt) {
       {"rs_table_build_ms", table_ms},
       {"repeat", opt.repeat},
   };
+  if (opt.compare_fcl) {
+    summary["fcl_lot_median_ms"] = median(fcl_lot_ms);
+    summary["fcl_lot_p95_ms"] = percentile(fcl_lot_ms, 95.0);
+    summary["fcl_time_ratio_median"] = median(fcl_ratio);  // FCL's time / ours
+    summary["fcl_same_paths"] = fcl_same;
+  }
   if (!budgets.empty()) {
     summary["ompl_budget_s"] = budgets.back();
     summary["ompl_compared"] = compared;
@@ -243,6 +282,10 @@ int run_bench_planner(const BenchPlannerOptions& opt) {
                           {"collision_free", r.collision_free},
                           {"final_position_error_m", r.pos_err_m},
                           {"final_yaw_error_rad", r.yaw_err_rad}};
+      if (opt.compare_fcl) {
+        j["fcl_time_ms"] = r.fcl_time_ms;
+        j["fcl_same_path"] = r.fcl_same_path;
+      }
       nlohmann::json om = nlohmann::json::array();
       for (std::size_t k = 0; k < r.ompl.size(); ++k) {
         om.push_back({{"budget_s", budgets[k]},

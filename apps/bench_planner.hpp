@@ -15,6 +15,9 @@ struct BenchPlannerOptions {
   std::string only;
   std::string lot_config;    ///< planner config for the lot queries (default: built-in)
   std::string tpcap_config;  ///< planner config for the TPCAP cases (default: tpcap_defaults())
+  /// Also plan every query with FCL's exact check (CollisionOptions::exact_through_fcl),
+  /// interleaved with ours, and report the time ratio and whether the paths agree.
+  bool compare_fcl{false};
 };
 
 int run_bench_planner(const BenchPlannerOptions& opt);
