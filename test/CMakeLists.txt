@@ -210,6 +210,11 @@ if(AUTODRIVE_BUILD_APPS)
     COMMAND autodrive_cli bench planner --json --source ${PROJECT_SOURCE_DIR} --only Case4 --repeat 1 --ompl-times 0.2)
   set_tests_properties(cli.bench_planner_json PROPERTIES LABELS "bench" TIMEOUT 300
     PASS_REGULAR_EXPRESSION "\"tpcap_solved\": 1")
+  # Side by side with FCL's exact check: the same path on a lot query.
+  add_test(NAME cli.bench_planner_compare_fcl
+    COMMAND autodrive_cli bench planner --json --source ${PROJECT_SOURCE_DIR} --only B02 --repeat 1 --ompl-times 0 --compare-fcl)
+  set_tests_properties(cli.bench_planner_compare_fcl PROPERTIES LABELS "bench" TIMEOUT 300
+    PASS_REGULAR_EXPRESSION "\"fcl_same_paths\": 1,")
 endif()
 
 # The MPC against an independent CasADi formulation (scripts/casadi_crosscheck.py):
