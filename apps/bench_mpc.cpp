@@ -16,6 +16,7 @@
 #include "autodrive/core/angles.hpp"
 #include "autodrive/core/stats.hpp"
 #include "autodrive/map/route.hpp"
+#include "autodrive/sim/stack.hpp"
 #include "autodrive/vehicle/params.hpp"
 #include "autodrive/vehicle/plant.hpp"
 
@@ -189,9 +190,12 @@ int run_bench_mpc(const BenchMpcOptions& opt) {
   const map::Route dlc = map::load_route(opt.source_dir + "/maps/dlc.route.yaml");
   const double v_dlc = kph_to_mps(opt.dlc_speed_kph);
   const control::ReferenceTrajectory dlc_ref = control::ReferenceTrajectory::constant_speed(dlc.to_path(), v_dlc);
-  control::SpeedProfileConfig sp;
-  sp.max_speed_mps = kph_to_mps(8.0);
-  const control::ReferenceTrajectory park_ref(parking_path(), sp);
+  // The parking path's speed profile as the stack drives one (sim::speed_profile
+  // of a lot scenario: the EPS's rate limits the speed where the steering
+  // changes, the wheel turns at a cusp before the van moves off).
+  sim::Scenario lot;
+  lot.speed.max_speed_mps = kph_to_mps(8.0);
+  const control::ReferenceTrajectory park_ref(parking_path(), sim::speed_profile(lot, p));
 
   if (!opt.export_dir.empty()) {
     std::filesystem::create_directories(opt.export_dir);
