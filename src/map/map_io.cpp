@@ -6,6 +6,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <system_error>
 
 #include <stb_image.h>
 #include <stb_image_write.h>
@@ -110,7 +111,10 @@ OccupancyGrid grid_from_pixels(const unsigned char* gray, const unsigned char* a
 OccupancyGrid load_map(const std::string& yaml_path) {
   const MapMetadata meta = load_map_metadata(yaml_path);
   const std::string image_path = util::resolve_beside(yaml_path, meta.image);
-  if (!fs::exists(image_path)) throw Error(yaml_path + ": image", "image file '" + image_path + "' does not exist");
+  std::error_code ec;  // a name the file system refuses (too long, ...) is bad input, not a crash
+  const bool present = fs::exists(image_path, ec);
+  if (ec) throw Error(yaml_path + ": image", "image file '" + image_path + "' cannot be looked up: " + ec.message());
+  if (!present) throw Error(yaml_path + ": image", "image file '" + image_path + "' does not exist");
   int w = 0, h = 0, channels = 0;
   // The header first: a corrupt or hostile file must not make us allocate its claimed size.
   if (stbi_info(image_path.c_str(), &w, &h, &channels) == 0) {
@@ -127,7 +131,8 @@ OccupancyGrid load_map(const std::string& yaml_path) {
     std::ifstream in(image_path, std::ios::binary);
     char magic[2] = {};
     in.read(magic, 2);
-    const auto bytes = fs::file_size(image_path);
+    const auto bytes = fs::file_size(image_path, ec);
+    if (ec) throw Error(image_path, "cannot read the file's size: " + ec.message());
     const auto need =
         static_cast<std::uintmax_t>(w) * static_cast<std::uintmax_t>(h) * static_cast<std::uintmax_t>(channels);
     if (magic[0] == 'P' && (magic[1] == '5' || magic[1] == '6') && bytes < need) {

@@ -10,6 +10,7 @@
 #include <limits>
 #include <memory>
 #include <optional>
+#include <system_error>
 #include <tuple>
 
 #include <nlohmann/json.hpp>
@@ -166,7 +167,9 @@ RunSummary run_scenario(const Scenario& sc, const RunOptions& opt) {
 
   std::ofstream csv, paths;
   if (!opt.out_dir.empty()) {
-    std::filesystem::create_directories(opt.out_dir);
+    std::error_code ec;
+    std::filesystem::create_directories(opt.out_dir, ec);
+    if (ec) throw Error(opt.out_dir, "cannot create the run folder: " + ec.message());
     csv.open(opt.out_dir + "/run.csv");
     paths.open(opt.out_dir + "/paths.csv");
     if (!csv || !paths) throw Error(opt.out_dir, "cannot write the run folder");

@@ -147,6 +147,10 @@ std::vector<Case> cases() {
       {"map: missing image",
        map_yaml("image: nowhere.pgm\nresolution: 0.1\norigin: [0, 0, 0]\n" + kThresholds),
        {"map.yaml", "nowhere.pgm", "does not exist"}},
+      // A name the file system refuses (ENAMETOOLONG; found by fuzz_config_files).
+      {"map: image name too long",
+       map_yaml("image: " + std::string(300, 'n') + ".pgm\nresolution: 0.1\norigin: [0, 0, 0]\n" + kThresholds),
+       {"map.yaml", "cannot be looked up"}},
       {"map: origin of two numbers",
        map_yaml("image: x.pgm\nresolution: 0.1\norigin: [0, 0]\n" + kThresholds),
        {"origin", "expected [x, y, yaw]"}},
