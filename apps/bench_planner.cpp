@@ -127,25 +127,21 @@ int run_bench_planner(const BenchPlannerOptions& opt) {
   double table_ms = 0.0;
   planners.resize(worlds.size());
   std::vector<std::unique_ptr<planning::HybridAStar>> fcl_planners(worlds.size());
-  auto fcl_planner_for = [&](int world) -> planning::HybridAStar& {
-    auto& p = fcl_planners[static_cast<std::size_t>(world)];
+  // One planner per world and exact check (ours, or FCL's for --compare-fcl).
+  auto planner_in = [&](std::vector<std::unique_ptr<planning::HybridAStar>>& slots, int world,
+                        bool fcl) -> planning::HybridAStar& {
+    auto& p = slots[static_cast<std::size_t>(world)];
     if (!p) {
       const PlanningWorld& w = worlds[static_cast<std::size_t>(world)];
       collision::CollisionOptions co;
-      co.exact_through_fcl = true;
+      co.exact_through_fcl = fcl;
       p = std::make_unique<planning::HybridAStar>(w.config, w.footprint, w.grid, w.polygons, co);
-    }
-    return *p;
-  };
-  auto planner_for = [&](int world) -> planning::HybridAStar& {
-    auto& p = planners[static_cast<std::size_t>(world)];
-    if (!p) {
-      const PlanningWorld& w = worlds[static_cast<std::size_t>(world)];
-      p = std::make_unique<planning::HybridAStar>(w.config, w.footprint, w.grid, w.polygons);
       table_ms = std::max(table_ms, p->rs_table_build_ms());
     }
     return *p;
   };
+  auto planner_for = [&](int world) -> planning::HybridAStar& { return planner_in(planners, world, false); };
+  auto fcl_planner_for = [&](int world) -> planning::HybridAStar& { return planner_in(fcl_planners, world, true); };
 
   // Ours first, then RRT*.
   std::vector<Row> rows;

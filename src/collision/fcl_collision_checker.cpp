@@ -1,6 +1,7 @@
 // FCL and OctoMap stay private to this file (pimpl).
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 
@@ -229,11 +230,7 @@ bool FclCollisionChecker::cells_in_contact(const Pose2& rear_axle) const noexcep
   const double t = options_.touch_tolerance_m;
   const Pose2 c = footprint_.center_pose(rear_axle);
   const double a = footprint_.half_length_m() + t, b = footprint_.half_width_m() + t;
-  const double cs = std::cos(c.yaw_rad), sn = std::sin(c.yaw_rad);
-  const Point2 corner[4] = {{c.x_m + a * cs - b * sn, c.y_m + a * sn + b * cs},
-                            {c.x_m - a * cs - b * sn, c.y_m - a * sn + b * cs},
-                            {c.x_m - a * cs + b * sn, c.y_m - a * sn - b * cs},
-                            {c.x_m + a * cs + b * sn, c.y_m + a * sn - b * cs}};
+  const std::array<Point2, 4> corner = map::rectangle_corners(c, 2.0 * a, 2.0 * b);
   double y_lo = corner[0].y_m, y_hi = corner[0].y_m;
   for (const Point2& p : corner) {
     y_lo = std::min(y_lo, p.y_m);

@@ -162,7 +162,6 @@ CondensedQp condense(const Qp& full, const MpcProblem& p) {
   const int nx = full.nx, nu = full.nu, N = static_cast<int>(p.stages.size());
   const int stride = nu + nx + 1, ny = N * (nu + 1);
   CondensedQp c;
-  c.full_n = full.n;
   c.dynamics_rows = nx * N;
   // Which y variable a full u or s index is (-1 for states), and the stage
   // up to which a full variable depends on the inputs (for a fixed pattern).

@@ -90,7 +90,6 @@ void hessian_from_residuals(Qp& q);
 /// stage) but denser: a state depends on every earlier input.
 struct CondensedQp {
   Qp qp;
-  int full_n{0};
   int dynamics_rows{0};
   Eigen::MatrixXd T;  ///< z = T y + t
   Eigen::VectorXd t;

@@ -143,9 +143,14 @@ std::vector<std::array<int, 3>> Polygon::triangulate() const {
   return tris;
 }
 
-Polygon Polygon::rectangle(const Pose2& c, double length_m, double width_m) {
+std::array<Point2, 4> rectangle_corners(const Pose2& c, double length_m, double width_m) noexcept {
   const double hl = 0.5 * length_m, hw = 0.5 * width_m;
-  return Polygon{{c.transform({hl, hw}), c.transform({-hl, hw}), c.transform({-hl, -hw}), c.transform({hl, -hw})}};
+  return {c.transform({hl, hw}), c.transform({-hl, hw}), c.transform({-hl, -hw}), c.transform({hl, -hw})};
+}
+
+Polygon Polygon::rectangle(const Pose2& c, double length_m, double width_m) {
+  const std::array<Point2, 4> k = rectangle_corners(c, length_m, width_m);
+  return Polygon{{k.begin(), k.end()}};
 }
 
 bool polygons_intersect(const Polygon& a, const Polygon& b) noexcept {

@@ -36,6 +36,11 @@ struct Polygon {
   static Polygon rectangle(const Pose2& centre, double length_m, double width_m);
 };
 
+/// Corners of a rectangle of the given size centred on `centre`, rotated by
+/// its yaw (front-left, rear-left, rear-right, front-right), without a
+/// Polygon's allocation: for hot paths.
+std::array<Point2, 4> rectangle_corners(const Pose2& centre, double length_m, double width_m) noexcept;
+
 /// Distance from p to the segment ab.
 double segment_distance(Point2 p, Point2 a, Point2 b) noexcept;
 
