@@ -30,6 +30,33 @@ option(AUTODRIVE_WERROR "Treat compiler warnings as errors" OFF)
 option(AUTODRIVE_BUILD_FUZZERS "Build the libFuzzer targets of test/fuzz (clang; see scripts/fuzz.sh)" OFF)
 set(AUTODRIVE_SANITIZE "" CACHE STRING
   "Semicolon-separated sanitizers for all targets, e.g. address;undefined")
+option(AUTODRIVE_REQUIRE_ALL_TESTS
+  "Fail at configure when a test's prerequisite is missing (clang-format, the project's Python), instead of leaving those tests out"
+  OFF)
+
+# The project's Python (plots of runs, report pages, cross-checks): the choice
+# of scripts/python.sh (the set-up's virtual environment, never the first
+# python3 on PATH), recorded here; the CLI's default, overridden at run time by
+# $AUTODRIVE_PYTHON.
+if(NOT AUTODRIVE_PYTHON)
+  execute_process(COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scripts/python.sh
+    OUTPUT_VARIABLE _autodrive_python OUTPUT_STRIP_TRAILING_WHITESPACE)
+endif()
+set(AUTODRIVE_PYTHON "${_autodrive_python}" CACHE FILEPATH
+  "The project's Python interpreter (scripts/python.sh chooses it)")
+execute_process(COMMAND ${AUTODRIVE_PYTHON} -c "import matplotlib, numpy, yaml, casadi, cantools, can"
+  RESULT_VARIABLE _autodrive_python_rc OUTPUT_QUIET ERROR_QUIET)
+if(_autodrive_python_rc EQUAL 0 OR NOT AUTODRIVE_BUILD_TESTS)
+  set(AUTODRIVE_PYTHON_COMPLETE ON)
+else()
+  set(AUTODRIVE_PYTHON_COMPLETE OFF)
+  set(_msg "${AUTODRIVE_PYTHON} lacks packages of scripts/requirements.txt (run scripts/setup.sh, or pass -DAUTODRIVE_PYTHON=...)")
+  if(AUTODRIVE_REQUIRE_ALL_TESTS)
+    message(FATAL_ERROR "${_msg}")
+  else()
+    message(WARNING "${_msg}: the figure tests and the cross-checks are left out")
+  endif()
+endif()
 
 set(BUILD_SHARED_LIBS ${AUTODRIVE_BUILD_SHARED})
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)

@@ -226,6 +226,7 @@ int run_bench_mpc(const BenchMpcOptions& opt) {
     std::printf("%-8s %-4s %10s %10s %10s %8s %8s %10s\n", "scenario", "N", "median_ms", "p99_ms", "max_ms", "med_it",
                 "failures", "max_ct_m");
   }
+  int failures = 0, unfinished = 0, runs = 0;
   for (const char* scenario : {"dlc", "parking"}) {
     for (int n : {20, 30, 40}) {
       control::MpcConfig cfg = base;
@@ -270,6 +271,9 @@ int run_bench_mpc(const BenchMpcOptions& opt) {
         h["compare"] = c;
       }
       out["horizons"].push_back(h);
+      ++runs;
+      failures += r.failures;
+      unfinished += r.finished ? 0 : 1;
       if (!opt.json) {
         std::printf("%-8s %-4d %10.2f %10.2f %10.2f %8.0f %8d %10.3f\n", scenario, n, h["median_ms"].get<double>(),
                     h["p99_ms"].get<double>(), h["max_ms"].get<double>(), h["median_iterations"].get<double>(),
@@ -287,7 +291,17 @@ int run_bench_mpc(const BenchMpcOptions& opt) {
       }
     }
   }
+  // Totals of the table: a closed loop that failed solves or did not reach its
+  // end has no figure worth quoting, so the command then exits 1.
+  out["runs"] = runs;
+  out["failures"] = failures;
+  out["unfinished"] = unfinished;
   if (opt.json) std::printf("%s\n", out.dump(2).c_str());
+  if (failures > 0 || unfinished > 0) {
+    std::fprintf(stderr, "autodrive: bench mpc: %d failed solves, %d of %d closed loops did not finish\n", failures,
+                 unfinished, runs);
+    return 1;
+  }
   return 0;
 }
 

@@ -1,8 +1,6 @@
 #include "run.hpp"
 
 #include <cstdio>
-#include <cstdlib>
-#include <filesystem>
 
 #include <unistd.h>
 
@@ -11,6 +9,7 @@
 #include "autodrive/sim/runner.hpp"
 
 #include "process.hpp"
+#include "python.hpp"
 
 namespace autodrive::apps {
 int run_scenario_command(const RunCommandOptions& opt) {
@@ -66,33 +65,35 @@ int run_scenario_command(const RunCommandOptions& opt) {
     return 1;
   }
 
-  if (opt.plots) {
-    std::string script = opt.plot_script;
-    if (script.empty()) {
-      // The repository's script: scenarios live in <repo>/config/scenarios/.
-      const auto repo = std::filesystem::path(opt.scenario_file).parent_path() / ".." / "..";
-      script = (repo / "scripts" / "plot_run.py").string();
-    }
-    if (std::filesystem::exists(script)) {
-      auto quoted = [](const std::string& a) {  // for the shell: '...' with ' as '\''
-        std::string q = "'";
-        for (char c : a) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
-        return q + "'";
-      };
-      const std::string map_file = sc.route_file.empty() ? sc.lot_file : sc.route_file;
-      const std::string cmd = "python3 " + quoted(script) + " " + quoted(opt.out_dir) + " " + quoted(map_file);
-      if (std::system(cmd.c_str()) != 0)
-        std::fprintf(stderr, "autodrive: warning: plotting failed (%s)\n", cmd.c_str());
-    }
-  }
-
+  int code = 0;
   if (opt.check) {
     const auto failed = s.failed_checks(sc.checks);
     for (const auto& f : failed) std::printf("  CHECK FAILED: %s\n", f.c_str());
-    if (!failed.empty()) return 1;
-    std::printf("  all checks passed\n");
+    if (failed.empty()) std::printf("  all checks passed\n");
+    code = failed.empty() ? 0 : 1;
   }
-  return 0;
+  if (opt.plots) {
+    const std::string script = opt.plot_script.empty() ? project_script("plot_run.py") : opt.plot_script;
+    if (script.empty()) {
+      std::fprintf(stderr, "autodrive: plots not made: scripts/plot_run.py is in neither the source tree nor %s\n",
+                   AUTODRIVE_INSTALLED_SCRIPTS_DIR);
+    } else if (!plots_unavailable().empty()) {
+      std::fprintf(stderr, "autodrive: %s\n", plots_unavailable().c_str());
+    } else {
+      const std::string map_file = sc.route_file.empty() ? sc.lot_file : sc.route_file;
+      const int rc = run_python({script, opt.out_dir, map_file});
+      if (rc != 0) {
+        // The interpreter can draw, so a failing script is a bug of ours.
+        std::fprintf(stderr, "autodrive: internal error: %s %s exited with %d; the run's files are written\n",
+                     python_interpreter().c_str(), script.c_str(), rc);
+        code = 3;
+      } else {
+        std::printf("  plots: %s/map.png, %s/signals.png\n", opt.out_dir.c_str(), opt.out_dir.c_str());
+      }
+    }
+  }
+
+  return code;
 }
 
 }  // namespace autodrive::apps

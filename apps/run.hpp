@@ -11,13 +11,13 @@ struct RunCommandOptions {
   std::string out_dir;
   bool deterministic{false};
   bool check{false};            ///< exit 1 when a KPI check of the scenario fails
-  bool plots{true};             ///< run scripts/plot_run.py when python3 with matplotlib is there
+  bool plots{true};             ///< draw map.png and signals.png (scripts/plot_run.py)
   double mpc_time_cap_s{0.0};   ///< > 0: the MPC's wall-clock cap per solve
   long seed{-1};                ///< >= 0: replaces the scenario's seed
   std::string space;            ///< non-empty: replaces the scenario's target by this space
   std::string direction;        ///< non-empty: replaces the scenario's parking direction
   std::vector<double> weights;  ///< empty, or the MPC's 8 weights in the order of eq. (30)
-  std::string plot_script;      ///< default: beside the scenario's repository (scripts/plot_run.py)
+  std::string plot_script;      ///< default: the project's scripts/plot_run.py
 };
 
 int run_scenario_command(const RunCommandOptions& opt);

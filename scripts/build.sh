@@ -9,7 +9,12 @@ cd "$(dirname "$0")/.."
 flavour="${1:-release}"
 shift || true
 launcher=()
-if command -v ccache >/dev/null; then launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache); fi
+if command -v ccache >/dev/null; then
+  launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
+  # Paths under the clone are hashed relative to the build folder, so that a
+  # second build folder (or a fresh clone elsewhere) reuses the cache.
+  export CCACHE_BASEDIR="$PWD"
+fi
 
 case "$flavour" in
   release)
@@ -26,9 +31,9 @@ case "$flavour" in
     ;;
 esac
 
-venv="${AUTODRIVE_VENV:-$HOME/.cache/autodrive/venv}"
-python=()
-if [[ -x "$venv/bin/python" ]]; then python=("-DAUTODRIVE_CROSSCHECK_PYTHON=$venv/bin/python"); fi
-
-cmake -S . -B "$dir" -G Ninja -DAUTODRIVE_WERROR=ON "${launcher[@]}" "${python[@]}" "${args[@]}" "$@"
+# The project's Python (scripts/python.sh), recorded in the build; every test's
+# prerequisite must be there (configure fails otherwise, instead of leaving
+# tests out).
+cmake -S . -B "$dir" -G Ninja -DAUTODRIVE_WERROR=ON -DAUTODRIVE_REQUIRE_ALL_TESTS=ON \
+  "-DAUTODRIVE_PYTHON=$(scripts/python.sh)" "${launcher[@]}" "${args[@]}" "$@"
 cmake --build "$dir" --parallel "$(nproc)"

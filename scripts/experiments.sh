@@ -6,7 +6,10 @@ set -uo pipefail
 cd "$(dirname "$0")/.."
 out="${1:-runs/experiments}"
 bin=./build/apps/autodrive
-report="python3 scripts/report_experiments.py"
+# The project's Python (never the first python3 on PATH); the CLI's plots use
+# the same one (recorded by the build, or $AUTODRIVE_PYTHON).
+python="$(scripts/python.sh)"
+report="$python scripts/report_experiments.py"
 mkdir -p "$out/report"
 status=0
 step() { echo "== $*"; "$@" || { echo "   FAILED: $*"; status=1; }; }
@@ -20,7 +23,7 @@ step $bin run config/scenarios/route_setting2.yaml --out "$out/route_setting2" -
 # The two baselines beside them (no claims): the PID and pure pursuit.
 step $bin run config/scenarios/route_pid.yaml --out "$out/route_pid" --check --no-plots
 step $bin run config/scenarios/route_pure_pursuit.yaml --out "$out/route_pure_pursuit" --check --no-plots
-step $report route "$out/route_setting1" "$out/route_setting2" --out "$out/report" --check \
+step $report route "$out/route_setting1" "$out/route_setting2" --out "$out/report" --check --require-figures \
   --extra PID="$out/route_pid" --extra "pure pursuit=$out/route_pure_pursuit"
 # 3. Double lane change, MPC vs PID at 40, 60 and 80 km/h (claims checked at 40, see README).
 for v in 40 60 80; do
@@ -29,36 +32,30 @@ for v in 40 60 80; do
   $bin run config/scenarios/dlc_pure_pursuit_$v.yaml --out "$out/dlc_pure_pursuit_$v" --no-plots
   extra=(--extra "pure pursuit=$out/dlc_pure_pursuit_$v")
   if [[ $v == 40 ]]; then
-    step $report dlc "$out/dlc_mpc_$v" "$out/dlc_pid_$v" "${extra[@]}" --name dlc_$v --out "$out/report" --check
+    step $report dlc "$out/dlc_mpc_$v" "$out/dlc_pid_$v" "${extra[@]}" --name dlc_$v --out "$out/report" --check --require-figures
   else
-    $report dlc "$out/dlc_mpc_$v" "$out/dlc_pid_$v" "${extra[@]}" --name dlc_$v --out "$out/report" || true
+    step $report dlc "$out/dlc_mpc_$v" "$out/dlc_pid_$v" "${extra[@]}" --name dlc_$v --out "$out/report" --require-figures
   fi
 done
 # 4. Energy study: ten weight sets and the PID on the route.
 step $bin sweep config/sweeps/energy.yaml --out "$out/energy"
-step $report energy "$out/energy" --out "$out/report" --check
+step $report energy "$out/energy" --out "$out/report" --check --require-figures
 # 5. Integral test: MANUAL to the entrance, AUTO, the box, emergency stop, re-plan, park;
 #    then over 50 seeds (Monte Carlo).
 step $bin run config/scenarios/integral.yaml --out "$out/integral" --check
 # The sweeps with the MPC's cap out of play (--mpc-time-cap 2), so that their
 # tables are the same on a slow or busy machine as in the README.
 step $bin sweep config/sweeps/integral_monte_carlo.yaml --out "$out/integral_monte_carlo" --mpc-time-cap 2
-step $report sweep "$out/integral_monte_carlo" --name integral_monte_carlo --min-success 0.9 --out "$out/report" \
-  --title "Integral test over 50 seeds (sensor noise, start, obstacle position and trigger)" --check
+step $report sweep "$out/integral_monte_carlo" --name integral_monte_carlo --min-success 1.0 --out "$out/report" \
+  --title "Integral test over 50 seeds (sensor noise, start, obstacle position and trigger)" --check --require-figures
 # Beyond the paper: every free space of the lot, forward-in and reverse-in.
 step $bin sweep config/sweeps/parking_all_spaces.yaml --out "$out/parking_all_spaces" --mpc-time-cap 2
-step $report sweep "$out/parking_all_spaces" --name parking_all_spaces --min-success 0.95 --out "$out/report" \
-  --title "Parking into every free space, forward-in and reverse-in (MPC)" --check
+step $report sweep "$out/parking_all_spaces" --name parking_all_spaces --min-success 1.0 --out "$out/report" \
+  --title "Parking into every free space, forward-in and reverse-in (MPC)" --check --require-figures
 
-{
-  echo "# autodrive experiments"
-  echo
-  for page in route dlc_40 dlc_60 dlc_80 energy integral_monte_carlo parking_all_spaces; do
-    [[ -f "$out/report/$page.md" ]] && echo "- [$page]($page.md): $(grep -c '^- \*\*PASS' "$out/report/$page.md") claims pass, $(grep -c '^- \*\*FAIL' "$out/report/$page.md") fail"
-  done
-  for run in reverse_parking forward_parking integral; do
-    [[ -f "$out/$run/summary.json" ]] && echo "- $run: $(python3 -c "import json,sys; j=json.load(open(sys.argv[1])); print(j['end_reason'], '%.3f m' % j['final_position_error_m'])" "$out/$run/summary.json") (plots in ../$run/)"
-  done
-} > "$out/report/index.md"
+pages=(route dlc_40 dlc_60 dlc_80 energy integral_monte_carlo parking_all_spaces)
+runs=(reverse_parking forward_parking route_setting1 route_setting2 integral)
+step $report index --out "$out/report" "${pages[@]/#/--page=}" \
+  $(for r in "${runs[@]}"; do echo "--run=$r=$out/$r"; done)
 echo "== report: $out/report/index.md"
 exit $status

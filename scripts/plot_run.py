@@ -84,9 +84,10 @@ def main():
         ax.fill([v[0] for v in verts], [v[1] for v in verts], color="orange", alpha=0.8,
                 label="scripted obstacle" if i == 0 else None)
     for k, pts in sorted(plans.items()):
-        ax.plot([p[0] for p in pts], [p[1] for p in pts], "--", lw=1.2,
+        # Above the driven track, which follows it within centimetres.
+        ax.plot([p[0] for p in pts], [p[1] for p in pts], "--", lw=1.2, zorder=4,
                 label="planned path" if k == 0 else f"re-planned path {k}")
-    ax.plot(col["x"], col["y"], "r-", lw=1.8, label="driven (rear axle)")
+    ax.plot(col["x"], col["y"], "r-", lw=2.5, zorder=3, label="driven (rear axle)")
     ax.plot(col["x"][0], col["y"][0], "go", label="start")
     ax.plot(col["x"][-1], col["y"][-1], "ks", label="end")
     ax.set_aspect("equal")

@@ -15,9 +15,16 @@ of their claims (used by ctest with --check).
       A robustness sweep (the integral test over seeds, every space of the lot):
       the success rate (parked, no collision) and the spread of the KPIs.
 
-Each writes DIR/<experiment>.md (a KPI table, the claims with PASS/FAIL, and the
-figures when matplotlib is installed). Exit code 1 when --check and a claim fails.
-Only the standard library is needed for the checks.
+  report_experiments.py index --out DIR [--page NAME ...] [--run NAME=RUN_DIR ...]
+      The index of the report: each page with its claims passed and failed and a
+      link to each of its figures, each run with its outcome and its plots; a
+      figure that is not there is named as missing.
+
+Each writes DIR/<experiment>.md (a KPI table, the claims with PASS/FAIL, and its
+figures; where a figure could not be made, the page says so and why). Exit code
+1 when --check and a claim fails, or --require-figures and a figure is missing.
+Only the standard library is needed for the checks; the figures need matplotlib
+(the project's Python: scripts/python.sh).
 """
 import argparse
 import csv
@@ -45,15 +52,37 @@ def column(rows, key, only_tracking=True):
 
 
 def pyplot():
+    """(pyplot, None), or (None, why not) when matplotlib cannot be imported."""
     try:
         import matplotlib
 
         matplotlib.use("Agg")
         import matplotlib.pyplot as plt
 
-        return plt
-    except ImportError:
-        return None
+        return plt, None
+    except ImportError as e:
+        return None, ("%s cannot import matplotlib (%s); run scripts/setup.sh, or set AUTODRIVE_PYTHON "
+                      "to a Python 3 with matplotlib" % (sys.executable, e))
+
+
+class Figures:
+    """The figures of one page. Each is drawn when matplotlib is there; one that
+    cannot be made is kept with the reason, which the page shows in its place."""
+
+    def __init__(self, out):
+        self.out, self.made, self.missing = out, [], []
+        self.plt, self.reason = pyplot()
+
+    def draw(self, name, caption, fn):
+        """fn(plt, path) draws the figure into path."""
+        if self.plt is None:
+            self.missing.append((name, caption, self.reason))
+            return
+        try:
+            fn(self.plt, os.path.join(self.out, name))
+            self.made.append((name, caption))
+        except Exception as e:  # noqa: BLE001 (the page says what went wrong, the claims still count)
+            self.missing.append((name, caption, "%s: %s" % (type(e).__name__, e)))
 
 
 def overlay(plt, path, runs, panels, title):
@@ -79,6 +108,7 @@ def overlay(plt, path, runs, panels, title):
 
 
 def write_page(out_dir, name, title, intro, table, claims, figures):
+    """figures: a Figures."""
     os.makedirs(out_dir, exist_ok=True)
     lines = ["# " + title, "", intro, ""]
     if table:
@@ -93,8 +123,11 @@ def write_page(out_dir, name, title, intro, table, claims, figures):
     for text, ok in claims:
         lines.append("- **%s** %s" % ("PASS" if ok else "FAIL", text))
     lines.append("")
-    for fig in figures:
-        lines.append("![%s](%s)" % (fig, fig))
+    for fig, caption in figures.made:
+        lines.append("![%s](%s)" % (caption, fig))
+        lines.append("")
+    for fig, caption, why in figures.missing:
+        lines.append("*Figure `%s` (%s) is missing: %s.*" % (fig, caption, why))
         lines.append("")
     path = os.path.join(out_dir, name + ".md")
     with open(path, "w") as f:
@@ -102,11 +135,17 @@ def write_page(out_dir, name, title, intro, table, claims, figures):
     return path
 
 
-def finish(claims, check, page):
+def finish(claims, a, page, figures):
     for text, ok in claims:
         print("%s %s" % ("PASS" if ok else "FAIL", text))
+    reasons = sorted(set(why for _, _, why in figures.missing))
+    for why in reasons:
+        names = ", ".join(f for f, _, w in figures.missing if w == why)
+        print("report_experiments.py: figures not made (%s): %s" % (names, why), file=sys.stderr)
     print("report: " + page)
-    if check and not all(ok for _, ok in claims):
+    if a.check and not all(ok for _, ok in claims):
+        return 1
+    if a.require_figures and figures.missing:
         return 1
     return 0
 
@@ -158,21 +197,19 @@ def cmd_route(a):
                                                                            s1["max_lat_jerk_mps3"]),
          s2["max_lat_jerk_mps3"] < s1["max_lat_jerk_mps3"]),
     ]
-    figures = []
-    plt = pyplot()
-    if plt is not None:
-        runs = [("Setting 1", r1), ("Setting 2", r2)] + [(l, er) for l, _, er in extras]
-        for name, key, ylabel, title in [
-            ("route_cross_track.png", "cross_track_m", "cross-track [m]", "Fig. 11: tracking"),
-            ("route_speed.png", "v", "speed [m/s]", "Fig. 12: speed"),
-            ("route_lat_accel.png", "lat_accel_mps2", "lateral acc. [m/s^2]", "Fig. 13: lateral acceleration"),
-        ]:
-            overlay(plt, os.path.join(a.out, name), runs, [(key, ylabel)], title)
-            figures.append(name)
+    figures = Figures(a.out)
+    runs = [("Setting 1", r1), ("Setting 2", r2)] + [(l, er) for l, _, er in extras]
+    for name, key, ylabel, title in [
+        ("route_cross_track.png", "cross_track_m", "cross-track [m]", "Fig. 11: tracking"),
+        ("route_speed.png", "v", "speed [m/s]", "Fig. 12: speed"),
+        ("route_lat_accel.png", "lat_accel_mps2", "lateral acc. [m/s^2]", "Fig. 13: lateral acceleration"),
+    ]:
+        figures.draw(name, title, lambda plt, path, key=key, ylabel=ylabel, title=title:
+                     overlay(plt, path, runs, [(key, ylabel)], title))
     page = write_page(a.out, "route", "Route tracking, Setting 1 vs Setting 2 (paper sec. 5.1)",
                       "Runs: `%s`, `%s`." % (a.setting1, a.setting2),
                       (["KPI", "Setting 1", "Setting 2"] + [l for l, _, _ in extras], body), claims, figures)
-    return finish(claims, a.check, page)
+    return finish(claims, a, page, figures)
 
 
 def cmd_dlc(a):
@@ -195,18 +232,17 @@ def cmd_dlc(a):
         ("the MPC's peak cross-track error is at most %.2f x the PID's (%.3f / %.3f = %.2f)" %
          (a.max_ratio, sm["max_cross_track_m"], sp["max_cross_track_m"], ratio), ratio <= a.max_ratio),
     ]
-    figures = []
-    plt = pyplot()
-    if plt is not None:
-        runs = [("MPC", rm), ("PID", rp)] + [(l, er) for l, _, er in extras]
-        overlay(plt, os.path.join(a.out, a.name + "_histories.png"), runs,
-                [("cross_track_m", "cross-track [m]"), ("yaw_rate_radps", "yaw rate [rad/s]"),
-                 ("lat_accel_mps2", "lateral acc. [m/s^2]")], "Figs. 14-15: double lane change")
-        figures.append(a.name + "_histories.png")
+    figures = Figures(a.out)
+    runs = [("MPC", rm), ("PID", rp)] + [(l, er) for l, _, er in extras]
+    figures.draw(a.name + "_histories.png", "Figs. 14-15: double lane change",
+                 lambda plt, path: overlay(plt, path, runs,
+                                           [("cross_track_m", "cross-track [m]"), ("yaw_rate_radps", "yaw rate [rad/s]"),
+                                            ("lat_accel_mps2", "lateral acc. [m/s^2]")],
+                                           "Figs. 14-15: double lane change"))
     page = write_page(a.out, a.name, "ISO 3888-2 double lane change, MPC vs PID (paper sec. 5.2)",
                       "Runs: `%s`, `%s`." % (a.mpc, a.pid), (["KPI", "MPC", "PID"] + [l for l, _, _ in extras], body),
                       claims, figures)
-    return finish(claims, a.check, page)
+    return finish(claims, a, page, figures)
 
 
 def ranks(values):
@@ -259,9 +295,7 @@ def cmd_energy(a):
         ("the improvement over the PID rises with w_p + w_pdot: Spearman %.3f >= %.2f" % (rho, a.min_spearman),
          rho >= a.min_spearman),
     ]
-    figures = []
-    plt = pyplot()
-    if plt is not None:
+    def draw(plt, path):
         fig, ax = plt.subplots(figsize=(7, 4))
         ax.plot(pedal, improvement, "o-")
         for x, y, r in zip(pedal, improvement, mpc):
@@ -271,16 +305,18 @@ def cmd_energy(a):
         ax.set_title("Fig. 17: energy improvement vs pedal weights (Spearman %.2f)" % rho)
         ax.grid(True, alpha=0.3)
         fig.tight_layout()
-        fig.savefig(os.path.join(a.out, "energy_improvement.png"), dpi=110)
+        fig.savefig(path, dpi=110)
         plt.close(fig)
-        figures.append("energy_improvement.png")
+
+    figures = Figures(a.out)
+    figures.draw("energy_improvement.png", "Fig. 17: energy improvement vs pedal weights", draw)
     page = write_page(
         a.out, "energy", "Energy study (paper sec. 5.3, Table 2, eqs. 32-33)",
         "Sweep: `%s`. E = Q/3600 sum p(k) over the accelerator samples at 10 Hz (eq. 32, in units of Q); "
         "improvement = (E_PID - E) / E_PID (eq. 33); battery energy from the powertrain model." % a.sweep,
         (["set", "w_p + w_pdot", "w_delta + w_ddelta", "E [Q]", "improvement [%]", "battery [Wh]",
           "RMS cross-track [m]", "end"], body), claims, figures)
-    return finish(claims, a.check, page)
+    return finish(claims, a, page, figures)
 
 
 def quantile(values, q):
@@ -317,9 +353,9 @@ def cmd_sweep(a):
     failures = ["%s (%s)" % (r["name"], r["end_reason"]) for r in rows if r not in ok]
     claims = [("success rate (parked, no collision) %.1f %% (%d of %d) >= %.0f %%" %
                (100.0 * rate, len(ok), len(rows), 100.0 * a.min_success), rate >= a.min_success)]
-    figures = []
-    plt = pyplot()
-    if plt is not None and ok:
+    def draw(plt, path):
+        if not ok:
+            raise ValueError("no successful run to show")
         fig, axes = plt.subplots(1, 3, figsize=(12, 3.2))
         for ax, (key, label) in zip(axes, [kpis[0], kpis[2], kpis[3]]):
             ax.hist([float(r[key]) for r in ok], bins=15)
@@ -328,15 +364,72 @@ def cmd_sweep(a):
         axes[0].set_ylabel("runs")
         fig.suptitle("%s: %d of %d runs succeeded" % (a.name, len(ok), len(rows)))
         fig.tight_layout()
-        fig.savefig(os.path.join(a.out, a.name + "_kpis.png"), dpi=110)
+        fig.savefig(path, dpi=110)
         plt.close(fig)
-        figures.append(a.name + "_kpis.png")
+
+    figures = Figures(a.out)
+    figures.draw(a.name + "_kpis.png", "KPI spread of the successful runs", draw)
     intro = ("Sweep: `%s`, %d runs. End reasons: %s. KPI spread over the successful runs (min, median, "
              "95th percentile, max).%s" % (a.sweep, len(rows), ", ".join("%s %d" % kv for kv in sorted(reasons.items())),
                                            ("\n\nNot successful: " + ", ".join(failures)) if failures else ""))
     page = write_page(a.out, a.name, a.title or a.name, intro,
                       (["KPI", "min", "median", "p95", "max"], body), claims, figures)
-    return finish(claims, a.check, page)
+    return finish(claims, a, page, figures)
+
+
+RUN_PLOTS = [("map.png", "the lot, the planned paths and the driven track"),
+             ("signals.png", "steering, yaw rate, pedals, speed and tracking errors over time")]
+
+
+def cmd_index(a):
+    """The report's index: every page and run, each figure linked or named missing."""
+    lines = ["# " + a.title, ""]
+    missing = 0
+    for name in a.page:
+        path = os.path.join(a.out, name + ".md")
+        if not os.path.exists(path):
+            lines.append("- %s: **page missing** (its experiment did not run or failed before its report)" % name)
+            missing += 1
+            continue
+        with open(path) as f:
+            text = f.read()
+        title = text.splitlines()[0].lstrip("# ").strip() if text else name
+        passed, failed = text.count("\n- **PASS**"), text.count("\n- **FAIL**")
+        lines.append("- [%s](%s.md): %s; %d claims pass, %d fail" % (name, name, title, passed, failed))
+        for line in text.splitlines():
+            if line.startswith("!["):
+                caption, fig = line[2:].split("](", 1)
+                fig = fig.rstrip(")")
+                if os.path.exists(os.path.join(a.out, fig)):
+                    lines.append("  - figure: [%s](%s)" % (caption, fig))
+                else:
+                    lines.append("  - figure %s: **missing** (the page links it, the file is not there)" % fig)
+                    missing += 1
+            elif line.startswith("*Figure `"):
+                lines.append("  - " + line.strip("*"))
+                missing += 1
+    for spec in a.run:
+        name, _, folder = spec.partition("=")
+        rel = os.path.relpath(folder, a.out)
+        try:
+            with open(os.path.join(folder, "summary.json")) as f:
+                s = json.load(f)
+            outcome = "%s, final error %.3f m" % (s["end_reason"], s["final_position_error_m"])
+        except (OSError, ValueError, KeyError) as e:
+            outcome = "**no summary** (%s)" % e
+        lines.append("- run %s: %s ([folder](%s/))" % (name, outcome, rel))
+        for fig, caption in RUN_PLOTS:
+            if os.path.exists(os.path.join(folder, fig)):
+                lines.append("  - [%s](%s/%s): %s" % (fig, rel, fig, caption))
+            else:
+                lines.append("  - %s: **missing** (the run was made without plots, or they failed: see its log)" % fig)
+                missing += 1
+    lines.append("")
+    path = os.path.join(a.out, "index.md")
+    with open(path, "w") as f:
+        f.write("\n".join(lines))
+    print("report: %s (%d figures missing)" % (path, missing))
+    return 0
 
 
 def main():
@@ -364,10 +457,17 @@ def main():
     for s in (r, d, e, w):
         s.add_argument("--out", required=True)
         s.add_argument("--check", action="store_true")
+        s.add_argument("--require-figures", action="store_true", help="exit 1 when a figure could not be made")
+    i = sub.add_parser("index")
+    i.add_argument("--out", required=True)
+    i.add_argument("--title", default="autodrive experiments")
+    i.add_argument("--page", action="append", default=[], metavar="NAME", help="a page DIR/NAME.md")
+    i.add_argument("--run", action="append", default=[], metavar="NAME=RUN_DIR", help="a run folder")
     a = p.parse_args()
     os.makedirs(a.out, exist_ok=True)
     try:
-        return {"route": cmd_route, "dlc": cmd_dlc, "energy": cmd_energy, "sweep": cmd_sweep}[a.cmd](a)
+        return {"route": cmd_route, "dlc": cmd_dlc, "energy": cmd_energy, "sweep": cmd_sweep,
+                "index": cmd_index}[a.cmd](a)
     except (OSError, KeyError, ValueError) as err:
         print("report_experiments.py: %s: %s" % (a.cmd, err), file=sys.stderr)
         return 2

@@ -22,10 +22,9 @@ PACKAGES=(
   clang-format clang-tidy
   # libFuzzer targets of the parsers and decoders (scripts/fuzz.sh: clang with ASan + UBSan)
   clang-14 libclang-rt-14-dev
-  # the CasADi cross-check of the MPC runs in a virtual environment
+  # the project's Python (plots, reports, cross-checks) is a virtual environment
+  # of Debian's interpreter (setup_venv below)
   python3 python3-venv
-  # plots of scenario runs (scripts/plot_run.py)
-  python3-matplotlib python3-yaml
   # ROS 1 (Debian's packages; no /opt/ros): roscore, roscpp, messages, tf2,
   # rostest, the catkin and colcon builds, the Python message modules for rostopic
   ros-core-dev libroscpp-dev librostest-dev python3-rostest libtf2-ros-dev catkin ros-message-generation
@@ -41,18 +40,31 @@ PACKAGES=(
   libdiagnostic-updater-dev libdynamic-reconfigure-config-init-mutex-dev python3-dynamic-reconfigure
 )
 
-# CasADi, cantools and python-can (PyPI) for the cross-checks against independent
-# implementations (scripts/casadi_crosscheck.py, scripts/cantools_crosscheck.py), in a venv outside the clone so
-# that repeated runs on one machine reuse it. AUTODRIVE_VENV overrides the place.
+# The project's Python: one virtual environment made from Debian's interpreter
+# (never the first python3 on PATH) with every package pinned in
+# scripts/requirements.txt: matplotlib for the plots and report figures, and
+# CasADi, cantools and python-can for the cross-checks. It lives outside the
+# clone so that repeated runs on one machine reuse it; it is made anew when the
+# pins or the interpreter change (a stamp holds the hash of both).
+# AUTODRIVE_VENV overrides the place; scripts/python.sh prints the interpreter.
 VENV="${AUTODRIVE_VENV:-$HOME/.cache/autodrive/venv}"
+REQUIREMENTS="$(cd "$(dirname "$0")" && pwd)/requirements.txt"
 setup_venv() {
-  if [[ -x "$VENV/bin/python" ]] && "$VENV/bin/python" -c "import casadi, cantools, can" 2>/dev/null; then
-    echo "setup: cross-check venv ready at $VENV"
+  local stamp want
+  want="$( (sha256sum "$REQUIREMENTS" | cut -d' ' -f1; /usr/bin/python3 --version) | sha256sum | cut -d' ' -f1)"
+  stamp="$VENV/.autodrive-stamp"
+  if [[ -x "$VENV/bin/python" && -f "$stamp" && "$(cat "$stamp")" == "$want" ]] &&
+    "$VENV/bin/python" -c "import matplotlib, numpy, yaml, casadi, cantools, can" 2>/dev/null; then
+    echo "setup: Python environment ready at $VENV"
     return
   fi
-  echo "setup: creating the cross-check venv at $VENV"
-  python3 -m venv "$VENV"
-  "$VENV/bin/python" -m pip install -q "casadi==3.8.2" "cantools==39.4.5" "python-can==4.6.1"
+  echo "setup: making the Python environment at $VENV (scripts/requirements.txt)"
+  rm -rf "$VENV"
+  /usr/bin/python3 -m venv "$VENV"
+  "$VENV/bin/python" -m pip install -q --disable-pip-version-check --no-deps -r "$REQUIREMENTS"
+  "$VENV/bin/python" -m pip check
+  "$VENV/bin/python" -c "import matplotlib, numpy, yaml, casadi, cantools, can"
+  echo "$want" > "$stamp"
 }
 
 SUDO=""

@@ -67,18 +67,29 @@ add_test(NAME consumer.find_package
 set_tests_properties(consumer.find_package PROPERTIES LABELS "consumer" TIMEOUT 600)
 
 if(AUTODRIVE_BUILD_APPS)
-  add_test(NAME cli.demo COMMAND autodrive_cli demo --vehicle ${PROJECT_SOURCE_DIR}/config/evan.yaml
-           --out ${PROJECT_BINARY_DIR}/cli_demo_test)
-  add_test(NAME cli.bad_vehicle_file COMMAND autodrive_cli check-vehicle ${CMAKE_CURRENT_SOURCE_DIR}/data/bad_vehicle_unit.yaml)
-  set_tests_properties(cli.bad_vehicle_file PROPERTIES
-    PASS_REGULAR_EXPRESSION "bad_vehicle_unit.yaml: inertia.mass_kg \\(line [0-9]+\\): expected unit 'kg', got 'lb'")
-  add_test(NAME cli.check_vehicle COMMAND autodrive_cli check-vehicle ${PROJECT_SOURCE_DIR}/config/evan.yaml)
-  set_tests_properties(cli.check_vehicle PROPERTIES PASS_REGULAR_EXPRESSION "min turning radius 3.61 m")
+  # Every CLI test runs the command through test/cli/check_cli.py, which asserts
+  # its exit code (the README's contract: 0 ok, 1 failed check / no path, 2 bad
+  # input, 3 internal error) and its messages, and fails on a sanitizer report.
+  set(_cli ${AUTODRIVE_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/cli/check_cli.py)
+  set(_cli_exe $<TARGET_FILE:autodrive_cli>)
+  set(_cli_sh "\"${AUTODRIVE_PYTHON}\" ${CMAKE_CURRENT_SOURCE_DIR}/cli/check_cli.py")  # in sh -c strings
+  # The e-van's vehicle demo: its circle's radius agrees with the kinematic one
+  # within 20 % at 0.3 rad and 3 m/s (slip is small at 1.3 m/s^2), the pedal
+  # takes it past 50 km/h.
+  add_test(NAME cli.demo COMMAND ${_cli} --exit 0 --expect "\"time_0_to_50kph_s\": [0-9]"
+           --expect "wrote .*summary.json" --
+           ${_cli_exe} demo --vehicle ${PROJECT_SOURCE_DIR}/config/evan.yaml --out ${PROJECT_BINARY_DIR}/cli_demo_test)
+  add_test(NAME cli.bad_vehicle_file COMMAND ${_cli} --exit 2
+           --expect "bad_vehicle_unit.yaml: inertia.mass_kg \\(line [0-9]+\\): expected unit 'kg', got 'lb'" --
+           ${_cli_exe} check-vehicle ${CMAKE_CURRENT_SOURCE_DIR}/data/bad_vehicle_unit.yaml)
+  add_test(NAME cli.check_vehicle COMMAND ${_cli} --exit 0 --expect "min turning radius 3.61 m" --
+           ${_cli_exe} check-vehicle ${PROJECT_SOURCE_DIR}/config/evan.yaml)
+  add_test(NAME cli.bad_option COMMAND ${_cli} --exit 2 "--expect=argument was not expected: --no-such-flag" --
+           ${_cli_exe} plan --no-such-flag)
 
   # autodrive plan: a reverse park on the lot (with a drawing), a TPCAP case far
   # from the origin (poses in the input's coordinates), and bad input.
-  find_package(Python3 COMPONENTS Interpreter REQUIRED)
-  set(_check_plan ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/cli/check_plan_json.py $<TARGET_FILE:autodrive_cli>)
+  set(_check_plan ${AUTODRIVE_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/cli/check_plan_json.py $<TARGET_FILE:autodrive_cli>)
   add_test(NAME cli.plan_lot_reverse
     COMMAND ${_check_plan} plan --lot ${PROJECT_SOURCE_DIR}/maps/parking_lot.lot.yaml
             --vehicle ${PROJECT_SOURCE_DIR}/config/evan.yaml --space B02 --direction reverse
@@ -87,35 +98,52 @@ if(AUTODRIVE_BUILD_APPS)
     COMMAND ${_check_plan} plan --tpcap ${PROJECT_SOURCE_DIR}/maps/tpcap/Case14.csv
             --tpcap-goal ${PROJECT_SOURCE_DIR}/maps/tpcap/Case14.csv)
   add_test(NAME cli.plan_unknown_space
-    COMMAND autodrive_cli plan --lot ${PROJECT_SOURCE_DIR}/maps/parking_lot.lot.yaml
+    COMMAND ${_cli} --exit 2 --expect "unknown parking space 'Z99'" --
+            ${_cli_exe} plan --lot ${PROJECT_SOURCE_DIR}/maps/parking_lot.lot.yaml
             --vehicle ${PROJECT_SOURCE_DIR}/config/evan.yaml --space Z99)
-  set_tests_properties(cli.plan_unknown_space PROPERTIES PASS_REGULAR_EXPRESSION "unknown parking space 'Z99'")
   add_test(NAME cli.plan_corrupt_tpcap
-    COMMAND autodrive_cli plan --tpcap ${CMAKE_CURRENT_SOURCE_DIR}/data/bad_tpcap.csv)
-  set_tests_properties(cli.plan_corrupt_tpcap PROPERTIES PASS_REGULAR_EXPRESSION "bad_tpcap.csv: value 5: expected a finite number")
+    COMMAND ${_cli} --exit 2 --expect "bad_tpcap.csv: value 5: expected a finite number" --
+            ${_cli_exe} plan --tpcap ${CMAKE_CURRENT_SOURCE_DIR}/data/bad_tpcap.csv)
   add_test(NAME cli.plan_goal_in_obstacle
-    COMMAND autodrive_cli plan --lot ${PROJECT_SOURCE_DIR}/maps/parking_lot.lot.yaml
+    COMMAND ${_cli} --exit 2 --expect "invalid_goal.*collides" --
+            ${_cli_exe} plan --lot ${PROJECT_SOURCE_DIR}/maps/parking_lot.lot.yaml
             --vehicle ${PROJECT_SOURCE_DIR}/config/evan.yaml --goal 15.25 3.25 0)
-  set_tests_properties(cli.plan_goal_in_obstacle PROPERTIES PASS_REGULAR_EXPRESSION "invalid_goal.*collides")
-  # autodrive run: the scenario's own KPI checks decide the exit code.
-  add_test(NAME cli.run_aisle_obstacle
-    COMMAND autodrive_cli run ${PROJECT_SOURCE_DIR}/config/scenarios/aisle_obstacle.yaml
-            --out ${PROJECT_BINARY_DIR}/cli_run_aisle_obstacle --check --mpc-time-cap 2)
-  set_tests_properties(cli.run_aisle_obstacle PROPERTIES LABELS "scenario" TIMEOUT 600)
-  # Reverse parking with the MPC: parked within 0.15 m and 3 deg, no collision.
-  add_test(NAME cli.run_reverse_parking
-    COMMAND autodrive_cli run ${PROJECT_SOURCE_DIR}/config/scenarios/reverse_parking.yaml
-            --out ${PROJECT_BINARY_DIR}/cli_run_reverse_parking --check --no-plots --mpc-time-cap 2)
-  set_tests_properties(cli.run_reverse_parking PROPERTIES LABELS "scenario" TIMEOUT 900)
+  # autodrive run, as users run it: the shipped MPC cap (35 ms per solve, the
+  # real-time configuration), the plots drawn. The scenario's own KPI checks
+  # decide the exit code (parked within 0.15 m and 3 deg, no collision, the
+  # emergency stops it expects); test/cli/check_run.py adds that no control step
+  # overran the stack's 100 ms period (a van's computer has the period, not
+  # more; in the sanitizer build our code runs 2-5x slower, so there only the
+  # outcome is asserted) and that map.png and signals.png are drawn.
+  set(_check_run "\"${AUTODRIVE_PYTHON}\" ${CMAKE_CURRENT_SOURCE_DIR}/cli/check_run.py")
+  if(AUTODRIVE_SANITIZE)
+    set(_period "")
+  else()
+    set(_period "--max-step-ms 100")
+  endif()
+  foreach(_scenario aisle_obstacle reverse_parking forward_parking integral_manual_park)
+    set(_o ${PROJECT_BINARY_DIR}/cli_run_${_scenario})
+    add_test(NAME cli.run_${_scenario}
+      COMMAND sh -c "rm -rf ${_o} && ${_cli_sh} --exit 0 --expect 'all checks passed' --expect 'plots: ' -- ${_cli_exe} run ${PROJECT_SOURCE_DIR}/config/scenarios/${_scenario}.yaml --out ${_o} --check && ${_check_run} ${_o} ${_period} --figures")
+    set_tests_properties(cli.run_${_scenario} PROPERTIES LABELS "scenario" TIMEOUT 900)
+  endforeach()
+  # The HiL variant through the CAN loop keeps the cap out of play: what it
+  # compares is the bus, not the solver's timing.
   add_test(NAME cli.run_reverse_parking_can
-    COMMAND autodrive_cli run ${PROJECT_SOURCE_DIR}/config/scenarios/reverse_parking_can.yaml
+    COMMAND ${_cli} --exit 0 --expect "all checks passed" --
+            ${_cli_exe} run ${PROJECT_SOURCE_DIR}/config/scenarios/reverse_parking_can.yaml
             --out ${PROJECT_BINARY_DIR}/cli_run_reverse_parking_can --check --no-plots --mpc-time-cap 2)
   set_tests_properties(cli.run_reverse_parking_can PROPERTIES LABELS "scenario" TIMEOUT 900)
-  # The integral test without its obstacle: MANUAL to the entrance, AUTO, park.
-  add_test(NAME cli.run_integral_manual_park
-    COMMAND autodrive_cli run ${PROJECT_SOURCE_DIR}/config/scenarios/integral_manual_park.yaml
-            --out ${PROJECT_BINARY_DIR}/cli_run_integral_manual_park --check --no-plots --mpc-time-cap 2)
-  set_tests_properties(cli.run_integral_manual_park PROPERTIES LABELS "scenario" TIMEOUT 900)
+  # A plot that cannot be made is one clear message, and the run still succeeds.
+  add_test(NAME cli.run_without_matplotlib
+    COMMAND ${CMAKE_COMMAND} -E env AUTODRIVE_PYTHON=/nonexistent/python3
+            ${_cli} --exit 0 --expect "plots not made: /nonexistent/python3 \\(from .AUTODRIVE_PYTHON\\) cannot be started; run scripts/setup.sh"
+            --reject "Traceback" --
+            ${_cli_exe} run ${PROJECT_SOURCE_DIR}/config/scenarios/dlc_pid_80.yaml --out ${PROJECT_BINARY_DIR}/cli_run_no_python)
+  # autodrive plan: no path within the budget is exit 1, with the reason.
+  add_test(NAME cli.plan_no_path_in_budget
+    COMMAND ${_cli} --exit 1 --expect "no path within the time budget of 1 ms" --
+            ${_cli_exe} plan --tpcap ${PROJECT_SOURCE_DIR}/maps/tpcap/Case19.csv --time-limit-ms 1)
   # autodrive sweep: two seeds in parallel processes, shards, the merged table.
   add_test(NAME cli.sweep_seeds_and_shards
     COMMAND sh -c "\"$<TARGET_FILE:autodrive_cli>\" sweep ${CMAKE_CURRENT_SOURCE_DIR}/data/sweep_aisle.yaml --out ${PROJECT_BINARY_DIR}/cli_sweep --jobs 2 --mpc-time-cap 2 && \"$<TARGET_FILE:autodrive_cli>\" sweep ${CMAKE_CURRENT_SOURCE_DIR}/data/sweep_aisle.yaml --out ${PROJECT_BINARY_DIR}/cli_sweep_shard --shard 2/2 --mpc-time-cap 2 && test $(wc -l < ${PROJECT_BINARY_DIR}/cli_sweep/sweep.csv) -eq 3 && test $(wc -l < ${PROJECT_BINARY_DIR}/cli_sweep_shard/sweep.csv) -eq 2 && grep -q '^aisle_obstacle_seed2,[^,]*,2,,,,,,,,,,,,0,' ${PROJECT_BINARY_DIR}/cli_sweep/sweep.csv")
@@ -125,103 +153,126 @@ if(AUTODRIVE_BUILD_APPS)
     COMMAND sh -c "\"$<TARGET_FILE:autodrive_cli>\" sweep ${CMAKE_CURRENT_SOURCE_DIR}/data/sweep_targets.yaml --out ${PROJECT_BINARY_DIR}/cli_sweep_targets --jobs 2 --mpc-time-cap 2 && test $(wc -l < ${PROJECT_BINARY_DIR}/cli_sweep_targets/sweep.csv) -eq 3 && grep -q '^reverse_parking_A06_reverse,[^,]*,-1,A06,reverse,.*,parked,' ${PROJECT_BINARY_DIR}/cli_sweep_targets/sweep.csv && grep -q '^reverse_parking_B05_reverse,[^,]*,-1,B05,reverse,.*,parked,' ${PROJECT_BINARY_DIR}/cli_sweep_targets/sweep.csv")
   set_tests_properties(cli.sweep_targets PROPERTIES LABELS "scenario" TIMEOUT 900)
   add_test(NAME cli.sweep_occupied_target
-    COMMAND autodrive_cli sweep ${CMAKE_CURRENT_SOURCE_DIR}/data/sweep_bad_target.yaml --out ${PROJECT_BINARY_DIR}/cli_sweep_bad)
-  set_tests_properties(cli.sweep_occupied_target PROPERTIES PASS_REGULAR_EXPRESSION "targets.spaces\\[1\\]: parking space 'A01': is occupied")
+    COMMAND ${_cli} --exit 2 --expect "targets.spaces\\[1\\]: parking space 'A01': is occupied" --
+            ${_cli_exe} sweep ${CMAKE_CURRENT_SOURCE_DIR}/data/sweep_bad_target.yaml --out ${PROJECT_BINARY_DIR}/cli_sweep_bad)
   # SIGINT during a run: exit code 130, every step so far in run.csv, the reason in summary.json.
   set(_int ${PROJECT_BINARY_DIR}/cli_run_interrupted)
   add_test(NAME cli.run_interrupted_by_sigint
     COMMAND sh -c "rm -rf ${_int}; \"$<TARGET_FILE:autodrive_cli>\" run ${PROJECT_SOURCE_DIR}/config/scenarios/integral.yaml --out ${_int} --no-plots --mpc-time-cap 2 > /dev/null & p=$!; n=0; while [ $(cat ${_int}/run.csv 2>/dev/null | wc -l) -lt 30 ] && [ $n -lt 1200 ]; do sleep 0.1; n=$((n+1)); done; kill -INT $p; wait $p; rc=$?; echo exit $rc; grep -q '\"end_reason\": \"interrupted\"' ${_int}/summary.json && test $rc -eq 130 && test $(wc -l < ${_int}/run.csv) -ge 30")
   set_tests_properties(cli.run_interrupted_by_sigint PROPERTIES LABELS "scenario" TIMEOUT 300)
   add_test(NAME cli.run_unknown_space
-    COMMAND autodrive_cli run ${PROJECT_SOURCE_DIR}/config/scenarios/reverse_parking.yaml --space Z99
+    COMMAND ${_cli} --exit 2 --expect "unknown parking space 'Z99'" --
+            ${_cli_exe} run ${PROJECT_SOURCE_DIR}/config/scenarios/reverse_parking.yaml --space Z99
             --out ${PROJECT_BINARY_DIR}/cli_run_unknown_space --no-plots)
-  set_tests_properties(cli.run_unknown_space PROPERTIES PASS_REGULAR_EXPRESSION "unknown parking space 'Z99'")
   # The paper's experiments (sec. 5): the runs, then the report script checks
   # the claims on them (thresholds argued in scripts/report_experiments.py).
   set(_exp ${PROJECT_BINARY_DIR}/experiments)
   set(_run "\"$<TARGET_FILE:autodrive_cli>\" run")
-  set(_report "\"${Python3_EXECUTABLE}\" ${PROJECT_SOURCE_DIR}/scripts/report_experiments.py")
+  set(_report "\"${AUTODRIVE_PYTHON}\" ${PROJECT_SOURCE_DIR}/scripts/report_experiments.py")
+  set(_check_figures "\"${AUTODRIVE_PYTHON}\" ${CMAKE_CURRENT_SOURCE_DIR}/cli/check_figures.py")
   set(_sc ${PROJECT_SOURCE_DIR}/config/scenarios)
   add_test(NAME experiment.route_setting1_vs_setting2
     COMMAND sh -c "${_run} ${_sc}/route_setting1.yaml --out ${_exp}/route_setting1 --check --no-plots --mpc-time-cap 2 && ${_run} ${_sc}/route_setting2.yaml --out ${_exp}/route_setting2 --check --no-plots --mpc-time-cap 2 && ${_report} route ${_exp}/route_setting1 ${_exp}/route_setting2 --out ${_exp}/report --check")
+  # The report page as scripts/experiments.sh makes it, with its figure: three
+  # panels of 990x792 pixels, the MPC in matplotlib's first colour, the PID in
+  # its second, pure pursuit in its third.
   add_test(NAME experiment.dlc_mpc_vs_pid_40
-    COMMAND sh -c "${_run} ${_sc}/dlc_mpc_40.yaml --out ${_exp}/dlc_mpc_40 --no-plots --mpc-time-cap 2 && ${_run} ${_sc}/dlc_pid_40.yaml --out ${_exp}/dlc_pid_40 --no-plots && ${_report} dlc ${_exp}/dlc_mpc_40 ${_exp}/dlc_pid_40 --name dlc_40 --out ${_exp}/report --check")
+    COMMAND sh -c "rm -f ${_exp}/report/dlc_40_histories.png && ${_run} ${_sc}/dlc_mpc_40.yaml --out ${_exp}/dlc_mpc_40 --no-plots --mpc-time-cap 2 && ${_run} ${_sc}/dlc_pid_40.yaml --out ${_exp}/dlc_pid_40 --no-plots && ${_run} ${_sc}/dlc_pure_pursuit_40.yaml --out ${_exp}/dlc_pure_pursuit_40 --no-plots && ${_report} dlc ${_exp}/dlc_mpc_40 ${_exp}/dlc_pid_40 --extra 'pure pursuit=${_exp}/dlc_pure_pursuit_40' --name dlc_40 --out ${_exp}/report --check --require-figures && grep -q '^!\\[.*\\](dlc_40_histories.png)' ${_exp}/report/dlc_40.md && ${_check_figures} ${_exp}/report/dlc_40_histories.png --size 990x792 --colour MPC=#1f77b4:800 --colour PID=#ff7f0e:800 --colour 'pure pursuit=#2ca02c:800'")
   # The issue's speed: at 60 km/h the van is near its tyres' limit (the line needs
   # 8.3 m/s^2); measured: the MPC passes on 20 of 20 seeds (README).
   add_test(NAME experiment.dlc_mpc_vs_pid_60
     COMMAND sh -c "${_run} ${_sc}/dlc_mpc_60.yaml --out ${_exp}/dlc_mpc_60 --no-plots --mpc-time-cap 2 && ${_run} ${_sc}/dlc_pid_60.yaml --out ${_exp}/dlc_pid_60 --no-plots && ${_report} dlc ${_exp}/dlc_mpc_60 ${_exp}/dlc_pid_60 --name dlc_60 --out ${_exp}/report --check")
+  # At 80 km/h the course needs about 15 m/s^2 of lateral acceleration, beyond
+  # what the e-van's tyres give (friction coefficient 1.0 of config/evan.yaml:
+  # at most 9.81 m/s^2), so every controller must leave its lane and touch a
+  # cone: a run that passes would mean the plant's tyres do not saturate. Pure pursuit on the
+  # route meets its scenario's own checks.
+  foreach(_c mpc pid pure_pursuit)
+    list(APPEND _dlc80 "${_cli_sh} --exit 0 --expect '^dlc_${_c}_80: collision' -- ${_run} ${_sc}/dlc_${_c}_80.yaml --out ${_exp}/dlc_${_c}_80 --no-plots --mpc-time-cap 2")
+  endforeach()
+  list(JOIN _dlc80 " && " _dlc80)
+  add_test(NAME experiment.dlc_80_and_pure_pursuit
+    COMMAND sh -c "${_dlc80} && ${_report} dlc ${_exp}/dlc_mpc_80 ${_exp}/dlc_pid_80 --extra 'pure pursuit=${_exp}/dlc_pure_pursuit_80' --name dlc_80 --out ${_exp}/report && ${_cli_sh} --exit 0 --expect 'all checks passed' -- ${_run} ${_sc}/route_pure_pursuit.yaml --out ${_exp}/route_pure_pursuit --check --no-plots")
   set_tests_properties(experiment.route_setting1_vs_setting2 experiment.dlc_mpc_vs_pid_40 experiment.dlc_mpc_vs_pid_60
-    PROPERTIES LABELS "scenario;experiment" TIMEOUT 1200)
+    experiment.dlc_80_and_pure_pursuit PROPERTIES LABELS "scenario;experiment" TIMEOUT 1200)
   # Eleven route laps: in the release build only (scripts/test.sh skips the
   # label "long" under the sanitizers; the same code runs in the route test).
   add_test(NAME experiment.energy_sweep
     COMMAND sh -c "\"$<TARGET_FILE:autodrive_cli>\" sweep ${PROJECT_SOURCE_DIR}/config/sweeps/energy.yaml --out ${_exp}/energy --jobs 2 --mpc-time-cap 2 && ${_report} energy ${_exp}/energy --out ${_exp}/report --check")
   set_tests_properties(experiment.energy_sweep PROPERTIES LABELS "scenario;experiment;long" TIMEOUT 1800)
-  # Experiment 1, forward-in (reverse-in is cli.run_reverse_parking above).
-  add_test(NAME experiment.forward_parking
-    COMMAND autodrive_cli run ${_sc}/forward_parking.yaml --out ${_exp}/forward_parking --check --no-plots --mpc-time-cap 2)
-  set_tests_properties(experiment.forward_parking PROPERTIES LABELS "scenario;experiment" TIMEOUT 900)
-  # Experiment 5 over 50 seeds (sensor noise, start pose, the box's position and
-  # trigger): at least 90 % park without a collision -- the paper shows one run;
-  # a user of the integral test needs it to work on (nearly) every draw.
-  # Measured: 50 of 50. Release build only (label long).
   # The fault matrix (reliability): one injected fault per run; all must end
   # without a collision and, after the fault, parked.
   add_test(NAME experiment.fault_matrix
     COMMAND sh -c "\"$<TARGET_FILE:autodrive_cli>\" sweep ${PROJECT_SOURCE_DIR}/config/sweeps/fault_matrix.yaml --out ${_exp}/fault_matrix --jobs 2 --mpc-time-cap 2 && ${_report} sweep ${_exp}/fault_matrix --name fault_matrix --min-success 1.0 --out ${_exp}/report --check")
   set_tests_properties(experiment.fault_matrix PROPERTIES LABELS "scenario;experiment" TIMEOUT 1200)
+  # The sweeps keep the MPC's cap out of play (--mpc-time-cap 2): with it the
+  # runs are deterministic (the planner's budgets are expansion counts, the
+  # seeds fixed), so each run's outcome is the same on any machine and every
+  # run must park: a user parks in any free space both ways, and the integral
+  # test must hold on every one of its 50 draws (sensor noise, start pose, the
+  # box's position and trigger). One failing run is a regression to look at,
+  # not noise. Release build only (label long).
   add_test(NAME experiment.integral_monte_carlo
-    COMMAND sh -c "\"$<TARGET_FILE:autodrive_cli>\" sweep ${PROJECT_SOURCE_DIR}/config/sweeps/integral_monte_carlo.yaml --out ${_exp}/integral_monte_carlo --jobs 2 --mpc-time-cap 2 && ${_report} sweep ${_exp}/integral_monte_carlo --name integral_monte_carlo --min-success 0.9 --out ${_exp}/report --check")
-  # Every free space, forward-in and reverse-in: at least 95 % park. The
-  # bound is the state measured (88 of 88 since session 9; 87 before, B07
-  # reverse-in held on the brake) less four runs of slack for the machine; a
-  # regression guard, not a target (that is 100 %).
+    COMMAND sh -c "\"$<TARGET_FILE:autodrive_cli>\" sweep ${PROJECT_SOURCE_DIR}/config/sweeps/integral_monte_carlo.yaml --out ${_exp}/integral_monte_carlo --jobs 2 --mpc-time-cap 2 && ${_report} sweep ${_exp}/integral_monte_carlo --name integral_monte_carlo --min-success 1.0 --out ${_exp}/report --check")
   add_test(NAME experiment.parking_all_spaces
-    COMMAND sh -c "\"$<TARGET_FILE:autodrive_cli>\" sweep ${PROJECT_SOURCE_DIR}/config/sweeps/parking_all_spaces.yaml --out ${_exp}/parking_all_spaces --jobs 2 --mpc-time-cap 2 && ${_report} sweep ${_exp}/parking_all_spaces --name parking_all_spaces --min-success 0.95 --out ${_exp}/report --check")
-  # The soak, six simulated minutes of it (the hour is `autodrive soak`, README):
-  # every leg parks, none collides, and the resident memory after the warm-up
-  # legs grows by less than 4 MB (after malloc_trim; measured: 0.2 MB here, 1.1 MB over the hour, README).
+    COMMAND sh -c "\"$<TARGET_FILE:autodrive_cli>\" sweep ${PROJECT_SOURCE_DIR}/config/sweeps/parking_all_spaces.yaml --out ${_exp}/parking_all_spaces --jobs 2 --mpc-time-cap 2 && ${_report} sweep ${_exp}/parking_all_spaces --name parking_all_spaces --min-success 1.0 --out ${_exp}/report --check")
+  # The soak, six simulated minutes of it (the hour is `autodrive soak`):
+  # every leg parks, none collides, and malloc's blocks in use after the
+  # warm-up legs grow by less than 0.1 MB. The bound: a leg plans at least
+  # one path of 30-60 m (0.1 m samples, 32-byte poses: 10-20 kB), so keeping
+  # one path per leg over the run's 8 or more legs after the warm-up would
+  # grow the heap by 0.1 MB or more; resident memory is printed, not bounded
+  # (it moves by whole pages with glibc's arenas).
   add_test(NAME reliability.soak_short
-    COMMAND sh -c "\"$<TARGET_FILE:autodrive_cli>\" soak ${PROJECT_SOURCE_DIR}/config/scenarios/soak.yaml --out ${_exp}/soak --hours 0.1 --mpc-time-cap 2 && \"${Python3_EXECUTABLE}\" -c \"import json, sys; j = json.load(open('${_exp}/soak/soak.json')); print(j); sys.exit(0 if j['collisions'] == 0 and j['parked'] == j['legs'] and j['rss_mb']['growth_after_warmup'] < 4 else 1)\"")
+    COMMAND sh -c "\"$<TARGET_FILE:autodrive_cli>\" soak ${PROJECT_SOURCE_DIR}/config/scenarios/soak.yaml --out ${_exp}/soak --hours 0.1 --mpc-time-cap 2 && \"${AUTODRIVE_PYTHON}\" -c \"import json, sys; j = json.load(open('${_exp}/soak/soak.json')); print(j); sys.exit(0 if j['collisions'] == 0 and j['parked'] == j['legs'] and j['legs'] >= 10 and j['heap_in_use_mb']['growth_after_warmup'] < 0.1 else 1)\"")
   set_tests_properties(experiment.integral_monte_carlo experiment.parking_all_spaces reliability.soak_short
     PROPERTIES LABELS "scenario;experiment;long" TIMEOUT 2400)
-  add_test(NAME cli.sweep_bad_file COMMAND autodrive_cli sweep ${CMAKE_CURRENT_SOURCE_DIR}/data/bad_sweep.yaml --out ${PROJECT_BINARY_DIR}/cli_sweep_bad)
-  set_tests_properties(cli.sweep_bad_file PROPERTIES PASS_REGULAR_EXPRESSION "bad_sweep.yaml: seed \\(line 2\\): unknown field")
+  add_test(NAME cli.sweep_bad_file
+    COMMAND ${_cli} --exit 2 --expect "bad_sweep.yaml: seed \\(line 2\\): unknown field" --
+            ${_cli_exe} sweep ${CMAKE_CURRENT_SOURCE_DIR}/data/bad_sweep.yaml --out ${PROJECT_BINARY_DIR}/cli_sweep_bad)
 endif()
 
 # The code is formatted (.clang-format): fails on any file clang-format would change.
 find_program(CLANG_FORMAT clang-format)
+if(NOT CLANG_FORMAT AND AUTODRIVE_REQUIRE_ALL_TESTS)
+  message(FATAL_ERROR "clang-format not found: the style test needs it (scripts/setup.sh installs it)")
+elseif(NOT CLANG_FORMAT)
+  message(WARNING "clang-format not found: the style test is left out")
+endif()
 if(CLANG_FORMAT)
   file(GLOB_RECURSE _autodrive_sources CONFIGURE_DEPENDS
     ${PROJECT_SOURCE_DIR}/include/*.hpp ${PROJECT_SOURCE_DIR}/src/*.cpp ${PROJECT_SOURCE_DIR}/src/*.hpp
     ${PROJECT_SOURCE_DIR}/apps/*.cpp ${PROJECT_SOURCE_DIR}/apps/*.hpp
     ${PROJECT_SOURCE_DIR}/test/*.cpp ${PROJECT_SOURCE_DIR}/test/*.hpp
-    ${PROJECT_SOURCE_DIR}/bench/*.cpp)
+    ${PROJECT_SOURCE_DIR}/bench/*.cpp
+    ${PROJECT_SOURCE_DIR}/ros/*.cpp ${PROJECT_SOURCE_DIR}/ros/*.hpp)
   add_test(NAME style.clang_format COMMAND ${CLANG_FORMAT} --dry-run --Werror ${_autodrive_sources})
   set_tests_properties(style.clang_format PROPERTIES LABELS "style")
 endif()
 
 if(AUTODRIVE_BUILD_APPS)
-  add_test(NAME cli.bench_mpc_json COMMAND autodrive_cli bench mpc --json --source ${PROJECT_SOURCE_DIR})
-  set_tests_properties(cli.bench_mpc_json PROPERTIES LABELS "bench" TIMEOUT 300
-    PASS_REGULAR_EXPRESSION "\"median_iterations\"")
+  # bench mpc: every closed loop of the table finishes with every solve solved
+  # (exit 1 otherwise: a figure of failing solves is no figure).
+  add_test(NAME cli.bench_mpc_json
+    COMMAND ${_cli} --exit 0 --json-key failures=0 --json-key unfinished=0 --json-key runs=6 --
+            ${_cli_exe} bench mpc --json --source ${PROJECT_SOURCE_DIR})
   # The planner benchmark runs end to end (one TPCAP case, a short RRT* budget).
   add_test(NAME cli.bench_planner_json
-    COMMAND autodrive_cli bench planner --json --source ${PROJECT_SOURCE_DIR} --only Case4 --repeat 1 --ompl-times 0.2)
-  set_tests_properties(cli.bench_planner_json PROPERTIES LABELS "bench" TIMEOUT 300
-    PASS_REGULAR_EXPRESSION "\"tpcap_solved\": 1")
+    COMMAND ${_cli} --exit 0 --json-key summary.tpcap_solved=1 --
+            ${_cli_exe} bench planner --json --source ${PROJECT_SOURCE_DIR} --only Case4 --repeat 1 --ompl-times 0.2)
   # Side by side with FCL's exact check: the same path on a lot query.
   add_test(NAME cli.bench_planner_compare_fcl
-    COMMAND autodrive_cli bench planner --json --source ${PROJECT_SOURCE_DIR} --only B02 --repeat 1 --ompl-times 0 --compare-fcl)
-  set_tests_properties(cli.bench_planner_compare_fcl PROPERTIES LABELS "bench" TIMEOUT 300
-    PASS_REGULAR_EXPRESSION "\"fcl_same_paths\": 1,")
+    COMMAND ${_cli} --exit 0 --json-key summary.fcl_same_paths=1 --
+            ${_cli_exe} bench planner --json --source ${PROJECT_SOURCE_DIR} --only B02 --repeat 1 --ompl-times 0 --compare-fcl)
+  set_tests_properties(cli.bench_mpc_json cli.bench_planner_json cli.bench_planner_compare_fcl
+    PROPERTIES LABELS "bench" TIMEOUT 300)
 endif()
 
 # The MPC against an independent CasADi formulation (scripts/casadi_crosscheck.py):
-# the optimal costs must agree within 1e-6 relative. Needs a Python with casadi
-# (scripts/setup.sh makes one; scripts/build.sh passes it here).
-set(AUTODRIVE_CROSSCHECK_PYTHON "" CACHE FILEPATH "Python interpreter with casadi for the MPC cross-check")
-if(AUTODRIVE_BUILD_APPS AND AUTODRIVE_CROSSCHECK_PYTHON)
+# the optimal costs must agree within 1e-6 relative. Needs the project's Python
+# with its packages (scripts/setup.sh; the top level checks it).
+set(AUTODRIVE_CROSSCHECK_PYTHON ${AUTODRIVE_PYTHON})
+if(AUTODRIVE_BUILD_APPS AND AUTODRIVE_PYTHON_COMPLETE)
   add_test(NAME control.casadi_crosscheck
     COMMAND ${CMAKE_COMMAND} -E env
       sh -c "\"$<TARGET_FILE:autodrive_cli>\" bench mpc --source \"${PROJECT_SOURCE_DIR}\" --export-problems \"${PROJECT_BINARY_DIR}/mpc_problems\" && \"${AUTODRIVE_CROSSCHECK_PYTHON}\" \"${PROJECT_SOURCE_DIR}/scripts/casadi_crosscheck.py\" \"${PROJECT_BINARY_DIR}/mpc_problems\" --repeats 1")
