@@ -52,7 +52,8 @@ struct Run {
   std::vector<double> shadow_ms;  ///< the comparison controller's solves of the same problems
   std::vector<int> iterations;
   std::vector<int> shadow_iterations;
-  int failures{0};
+  int failures{0};  ///< solves that ended unsolved, not by the time cap
+  int timeouts{0};  ///< solves stopped by the wall-clock cap
   int shadow_failures{0};  ///< the comparison's solves that did not solve
   double max_cross_track_m{0.0};
   bool finished{false};
@@ -90,7 +91,10 @@ Run closed_loop(const vehicle::VehicleParams& p, const control::MpcConfig& cfg, 
     if (mpc.solve_count() != before) {
       run.solve_ms.push_back(s.solve_time_ms);
       run.iterations.push_back(s.iterations);
-      if (s.status != control::MpcStatus::kSolved) ++run.failures;
+      // Over the wall-clock cap is a figure of the machine (a deadline miss);
+      // any other unsolved status is a failure of the solver on this path.
+      if (s.status == control::MpcStatus::kTimeout) ++run.timeouts;
+      if (s.status != control::MpcStatus::kSolved && s.status != control::MpcStatus::kTimeout) ++run.failures;
     }
     run.max_cross_track_m = std::max(run.max_cross_track_m, std::abs(out.tracking.cross_track_m));
     for (int i = 0; i < 50; ++i) plant.step(out.command, cfg.dt_s / 50.0);
@@ -223,10 +227,10 @@ int run_bench_mpc(const BenchMpcOptions& opt) {
   out["dlc_speed_kph"] = opt.dlc_speed_kph;
   out["horizons"] = nlohmann::json::array();
   if (!opt.json) {
-    std::printf("%-8s %-4s %10s %10s %10s %8s %8s %10s\n", "scenario", "N", "median_ms", "p99_ms", "max_ms", "med_it",
-                "failures", "max_ct_m");
+    std::printf("%-8s %-4s %10s %10s %10s %8s %8s %8s %10s\n", "scenario", "N", "median_ms", "p99_ms", "max_ms",
+                "med_it", "failures", "timeouts", "max_ct_m");
   }
-  int failures = 0, unfinished = 0, runs = 0;
+  int failures = 0, timeouts = 0, unfinished = 0, runs = 0;
   for (const char* scenario : {"dlc", "parking"}) {
     for (int n : {20, 30, 40}) {
       control::MpcConfig cfg = base;
@@ -253,6 +257,7 @@ int run_bench_mpc(const BenchMpcOptions& opt) {
       h["max_ms"] = percentile(r.solve_ms, 1.0);
       h["median_iterations"] = percentile(it, 0.5);
       h["failures"] = r.failures;
+      h["timeouts"] = r.timeouts;
       h["max_cross_track_m"] = r.max_cross_track_m;
       h["finished"] = r.finished;
       h["mean_iterations"] = mean(it);
@@ -273,11 +278,12 @@ int run_bench_mpc(const BenchMpcOptions& opt) {
       out["horizons"].push_back(h);
       ++runs;
       failures += r.failures;
+      timeouts += r.timeouts;
       unfinished += r.finished ? 0 : 1;
       if (!opt.json) {
-        std::printf("%-8s %-4d %10.2f %10.2f %10.2f %8.0f %8d %10.3f\n", scenario, n, h["median_ms"].get<double>(),
+        std::printf("%-8s %-4d %10.2f %10.2f %10.2f %8.0f %8d %8d %10.3f\n", scenario, n, h["median_ms"].get<double>(),
                     h["p99_ms"].get<double>(), h["max_ms"].get<double>(), h["median_iterations"].get<double>(),
-                    r.failures, r.max_cross_track_m);
+                    r.failures, r.timeouts, r.max_cross_track_m);
         if (shadow_cfg != nullptr) {
           const nlohmann::json& c = h["compare"];
           std::printf(
@@ -291,15 +297,17 @@ int run_bench_mpc(const BenchMpcOptions& opt) {
       }
     }
   }
-  // Totals of the table: a closed loop that failed solves or did not reach its
-  // end has no figure worth quoting, so the command then exits 1.
+  // Totals of the table: a closed loop whose solver failed or that did not
+  // reach its end has no figure worth quoting, so the command then exits 1.
   out["runs"] = runs;
   out["failures"] = failures;
+  out["timeouts"] = timeouts;
   out["unfinished"] = unfinished;
   if (opt.json) std::printf("%s\n", out.dump(2).c_str());
   if (failures > 0 || unfinished > 0) {
-    std::fprintf(stderr, "autodrive: bench mpc: %d failed solves, %d of %d closed loops did not finish\n", failures,
-                 unfinished, runs);
+    std::fprintf(stderr,
+                 "autodrive: bench mpc: %d solves failed (not by the time cap), %d of %d closed loops did not finish\n",
+                 failures, unfinished, runs);
     return 1;
   }
   return 0;

@@ -1,6 +1,9 @@
 #include "sweep.hpp"
 
 #include <array>
+#include <cerrno>
+#include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -217,7 +220,10 @@ pid_t start(const SweepOptions& opt, const Job& j) {
   if (pid == 0) {
     const std::string log = out + ".log";
     std::filesystem::create_directories(opt.out_dir);
+    // The run's output and messages go to its log (a terminal keeps the
+    // sweep's own progress line).
     if (std::freopen(log.c_str(), "w", stdout) == nullptr) _exit(126);
+    if (::dup2(fileno(stdout), STDERR_FILENO) < 0) _exit(126);
     std::vector<char*> argv;
     for (std::string& a : args) argv.push_back(a.data());
     argv.push_back(nullptr);
@@ -227,6 +233,57 @@ pid_t start(const SweepOptions& opt, const Job& j) {
   if (pid < 0) throw Error("autodrive sweep", "fork failed");
   return pid;
 }
+
+std::string clock_text(double s) {
+  const long t = std::lround(std::max(0.0, s));
+  char buf[32];
+  if (t >= 3600) {
+    std::snprintf(buf, sizeof buf, "%ldh%02ldm", t / 3600, t / 60 % 60);
+  } else {
+    std::snprintf(buf, sizeof buf, "%ldm%02lds", t / 60, t % 60);
+  }
+  return buf;
+}
+
+// What a sweep shows while it runs: on a terminal one live line (done / total,
+// failures, running, elapsed, ETA from the mean time per finished run) with
+// each failure printed above it; otherwise, for logs, one plain line per run.
+class Progress {
+ public:
+  explicit Progress(std::size_t total)
+      : total_(total), tty_(isatty(fileno(stderr)) != 0), t0_(std::chrono::steady_clock::now()) {}
+
+  bool live() const { return tty_; }
+
+  void finished(const Job& j, int status, const std::string& log) {
+    ++done_;
+    failed_ += status != 0 ? 1 : 0;
+    if (tty_) {
+      if (status != 0) std::fprintf(stderr, "\r\033[K  %s FAILED (exit %d; log %s)\n", j.name.c_str(), status, log.c_str());
+    } else {
+      std::fprintf(stderr, "  [%zu/%zu] %-40s %s\n", done_, total_, j.name.c_str(), status == 0 ? "done" : "FAILED");
+    }
+  }
+
+  void show(std::size_t running) const {
+    if (!tty_) return;
+    const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0_).count();
+    const std::string eta =
+        done_ == 0 ? "--" : clock_text(elapsed / static_cast<double>(done_) * static_cast<double>(total_ - done_));
+    std::fprintf(stderr, "\r\033[K  sweep: %zu/%zu done, %zu failed, %zu running, elapsed %s, ETA %s", done_, total_,
+                 failed_, running, clock_text(elapsed).c_str(), eta.c_str());
+    std::fflush(stderr);
+  }
+
+  void end() const {
+    if (tty_) std::fprintf(stderr, "\r\033[K");
+  }
+
+ private:
+  std::size_t total_, done_{0}, failed_{0};
+  bool tty_;
+  std::chrono::steady_clock::time_point t0_;
+};
 
 }  // namespace
 
@@ -243,20 +300,31 @@ int run_sweep(const SweepOptions& opt) {
   std::map<pid_t, std::size_t> running;
   std::vector<int> status(jobs.size(), -1);
   std::size_t next = 0;
+  Progress progress(jobs.size());
   while (next < jobs.size() || !running.empty()) {
     while (next < jobs.size() && static_cast<int>(running.size()) < parallel) {
       running[start(opt, jobs[next])] = next;
       ++next;
     }
+    progress.show(running.size());
     int st = 0;
-    const pid_t done = ::wait(&st);
-    if (done < 0) break;
+    // On a terminal, poll so that the line's clock moves between runs.
+    const pid_t done = ::waitpid(-1, &st, progress.live() ? WNOHANG : 0);
+    if (done == 0) {
+      std::this_thread::sleep_for(std::chrono::milliseconds(250));
+      continue;
+    }
+    if (done < 0) {
+      if (errno == EINTR) continue;
+      break;
+    }
     const auto it = running.find(done);
     if (it == running.end()) continue;
-    status[it->second] = WIFEXITED(st) ? WEXITSTATUS(st) : 128;
-    std::fprintf(stderr, "  %-40s %s\n", jobs[it->second].name.c_str(), status[it->second] == 0 ? "done" : "FAILED");
+    status[it->second] = WIFEXITED(st) ? WEXITSTATUS(st) : 128 + (WIFSIGNALED(st) ? WTERMSIG(st) : 0);
+    progress.finished(jobs[it->second], status[it->second], opt.out_dir + "/" + jobs[it->second].name + ".log");
     running.erase(it);
   }
+  progress.end();
 
   // The merged table.
   const char* keys[] = {"parked",

@@ -148,6 +148,12 @@ if(AUTODRIVE_BUILD_APPS)
   add_test(NAME cli.sweep_seeds_and_shards
     COMMAND sh -c "\"$<TARGET_FILE:autodrive_cli>\" sweep ${CMAKE_CURRENT_SOURCE_DIR}/data/sweep_aisle.yaml --out ${PROJECT_BINARY_DIR}/cli_sweep --jobs 2 --mpc-time-cap 2 && \"$<TARGET_FILE:autodrive_cli>\" sweep ${CMAKE_CURRENT_SOURCE_DIR}/data/sweep_aisle.yaml --out ${PROJECT_BINARY_DIR}/cli_sweep_shard --shard 2/2 --mpc-time-cap 2 && test $(wc -l < ${PROJECT_BINARY_DIR}/cli_sweep/sweep.csv) -eq 3 && test $(wc -l < ${PROJECT_BINARY_DIR}/cli_sweep_shard/sweep.csv) -eq 2 && grep -q '^aisle_obstacle_seed2,[^,]*,2,,,,,,,,,,,,0,' ${PROJECT_BINARY_DIR}/cli_sweep/sweep.csv")
   set_tests_properties(cli.sweep_seeds_and_shards PROPERTIES LABELS "scenario" TIMEOUT 900)
+  # Progress: on a terminal (script(1) gives the sweep one) a live line with
+  # done / total, failures, elapsed and ETA, the runs' own output in their logs;
+  # not on a terminal, one line per run.
+  add_test(NAME cli.sweep_progress
+    COMMAND sh -c "${_cli_sh} --exit 0 --expect 'sweep: 1/2 done, 0 failed, 1 running, elapsed 0m[0-9]+s, ETA 0m[0-9]+s' --reject 's simulated' -- script -qec '${_cli_exe} sweep ${CMAKE_CURRENT_SOURCE_DIR}/data/sweep_aisle.yaml --out ${PROJECT_BINARY_DIR}/cli_sweep_tty --jobs 2 --mpc-time-cap 2' /dev/null && ${_cli_sh} --exit 0 --expect '\\[2/2\\] aisle_obstacle_seed[12] +done' --reject 'ETA' -- ${_cli_exe} sweep ${CMAKE_CURRENT_SOURCE_DIR}/data/sweep_aisle.yaml --out ${PROJECT_BINARY_DIR}/cli_sweep_plain --jobs 2 --mpc-time-cap 2")
+  set_tests_properties(cli.sweep_progress PROPERTIES LABELS "scenario" TIMEOUT 900)
   # Targets: every listed space and direction is a run, named after both.
   add_test(NAME cli.sweep_targets
     COMMAND sh -c "\"$<TARGET_FILE:autodrive_cli>\" sweep ${CMAKE_CURRENT_SOURCE_DIR}/data/sweep_targets.yaml --out ${PROJECT_BINARY_DIR}/cli_sweep_targets --jobs 2 --mpc-time-cap 2 && test $(wc -l < ${PROJECT_BINARY_DIR}/cli_sweep_targets/sweep.csv) -eq 3 && grep -q '^reverse_parking_A06_reverse,[^,]*,-1,A06,reverse,.*,parked,' ${PROJECT_BINARY_DIR}/cli_sweep_targets/sweep.csv && grep -q '^reverse_parking_B05_reverse,[^,]*,-1,B05,reverse,.*,parked,' ${PROJECT_BINARY_DIR}/cli_sweep_targets/sweep.csv")

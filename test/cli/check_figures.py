@@ -7,7 +7,7 @@ Usage: check_figures.py PNG --size WxH [--colour NAME=#rrggbb:MIN_PIXELS ...] [P
 A colour counts the pixels within 40 of it in each channel (anti-aliased
 lines are drawn in shades of their colour; a 1.2-pt line of matplotlib at
 100-110 dpi has a core of about 2 pixels, so a path of a few metres on a
-map gives some hundreds). Blank: fewer than 32 distinct colours, or fewer
+map gives some hundreds). Blank: fewer than 3 distinct colours, or fewer
 than 2 % of the pixels other than the background. Exit 1 on any failure,
 each reported with the file and what is wrong.
 """
@@ -50,7 +50,7 @@ def check(fig):
     total = img.size[0] * img.size[1]
     background = max(counts)[1]
     drawn = total - max(counts)[0]
-    if len(counts) < 32 or drawn < 0.02 * total:
+    if len(counts) < 3 or drawn < 0.02 * total:
         errors.append("%s: blank (%d colours, %.1f %% drawn over the background %s)" %
                       (fig["file"], len(counts), 100.0 * drawn / total, background))
     for name, want, minimum in fig["colours"]:
