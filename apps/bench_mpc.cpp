@@ -52,8 +52,8 @@ struct Run {
   std::vector<double> shadow_ms;  ///< the comparison controller's solves of the same problems
   std::vector<int> iterations;
   std::vector<int> shadow_iterations;
-  int failures{0};  ///< solves that ended unsolved, not by the time cap
-  int timeouts{0};  ///< solves stopped by the wall-clock cap
+  int failures{0};         ///< solves that ended unsolved, not by the time cap
+  int timeouts{0};         ///< solves stopped by the wall-clock cap
   int shadow_failures{0};  ///< the comparison's solves that did not solve
   double max_cross_track_m{0.0};
   bool finished{false};

@@ -259,7 +259,8 @@ class Progress {
     ++done_;
     failed_ += status != 0 ? 1 : 0;
     if (tty_) {
-      if (status != 0) std::fprintf(stderr, "\r\033[K  %s FAILED (exit %d; log %s)\n", j.name.c_str(), status, log.c_str());
+      if (status != 0)
+        std::fprintf(stderr, "\r\033[K  %s FAILED (exit %d; log %s)\n", j.name.c_str(), status, log.c_str());
     } else {
       std::fprintf(stderr, "  [%zu/%zu] %-40s %s\n", done_, total_, j.name.c_str(), status == 0 ? "done" : "FAILED");
     }

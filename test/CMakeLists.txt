@@ -108,13 +108,18 @@ if(AUTODRIVE_BUILD_APPS)
     COMMAND ${_cli} --exit 2 --expect "invalid_goal.*collides" --
             ${_cli_exe} plan --lot ${PROJECT_SOURCE_DIR}/maps/parking_lot.lot.yaml
             --vehicle ${PROJECT_SOURCE_DIR}/config/evan.yaml --goal 15.25 3.25 0)
-  # autodrive run, as users run it: the shipped MPC cap (35 ms per solve, the
-  # real-time configuration), the plots drawn. The scenario's own KPI checks
-  # decide the exit code (parked within 0.15 m and 3 deg, no collision, the
-  # emergency stops it expects); test/cli/check_run.py adds that no control step
-  # overran the stack's 100 ms period (a van's computer has the period, not
-  # more; in the sanitizer build our code runs 2-5x slower, so there only the
-  # outcome is asserted) and that map.png and signals.png are drawn.
+  # autodrive run, twice per scenario:
+  # - cli.run_*: the scenario's own KPI checks (--check: parked within 0.15 m
+  #   and 3 deg, no collision, exactly the emergency stops and re-plans it
+  #   expects), with the MPC's cap out of play (--mpc-time-cap 2) so that the
+  #   run is the same on any machine;
+  # - realtime.run_*: as users run it, the shipped cap (35 ms per solve, the
+  #   real-time configuration) and the plots drawn, asserting what must hold
+  #   on a loaded machine (test/cli/check_run.py): parked, no collision, no
+  #   control step over the stack's 100 ms period (a van's computer has the
+  #   period, not more; in the sanitizer build our code runs 2-5x slower, so
+  #   there the period is not asserted), and map.png and signals.png drawn.
+  #   A solve cut short by the cap costs re-plans and time, never safety.
   set(_check_run "\"${AUTODRIVE_PYTHON}\" ${CMAKE_CURRENT_SOURCE_DIR}/cli/check_run.py")
   if(AUTODRIVE_SANITIZE)
     set(_period "")
@@ -122,10 +127,14 @@ if(AUTODRIVE_BUILD_APPS)
     set(_period "--max-step-ms 100")
   endif()
   foreach(_scenario aisle_obstacle reverse_parking forward_parking integral_manual_park)
-    set(_o ${PROJECT_BINARY_DIR}/cli_run_${_scenario})
     add_test(NAME cli.run_${_scenario}
-      COMMAND sh -c "rm -rf ${_o} && ${_cli_sh} --exit 0 --expect 'all checks passed' --expect 'plots: ' -- ${_cli_exe} run ${PROJECT_SOURCE_DIR}/config/scenarios/${_scenario}.yaml --out ${_o} --check && ${_check_run} ${_o} ${_period} --figures")
-    set_tests_properties(cli.run_${_scenario} PROPERTIES LABELS "scenario" TIMEOUT 900)
+      COMMAND ${_cli} --exit 0 --expect "all checks passed" --
+              ${_cli_exe} run ${PROJECT_SOURCE_DIR}/config/scenarios/${_scenario}.yaml
+              --out ${PROJECT_BINARY_DIR}/cli_run_${_scenario} --check --no-plots --mpc-time-cap 2)
+    set(_o ${PROJECT_BINARY_DIR}/realtime_run_${_scenario})
+    add_test(NAME realtime.run_${_scenario}
+      COMMAND sh -c "rm -rf ${_o} && ${_cli_sh} --exit 0 --expect 'plots: ' --reject 'plots not made' -- ${_cli_exe} run ${PROJECT_SOURCE_DIR}/config/scenarios/${_scenario}.yaml --out ${_o} && ${_check_run} ${_o} --parked ${_period} --figures")
+    set_tests_properties(cli.run_${_scenario} realtime.run_${_scenario} PROPERTIES LABELS "scenario" TIMEOUT 900)
   endforeach()
   # The HiL variant through the CAN loop keeps the cap out of play: what it
   # compares is the bus, not the solver's timing.
@@ -158,6 +167,9 @@ if(AUTODRIVE_BUILD_APPS)
   add_test(NAME cli.sweep_targets
     COMMAND sh -c "\"$<TARGET_FILE:autodrive_cli>\" sweep ${CMAKE_CURRENT_SOURCE_DIR}/data/sweep_targets.yaml --out ${PROJECT_BINARY_DIR}/cli_sweep_targets --jobs 2 --mpc-time-cap 2 && test $(wc -l < ${PROJECT_BINARY_DIR}/cli_sweep_targets/sweep.csv) -eq 3 && grep -q '^reverse_parking_A06_reverse,[^,]*,-1,A06,reverse,.*,parked,' ${PROJECT_BINARY_DIR}/cli_sweep_targets/sweep.csv && grep -q '^reverse_parking_B05_reverse,[^,]*,-1,B05,reverse,.*,parked,' ${PROJECT_BINARY_DIR}/cli_sweep_targets/sweep.csv")
   set_tests_properties(cli.sweep_targets PROPERTIES LABELS "scenario" TIMEOUT 900)
+  # The sweeps run two runs at a time (--jobs 2): ctest is told, so that it does
+  # not put more processes than cores on the machine.
+  set_tests_properties(cli.sweep_seeds_and_shards cli.sweep_progress cli.sweep_targets PROPERTIES PROCESSORS 2)
   add_test(NAME cli.sweep_occupied_target
     COMMAND ${_cli} --exit 2 --expect "targets.spaces\\[1\\]: parking space 'A01': is occupied" --
             ${_cli_exe} sweep ${CMAKE_CURRENT_SOURCE_DIR}/data/sweep_bad_target.yaml --out ${PROJECT_BINARY_DIR}/cli_sweep_bad)
@@ -210,7 +222,7 @@ if(AUTODRIVE_BUILD_APPS)
   # without a collision and, after the fault, parked.
   add_test(NAME experiment.fault_matrix
     COMMAND sh -c "\"$<TARGET_FILE:autodrive_cli>\" sweep ${PROJECT_SOURCE_DIR}/config/sweeps/fault_matrix.yaml --out ${_exp}/fault_matrix --jobs 2 --mpc-time-cap 2 && ${_report} sweep ${_exp}/fault_matrix --name fault_matrix --min-success 1.0 --out ${_exp}/report --check")
-  set_tests_properties(experiment.fault_matrix PROPERTIES LABELS "scenario;experiment" TIMEOUT 1200)
+  set_tests_properties(experiment.fault_matrix PROPERTIES LABELS "scenario;experiment;long" TIMEOUT 1200)
   # The sweeps keep the MPC's cap out of play (--mpc-time-cap 2): with it the
   # runs are deterministic (the planner's budgets are expansion counts, the
   # seeds fixed), so each run's outcome is the same on any machine and every
@@ -233,6 +245,8 @@ if(AUTODRIVE_BUILD_APPS)
     COMMAND sh -c "\"$<TARGET_FILE:autodrive_cli>\" soak ${PROJECT_SOURCE_DIR}/config/scenarios/soak.yaml --out ${_exp}/soak --hours 0.1 --mpc-time-cap 2 && \"${AUTODRIVE_PYTHON}\" -c \"import json, sys; j = json.load(open('${_exp}/soak/soak.json')); print(j); sys.exit(0 if j['collisions'] == 0 and j['parked'] == j['legs'] and j['legs'] >= 10 and j['heap_in_use_mb']['growth_after_warmup'] < 0.1 else 1)\"")
   set_tests_properties(experiment.integral_monte_carlo experiment.parking_all_spaces reliability.soak_short
     PROPERTIES LABELS "scenario;experiment;long" TIMEOUT 2400)
+  set_tests_properties(experiment.energy_sweep experiment.fault_matrix experiment.integral_monte_carlo
+    experiment.parking_all_spaces PROPERTIES PROCESSORS 2)
   add_test(NAME cli.sweep_bad_file
     COMMAND ${_cli} --exit 2 --expect "bad_sweep.yaml: seed \\(line 2\\): unknown field" --
             ${_cli_exe} sweep ${CMAKE_CURRENT_SOURCE_DIR}/data/bad_sweep.yaml --out ${PROJECT_BINARY_DIR}/cli_sweep_bad)
@@ -270,8 +284,9 @@ if(AUTODRIVE_BUILD_APPS)
   add_test(NAME cli.bench_planner_compare_fcl
     COMMAND ${_cli} --exit 0 --json-key summary.fcl_same_paths=1 --
             ${_cli_exe} bench planner --json --source ${PROJECT_SOURCE_DIR} --only B02 --repeat 1 --ompl-times 0 --compare-fcl)
+  # Benchmarks time themselves: each runs alone.
   set_tests_properties(cli.bench_mpc_json cli.bench_planner_json cli.bench_planner_compare_fcl
-    PROPERTIES LABELS "bench" TIMEOUT 300)
+    PROPERTIES LABELS "bench" TIMEOUT 300 RUN_SERIAL ON)
 endif()
 
 # The MPC against an independent CasADi formulation (scripts/casadi_crosscheck.py):

@@ -18,4 +18,4 @@ sim: {seed: 4}
 obstacles:
   - {id: box, pose: {x: 26.0, y: 9.3, yaw: 0.0}, length_m: 1.0, width_m: 1.5, trigger: {x: 26.0, y: 9.5, radius_m: 7.5}}
 safety: {emergency_decel_mps2: 4.0, stop_margin_m: 3.0, lookahead_m: 15.0}
-checks: {collisions: 0, emergency_stops: 1}
+checks: {parked: true, collisions: 0, emergency_stops: 1, replans: 1}

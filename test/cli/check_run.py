@@ -1,8 +1,10 @@
 #!/usr/bin/env python3
 """Checks an `autodrive run` folder beyond the scenario's own KPI checks.
 
-Usage: check_run.py RUN_DIR [--max-step-ms MS] [--figures]
+Usage: check_run.py RUN_DIR [--parked] [--max-step-ms MS] [--figures]
 
+  --parked          the run ended parked (within the scenario's tolerance) and
+                    without a collision
   --max-step-ms MS  no control step took longer than MS of wall time
                     (summary.json step_time_ms.max; the stack's period is the
                     scenario's control_dt_s, 100 ms for every shipped one)
@@ -28,6 +30,7 @@ C0, C1, RED = (0x1F, 0x77, 0xB4), (0xFF, 0x7F, 0x0E), (0xFF, 0x00, 0x00)
 def main():
     p = argparse.ArgumentParser()
     p.add_argument("run_dir")
+    p.add_argument("--parked", action="store_true")
     p.add_argument("--max-step-ms", type=float)
     p.add_argument("--figures", action="store_true")
     a = p.parse_args()
@@ -37,6 +40,11 @@ def main():
     print("%s: %s; control step max %.1f ms, p99 %.1f ms; MPC solve max %.1f ms" %
           (s["scenario"], s["end_reason"], s["step_time_ms"]["max"], s["step_time_ms"]["p99"],
            s["solve_time_ms"]["max"]))
+    if a.parked and not (s["parked"] and s["end_reason"] == "parked"):
+        errors.append("not parked: the run ended '%s', %.3f m from the goal" %
+                      (s["end_reason"], s["final_position_error_m"]))
+    if s["collisions"] != 0:
+        errors.append("%d collisions" % s["collisions"])
     if a.max_step_ms is not None and s["step_time_ms"]["max"] > a.max_step_ms:
         errors.append("a control step took %.1f ms, over the %.0f ms allowed" % (s["step_time_ms"]["max"], a.max_step_ms))
     if a.figures:
