@@ -73,11 +73,21 @@ if(AUTODRIVE_BUILD_APPS)
   set(_cli ${AUTODRIVE_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/cli/check_cli.py)
   set(_cli_exe $<TARGET_FILE:autodrive_cli>)
   set(_cli_sh "\"${AUTODRIVE_PYTHON}\" ${CMAKE_CURRENT_SOURCE_DIR}/cli/check_cli.py")  # in sh -c strings
-  # The e-van's vehicle demo: its circle's radius agrees with the kinematic one
-  # within 20 % at 0.3 rad and 3 m/s (slip is small at 1.3 m/s^2), the pedal
-  # takes it past 50 km/h.
-  add_test(NAME cli.demo COMMAND ${_cli} --exit 0 --expect "\"time_0_to_50kph_s\": [0-9]"
-           --expect "wrote .*summary.json" --
+  # The e-van's vehicle demo (four-wheel plant): full pedal from standstill,
+  # then a steady circle at 20 km/h and 0.15 rad, then braking.
+  # - 0-50 km/h: at least 3.13 s, the kinetic energy at 50 km/h (1460 kg:
+  #   141 kJ) over the 45 kW rated power; at most twice that, 6.26 s (a
+  #   powertrain that delivers less than half its rated power is broken);
+  # - the circle's radius within 1 % of the kinematic L / tan(delta): at
+  #   1.9 m/s^2 the understeer term K * a_y (|K| = 1.2e-5 rad per m/s^2) is
+  #   0.02 % of the steering angle, so 1 % is the four-wheel model's own slip
+  #   and sampling; a wrong wheelbase or steering sign moves it far more;
+  # - braking from 20 km/h recovers energy: at most the 22.5 kJ (6.3 Wh) of
+  #   kinetic energy, at least 0.5 Wh (more than the 300 W auxiliaries use
+  #   while braking: regeneration off or of the wrong sign gives less).
+  add_test(NAME cli.demo COMMAND ${_cli} --exit 0 --expect "wrote .*summary.json"
+           --json-range time_0_to_50kph_s=3.13:6.26 --json-range circle_radius_m=16.19:16.52
+           --json-range energy_recovered_braking_wh=0.5:6.3 --
            ${_cli_exe} demo --vehicle ${PROJECT_SOURCE_DIR}/config/evan.yaml --out ${PROJECT_BINARY_DIR}/cli_demo_test)
   add_test(NAME cli.bad_vehicle_file COMMAND ${_cli} --exit 2
            --expect "bad_vehicle_unit.yaml: inertia.mass_kg \\(line [0-9]+\\): expected unit 'kg', got 'lb'" --

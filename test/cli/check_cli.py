@@ -2,7 +2,8 @@
 """Runs one command as a user would and checks what the user sees: its exit
 code and its messages.
 
-Usage: check_cli.py --exit N [--expect REGEX ...] [--reject REGEX ...] [--json-key K=V ...] -- COMMAND [ARGS ...]
+Usage: check_cli.py --exit N [--expect REGEX ...] [--reject REGEX ...] [--json-key K=V ...]
+                    [--json-range K=LO:HI ...] -- COMMAND [ARGS ...]
 
   --exit N       the exit code the command must return (the README's contract:
                  0 ok, 1 a failed check or no path, 2 bad input, 3 internal error)
@@ -11,6 +12,7 @@ Usage: check_cli.py --exit N [--expect REGEX ...] [--reject REGEX ...] [--json-k
   --reject R     one that must not match; may be repeated
   --json-key K=V stdout is JSON (after any leading lines) whose key K (a.b for
                  nesting) equals V (compared as JSON: 1, true, "x")
+  --json-range K=LO:HI  the JSON's number K lies in [LO, HI]
 
 A sanitizer report (AddressSanitizer, LeakSanitizer, UBSan's "runtime error:")
 in the output fails the check whatever the exit code. Each failure is printed
@@ -44,6 +46,7 @@ def main():
     p.add_argument("--expect", action="append", default=[])
     p.add_argument("--reject", action="append", default=[])
     p.add_argument("--json-key", action="append", default=[])
+    p.add_argument("--json-range", action="append", default=[])
     a = p.parse_args(argv[:split])
     cmd = argv[split + 1:]
     r = subprocess.run(cmd, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, errors="replace")
@@ -61,13 +64,23 @@ def main():
     for rx in a.reject:
         if re.search(rx, out):
             failures.append("unwanted match for %r" % rx)
-    if a.json_key:
+    if a.json_key or a.json_range:
         start = r.stdout.find("{")
-        try:
-            doc = json.loads(r.stdout[start:]) if start >= 0 else None
+        try:  # the first JSON object of stdout; lines may follow it
+            doc = json.JSONDecoder().raw_decode(r.stdout[start:])[0] if start >= 0 else None
         except ValueError as e:
             doc = None
             failures.append("stdout is not JSON: %s" % e)
+        for kv in a.json_range:
+            key, _, bounds = kv.partition("=")
+            lo, hi = (float(b) for b in bounds.split(":"))
+            try:
+                got = json_value(doc, key)
+            except KeyError:
+                failures.append("JSON has no key %s" % key)
+                continue
+            if not isinstance(got, (int, float)) or not lo <= got <= hi:
+                failures.append("JSON %s = %s, expected within [%g, %g]" % (key, json.dumps(got), lo, hi))
         for kv in a.json_key:
             key, _, want = kv.partition("=")
             try:
