@@ -1,6 +1,7 @@
 #include "autodrive/hil/transport.hpp"
 
 #include <algorithm>
+#include <cctype>
 #include <cerrno>
 #include <chrono>
 #include <cstdio>
@@ -196,24 +197,82 @@ std::string socketcand_frame(const CanFrame& f, double t_s) {
   return s + " >";
 }
 
-namespace {
+void SocketcandMessageBuffer::append(const char* bytes, std::size_t n) {
+  data_.erase(0, pos_);
+  pos_ = 0;
+  data_.append(bytes, n);
+}
 
-// Splits a byte stream into "< ... >" messages.
-struct MessageBuffer {
-  std::string data;
-  bool next(std::string& msg) {
-    const std::size_t open = data.find('<');
-    if (open == std::string::npos) {
-      data.clear();
+bool SocketcandMessageBuffer::next(std::string& msg) {
+  for (;;) {
+    const std::size_t open = data_.find('<', pos_);
+    if (open == std::string::npos) {  // nothing but bytes outside a message
+      data_.clear();
+      pos_ = 0;
       return false;
     }
-    const std::size_t close = data.find('>', open);
-    if (close == std::string::npos) return false;
-    msg = data.substr(open, close - open + 1);
-    data.erase(0, close + 1);
+    const std::size_t end = data_.find_first_of("<>", open + 1);
+    if (end == std::string::npos) {
+      // A partial message, kept while its '>' can still come within the limit.
+      if (data_.size() - open >= kMaxMessage) {
+        ++dropped_;
+        data_.clear();
+      } else {
+        data_.erase(0, open);
+      }
+      pos_ = 0;
+      return false;
+    }
+    if (data_[end] == '<' || end - open + 1 > kMaxMessage) {
+      ++dropped_;
+      pos_ = data_[end] == '<' ? end : end + 1;
+      continue;
+    }
+    msg.assign(data_, open, end - open + 1);
+    pos_ = end + 1;
     return true;
   }
-};
+}
+
+namespace {
+bool is_hex(const std::string& s) {
+  return !s.empty() &&
+         std::all_of(s.begin(), s.end(), [](char c) { return std::isxdigit(static_cast<unsigned char>(c)); });
+}
+bool is_digits(const std::string& s) {
+  return !s.empty() &&
+         std::all_of(s.begin(), s.end(), [](char c) { return std::isdigit(static_cast<unsigned char>(c)); });
+}
+}  // namespace
+
+bool parse_socketcand_frame(const std::string& msg, CanFrame& f) {
+  std::istringstream in(msg);
+  std::string lt, cmd, id, t, hex, gt, rest;
+  in >> lt >> cmd >> id >> t >> hex;
+  if (hex == ">") {
+    hex.clear();  // no data bytes
+    gt = ">";
+  } else {
+    in >> gt;
+  }
+  if (in >> rest) return false;  // trailing words
+  if (lt != "<" || cmd != "frame" || gt != ">") return false;
+  if (id.size() > 3 || !is_hex(id)) return false;
+  const std::size_t dot = t.find('.');
+  if (!is_digits(t.substr(0, dot)) || (dot != std::string::npos && !is_digits(t.substr(dot + 1)))) return false;
+  if (hex.size() % 2 != 0 || hex.size() > 16 || (!hex.empty() && !is_hex(hex))) return false;
+  CanFrame out;
+  out.id = static_cast<std::uint32_t>(std::stoul(id, nullptr, 16));
+  if (out.id > 0x7FF) return false;
+  out.dlc = static_cast<std::uint8_t>(hex.size() / 2);
+  for (std::size_t i = 0; i < hex.size() / 2; ++i) {
+    out.data[i] = static_cast<std::uint8_t>(std::stoul(hex.substr(2 * i, 2), nullptr, 16));
+  }
+  f = out;
+  return true;
+}
+
+namespace {
 
 double now_s() {
   return std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch()).count();
@@ -239,11 +298,16 @@ class SocketcandClient final : public CanTransport {
     }
     const int one = 1;
     ::setsockopt(fd_, IPPROTO_TCP, TCP_NODELAY, &one, sizeof one);
-    expect("< hi >", timeout_s);
-    send_all(fd_, "< open " + bus + " >", where_);
-    expect("< ok >", timeout_s);
-    send_all(fd_, "< rawmode >", where_);
-    expect("< ok >", timeout_s);
+    try {
+      expect("< hi >", timeout_s);
+      send_all(fd_, "< open " + bus + " >", where_);
+      expect("< ok >", timeout_s);
+      send_all(fd_, "< rawmode >", where_);
+      expect("< ok >", timeout_s);
+    } catch (const Error&) {
+      ::close(fd_);  // no destructor for a half-built client
+      throw;
+    }
   }
   ~SocketcandClient() override { ::close(fd_); }
 
@@ -263,8 +327,9 @@ class SocketcandClient final : public CanTransport {
     const auto until = std::chrono::steady_clock::now() + std::chrono::duration<double>(timeout_s);
     for (;;) {
       std::string msg;
+      // Other messages (socketcand's "< error ... >", frames not of this bus) are skipped.
       while (buffer_.next(msg)) {
-        if (msg.rfind("< frame ", 0) == 0 && parse_frame(msg, f)) return true;
+        if (parse_socketcand_frame(msg, f)) return true;
       }
       // A zero timeout still polls the socket once: what has arrived is read.
       const double left = std::chrono::duration<double>(until - std::chrono::steady_clock::now()).count();
@@ -278,38 +343,30 @@ class SocketcandClient final : public CanTransport {
     char buf[1024];
     const ssize_t n = ::recv(fd_, buf, sizeof buf, 0);
     if (n <= 0) throw Error(where_, "connection closed");
-    buffer_.data.append(buf, static_cast<std::size_t>(n));
+    buffer_.append(buf, static_cast<std::size_t>(n));
   }
+  // The handshake: the next message must be `want`, within timeout_s in all.
   void expect(const std::string& want, double timeout_s) {
+    const auto until = std::chrono::steady_clock::now() + std::chrono::duration<double>(timeout_s);
+    const std::uint64_t dropped = buffer_.dropped();
+    const auto not_socketcand = [&] {
+      return Error(where_, "expected '" + want + "', got a message over " +
+                               std::to_string(SocketcandMessageBuffer::kMaxMessage) +
+                               " bytes or with a '<' inside (not a socketcand server?)");
+    };
     std::string msg;
     while (!buffer_.next(msg)) {
-      if (!wait_readable(fd_, timeout_s)) throw Error(where_, "no '" + want + "' from the server");
+      if (buffer_.dropped() != dropped) throw not_socketcand();
+      const double left = std::chrono::duration<double>(until - std::chrono::steady_clock::now()).count();
+      if (left <= 0.0 || !wait_readable(fd_, left)) throw Error(where_, "no '" + want + "' from the server");
       read_some();
     }
+    if (buffer_.dropped() != dropped) throw not_socketcand();
     if (msg != want) throw Error(where_, "expected '" + want + "', got '" + msg + "'");
   }
-  static bool parse_frame(const std::string& msg, CanFrame& f) {
-    std::istringstream in(msg);
-    std::string lt, cmd, id, t, hex;
-    in >> lt >> cmd >> id >> t >> hex;
-    if (hex == ">") hex.clear();  // no data bytes
-    if (hex.size() % 2 != 0 || hex.size() > 16) return false;
-    try {
-      f.id = static_cast<std::uint32_t>(std::stoul(id, nullptr, 16));
-      f.dlc = static_cast<std::uint8_t>(hex.size() / 2);
-      f.data.fill(0);
-      for (std::size_t i = 0; i < hex.size() / 2; ++i) {
-        f.data[i] = static_cast<std::uint8_t>(std::stoul(hex.substr(2 * i, 2), nullptr, 16));
-      }
-    } catch (const std::exception&) {
-      return false;
-    }
-    return true;
-  }
-
   std::string where_;
   int fd_{-1};
-  MessageBuffer buffer_;
+  SocketcandMessageBuffer buffer_;
 };
 
 }  // namespace
@@ -392,7 +449,7 @@ CanHub::~CanHub() {
 void CanHub::loop() {
   struct Client {
     int fd;
-    MessageBuffer in;
+    SocketcandMessageBuffer in;
     bool open{false};
     bool raw{false};
   };
@@ -424,7 +481,7 @@ void CanHub::loop() {
         dead.push_back(c.fd);
         continue;
       }
-      c.in.data.append(buf, static_cast<std::size_t>(n));
+      c.in.append(buf, static_cast<std::size_t>(n));
       std::string msg;
       try {
         while (c.in.next(msg)) {

@@ -108,3 +108,111 @@ TEST(SocketCan, RunsWhereTheKernelHasVcan) {
 
 }  // namespace
 }  // namespace autodrive::hil
+
+// The socketcand client's input is bounded (SocketcandMessageBuffer). Kept
+// apart from the tests above, with its own includes: the POSIX calls of a fake
+// server.
+#include <arpa/inet.h>
+#include <netinet/in.h>
+#include <sys/socket.h>
+#include <unistd.h>
+
+namespace autodrive::hil {
+namespace {
+
+// A server that sends `stream` to the first client (without reading it: the
+// client's handshake goes through when `stream` starts with the replies).
+class FakeSocketcand {
+ public:
+  explicit FakeSocketcand(std::string stream) {
+    listen_fd_ = ::socket(AF_INET, SOCK_STREAM, 0);
+    sockaddr_in a{};
+    a.sin_family = AF_INET;
+    a.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+    socklen_t len = sizeof a;
+    if (listen_fd_ < 0 || ::bind(listen_fd_, reinterpret_cast<sockaddr*>(&a), sizeof a) != 0 ||
+        ::listen(listen_fd_, 1) != 0 || ::getsockname(listen_fd_, reinterpret_cast<sockaddr*>(&a), &len) != 0) {
+      return;
+    }
+    port_ = ntohs(a.sin_port);
+    thread_ = std::thread([this, all = std::move(stream)] {
+      const int fd = ::accept(listen_fd_, nullptr, nullptr);
+      if (fd < 0) return;
+      for (std::size_t off = 0; off < all.size();) {
+        const ssize_t n = ::send(fd, all.data() + off, all.size() - off, MSG_NOSIGNAL);
+        if (n <= 0) break;
+        off += static_cast<std::size_t>(n);
+      }
+      char sink[256];
+      while (::recv(fd, sink, sizeof sink, 0) > 0) {
+      }  // until the client closes
+      ::close(fd);
+    });
+  }
+  ~FakeSocketcand() {
+    ::shutdown(listen_fd_, SHUT_RDWR);  // ends an accept() that no client came to
+    if (thread_.joinable()) thread_.join();
+    ::close(listen_fd_);
+  }
+  int port() const { return port_; }
+
+ private:
+  int listen_fd_{-1};
+  int port_{0};
+  std::thread thread_;
+};
+
+TEST(SocketcandClient, UnmatchedOpenAndMegabytesOfJunkKeepMemoryBoundedAndTheNextFrameParses) {
+  std::string junk;  // 4 MiB of every byte but '<' and '>'
+  for (unsigned i = 0; junk.size() < (4u << 20); ++i) {
+    const char c = static_cast<char>(i % 256);
+    if (c != '<' && c != '>') junk += c;
+  }
+  const std::string frame_msg = "< frame 123 1700000000.000000 0102 >";
+  constexpr std::size_t kMax = SocketcandMessageBuffer::kMaxMessage;
+
+  // The buffer alone, fed in reads of 1 KiB as the client's.
+  SocketcandMessageBuffer buffer;
+  buffer.append("< frame 101 ", 12);
+  std::string msg;
+  std::size_t most = 0;
+  for (std::size_t off = 0; off < junk.size(); off += 1024) {
+    buffer.append(junk.data() + off, std::min<std::size_t>(1024, junk.size() - off));
+    while (buffer.next(msg)) ADD_FAILURE() << "junk gave a message of " << msg.size() << " bytes";
+    most = std::max(most, buffer.buffered());
+  }
+  EXPECT_LT(most, kMax);
+  EXPECT_EQ(buffer.dropped(), 1u);
+  buffer.append(frame_msg.data(), frame_msg.size());
+  ASSERT_TRUE(buffer.next(msg));
+  EXPECT_EQ(msg, frame_msg);
+  EXPECT_EQ(buffer.buffered(), 0u);
+
+  // The client: after the junk, an extended frame (not folded onto id 123) and
+  // an error reply are skipped, and the frame is received.
+  const std::string handshake = "< hi >< ok >< ok >";
+  FakeSocketcand server(handshake + "< frame 101 " + junk + "< frame 00000123 1700000000.000000 11 >< error bad >" +
+                        frame_msg);
+  ASSERT_GT(server.port(), 0);
+  auto client = open_socketcand("127.0.0.1", server.port(), "can0");
+  CanFrame f;
+  ASSERT_TRUE(client->receive(f, 10.0));
+  EXPECT_EQ(f.id, 0x123u);
+  EXPECT_EQ(f.dlc, 2);
+  EXPECT_EQ(f.data[0], 1);
+  EXPECT_EQ(f.data[1], 2);
+
+  // In the handshake, an over-long message is a clear error.
+  FakeSocketcand bad("< hi " + junk.substr(0, 65536));
+  ASSERT_GT(bad.port(), 0);
+  try {
+    open_socketcand("127.0.0.1", bad.port(), "can0");
+    ADD_FAILURE() << "no error";
+  } catch (const Error& e) {
+    EXPECT_EQ(e.where(), "socketcand 127.0.0.1:" + std::to_string(bad.port()));
+    EXPECT_NE(e.problem().find("expected '< hi >', got a message over 256 bytes"), std::string::npos) << e.what();
+  }
+}
+
+}  // namespace
+}  // namespace autodrive::hil

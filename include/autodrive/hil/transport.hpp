@@ -4,6 +4,7 @@
 // server that relays among its clients, and an in-process loopback.
 
 #include <atomic>
+#include <cstddef>
 #include <cstdint>
 #include <deque>
 #include <memory>
@@ -84,5 +85,45 @@ class CanHub {
 /// "< send 101 8 c fe e2 4 6 ff 75 0 >" -> frame; throws autodrive::Error.
 CanFrame parse_socketcand_send(const std::string& msg);
 std::string socketcand_frame(const CanFrame& f, double t_s);
+
+/// "< frame 101 1700000000.123456 0CFEE20406FF7500 >" -> f: what the socketcand
+/// client takes from its server in raw mode. An id of 1-3 hex digits up to 7FF,
+/// a timestamp "seconds[.fraction]", 0-8 data bytes as one even run of hex
+/// digits (none at all for a frame without data), then ">" and nothing else.
+/// Anything else is not a frame of this bus: false, f untouched (socketcand's
+/// 8-digit ids are extended frames, which CanFrame does not carry; they are not
+/// folded onto an 11-bit id).
+bool parse_socketcand_frame(const std::string& msg, CanFrame& f);
+
+/// Splits a socketcand byte stream (the client's from its server, the hub's
+/// from each client) into "< ... >" messages in bounded memory, whatever the
+/// peer sends. A message is '<', bytes other than '<' and '>', then '>', at most
+/// kMaxMessage bytes in all. Everything else is skipped: bytes outside a
+/// message; and, counted in dropped(), a message cut short by a new '<' and a
+/// message longer than kMaxMessage (once a pending one reaches kMaxMessage
+/// bytes without its '>', it is discarded up to the next '<'). So the messages
+/// do not depend on how the stream is split into reads, and after next() has
+/// returned false at most kMaxMessage - 1 bytes (one partial message) are kept.
+class SocketcandMessageBuffer {
+ public:
+  /// socketcand's longest message is a frame: "< frame 1FFFFFFF
+  /// 1700000000.123456 0011223344556677 >" is 53 bytes, a CAN FD one with 64
+  /// data bytes 165, error replies ("< error ... >") are shorter. 256 bytes
+  /// hold all of them with margin.
+  static constexpr std::size_t kMaxMessage = 256;
+
+  void append(const char* bytes, std::size_t n);
+  /// The next complete message, '<' to '>'; false when there is none yet.
+  bool next(std::string& msg);
+  /// Bytes held that next() has not consumed.
+  std::size_t buffered() const noexcept { return data_.size() - pos_; }
+  /// Messages skipped for length or for a '<' inside them, since construction.
+  std::uint64_t dropped() const noexcept { return dropped_; }
+
+ private:
+  std::string data_;
+  std::size_t pos_{0};  ///< data_ before pos_ is consumed
+  std::uint64_t dropped_{0};
+};
 
 }  // namespace autodrive::hil
