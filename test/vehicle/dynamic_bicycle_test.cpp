@@ -117,13 +117,35 @@ TEST(DynamicBicycle, AgreesWithKinematicTurnRadiusAtLowSpeed) {
 
 TEST(DynamicBicycle, SteadyCorneringGivesTheUndersteerGradient) {
   // delta = L / R + K a_y for a linear bicycle. Checked on a van with a clear
-  // understeer (K ~ 4.4e-3) and on the e-van itself (nearly neutral).
+  // understeer (K ~ 4.4e-3) and on the e-van itself (nearly neutral, K ~
+  // -1.2e-5: K a_y is only 2e-5 rad of the 0.02 rad steering here).
+  //
+  // The model's tyre kinematics are exact, so K a_y is not all of
+  // delta - L/R. With linear tyres, R = v_x / r and a_y = v_x r, the steady
+  // state gives exactly F_f cos(delta) = m a_y l_r / L and F_r = m a_y l_f / L,
+  // alpha_f = delta - atan(a) with a = (v_y + l_f r) / v_x, alpha_r =
+  // -atan(b) with b = (v_y - l_r r) / v_x, and L / R = a - b. So
+  //   delta - L/R = alpha_f - alpha_r + (atan(a) - a) - (atan(b) - b)
+  //               = K a_y + m a_y l_r / (L C_f) (1 / cos(delta) - 1)
+  //                 - (a^3 - b^3) / 3 + O(angle^5),
+  // second-order terms of 1e-6 rad/(m/s^2) here: 4 % of the e-van's K,
+  // not negligible. They are added to K; what is left is fifth order in
+  // angles below 0.012 rad (a^5 / 5 / a_y < 1e-10) plus the first-order error
+  // of a and b taken from the linear slip angles (about 2e-10); the transient
+  // has decayed (the slowest mode, the speed hold, has 0.2 s against 20 s).
+  // Hence 1e-9 rad/(m/s^2), 1e-4 of the e-van's |K|: a kinematic response
+  // (K = 0) or a sign error fails by 10^4 times that.
   for (const VehicleParams& p : {testing::understeering_van(), VehicleParams{}}) {
     const double delta = 0.02, v = 15.0;
     const SteadyState s = steady_circle(p, v, delta);
     const double k_measured = (delta - p.geometry.wheelbase_m / s.radius_m) / s.lat_accel_mps2;
     const double k = testing::understeer_gradient(p);
-    EXPECT_NEAR(k_measured, k, 0.02 * std::abs(k) + 2e-5) << "K " << k;
+    const double m = p.inertia.mass_kg, wb = p.geometry.wheelbase_m, ay = s.lat_accel_mps2;
+    const double alpha_f = m * ay * p.geometry.lr_m / (wb * p.tyres.cornering_stiffness_front_npr);
+    const double alpha_r = m * ay * p.geometry.lf_m / (wb * p.tyres.cornering_stiffness_rear_npr);
+    const double a = delta - alpha_f, b = -alpha_r;
+    const double second_order = alpha_f / ay * (1.0 / std::cos(delta) - 1.0) - (a * a * a - b * b * b) / (3.0 * ay);
+    EXPECT_NEAR(k_measured, k + second_order, 1e-9) << "K " << k << ", second-order terms " << second_order;
   }
 }
 

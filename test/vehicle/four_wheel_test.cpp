@@ -81,16 +81,30 @@ TEST(FourWheel, SteadyCorneringGivesTheUndersteerGradientAtSmallLateralAccelerat
 TEST(FourWheel, TheSaturatedBicycleRunsOutOfGripWhereTheVanDoes) {
   // What the MPC's dynamic model (TyreModel::kSaturated) rests on: held on the
   // same steering at 60 km/h, the four-wheel van's lateral acceleration levels
-  // off near its limit (8.3-8.5 m/s^2 here); the bicycle with saturated_axles
-  // (at the van's load transfer) levels off with it, within 15 % (measured
-  // 8.5 % and 12 % above: it has no friction circle for the drive force), the
-  // linear bicycle of eq. (4) does not (measured 59 % above at 0.12 rad).
+  // off near its limit (8.3-8.5 m/s^2 here), and so does the bicycle with
+  // saturated_axles: both stay below mu g, since the bicycle's axle limits add
+  // up to mu m g (SaturatedAxlesAreLinearAtSmallSlipAndBoundedByTheirLoads) and
+  // the van's wheels are bounded by their friction circles. The linear bicycle
+  // of eq. (4) does not level off: at 0.12 rad its steady state,
+  // a_y = v^2 delta / (L + K v^2) = 13.5 m/s^2, lies beyond mu g.
+  //
+  // The bicycle levels off higher than the van (measured 8.6 % and 12.4 % at
+  // 0.08 and 0.12 rad) because it leaves out two things the van has: the
+  // rear drive force's share of each rear tyre's friction circle, and the
+  // load that drive force moves to the rear axle (the tyres' longitudinal
+  // force, which in the turn also balances m v_y r, not just the resistance).
+  // Given both (`completed` below), the bicycle must match the van within what
+  // is left: each wheel's own slip angle. Those differ from the axle's by the
+  // Ackermann angles (T/2 delta^2 / L = 0.005 rad at 0.12 rad) and by the
+  // track's r T/2 in each wheel's speed (2.4 % at r = 0.5 rad/s), against
+  // slip angles of about 0.1 rad: at most 5 % of the slip, and a saturating
+  // tyre's force F tanh(C alpha / F) changes by at most the same fraction
+  // (x sech^2(x) / tanh(x) <= 1). Hence 5 %.
   const VehicleParams p;
-  const double v = 60.0 / 3.6;
+  const double v = 60.0 / 3.6, mu_g = p.tyres.friction_coefficient * p.resistance.gravity_mps2;
   for (double delta : {0.03, 0.08, 0.12}) {
     const Steady s = steady_circle(p, v, delta);
     const double ay = s.x(FW::kVx) * s.x(FW::kYawRate);
-    const auto axles = saturated_axles(p, v, 0.0, ay);
     auto bicycle_ay = [&](const DynamicBicycle& model) {
       DynamicBicycle::State z = DynamicBicycle::State::Zero();
       z(DynamicBicycle::kVx) = v;
@@ -102,13 +116,30 @@ TEST(FourWheel, TheSaturatedBicycleRunsOutOfGripWhereTheVanDoes) {
       }
       return z(DynamicBicycle::kVx) * z(DynamicBicycle::kYawRate);
     };
+    const auto axles = saturated_axles(p, v, 0.0, ay);
     const double saturated = bicycle_ay(DynamicBicycle(p, axles[0], axles[1]));
     const double linear = bicycle_ay(DynamicBicycle(p));
+    // The bicycle completed with the van's longitudinal load transfer and the
+    // rear wheels' friction circles (their drive force as the van clamps it).
+    double fx_sum = 0.0;
+    for (double f : s.u.wheel_force_n) fx_sum += f;
+    auto completed_axles =
+        saturated_axles(p, v, (fx_sum - resistance_force_n(p, s.x(FW::kVx))) / p.inertia.mass_kg, ay);
+    auto circle = [](double f_max, double fx) {
+      const double used = std::min(std::abs(fx), f_max);
+      return std::sqrt(f_max * f_max - used * used);
+    };
+    completed_axles[1].f_max_left_n = circle(completed_axles[1].f_max_left_n, s.u.wheel_force_n[kRearLeft]);
+    completed_axles[1].f_max_right_n = circle(completed_axles[1].f_max_right_n, s.u.wheel_force_n[kRearRight]);
+    const double completed = bicycle_ay(DynamicBicycle(p, completed_axles[0], completed_axles[1]));
     SCOPED_TRACE("delta " + std::to_string(delta) + ": four-wheel " + std::to_string(ay) + " m/s^2, saturated " +
-                 std::to_string(saturated) + ", linear " + std::to_string(linear));
-    EXPECT_NEAR(saturated, ay, 0.15 * ay);
+                 std::to_string(saturated) + ", completed " + std::to_string(completed) + ", linear " +
+                 std::to_string(linear));
+    EXPECT_LT(ay, mu_g);
+    EXPECT_LT(saturated, mu_g);
+    EXPECT_NEAR(completed, ay, 0.05 * ay);
     if (delta > 0.1) {
-      EXPECT_GT(linear, 1.3 * ay);
+      EXPECT_GT(linear, mu_g);
     }
   }
 }
