@@ -27,6 +27,10 @@ TEST(CanLoop, LostCorruptOrLateCommandsTripTheRigsWatchdog) {
     for (int i = 0; i < 5; ++i) applied = loop.step(drive, rig, t += 0.1);
     EXPECT_NEAR(applied.steering_rad, 0.2, 0.01);
     EXPECT_NEAR(applied.pedal_pct, 20.0, 0.5);
+    // The EPS measures the wheel somewhere other than the command and the
+    // centre (still on its way), so that "held where it is" is told apart
+    // from both "centred" and "the last command held".
+    rig.steering_rad = 0.13;
     loop.set_link_fault(fault);
     for (int i = 0; i < 2; ++i) applied = loop.step(drive, rig, t += 0.1);
     EXPECT_EQ(loop.rig_timeouts(), 0);  // 0.2 s: within the watchdog's 0.25 s
@@ -34,7 +38,7 @@ TEST(CanLoop, LostCorruptOrLateCommandsTripTheRigsWatchdog) {
     EXPECT_EQ(loop.rig_timeouts(), 1);
     EXPECT_EQ(applied.pedal_pct, 0.0);
     EXPECT_EQ(applied.brake_pct, 50.0);
-    EXPECT_EQ(applied.steering_rad, rig.steering_rad);  // the wheel held where it is
+    EXPECT_EQ(applied.steering_rad, 0.13);  // the wheel held where it is
     if (fault.corrupt) {
       EXPECT_GT(loop.rejected_by_rig(), 0);
     }

@@ -92,18 +92,23 @@ TEST(CanHub, WrongBusAndDeadServerAreErrors) {
 }
 
 TEST(SocketCan, RunsWhereTheKernelHasVcan) {
+  // Only the open may skip (no AF_CAN or no vcan0 on this machine); once both
+  // ends are open, an Error from send or receive fails the test.
+  std::unique_ptr<CanTransport> a, b;
   try {
-    auto a = open_socketcan("vcan0");
-    auto b = open_socketcan("vcan0");
-    a->send(frame(0x100, 1));
-    CanFrame got;
-    ASSERT_TRUE(b->receive(got, 1.0));
-    EXPECT_EQ(got, frame(0x100, 1));
+    a = open_socketcan("vcan0");
+    b = open_socketcan("vcan0");
   } catch (const Error& e) {
     GTEST_SKIP() << "no SocketCAN here (" << e.what()
                  << "); where vcan exists: sudo modprobe vcan && sudo ip link add dev vcan0 type vcan && "
                     "sudo ip link set up vcan0";
   }
+  ASSERT_NO_THROW(a->send(frame(0x100, 1)));
+  CanFrame got;
+  bool received = false;
+  ASSERT_NO_THROW(received = b->receive(got, 1.0));
+  ASSERT_TRUE(received);
+  EXPECT_EQ(got, frame(0x100, 1));
 }
 
 }  // namespace
