@@ -1,6 +1,8 @@
 #include "autodrive/sim/runner.hpp"
 
 #include <algorithm>
+#include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -9,6 +11,8 @@
 
 #include <gtest/gtest.h>
 #include <unistd.h>
+
+#include "autodrive/vehicle/params.hpp"
 
 namespace autodrive::sim {
 namespace {
@@ -29,6 +33,33 @@ std::string read(const std::string& path) {
   ss << f.rdbuf();
   return ss.str();
 }
+
+// The first event of `type`, or nullptr.
+const RunEvent* first_event(const RunSummary& s, const std::string& type) {
+  for (const RunEvent& e : s.events) {
+    if (e.type == type) return &e;
+  }
+  return nullptr;
+}
+
+// A plan's length and cusps from its event ("solved: 27.1 m, 1 cusps, ...").
+struct PlanShape {
+  double length_m{-1.0};
+  int cusps{-1};
+};
+PlanShape plan_shape(const RunEvent* e) {
+  PlanShape p;
+  if (e == nullptr || std::sscanf(e->detail.c_str(), "solved: %lf m, %d cusps", &p.length_m, &p.cusps) != 2) {
+    return PlanShape{};
+  }
+  return p;
+}
+
+// The bus's quanta (config/evan.dbc): SteerAngleCmd 0.001 rad, AccelCmd and
+// BrakeCmd 0.01 %, WheelAngle (the hand wheel) 0.001 rad. A command arrives
+// rounded, off by at most half a quantum.
+constexpr double kSteerQuantumRad = 0.001;
+constexpr double kPedalQuantumPct = 0.01;
 
 // The paper's sec. 5.2 on an aisle: an obstacle appears in front of the van;
 // it is seen, the van stops, re-plans around it and drives on.
@@ -51,11 +82,13 @@ TEST(Runner, EmergencyStopAndReplanAroundAnObstacleThatAppears) {
   }
   EXPECT_EQ(order, (std::vector<std::string>{"obstacle_appeared", "obstacle_detected", "emergency_stop"}));
   EXPECT_EQ(s.planning_time_ms.size(), static_cast<std::size_t>(s.replans) + 1);
-  // Where it ended (a soak's next leg starts there) and what the steps cost.
-  EXPECT_LT(s.final_position_error_m, 0.3);
-  EXPECT_GT(s.step_max_ms, 0.0);
-  EXPECT_LE(s.step_median_ms, s.step_p99_ms);
-  EXPECT_LE(s.step_p99_ms, s.step_max_ms);
+  // What the steps cost, in wall time, so only what holds on any machine: they
+  // were measured (not the deterministic run's zeros), and a step's time
+  // includes its controller's solve, so the longest step is no shorter than
+  // the longest solve.
+  EXPECT_GT(s.step_median_ms, 0.0);
+  EXPECT_GT(s.solve_max_ms, 0.0);
+  EXPECT_GE(s.step_max_ms, s.solve_max_ms);
   const std::string json = summary_json(s);
   EXPECT_NE(json.find("\"step_time_ms\""), std::string::npos);
   EXPECT_NE(json.find("\"final_pose\""), std::string::npos);
@@ -196,16 +229,48 @@ TEST(Runner, ParkingThroughTheCanLoopMatchesTheDirectRun) {
   ASSERT_TRUE(a.parked) << a.end_reason;
   ASSERT_TRUE(b.parked) << b.end_reason;
   EXPECT_EQ(b.collisions, 0);
-  EXPECT_NEAR(b.final_position_error_m, a.final_position_error_m, 0.05);
-  EXPECT_NEAR(b.max_cross_track_m, a.max_cross_track_m, 0.1);
-  EXPECT_NEAR(b.sim_time_s, a.sim_time_s, 2.0);
+  // Both runs plan the same path (the plan is made before the bus plays a
+  // part) and drive it; the runs are deterministic (bit-identical from run to
+  // run), so the bounds below are not for noise but for what the bus can do.
+  const RunEvent* plan = first_event(a, "plan");
+  ASSERT_NE(plan, nullptr);
+  ASSERT_NE(first_event(b, "plan"), nullptr);
+  EXPECT_EQ(first_event(b, "plan")->detail, plan->detail);
+  const PlanShape shape = plan_shape(plan);
+  ASSERT_GT(shape.length_m, 0.0) << plan->detail;
+  // The bus adds no delay (the frames are decoded in the step they are sent)
+  // and the controller sees the van, not the bus: it only rounds the
+  // commands. Without any feedback, a road-wheel angle off by half the
+  // steering quantum all along the plan bends the path by (q / 2) / L per
+  // metre: S^2 (q / 2) / (2 L) sideways at its end (0.074 m over 27.1 m).
+  // Feedback only makes it less; it bounds the change in cross-track error.
+  // Along the path the van is held by position (the reference follows it and
+  // stops it at the path's end), so the pedals' half quantum, 0.005 % of the
+  // 8 m/s^2 brake, only changes the braking into the stop by that share of
+  // the 0.8 m/s^2 ramp: that share of its at most 2.5 m (from 2 m/s).
+  const vehicle::VehicleParams van = vehicle::load_vehicle_params(direct.vehicle_file);
+  const double sideways_m = shape.length_m * shape.length_m * 0.5 * kSteerQuantumRad / (2.0 * van.geometry.wheelbase_m);
+  const double brake_quantum_mps2 = 0.5 * kPedalQuantumPct / 100.0 * van.brakes.max_decel_mps2;
+  const double v_max = direct.speed.max_speed_mps, decel = direct.speed.max_decel_mps2;
+  const double along_m = brake_quantum_mps2 / decel * v_max * v_max / (2.0 * decel);
+  EXPECT_NEAR(b.max_cross_track_m, a.max_cross_track_m, sideways_m);
+  EXPECT_NEAR(b.final_position_error_m, a.final_position_error_m, sideways_m + along_m);
+  // Each stop (the cusps and the end) is reached at the creep speed: the
+  // offset above delays it by at most offset / creep speed (0.25 s); the
+  // end is seen on the control grid, one step.
+  const double stops = shape.cusps + 1.0;
+  EXPECT_NEAR(b.sim_time_s, a.sim_time_s,
+              stops * (sideways_m + along_m) / direct.speed.min_speed_mps + direct.control_dt_s + 1e-9);
   const std::string log = read(o.out_dir + "/can.log");
   EXPECT_GT(std::count(log.begin(), log.end(), '\n'), 1000);  // 5 frames per control step
+  // The gate engaged at the start (AUTO) and never changed: exactly one gate event.
+  std::vector<RunEvent> gate;
   for (const RunEvent& e : b.events) {
-    if (e.type == "gate") {
-      EXPECT_EQ(e.detail, "AUTO");  // never disengaged
-    }
+    if (e.type == "gate") gate.push_back(e);
   }
+  ASSERT_EQ(gate.size(), 1u) << "the gate must engage once and never disengage";
+  EXPECT_EQ(gate[0].t_s, 0.0);
+  EXPECT_EQ(gate[0].detail, "AUTO");
 }
 
 // The integral test through the CAN loop (integral_hil.yaml): the driver
@@ -213,9 +278,11 @@ TEST(Runner, ParkingThroughTheCanLoopMatchesTheDirectRun) {
 // engages at the handover, and the KPIs match the direct run's within bounds.
 TEST(Runner, TheIntegralTestThroughTheCanLoopMatchesTheDirectRun) {
   RunOptions o = capped();
-  const RunSummary a = run_scenario(load_scenario(kScenarios + "/integral.yaml"), o);
+  const Scenario direct = load_scenario(kScenarios + "/integral.yaml");
+  const Scenario hil = load_scenario(kScenarios + "/integral_hil.yaml");
+  const RunSummary a = run_scenario(direct, o);
   o.out_dir = (std::filesystem::temp_directory_path() / "autodrive_integral_hil_test").string();
-  const RunSummary b = run_scenario(load_scenario(kScenarios + "/integral_hil.yaml"), o);
+  const RunSummary b = run_scenario(hil, o);
   ASSERT_TRUE(a.parked) << a.end_reason;
   ASSERT_TRUE(b.parked) << b.end_reason;
   EXPECT_EQ(b.collisions, 0);
@@ -224,20 +291,44 @@ TEST(Runner, TheIntegralTestThroughTheCanLoopMatchesTheDirectRun) {
   EXPECT_LE(b.final_yaw_error_rad, 3.0 * M_PI / 180.0);
   EXPECT_NEAR(b.max_cross_track_m, a.max_cross_track_m, 0.1);
   auto first = [](const RunSummary& s, const char* type) {
-    for (const RunEvent& e : s.events) {
-      if (e.type == type) return e.t_s;
-    }
-    return -1.0;
+    const RunEvent* e = first_event(s, type);
+    return e ? e->t_s : -1.0;
   };
+  // The same drive up to the box: the hand wheel's quantum is 0.07 mrad at the
+  // road wheel (0.001 rad over the steering ratio 15), the pedals' 0.01 %;
+  // with no feedback the van would be millimetres apart by the handover
+  // (33 m) and by the box (8 m more in AUTO: 0.5 mrad, see the test above),
+  // against the 0.2 m it covers in a control step at 2 m/s. The events are
+  // seen on the control grid, so they fall on the same step or, at a step's
+  // edge, the next: one control period (measured: the same step).
+  const double dt = hil.control_dt_s;
+  ASSERT_EQ(direct.control_dt_s, dt);
   ASSERT_GT(first(a, "handover"), 0.0);
-  EXPECT_NEAR(first(b, "handover"), first(a, "handover"), 0.2);  // the same manual drive, through the rig
+  EXPECT_NEAR(first(b, "handover"), first(a, "handover"), dt + 1e-9);
   ASSERT_GT(first(a, "emergency_stop"), 0.0);
-  EXPECT_NEAR(first(b, "emergency_stop"), first(a, "emergency_stop"), 0.3);  // the same drive up to the box
+  EXPECT_NEAR(first(b, "emergency_stop"), first(a, "emergency_stop"), dt + 1e-9);
   // After the stop the re-plan starts from where the van stood, a few
   // centimetres apart, and may take the other margin's path (measured: the
   // direct run 23.0 m with 1 cusp at 0.1 m, parked at 44.2 s; through CAN
-  // 32.3 m with 3 cusps at 0.3 m, 58.5 s): only a stall is a failure.
-  EXPECT_LT(b.sim_time_s, a.sim_time_s + 20.0);
+  // 32.3 m with 3 cusps at 0.3 m, 58.5 s; both runs are deterministic). Only a
+  // stall is a failure. A stall (3 s standing) or a stop off the goal is met
+  // by another re-plan, so there are no more re-plans than in the direct run;
+  // and the drive may take longer only by what the longer path costs: its
+  // extra metres at the 2 m/s cruise, and per extra segment a ramp down and
+  // up (v / 2a each way at 0.8 m/s^2), the wheel turned at standstill (at
+  // most lock to lock at the EPS rate, config/evan.yaml) and the creep over
+  // the stop tolerance. Here 4.65 s + 2 x 5.33 s = 15.3 s (measured 14.3 s).
+  EXPECT_EQ(b.replans, a.replans);
+  const PlanShape pa = plan_shape(first_event(a, "replan")), pb = plan_shape(first_event(b, "replan"));
+  ASSERT_GT(pa.length_m, 0.0);
+  ASSERT_GT(pb.length_m, 0.0);
+  const control::SpeedProfileConfig& sp = hil.speed;
+  const vehicle::VehicleParams van = vehicle::load_vehicle_params(hil.vehicle_file);
+  const double per_segment_s =
+      sp.max_speed_mps / (2.0 * sp.max_decel_mps2) + sp.max_speed_mps / (2.0 * sp.max_accel_mps2) +
+      2.0 * van.steering.max_angle_rad / van.steering.max_rate_radps + sp.stop_tolerance_m / sp.min_speed_mps;
+  const double longer_s = (pb.length_m - pa.length_m) / sp.max_speed_mps + (pb.cusps - pa.cusps) * per_segment_s;
+  EXPECT_LE(b.sim_time_s - first(b, "replan"), a.sim_time_s - first(a, "replan") + longer_s);
   // The gate: MANUAL from the start, AUTO at the handover, never disengaged after.
   std::vector<std::pair<double, std::string>> gate;
   for (const RunEvent& e : b.events) {

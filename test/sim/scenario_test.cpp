@@ -6,6 +6,7 @@
 #include <string>
 
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include "autodrive/core/angles.hpp"
 #include "autodrive/core/error.hpp"
@@ -16,8 +17,12 @@ namespace {
 const std::string kScenarios = std::string(AUTODRIVE_SOURCE_DIR) + "/config/scenarios";
 
 std::string write_scenario(const std::string& name, const std::string& body) {
-  // Beside the shipped ones, so that their relative paths resolve.
-  const std::string path = (std::filesystem::temp_directory_path() / name).string();
+  // In a folder of this process's own (ctest runs tests as parallel
+  // processes), naming the shipped map, vehicle and controller files by
+  // absolute path.
+  const auto dir = std::filesystem::temp_directory_path() / ("autodrive_scenario_test_" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  const std::string path = (dir / name).string();
   std::ofstream(path) << "map: " << kScenarios << "/../../maps/parking_lot.lot.yaml\n"
                       << "vehicle: " << kScenarios << "/../evan.yaml\n"
                       << "controller: {type: pid, config: " << kScenarios << "/../pid.yaml}\n"
