@@ -1,6 +1,10 @@
 #include "autodrive/map/tpcap.hpp"
 
+#include <cctype>
 #include <filesystem>
+#include <fstream>
+#include <string>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -46,13 +50,58 @@ TEST(Tpcap, EveryShippedCaseLoadsIntoALocalFrame) {
 }
 
 TEST(Tpcap, FarCasesKeepMillimetrePrecision) {
-  const TpcapCase c = load_tpcap(std::string(AUTODRIVE_SOURCE_DIR) + "/maps/tpcap/Case14.csv");
-  EXPECT_GT(std::abs(c.offset.x_m) + std::abs(c.offset.y_m), 1e9);
-  const Point2 back = c.to_input(Point2{c.goal.x_m, c.goal.y_m});
-  const TpcapCase again = load_tpcap(std::string(AUTODRIVE_SOURCE_DIR) + "/maps/tpcap/Case14.csv");
-  EXPECT_EQ(back.x_m, again.to_input(Point2{again.goal.x_m, again.goal.y_m}).x_m);
-  // Round trip input -> local -> input is exact to well below a millimetre.
-  EXPECT_NEAR(back.x_m - c.offset.x_m, c.goal.x_m, 1e-6);
+  // Case 14 lies 4.5e9 m and 5.5e9 m from the origin, where a double's step
+  // is 1e-6 m (2^-20 m between 2^32 and 2^33 m): the loader's local frame
+  // must still give every coordinate to a millimetre. The reference: the
+  // file's own decimal digits, subtracted exactly (integer and fractional
+  // digits apart), never going through a double at 4.5e9 m.
+  const std::string path = std::string(AUTODRIVE_SOURCE_DIR) + "/maps/tpcap/Case14.csv";
+  const TpcapCase c = load_tpcap(path);
+  std::ifstream in(path);
+  std::vector<std::string> raw;
+  for (std::string token; std::getline(in, token, ',');) raw.push_back(token);
+  ASSERT_GT(raw.size(), 7u);
+  // A decimal token as (sign, integer digits, fraction in [0, 1)), exact.
+  struct Decimal {
+    int sign;
+    long long whole;
+    double fraction;
+  };
+  auto decimal = [](std::string t) {
+    while (!t.empty() && std::isspace(static_cast<unsigned char>(t.back()))) t.pop_back();
+    Decimal d{1, 0, 0.0};
+    if (!t.empty() && t[0] == '-') {
+      d.sign = -1;
+      t.erase(0, 1);
+    }
+    const std::size_t dot = t.find('.');
+    d.whole = std::stoll(t.substr(0, dot));
+    if (dot != std::string::npos) d.fraction = std::stod("0" + t.substr(dot));
+    return d;
+  };
+  // raw[i] - raw[j], exact to the fraction's 1e-16.
+  auto minus = [&](std::size_t i, std::size_t j) {
+    const Decimal a = decimal(raw[i]), b = decimal(raw[j]);
+    return static_cast<double>(a.sign * a.whole - b.sign * b.whole) + (a.sign * a.fraction - b.sign * b.fraction);
+  };
+  EXPECT_GT(std::abs(decimal(raw[0]).whole), 4000000000LL);
+  EXPECT_EQ(c.offset.x_m, std::stod(raw[0]));
+  EXPECT_EQ(c.offset.y_m, std::stod(raw[1]));
+  EXPECT_NEAR(c.goal.x_m, minus(3, 0), 1e-3);
+  EXPECT_NEAR(c.goal.y_m, minus(4, 1), 1e-3);
+  // And every obstacle vertex (after the counts: x, y pairs in order).
+  std::size_t k = 7 + c.obstacles.size();
+  for (const Polygon& p : c.obstacles) {
+    for (const Point2& v : p.vertices) {
+      EXPECT_NEAR(v.x_m, minus(k, 0), 1e-3) << "value " << k + 1;
+      EXPECT_NEAR(v.y_m, minus(k + 1, 1), 1e-3) << "value " << k + 2;
+      k += 2;
+    }
+  }
+  EXPECT_EQ(k, raw.size());
+  // Back to the input frame: the goal as the file gives it, to a double's step.
+  EXPECT_EQ(c.to_input(Point2{c.goal.x_m, c.goal.y_m}).x_m, std::stod(raw[3]));
+  EXPECT_EQ(c.to_input(Point2{c.goal.x_m, c.goal.y_m}).y_m, std::stod(raw[4]));
 }
 
 TEST(Tpcap, ParsesAHandWrittenCase) {

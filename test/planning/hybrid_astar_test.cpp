@@ -279,12 +279,15 @@ TEST(HybridAStar, ReplansAroundAnObstacleThatAppearsOnThePath) {
   const PlanResult again = planner.plan(now, goal);
   expect_usable(again, goal, planner);
   EXPECT_TRUE(again.stats.heuristic_reused);  // only obstacles were added
-  EXPECT_GT(again.stats.time_ms, 0.0);
+  EXPECT_EQ(again.stats.heuristic_time_ms, 0.0) << "reused, so not computed again";
+  EXPECT_FALSE(first.stats.heuristic_reused);
 
-  // Removing the box again invalidates the cached heuristic.
+  // Removing the box again invalidates the cached heuristic: computed anew.
   for (const auto& cell : changed) g.set(cell.x, cell.y, map::OccupancyGrid::kFree);
   planner.update_grid(g, changed);
-  EXPECT_FALSE(planner.plan(now, goal).stats.heuristic_reused);
+  const PlanResult third = planner.plan(now, goal);
+  EXPECT_FALSE(third.stats.heuristic_reused);
+  EXPECT_GT(third.stats.heuristic_time_ms, 0.0);
 }
 
 TEST(HybridAStar, IsDeterministic) {

@@ -108,7 +108,8 @@ std::vector<Case> cases() {
   return {
       // vehicle parameters
       {"vehicle: empty file", vehicle(""), {"van.yaml", "expected"}},
-      {"vehicle: truncated", vehicle(read(kVan).substr(0, 1500)), {"van.yaml"}},
+      // Cut within a line: every leaf is a flow map {value, unit, source}.
+      {"vehicle: truncated", vehicle(read(kVan).substr(0, 1500)), {"van.yaml", "line", "YAML syntax error"}},
       {"vehicle: wrong unit",
        vehicle(edited("config/evan.yaml", "  mass_kg:", "  mass_kg: {value: 3200, unit: lb, source: x}")),
        {"van.yaml", "inertia.mass_kg", "line", "expected unit 'kg', got 'lb'"}},
@@ -128,8 +129,12 @@ std::vector<Case> cases() {
        vehicle(edited("config/evan.yaml", "  mass_kg:", "  mass_kg: {value: heavy, unit: kg, source: x}")),
        {"inertia.mass_kg", "expected a number, got 'heavy'"}},
       // planner config
-      {"planner: negative step", planner("step_length_m: -1\n"), {"step_length_m"}},
-      {"planner: zero headings", planner("heading_bins: 0\n"), {"heading_bins"}},
+      {"planner: negative step",
+       planner("step_length_m: -1\n"),
+       {"planner.yaml", "step_length_m", "expected a value >= 0, got -1"}},
+      {"planner: zero headings",
+       planner("heading_bins: 0\n"),
+       {"planner.yaml", "heading_bins", "is 0, expected 8..360"}},
       {"planner: unknown field", planner("step_size: 1\n"), {"step_size", "unknown field"}},
       {"planner: NaN cost", planner("costs: {reverse_factor: .nan}\n"), {"reverse_factor", "finite"}},
       // MPC config
@@ -199,7 +204,7 @@ std::vector<Case> cases() {
       {"route: point of three numbers",
        route("name: r\nmap: {SRC}/maps/route_loop.yaml\nclosed: false\nreference_speed_mps: 2\npoints: [[0, 0], [1, 0, "
              "5]]\n"),
-       {"route.yaml", "points"}},
+       {"route.yaml", "points[1]", "line 5", "expected [x, y]"}},
       // scenario
       {"scenario: misspelt field",
        scenario(scen + "target: {space: B05}\nduraton_s: 60\n"),
@@ -223,7 +228,9 @@ std::vector<Case> cases() {
       {"scenario: CAN fault without CAN",
        scenario(scen + "target: {space: B05}\nfaults: [{type: can_loss, start_s: 1, duration_s: 1}]\n"),
        {"faults[0].type", "can_loss needs the can section"}},
-      {"scenario: negative duration", scenario(scen + "target: {space: B05}\nduration_s: -1\n"), {"duration_s"}},
+      {"scenario: negative duration",
+       scenario(scen + "target: {space: B05}\nduration_s: -1\n"),
+       {"scenario.yaml", "duration_s", "expected a value in [0.1, 36000], got -1"}},
       {"scenario: unknown controller",
        scenario(edited("config/scenarios/reverse_parking.yaml", "controller:", "controller: {type: fuzzy}")),
        {"scenario.yaml", "controller", "fuzzy"}},
@@ -249,7 +256,7 @@ std::vector<Case> cases() {
        },
        {"invalid_goal", "not finite"}},
       // TPCAP benchmark case
-      {"tpcap: truncated", tpcap("1.0,2.0,0.5,"), {"case.csv"}},
+      {"tpcap: truncated", tpcap("1.0,2.0,0.5,"), {"case.csv", "truncated", "needs 7 values, the file has 3"}},
       {"tpcap: NaN", tpcap("1.0,nan,0.5,3,4,0.1,2,1,0,0,1,1,0\n"), {"case.csv", "finite number"}},
       {"tpcap: text", tpcap("x,y,yaw\n"), {"case.csv", "expected a finite number, got 'x'"}},
       // CAN database and traffic
