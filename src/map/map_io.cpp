@@ -3,6 +3,7 @@
 
 #include "autodrive/map/map_io.hpp"
 
+#include <cctype>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -108,6 +109,40 @@ OccupancyGrid grid_from_pixels(const unsigned char* gray, const unsigned char* a
   return g;
 }
 
+namespace {
+// The numbers of a PNM header (P1-P6: width, height and, but for P1/P4, the
+// maximum value) must be decimals that fit an int: stb_image 2.27 (Debian's)
+// parses them into an int without a bound, undefined behaviour past INT_MAX
+// (found by fuzz_map_image with the decoder instrumented). Files of other
+// formats pass unread.
+void check_pnm_header(const std::string& image_path) {
+  std::ifstream in(image_path, std::ios::binary);
+  char magic[2] = {};
+  if (!in.read(magic, 2) || magic[0] != 'P' || magic[1] < '1' || magic[1] > '6') return;
+  const int count = magic[1] == '1' || magic[1] == '4' ? 2 : 3;
+  const char* names[] = {"width", "height", "maximum value"};
+  for (int i = 0; i < count; ++i) {
+    int c = in.get();
+    while (c != EOF && (std::isspace(c) != 0 || c == '#')) {
+      if (c == '#') {
+        while (c != EOF && c != '\n') c = in.get();
+      }
+      c = in.get();
+    }
+    std::string digits;
+    while (c != EOF && std::isdigit(c) != 0 && digits.size() < 10) {
+      digits += static_cast<char>(c);
+      c = in.get();
+    }
+    if (digits.empty() || digits.size() > 9) {
+      throw Error(image_path, std::string("PNM header: the ") + names[i] +
+                                  " is not a decimal number below 1000000000 (" +
+                                  (digits.empty() ? std::string("none") : digits + "...") + ")");
+    }
+  }
+}
+}  // namespace
+
 OccupancyGrid load_map(const std::string& yaml_path) {
   const MapMetadata meta = load_map_metadata(yaml_path);
   const std::string image_path = util::resolve_beside(yaml_path, meta.image);
@@ -117,6 +152,7 @@ OccupancyGrid load_map(const std::string& yaml_path) {
   if (!present) throw Error(yaml_path + ": image", "image file '" + image_path + "' does not exist");
   int w = 0, h = 0, channels = 0;
   // The header first: a corrupt or hostile file must not make us allocate its claimed size.
+  check_pnm_header(image_path);
   if (stbi_info(image_path.c_str(), &w, &h, &channels) == 0) {
     throw Error(image_path, std::string("image does not decode: ") + stbi_failure_reason());
   }

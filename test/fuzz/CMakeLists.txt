@@ -31,14 +31,10 @@ autodrive_add_fuzzer(socketcand autodrive::hil)
 add_library(autodrive_fuzz_stb STATIC stb_impl.cpp)
 target_include_directories(autodrive_fuzz_stb SYSTEM PRIVATE ${STB_INCLUDE_DIRS})
 target_link_libraries(autodrive_fuzz_stb PRIVATE autodrive_build_flags)
-# Third-party code: its warnings are not ours. And one known UB of stb 2.27 is
-# not reported: stbi__pnm_getinteger (stb_image.h:7487) overflows an int on a
-# PGM / PPM header number of more than 10 digits (stb 2.28 rejects those).
-# fuzz_map_image found it in 5 s; the input is the seed
-# corpus/map_image/pnm_width_overflow.pgm. With Debian's libstb, load_map still
-# gives an Error for that file, but by luck: the wrapped width (1431655765)
-# exceeds its cell limit. ASan and all other UBSan checks stay on. (Set on the
-# source, whose options come after the -fsanitize= of autodrive_build_flags.)
-set_source_files_properties(stb_impl.cpp PROPERTIES COMPILE_OPTIONS "-w;-fno-sanitize=signed-integer-overflow")
+# Third-party code: its warnings are not ours. (stb 2.27's int overflow on a
+# PNM header number of more than 10 digits, found here in 5 s, is kept from
+# stb by map::load_map's own header check; its input is the seed
+# corpus/map_image/pnm_width_overflow.pgm.)
+set_source_files_properties(stb_impl.cpp PROPERTIES COMPILE_OPTIONS "-w")
 set_target_properties(PkgConfig::STB PROPERTIES INTERFACE_LINK_LIBRARIES autodrive_fuzz_stb INTERFACE_LINK_OPTIONS ""
                                                 INTERFACE_LINK_DIRECTORIES "")

@@ -101,6 +101,9 @@ TEST(MapIo, BadFilesAreRejectedWithFileAndField) {
   const fs::path d = scratch("bad");
   write(d / "ok.pgm", std::string("P5\n2 2\n255\n") + std::string("\xfe\xfe\x00\xfe", 4));
   write(d / "garbage.pgm", "this is not an image");
+  // A header number past INT_MAX (stb 2.27 overflows an int on it).
+  write(d / "wide.pgm", "P5\n99999999999 2\n255\n\xfe\xfe");
+  write(d / "nodim.pgm", "P5\n# comment\nx 2\n255\n");
   const std::string ok = std::string("image: ok.pgm\n") + kMeta;
   auto with = [&](const std::string& from, const std::string& to) {
     std::string s = ok;
@@ -126,6 +129,10 @@ TEST(MapIo, BadFilesAreRejectedWithFileAndField) {
       {"mode", ok + "mode: fancy\n", "bad.yaml: mode (line 7): expected trinary, scale or raw, got 'fancy'"},
       {"missing image", with("ok.pgm", "nope.pgm"), "bad.yaml: image: image file '"},
       {"undecodable image", with("ok.pgm", "garbage.pgm"), "garbage.pgm: image does not decode"},
+      {"huge PNM width", with("ok.pgm", "wide.pgm"),
+       "wide.pgm: PNM header: the width is not a decimal number below 1000000000 (9999999999...)"},
+      {"PNM height missing", with("ok.pgm", "nodim.pgm"),
+       "nodim.pgm: PNM header: the width is not a decimal number below 1000000000 (none)"},
       {"syntax", with("negate: 0", "negate: [0"), "bad.yaml: line "},
       {"not a map", "- 1\n- 2\n", "bad.yaml: expected a YAML map"},
   };
