@@ -653,11 +653,6 @@ RunSummary run_scenario(const Scenario& sc, const RunOptions& opt) {
       if (mode == Mode::kParked || !sum.end_reason.empty()) break;
 
       Command applied = cmd;
-      if (const Fault* weak = fault(FaultType::kSteeringRateLimit, t)) {
-        const double step_rad = weak->magnitude * dt;
-        applied.steering_rad = applied_steering + std::clamp(cmd.steering_rad - applied_steering, -step_rad, step_rad);
-      }
-      applied_steering = applied.steering_rad;
       if (can) {
         hil::RigState rig;
         rig.steering_rad = truth.steering_rad;
@@ -679,6 +674,14 @@ RunSummary run_scenario(const Scenario& sc, const RunOptions& opt) {
           event(t, "gate", std::string(hil::to_string(gate_mode)) + ": " + can->gate().reason());
         }
       }
+      // A weak EPS limits what the actuator does, whichever way the command
+      // reached it (directly or through the CAN loop's rig).
+      if (const Fault* weak = fault(FaultType::kSteeringRateLimit, t)) {
+        const double step_rad = weak->magnitude * dt;
+        applied.steering_rad =
+            applied_steering + std::clamp(applied.steering_rad - applied_steering, -step_rad, step_rad);
+      }
+      applied_steering = applied.steering_rad;
       step_ms.push_back(std::chrono::duration<double, std::milli>(Clock::now() - step_t0).count() -
                         planning_in_step_ms);
       for (int i = 0; i < substeps; ++i) plant.step(applied, sc.plant_dt_s);

@@ -8,6 +8,7 @@
 #include <sstream>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 #include <gtest/gtest.h>
 #include <unistd.h>
@@ -463,6 +464,52 @@ TEST(Runner, AVanStandingWithinTheThinMarginPlansItsWayOutWithTheBareBody) {
       std::find_if(s.events.begin(), s.events.end(), [](const RunEvent& e) { return e.type == "escaped"; });
   ASSERT_NE(escaped, s.events.end());
   EXPECT_NE(std::next(escaped)->detail.find("solved"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace autodrive::sim
+
+namespace autodrive::sim {
+namespace {
+
+// A weak steering actuator (fault steering_rate_limit) limits the road wheel
+// however the command reaches it: through the CAN loop's rig too. The plant's
+// wheel (run.csv's steering_rad) then turns no faster than the fault's rate,
+// once the EPS's lag has caught up with the command it had when the fault
+// began (1 s: many times its time constant).
+TEST(Runner, AWeakSteeringActuatorLimitsTheWheelThroughTheCanLoopToo) {
+  Scenario sc = load_scenario(kScenarios + "/reverse_parking_can.yaml");
+  ASSERT_FALSE(sc.can_dbc.empty());
+  Fault weak;
+  weak.type = FaultType::kSteeringRateLimit;
+  weak.start_s = 3.0;
+  weak.duration_s = 8.0;
+  weak.magnitude = 0.05;  // rad/s
+  sc.faults = {weak};
+  RunOptions o = capped();
+  o.out_dir = (std::filesystem::temp_directory_path() / "autodrive_weak_eps_can_test").string();
+  const RunSummary s = run_scenario(sc, o);
+  EXPECT_EQ(s.collisions, 0);
+  std::ifstream csv(o.out_dir + "/run.csv");
+  std::string line;
+  std::getline(csv, line);
+  double prev_t = -1.0, prev_steer = 0.0, max_rate = 0.0, moved = 0.0;
+  while (std::getline(csv, line)) {
+    std::stringstream row(line);
+    std::string cell;
+    std::vector<std::string> cells;
+    while (std::getline(row, cell, ',')) cells.push_back(cell);
+    ASSERT_GT(cells.size(), 6u);
+    const double t = std::stod(cells[0]), steer = std::stod(cells[5]);  // t, ..., steering_rad
+    if (prev_t >= weak.start_s + 1.0 && t < weak.start_s + weak.duration_s) {
+      max_rate = std::max(max_rate, std::abs(steer - prev_steer) / (t - prev_t));
+      moved += std::abs(steer - prev_steer);
+    }
+    prev_t = t;
+    prev_steer = steer;
+  }
+  EXPECT_GT(moved, 0.05) << "the wheel must turn during the fault for the check to mean something";
+  EXPECT_LE(max_rate, weak.magnitude * 1.001);
 }
 
 }  // namespace
