@@ -13,43 +13,48 @@ report="$python scripts/report_experiments.py"
 mkdir -p "$out/report"
 status=0
 step() { echo "== $*"; "$@" || { echo "   FAILED: $*"; status=1; }; }
+# The runs whose claims are checked keep the MPC's wall-clock cap out of play
+# (--mpc-time-cap 2): their outcome is then the same on a slow or busy machine
+# (the planner's budgets are expansion counts, the seeds fixed), as in ctest.
+# The shipped cap (35 ms) is what `autodrive run` uses by default; ctest's
+# realtime.* tests run the lot scenarios with it.
+cap=(--mpc-time-cap 2)
 
 # 1. Parking, forward and reverse (the scenarios check their own claims).
-step $bin run config/scenarios/reverse_parking.yaml --out "$out/reverse_parking" --check
-step $bin run config/scenarios/forward_parking.yaml --out "$out/forward_parking" --check
+step $bin run config/scenarios/reverse_parking.yaml --out "$out/reverse_parking" --check "${cap[@]}"
+step $bin run config/scenarios/forward_parking.yaml --out "$out/forward_parking" --check "${cap[@]}"
 # 2. Route tracking, Setting 1 vs Setting 2.
-step $bin run config/scenarios/route_setting1.yaml --out "$out/route_setting1" --check
-step $bin run config/scenarios/route_setting2.yaml --out "$out/route_setting2" --check
+step $bin run config/scenarios/route_setting1.yaml --out "$out/route_setting1" --check "${cap[@]}"
+step $bin run config/scenarios/route_setting2.yaml --out "$out/route_setting2" --check "${cap[@]}"
 # The two baselines beside them (no claims): the PID and pure pursuit.
 step $bin run config/scenarios/route_pid.yaml --out "$out/route_pid" --check --no-plots
 step $bin run config/scenarios/route_pure_pursuit.yaml --out "$out/route_pure_pursuit" --check --no-plots
 step $report route "$out/route_setting1" "$out/route_setting2" --out "$out/report" --check --require-figures \
   --extra PID="$out/route_pid" --extra "pure pursuit=$out/route_pure_pursuit"
-# 3. Double lane change, MPC vs PID at 40, 60 and 80 km/h (claims checked at 40, see README).
+# 3. Double lane change, MPC vs PID (and pure pursuit) at 40, 60 and 80 km/h.
+#    At 40 and 60 the MPC passes and beats the PID; 80 km/h needs about
+#    15 m/s^2, beyond the tyres (friction coefficient 1.0), so there every
+#    controller must touch a cone (--beyond-grip).
 for v in 40 60 80; do
-  $bin run config/scenarios/dlc_mpc_$v.yaml --out "$out/dlc_mpc_$v" --no-plots
-  $bin run config/scenarios/dlc_pid_$v.yaml --out "$out/dlc_pid_$v" --no-plots
-  $bin run config/scenarios/dlc_pure_pursuit_$v.yaml --out "$out/dlc_pure_pursuit_$v" --no-plots
-  extra=(--extra "pure pursuit=$out/dlc_pure_pursuit_$v")
-  if [[ $v == 40 ]]; then
-    step $report dlc "$out/dlc_mpc_$v" "$out/dlc_pid_$v" "${extra[@]}" --name dlc_$v --out "$out/report" --check --require-figures
-  else
-    step $report dlc "$out/dlc_mpc_$v" "$out/dlc_pid_$v" "${extra[@]}" --name dlc_$v --out "$out/report" --require-figures
-  fi
+  step $bin run config/scenarios/dlc_mpc_$v.yaml --out "$out/dlc_mpc_$v" --no-plots "${cap[@]}"
+  step $bin run config/scenarios/dlc_pid_$v.yaml --out "$out/dlc_pid_$v" --no-plots
+  step $bin run config/scenarios/dlc_pure_pursuit_$v.yaml --out "$out/dlc_pure_pursuit_$v" --no-plots
+  grip=()
+  [[ $v == 80 ]] && grip=(--beyond-grip)
+  step $report dlc "$out/dlc_mpc_$v" "$out/dlc_pid_$v" --extra "pure pursuit=$out/dlc_pure_pursuit_$v" \
+    --name dlc_$v --out "$out/report" --check --require-figures "${grip[@]}"
 done
 # 4. Energy study: ten weight sets and the PID on the route.
-step $bin sweep config/sweeps/energy.yaml --out "$out/energy"
+step $bin sweep config/sweeps/energy.yaml --out "$out/energy" "${cap[@]}"
 step $report energy "$out/energy" --out "$out/report" --check --require-figures
 # 5. Integral test: MANUAL to the entrance, AUTO, the box, emergency stop, re-plan, park;
 #    then over 50 seeds (Monte Carlo).
-step $bin run config/scenarios/integral.yaml --out "$out/integral" --check
-# The sweeps with the MPC's cap out of play (--mpc-time-cap 2), so that their
-# tables are the same on a slow or busy machine as in the README.
-step $bin sweep config/sweeps/integral_monte_carlo.yaml --out "$out/integral_monte_carlo" --mpc-time-cap 2
+step $bin run config/scenarios/integral.yaml --out "$out/integral" --check "${cap[@]}"
+step $bin sweep config/sweeps/integral_monte_carlo.yaml --out "$out/integral_monte_carlo" "${cap[@]}"
 step $report sweep "$out/integral_monte_carlo" --name integral_monte_carlo --min-success 1.0 --out "$out/report" \
   --title "Integral test over 50 seeds (sensor noise, start, obstacle position and trigger)" --check --require-figures
 # Beyond the paper: every free space of the lot, forward-in and reverse-in.
-step $bin sweep config/sweeps/parking_all_spaces.yaml --out "$out/parking_all_spaces" --mpc-time-cap 2
+step $bin sweep config/sweeps/parking_all_spaces.yaml --out "$out/parking_all_spaces" "${cap[@]}"
 step $report sweep "$out/parking_all_spaces" --name parking_all_spaces --min-success 1.0 --out "$out/report" \
   --title "Parking into every free space, forward-in and reverse-in (MPC)" --check --require-figures
 

@@ -226,12 +226,20 @@ def cmd_dlc(a):
     # 0.7: the issue's bound. A PID run that ends at a cone has its peak error
     # up to that point only, which makes the ratio harder, not easier, to meet.
     ratio = sm["max_cross_track_m"] / max(1e-9, sp["max_cross_track_m"])
-    claims = [
-        ("the MPC finishes the course without touching a cone (end: %s)" % sm["end_reason"],
-         sm["end_reason"] == "finished" and sm["collisions"] == 0),
-        ("the MPC's peak cross-track error is at most %.2f x the PID's (%.3f / %.3f = %.2f)" %
-         (a.max_ratio, sm["max_cross_track_m"], sp["max_cross_track_m"], ratio), ratio <= a.max_ratio),
-    ]
+    if a.beyond_grip:
+        # The course at this speed needs more lateral acceleration than the
+        # tyres give: what must hold is that no controller gets through.
+        everyone = [("MPC", sm), ("PID", sp)] + [(l, es) for l, es, _ in extras]
+        claims = [("beyond the tyres' grip every controller leaves its lane and touches a cone (%s)" %
+                   ", ".join("%s: %s" % (l, x["end_reason"]) for l, x in everyone),
+                   all(x["end_reason"] == "collision" for _, x in everyone))]
+    else:
+        claims = [
+            ("the MPC finishes the course without touching a cone (end: %s)" % sm["end_reason"],
+             sm["end_reason"] == "finished" and sm["collisions"] == 0),
+            ("the MPC's peak cross-track error is at most %.2f x the PID's (%.3f / %.3f = %.2f)" %
+             (a.max_ratio, sm["max_cross_track_m"], sp["max_cross_track_m"], ratio), ratio <= a.max_ratio),
+        ]
     figures = Figures(a.out)
     runs = [("MPC", rm), ("PID", rp)] + [(l, er) for l, _, er in extras]
     figures.draw(a.name + "_histories.png", "Figs. 14-15: double lane change",
@@ -443,6 +451,8 @@ def main():
     d.add_argument("pid")
     d.add_argument("--max-ratio", type=float, default=0.7)
     d.add_argument("--name", default="dlc", help="page name (dlc_40, dlc_60, ...)")
+    d.add_argument("--beyond-grip", action="store_true",
+                   help="the speed needs more lateral acceleration than the tyres give: claim that every run hits")
     e = sub.add_parser("energy")
     e.add_argument("sweep")
     e.add_argument("--min-spearman", type=float, default=0.8)

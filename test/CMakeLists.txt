@@ -220,7 +220,7 @@ if(AUTODRIVE_BUILD_APPS)
   endforeach()
   list(JOIN _dlc80 " && " _dlc80)
   add_test(NAME experiment.dlc_80_and_pure_pursuit
-    COMMAND sh -c "${_dlc80} && ${_report} dlc ${_exp}/dlc_mpc_80 ${_exp}/dlc_pid_80 --extra 'pure pursuit=${_exp}/dlc_pure_pursuit_80' --name dlc_80 --out ${_exp}/report && ${_cli_sh} --exit 0 --expect 'all checks passed' -- ${_run} ${_sc}/route_pure_pursuit.yaml --out ${_exp}/route_pure_pursuit --check --no-plots")
+    COMMAND sh -c "${_dlc80} && ${_report} dlc ${_exp}/dlc_mpc_80 ${_exp}/dlc_pid_80 --extra 'pure pursuit=${_exp}/dlc_pure_pursuit_80' --name dlc_80 --out ${_exp}/report --beyond-grip --check --require-figures && ${_cli_sh} --exit 0 --expect 'all checks passed' -- ${_run} ${_sc}/route_pure_pursuit.yaml --out ${_exp}/route_pure_pursuit --check --no-plots")
   set_tests_properties(experiment.route_setting1_vs_setting2 experiment.dlc_mpc_vs_pid_40 experiment.dlc_mpc_vs_pid_60
     experiment.dlc_80_and_pure_pursuit PROPERTIES LABELS "scenario;experiment" TIMEOUT 1200)
   # Eleven route laps: in the release build only (scripts/test.sh skips the
