@@ -38,6 +38,12 @@ def main():
     if logged != frames:
         bad += 1
         print(f"can.log: cantools read {len(logged)} frames, they differ from the {len(frames)} written")
+    # Every message of the DBC must have been compared, or agreement means little.
+    seen = {fid for fid, _ in frames}
+    unseen = [m.name for m in db.messages if m.frame_id not in seen]
+    if unseen:
+        bad += 1
+        print(f"no vectors for {', '.join(unseen)} ({len(frames)} frames in all)")
     if bad:
         sys.exit(f"{bad} disagreements")
     print(f"cantools agrees on {len(frames)} frames of {len(db.messages)} messages and on can.log")
