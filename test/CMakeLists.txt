@@ -100,10 +100,13 @@ if(AUTODRIVE_BUILD_APPS)
   # autodrive plan: a reverse park on the lot (with a drawing), a TPCAP case far
   # from the origin (poses in the input's coordinates), and bad input.
   set(_check_plan ${AUTODRIVE_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/cli/check_plan_json.py $<TARGET_FILE:autodrive_cli>)
+  set(_plan_png "")
+  if(AUTODRIVE_PYTHON_COMPLETE)
+    set(_plan_png --png ${PROJECT_BINARY_DIR}/cli_plan_lot.png)
+  endif()
   add_test(NAME cli.plan_lot_reverse
     COMMAND ${_check_plan} plan --lot ${PROJECT_SOURCE_DIR}/maps/parking_lot.lot.yaml
-            --vehicle ${PROJECT_SOURCE_DIR}/config/evan.yaml --space B02 --direction reverse
-            --png ${PROJECT_BINARY_DIR}/cli_plan_lot.png)
+            --vehicle ${PROJECT_SOURCE_DIR}/config/evan.yaml --space B02 --direction reverse ${_plan_png})
   add_test(NAME cli.plan_tpcap_far_from_origin
     COMMAND ${_check_plan} plan --tpcap ${PROJECT_SOURCE_DIR}/maps/tpcap/Case14.csv
             --tpcap-goal ${PROJECT_SOURCE_DIR}/maps/tpcap/Case14.csv)
@@ -131,6 +134,15 @@ if(AUTODRIVE_BUILD_APPS)
   #   there the period is not asserted), and map.png and signals.png drawn.
   #   A solve cut short by the cap costs re-plans and time, never safety.
   set(_check_run "\"${AUTODRIVE_PYTHON}\" ${CMAKE_CURRENT_SOURCE_DIR}/cli/check_run.py")
+  # The figures need the project's Python with its packages (the top level
+  # says so at configure when they are missing, and fails there in CI).
+  if(AUTODRIVE_PYTHON_COMPLETE)
+    set(_figures "--figures")
+    set(_plots "--expect 'plots: ' --reject 'plots not made'")
+  else()
+    set(_figures "")
+    set(_plots "")
+  endif()
   if(AUTODRIVE_SANITIZE)
     set(_period "")
   else()
@@ -143,7 +155,7 @@ if(AUTODRIVE_BUILD_APPS)
               --out ${PROJECT_BINARY_DIR}/cli_run_${_scenario} --check --no-plots --mpc-time-cap 2)
     set(_o ${PROJECT_BINARY_DIR}/realtime_run_${_scenario})
     add_test(NAME realtime.run_${_scenario}
-      COMMAND sh -c "rm -rf ${_o} && ${_cli_sh} --exit 0 --expect 'plots: ' --reject 'plots not made' -- ${_cli_exe} run ${PROJECT_SOURCE_DIR}/config/scenarios/${_scenario}.yaml --out ${_o} && ${_check_run} ${_o} --parked ${_period} --figures")
+      COMMAND sh -c "rm -rf ${_o} && ${_cli_sh} --exit 0 ${_plots} -- ${_cli_exe} run ${PROJECT_SOURCE_DIR}/config/scenarios/${_scenario}.yaml --out ${_o} && ${_check_run} ${_o} --parked ${_period} ${_figures}")
     set_tests_properties(cli.run_${_scenario} realtime.run_${_scenario} PROPERTIES LABELS "scenario" TIMEOUT 900)
   endforeach()
   # The HiL variant through the CAN loop keeps the cap out of play: what it
@@ -204,8 +216,13 @@ if(AUTODRIVE_BUILD_APPS)
   # The report page as scripts/experiments.sh makes it, with its figure: three
   # panels of 990x792 pixels, the MPC in matplotlib's first colour, the PID in
   # its second, pure pursuit in its third.
+  if(AUTODRIVE_PYTHON_COMPLETE)
+    set(_dlc40_figure "--require-figures && grep -q '^!\\[.*\\](dlc_40_histories.png)' ${_exp}/report/dlc_40.md && ${_check_figures} ${_exp}/report/dlc_40_histories.png --size 990x792 --colour MPC=#1f77b4:800 --colour PID=#ff7f0e:800 --colour 'pure pursuit=#2ca02c:800'")
+  else()
+    set(_dlc40_figure "")
+  endif()
   add_test(NAME experiment.dlc_mpc_vs_pid_40
-    COMMAND sh -c "rm -f ${_exp}/report/dlc_40_histories.png && ${_run} ${_sc}/dlc_mpc_40.yaml --out ${_exp}/dlc_mpc_40 --no-plots --mpc-time-cap 2 && ${_run} ${_sc}/dlc_pid_40.yaml --out ${_exp}/dlc_pid_40 --no-plots && ${_run} ${_sc}/dlc_pure_pursuit_40.yaml --out ${_exp}/dlc_pure_pursuit_40 --no-plots && ${_report} dlc ${_exp}/dlc_mpc_40 ${_exp}/dlc_pid_40 --extra 'pure pursuit=${_exp}/dlc_pure_pursuit_40' --name dlc_40 --out ${_exp}/report --check --require-figures && grep -q '^!\\[.*\\](dlc_40_histories.png)' ${_exp}/report/dlc_40.md && ${_check_figures} ${_exp}/report/dlc_40_histories.png --size 990x792 --colour MPC=#1f77b4:800 --colour PID=#ff7f0e:800 --colour 'pure pursuit=#2ca02c:800'")
+    COMMAND sh -c "rm -f ${_exp}/report/dlc_40_histories.png && ${_run} ${_sc}/dlc_mpc_40.yaml --out ${_exp}/dlc_mpc_40 --no-plots --mpc-time-cap 2 && ${_run} ${_sc}/dlc_pid_40.yaml --out ${_exp}/dlc_pid_40 --no-plots && ${_run} ${_sc}/dlc_pure_pursuit_40.yaml --out ${_exp}/dlc_pure_pursuit_40 --no-plots && ${_report} dlc ${_exp}/dlc_mpc_40 ${_exp}/dlc_pid_40 --extra 'pure pursuit=${_exp}/dlc_pure_pursuit_40' --name dlc_40 --out ${_exp}/report --check ${_dlc40_figure}")
   # The issue's speed: at 60 km/h the van is near its tyres' limit (the line needs
   # 8.3 m/s^2); measured: the MPC passes on 20 of 20 seeds (README).
   add_test(NAME experiment.dlc_mpc_vs_pid_60
