@@ -67,7 +67,8 @@ if [[ "$select_by" == "space" || "$select_by" == "goal" ]]; then
   # the topmost object under the pointer, and at the centre that is the
   # planner's text label (a marker, not interactive), so a click there does
   # not reach the interactive marker beneath it.
-  read -r px py < <(python3 - "$repo/maps/parking_lot.lot.yaml" "$space" <<'PY'
+  # The project's Python (PyYAML): scripts/python.sh, not the PATH's (Debian's, first for ROS).
+  read -r px py < <("$("$repo/scripts/python.sh")" - "$repo/maps/parking_lot.lot.yaml" "$space" <<'PY'
 import math, sys, yaml
 lot = yaml.safe_load(open(sys.argv[1]))
 s = [s for s in lot["spaces"] if s["id"] == sys.argv[2]][0]
@@ -75,7 +76,7 @@ x = s["x"] + 0.25 * s["length_m"] * math.cos(s["yaw"])
 y = s["y"] + 0.25 * s["length_m"] * math.sin(s["yaw"])
 print(round(640 + (x - 33.0) * 15), round(417 - (y - 21.5) * 15))
 PY
-)
+) || { echo "record_rviz.sh: no pixel for space $space (the Python error is above)" >&2; exit 1; }
   # Until the planner answers for the space (RViz may not have the interactive
   # markers yet on the first try): at most 8 tries.
   for try in 1 2 3 4 5 6 7 8; do

@@ -2,13 +2,19 @@
 # The ROS 1 layer, built the two ways a ROS user builds it and tested with a
 # real roscore: a catkin_make_isolated workspace and a colcon workspace whose
 # src/ holds a symlink to this repository (the repository is one ROS package,
-# package.xml at its root). Then, in the catkin workspace: rostest park.test
-# (the whole simulated stack parks the van in a space selected on
-# /select_space), obstacle.test (the same with a box on the way: emergency
-# stop, re-plan, park) and integral.test (the paper's integral test: MANUAL
-# with the sim's driver to the entrance first), a real click in RViz under Xvfb selects a space and the
-# recorder's video and still show it, and nodes given bad parameters exit 2
-# with a clear message.
+# package.xml at its root). Both are built from clean on every run (ccache
+# keeps that fast): an incremental build would keep the binaries and message
+# headers of a removed or renamed node or message, and the tests would still
+# find them. The colcon install: rospack must find the package there, and the
+# whole stack is started from it (roslaunch, all five nodes, the installed
+# launch file, scenario and maps) and parks the van. Then, in the catkin
+# workspace: rostest park.test (the whole simulated stack parks the van in a
+# space selected on /select_space), obstacle.test (the same with a box on the
+# way: emergency stop, re-plan, park), integral.test (the paper's integral test:
+# MANUAL with the sim's driver to the entrance first) and can.test (through the
+# CAN bridge), all with the shipped MPC cap (0.035 s); a real click in RViz
+# under Xvfb selects a space and the recorder's video and still show it; and
+# nodes given bad parameters exit 2 with a clear message.
 # Usage: scripts/ros_test.sh [WORKDIR]   (needs scripts/setup.sh)
 # WORKDIR (default ~/.cache/autodrive/ros) holds the two workspaces; it must be
 # outside the repository, or rosrun and roslaunch, which search the package's
@@ -22,28 +28,104 @@ export PATH="/usr/bin:/bin:$PATH"
 launcher=()
 if command -v ccache >/dev/null; then launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache); fi
 
+# The project's Python (check_still.py); Debian's ROS tools keep /usr/bin/python3.
+py="$("$repo/scripts/python.sh")"
+stage_t0=0
+stage_start() { stage_t0=$(date +%s); }
+stage_secs() { echo "$(( $(date +%s) - stage_t0 )) s"; }
+
+# From clean: nothing of a previous run's build survives (build and result
+# folders of both tools; src/ keeps only the link to this repository).
+stage_start
 for ws in catkin_ws colcon_ws; do
+  rm -rf "$work/$ws"/{build,devel,install,log,logs,build_isolated,devel_isolated,install_isolated}
   mkdir -p "$work/$ws/src"
   ln -sfn "$repo" "$work/$ws/src/autodrive"
 done
-
-t0=$(date +%s)
+echo "== clean workspaces: $(stage_secs)"
+stage_start
 (cd "$work/catkin_ws" && catkin_make_isolated -DCMAKE_BUILD_TYPE=Release "${launcher[@]}" > build.log 2>&1) \
-  || { tail -40 "$work/catkin_ws/build.log"; exit 1; }
-echo "== catkin_make_isolated: $(( $(date +%s) - t0 )) s"
-t0=$(date +%s)
+  || { tail -40 "$work/catkin_ws/build.log"; echo "== catkin_make_isolated: FAILED"; exit 1; }
+echo "== catkin_make_isolated (clean): $(stage_secs)"
+stage_start
 (cd "$work/colcon_ws" && colcon build --cmake-args -DCMAKE_BUILD_TYPE=Release "${launcher[@]}" > build.log 2>&1) \
-  || { tail -40 "$work/colcon_ws/build.log"; exit 1; }
-echo "== colcon build: $(( $(date +%s) - t0 )) s"
+  || { tail -40 "$work/colcon_ws/build.log"; echo "== colcon build: FAILED"; exit 1; }
+echo "== colcon build (clean): $(stage_secs)"
 
-# The colcon install: the package and its nodes are found, and run.
-(
+# A private master on a free port (one for each check that starts its own).
+start_master() {  # start_master LOG: sets ROS_MASTER_URI and master_pid, waits for it
+  local log="$1" i
+  export ROS_MASTER_URI="http://localhost:$(( 20000 + RANDOM % 20000 ))"
+  roscore -p "${ROS_MASTER_URI##*:}" > "$log" 2>&1 &
+  master_pid=$!
+  for i in $(seq 50); do rostopic list > /dev/null 2>&1 && return 0; sleep 0.2; done
+  echo "== roscore did not come up (see $log)"; return 1
+}
+pids_to_stop=()
+stop_started() {  # SIGINT, then SIGKILL, to what this script started (by pid)
+  local p
+  for p in "${pids_to_stop[@]}"; do kill -INT "$p" 2> /dev/null || true; done
+  for p in "${pids_to_stop[@]}"; do
+    for _ in $(seq 50); do kill -0 "$p" 2> /dev/null || break; sleep 0.2; done
+    kill -KILL "$p" 2> /dev/null || true
+  done
+  pids_to_stop=()
+}
+trap stop_started EXIT
+
+# The colcon install: rospack finds the package there (a failed lookup fails
+# the script), every node resolves to the install's lib/autodrive, and the
+# stack started from it with roslaunch (sim, planner, controller, hmi and
+# can_bridge, the installed launch file, scenario and maps; the shipped MPC
+# cap) parks the van in B05 through the CAN bridge. The test node is park_test
+# from the colcon build (rostest would need it installed): it only watches
+# and selects. Each node's process is checked to run the install's binary.
+colcon_check() {
+  local install="$work/colcon_ws/install" share exe node pid i rc log="$work/colcon_park.log"
   set +u
-  source "$work/colcon_ws/install/setup.bash"
+  # shellcheck disable=SC1091
+  source "$install/setup.bash"
   set -u
-  test -x "$(rospack find autodrive)/../../lib/autodrive/sim" || test -x "$work/colcon_ws/install/autodrive/lib/autodrive/sim"
-  echo "== colcon install: rospack finds $(rospack find autodrive)"
-)
+  if ! share=$(rospack find autodrive); then
+    echo "== colcon install: rospack find autodrive failed"; return 1
+  fi
+  if [[ "$(realpath "$share")" != "$(realpath "$install/autodrive/share/autodrive")" ]]; then
+    echo "== colcon install: rospack finds autodrive at $share, not in $install"; return 1
+  fi
+  for node in sim planner controller hmi can_bridge; do
+    if ! exe=$(catkin_find --without-underlays --libexec autodrive "$node") ||
+       [[ ! -x "$exe" || "$(realpath "$exe")" != "$(realpath "$install/autodrive/lib/autodrive/$node")" ]]; then
+      echo "== colcon install: node $node resolves to '${exe:-nothing}', not $install/autodrive/lib/autodrive/$node"
+      return 1
+    fi
+  done
+  start_master "$work/colcon_roscore.log" || return 1
+  pids_to_stop+=("$master_pid")
+  roslaunch autodrive sim_stack.launch rate:=4.0 lockstep_wait:=5.0 can:=true \
+    can_port:=$(( 30000 + RANDOM % 10000 )) > "$work/colcon_launch.log" 2>&1 &
+  pids_to_stop+=($!)
+  for i in $(seq 150); do rostopic list 2> /dev/null | grep -q '^/clock$' && break; sleep 0.2; done
+  set +e
+  timeout 300 "$work/colcon_ws/build/autodrive/devel/lib/autodrive/park_test" \
+    _space:=B05 _sim_time_limit_s:=120 _expect_gate_auto:=true > "$log" 2>&1
+  rc=$?
+  set -e
+  for node in sim planner controller hmi can_bridge; do
+    pid=$(rosnode info "/$node" 2> /dev/null | sed -n 's/^Pid: //p')
+    exe=$(readlink "/proc/${pid:-0}/exe" 2> /dev/null || true)
+    if [[ -z "$exe" || "$exe" != "$(realpath "$install/autodrive/lib/autodrive/$node")" ]]; then
+      echo "== colcon install: /$node runs '${exe:-nothing}', not the install's"; rc=1
+    fi
+  done
+  stop_started
+  if [[ $rc -eq 0 ]] && grep -a -q '^\[  PASSED  \] 1 test' "$log"; then
+    echo "== colcon install: rospack finds $share; the stack from it: $(grep -a -o 'parked in.*' "$log" | tail -1) ($(stage_secs))"
+  else
+    tail -30 "$log"; tail -30 "$work/colcon_launch.log"; echo "== colcon install: FAILED"; return 1
+  fi
+}
+stage_start
+( trap stop_started EXIT; colcon_check ) || exit 1
 
 set +u
 source "$work/catkin_ws/devel_isolated/setup.bash"
@@ -85,7 +167,7 @@ gui_test() {  # gui_test SELECT_BY what
      "$repo/scripts/record_rviz.sh" "$rec" B05 "8" > "$work/record_$by.log" 2>&1; then
     frames=$(ffprobe -v error -count_frames -select_streams v:0 -show_entries stream=nb_read_frames -of csv=p=0 "$rec/rviz.mp4")
     if grep -q "solved to B05" "$rec/planner_status.txt" && [[ "$frames" -ge 50 ]] &&
-       python3 "$repo/scripts/check_still.py" "$rec/still_8.png"; then
+       "$py" "$repo/scripts/check_still.py" "$rec/still_8.png"; then
       echo "== GUI: $what in RViz: path to B05, parked; recorder: $frames frames, still with map and path ($(grep -c 'record_rviz.sh: click' "$work/record_$by.log") click(s), $(( $(date +%s) - t0 )) s)"
     else
       echo "== GUI ($what): FAILED (planner: $(cat "$rec/planner_status.txt"), $frames frames)"; fail=1
@@ -98,12 +180,9 @@ gui_test space "a click on space B05's interactive marker"
 gui_test goal "2D Nav Goal and a click on space B05"
 
 # Bad parameters: one clear message and exit code 2, with a real master up.
-port=$(( 20000 + RANDOM % 20000 ))
-export ROS_MASTER_URI="http://localhost:$port"
-roscore -p "$port" > "$work/roscore.log" 2>&1 &
-core=$!
-trap 'kill $core 2>/dev/null || true' EXIT
-for i in $(seq 50); do rostopic list > /dev/null 2>&1 && break; sleep 0.2; done
+stage_start
+start_master "$work/roscore.log" || exit 1
+pids_to_stop+=("$master_pid")
 expect_exit2() {  # expect_exit2 "message part" node args...
   local want="$1"; shift
   set +e
@@ -121,4 +200,6 @@ expect_exit2 "cannot open parking-lot file" planner _scenario:="$repo/test/data/
 expect_exit2 "missing parameter" sim
 expect_exit2 "real_time_factor" sim _scenario:="$repo/config/scenarios/reverse_parking.yaml" _real_time_factor:=-1
 expect_exit2 "unknown scheme" can_bridge _scenario:="$repo/config/scenarios/reverse_parking.yaml" _bus:=vcan0
+expect_exit2 "/hmi/mode: expected AUTO or MANUAL, got 'SEMI'" hmi _scenario:="$repo/config/scenarios/reverse_parking.yaml" _mode:=SEMI
+echo "== bad parameters: $(stage_secs)"
 exit $fail

@@ -55,6 +55,11 @@ TEST(ParkThroughRos, SelectingASpaceParksTheVanInIt) {
   int min_stops = 0, max_stops = 0;  // emergency stops expected (an obstacle on the way: at least one)
   pnh.param("min_emergency_stops", min_stops, min_stops);
   pnh.param("max_emergency_stops", max_stops, max_stops);
+  // >= 0: how many of the stops are emergency stops in the CLI's sense (the
+  // path blocked within the stopping distance); the others are stops to
+  // re-plan (blocked farther ahead, where the CLI re-plans on the move).
+  int stops_within_stopping_distance = -1;
+  pnh.param("stops_within_stopping_distance", stops_within_stopping_distance, stops_within_stopping_distance);
 
   bool expect_gate_auto = false;  // through the CAN bridge: its gate must have engaged
   pnh.param("expect_gate_auto", expect_gate_auto, expect_gate_auto);
@@ -160,6 +165,13 @@ TEST(ParkThroughRos, SelectingASpaceParksTheVanInIt) {
   EXPECT_GE(static_cast<int>(stops.size()), min_stops);
   EXPECT_LE(static_cast<int>(stops.size()), max_stops);
   for (const std::string& s : stops) std::printf("emergency stop: %s\n", s.c_str());
+  if (stops_within_stopping_distance >= 0) {
+    const std::string replan = ": stopping to re-plan";  // the planner's words for a stop beyond it
+    const auto within = std::count_if(stops.begin(), stops.end(), [&](const std::string& s) {
+      return s.size() < replan.size() || s.compare(s.size() - replan.size(), replan.size(), replan) != 0;
+    });
+    EXPECT_EQ(static_cast<int>(within), stops_within_stopping_distance) << "stops within the stopping distance";
+  }
   EXPECT_GE(paths, 1 + static_cast<int>(stops.size())) << "a stop without a re-plan";
   std::printf("parked in %s: %.3f m, %.2f deg from the goal after %.1f s simulated (/odom %.3f m from the truth)\n",
               space.c_str(), err_m, std::abs(err_yaw) * 180.0 / M_PI, ros::Time::now().toSec() - start_s,
@@ -204,10 +216,13 @@ TEST(ParkThroughRos, SelectingASpaceParksTheVanInIt) {
   EXPECT_NEAR(std::stod(value_of(c, "control rate [Hz]")), 10.0, 0.5);
   EXPECT_GT(std::stod(value_of(c, "MPC solve median [ms]")), 0.0);
   EXPECT_GT(std::stod(value_of(c, "w_et")), 0.0);
-  std::printf("diagnostics: planner '%s' in %s ms; controller '%s' at %s Hz, MPC solve median %s ms, w_et %s\n",
-              planner->second.message.c_str(), value_of(planner->second, "last planning time [ms]").c_str(),
-              c.message.c_str(), value_of(c, "control rate [Hz]").c_str(), value_of(c, "MPC solve median [ms]").c_str(),
-              value_of(c, "w_et").c_str());
+  std::printf(
+      "diagnostics: planner '%s' in %s ms; controller '%s' at %s Hz, MPC solve median %s ms, max %s ms, "
+      "%s fallbacks in the last %s steps, w_et %s\n",
+      planner->second.message.c_str(), value_of(planner->second, "last planning time [ms]").c_str(), c.message.c_str(),
+      value_of(c, "control rate [Hz]").c_str(), value_of(c, "MPC solve median [ms]").c_str(),
+      value_of(c, "MPC solve max [ms]").c_str(), value_of(c, "fallbacks in window").c_str(),
+      value_of(c, "steps in window").c_str(), value_of(c, "w_et").c_str());
 
   // The MPC's weights at run time (dynamic_reconfigure): the controller takes
   // the new value and says so in its next diagnostics.
