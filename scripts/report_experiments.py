@@ -247,7 +247,9 @@ def cmd_dlc(a):
                                            [("cross_track_m", "cross-track [m]"), ("yaw_rate_radps", "yaw rate [rad/s]"),
                                             ("lat_accel_mps2", "lateral acc. [m/s^2]")],
                                            "Figs. 14-15: double lane change"))
-    page = write_page(a.out, a.name, "ISO 3888-2 double lane change, MPC vs PID (paper sec. 5.2)",
+    speed = "".join(c for c in a.name if c.isdigit())  # dlc_60 -> 60
+    title = "ISO 3888-2 double lane change%s, MPC vs PID (paper sec. 5.2)" % (" at %s km/h" % speed if speed else "")
+    page = write_page(a.out, a.name, title,
                       "Runs: `%s`, `%s`." % (a.mpc, a.pid), (["KPI", "MPC", "PID"] + [l for l, _, _ in extras], body),
                       claims, figures)
     return finish(claims, a, page, figures)
