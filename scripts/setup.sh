@@ -58,6 +58,10 @@ setup_venv() {
     echo "setup: Python environment ready at $VENV"
     return
   fi
+  if [[ -e "$VENV" && ! -f "$VENV/pyvenv.cfg" ]]; then
+    echo "setup: $VENV exists and is not a virtual environment; not replacing it (set AUTODRIVE_VENV)" >&2
+    exit 2
+  fi
   echo "setup: making the Python environment at $VENV (scripts/requirements.txt)"
   rm -rf "$VENV"
   /usr/bin/python3 -m venv "$VENV"
