@@ -6,6 +6,7 @@
 
 #include "autodrive/core/error.hpp"
 
+#include "hex_payload.hpp"
 #include "util/numbers.hpp"
 
 namespace autodrive::hil {
@@ -16,10 +17,7 @@ std::string candump_line(double t_s, const std::string& iface, const CanFrame& f
   int n = std::snprintf(buf, sizeof buf, "(%lld.%06lld) %s %03X#", usec_total / 1000000, usec_total % 1000000,
                         iface.c_str(), static_cast<unsigned>(f.id));
   std::string out(buf, static_cast<std::size_t>(n));
-  for (int i = 0; i < f.dlc; ++i) {
-    n = std::snprintf(buf, sizeof buf, "%02X", f.data[static_cast<std::size_t>(i)]);
-    out.append(buf, static_cast<std::size_t>(n));
-  }
+  detail::append_hex_payload(out, f);
   return out;
 }
 
@@ -27,19 +25,15 @@ LoggedFrame parse_candump_line(const std::string& line, const std::string& where
   static const std::regex re(R"(^\s*\((\d+)\.(\d{6})\)\s+(\S+)\s+([0-9A-Fa-f]{1,3})#([0-9A-Fa-f]*)\s*$)");
   std::smatch m;
   if (!std::regex_match(line, m, re)) throw Error(where, "not a candump line: '" + line + "'");
-  const std::string hex = m[5];
-  if (hex.size() % 2 != 0 || hex.size() > 16)
-    throw Error(where, "payload of " + std::to_string(hex.size()) + " hex digits");
   LoggedFrame lf;
+  const std::string hex = m[5];  // hex digits by the pattern
+  if (!detail::parse_hex_payload(hex, lf.frame))
+    throw Error(where, "payload of " + std::to_string(hex.size()) + " hex digits");
   const auto seconds = util::to_double(m[1].str()), micros = util::to_double(m[2].str());
   if (!seconds || !std::isfinite(*seconds)) throw Error(where, "timestamp out of range: '" + m[1].str() + "'");
   lf.t_s = *seconds + *micros * 1e-6;
   lf.iface = m[3];
   lf.frame.id = static_cast<std::uint32_t>(std::stoul(m[4], nullptr, 16));
-  lf.frame.dlc = static_cast<std::uint8_t>(hex.size() / 2);
-  for (std::size_t i = 0; i < hex.size() / 2; ++i) {
-    lf.frame.data[i] = static_cast<std::uint8_t>(std::stoul(hex.substr(2 * i, 2), nullptr, 16));
-  }
   return lf;
 }
 

@@ -23,6 +23,8 @@
 
 #include "autodrive/core/error.hpp"
 
+#include "hex_payload.hpp"
+
 namespace autodrive::hil {
 
 // ---------------------------------------------------------------------------
@@ -189,11 +191,7 @@ std::string socketcand_frame(const CanFrame& f, double t_s) {
   char head[64];
   std::snprintf(head, sizeof head, "< frame %03X %.6f ", static_cast<unsigned>(f.id), t_s);
   std::string s = head;
-  char b[3];
-  for (int i = 0; i < f.dlc; ++i) {
-    std::snprintf(b, sizeof b, "%02X", f.data[static_cast<std::size_t>(i)]);
-    s += b;
-  }
+  detail::append_hex_payload(s, f);
   return s + " >";
 }
 
@@ -260,14 +258,10 @@ bool parse_socketcand_frame(const std::string& msg, CanFrame& f) {
   if (id.size() > 3 || !is_hex(id)) return false;
   const std::size_t dot = t.find('.');
   if (!is_digits(t.substr(0, dot)) || (dot != std::string::npos && !is_digits(t.substr(dot + 1)))) return false;
-  if (hex.size() % 2 != 0 || hex.size() > 16 || (!hex.empty() && !is_hex(hex))) return false;
   CanFrame out;
+  if (!detail::parse_hex_payload(hex, out)) return false;
   out.id = static_cast<std::uint32_t>(std::stoul(id, nullptr, 16));
   if (out.id > 0x7FF) return false;
-  out.dlc = static_cast<std::uint8_t>(hex.size() / 2);
-  for (std::size_t i = 0; i < hex.size() / 2; ++i) {
-    out.data[i] = static_cast<std::uint8_t>(std::stoul(hex.substr(2 * i, 2), nullptr, 16));
-  }
   f = out;
   return true;
 }
