@@ -12,11 +12,17 @@
 extern char** environ;
 
 namespace autodrive::apps {
+namespace {
+// $AUTODRIVE_PYTHON when set and non-empty, else nullptr.
+const char* python_from_env() {
+  const char* env = std::getenv("AUTODRIVE_PYTHON");
+  return env != nullptr && *env != '\0' ? env : nullptr;
+}
+}  // namespace
 
 std::string python_interpreter() {
-  const char* env = std::getenv("AUTODRIVE_PYTHON");
-  if (env != nullptr && *env != '\0') return env;
-  return AUTODRIVE_DEFAULT_PYTHON;
+  const char* env = python_from_env();
+  return env != nullptr ? env : AUTODRIVE_DEFAULT_PYTHON;
 }
 
 std::string project_script(const std::string& name) {
@@ -55,9 +61,8 @@ int run_python(const std::vector<std::string>& args, bool quiet) {
 const std::string& plots_unavailable() {
   static const std::string reason = [] {
     const std::string py = python_interpreter();
-    const char* env = std::getenv("AUTODRIVE_PYTHON");
     const std::string from =
-        env != nullptr && *env != '\0' ? " (from $AUTODRIVE_PYTHON)" : " (the build's AUTODRIVE_PYTHON)";
+        python_from_env() != nullptr ? " (from $AUTODRIVE_PYTHON)" : " (the build's AUTODRIVE_PYTHON)";
     const int rc = run_python({"-c", "import matplotlib, yaml"}, true);
     if (rc == 0) return std::string();
     const std::string what = rc == 127 ? " cannot be started" : " cannot import matplotlib and yaml";
