@@ -114,11 +114,12 @@ namespace {
 // maximum value) must be decimals that fit an int: stb_image 2.27 (Debian's)
 // parses them into an int without a bound, undefined behaviour past INT_MAX
 // (found by fuzz_map_image with the decoder instrumented). Files of other
-// formats pass unread.
-void check_pnm_header(const std::string& image_path) {
+// formats pass unread. Returns the PNM kind ('1'-'6' of "P1".."P6"), or 0 for
+// another format.
+char check_pnm_header(const std::string& image_path) {
   std::ifstream in(image_path, std::ios::binary);
   char magic[2] = {};
-  if (!in.read(magic, 2) || magic[0] != 'P' || magic[1] < '1' || magic[1] > '6') return;
+  if (!in.read(magic, 2) || magic[0] != 'P' || magic[1] < '1' || magic[1] > '6') return 0;
   const int count = magic[1] == '1' || magic[1] == '4' ? 2 : 3;
   const char* names[] = {"width", "height", "maximum value"};
   for (int i = 0; i < count; ++i) {
@@ -140,6 +141,7 @@ void check_pnm_header(const std::string& image_path) {
                                   (digits.empty() ? std::string("none") : digits + "...") + ")");
     }
   }
+  return magic[1];
 }
 }  // namespace
 
@@ -152,7 +154,7 @@ OccupancyGrid load_map(const std::string& yaml_path) {
   if (!present) throw Error(yaml_path + ": image", "image file '" + image_path + "' does not exist");
   int w = 0, h = 0, channels = 0;
   // The header first: a corrupt or hostile file must not make us allocate its claimed size.
-  check_pnm_header(image_path);
+  const char pnm = check_pnm_header(image_path);
   if (stbi_info(image_path.c_str(), &w, &h, &channels) == 0) {
     throw Error(image_path, std::string("image does not decode: ") + stbi_failure_reason());
   }
@@ -163,15 +165,12 @@ OccupancyGrid load_map(const std::string& yaml_path) {
   }
   // stb_image (Debian's 2.27) fills a truncated binary PGM / PPM with whatever
   // its buffer held: the pixels alone must fit in the file.
-  {
-    std::ifstream in(image_path, std::ios::binary);
-    char magic[2] = {};
-    in.read(magic, 2);
+  if (pnm == '5' || pnm == '6') {
     const auto bytes = fs::file_size(image_path, ec);
     if (ec) throw Error(image_path, "cannot read the file's size: " + ec.message());
     const auto need =
         static_cast<std::uintmax_t>(w) * static_cast<std::uintmax_t>(h) * static_cast<std::uintmax_t>(channels);
-    if (magic[0] == 'P' && (magic[1] == '5' || magic[1] == '6') && bytes < need) {
+    if (bytes < need) {
       throw Error(image_path, "image is truncated: " + std::to_string(w) + " x " + std::to_string(h) + " pixels need " +
                                   std::to_string(need) + " bytes, the file has " + std::to_string(bytes));
     }
