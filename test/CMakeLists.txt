@@ -230,8 +230,8 @@ if(AUTODRIVE_BUILD_APPS)
   # At 80 km/h the course needs about 15 m/s^2 of lateral acceleration, beyond
   # what the e-van's tyres give (friction coefficient 1.0 of config/evan.yaml:
   # at most 9.81 m/s^2), so every controller must leave its lane and touch a
-  # cone: a run that passes would mean the plant's tyres do not saturate. Pure pursuit on the
-  # route meets its scenario's own checks.
+  # cone: a run that passes would mean the plant's tyres do not saturate.
+  # Pure pursuit on the route meets its scenario's own checks.
   foreach(_c mpc pid pure_pursuit)
     list(APPEND _dlc80 "${_cli_sh} --exit 0 --expect '^dlc_${_c}_80: collision' -- ${_run} ${_sc}/dlc_${_c}_80.yaml --out ${_exp}/dlc_${_c}_80 --no-plots --mpc-time-cap 2")
   endforeach()
