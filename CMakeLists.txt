@@ -161,16 +161,26 @@ autodrive_add_module(hil
     src/hil/can_loop.cpp
   PUBLIC_DEPS autodrive::core)
 
+# What runs on the van's computer: localisation, perception, planning,
+# control and the supervisor (no simulator in it: the ROS car-side nodes link this).
+autodrive_add_module(stack
+  SOURCES
+    src/stack/config.cpp
+    src/stack/perception.cpp
+    src/stack/planner.cpp
+    src/stack/supervisor.cpp
+    src/stack/stack.cpp
+  PUBLIC_DEPS autodrive::planning autodrive::control autodrive::hil)
+
+# What simulates the world: plant, world, sensors, faults, driver model, the runner.
 autodrive_add_module(sim
   SOURCES
     src/sim/world.cpp
     src/sim/sensors.cpp
     src/sim/scenario.cpp
     src/sim/runner.cpp
-    src/sim/stack.cpp
-    src/sim/perception.cpp
     src/sim/driver_model.cpp
-  PUBLIC_DEPS autodrive::planning autodrive::control autodrive::hil
+  PUBLIC_DEPS autodrive::stack
   PRIVATE_DEPS yaml-cpp nlohmann_json::nlohmann_json)
 
 target_include_directories(autodrive_map PRIVATE ${PROJECT_SOURCE_DIR}/src)

@@ -16,7 +16,7 @@
 #include "autodrive/core/angles.hpp"
 #include "autodrive/core/stats.hpp"
 #include "autodrive/map/route.hpp"
-#include "autodrive/sim/stack.hpp"
+#include "autodrive/stack/config.hpp"
 #include "autodrive/vehicle/params.hpp"
 #include "autodrive/vehicle/plant.hpp"
 
@@ -194,12 +194,12 @@ int run_bench_mpc(const BenchMpcOptions& opt) {
   const map::Route dlc = map::load_route(opt.source_dir + "/maps/dlc.route.yaml");
   const double v_dlc = kph_to_mps(opt.dlc_speed_kph);
   const control::ReferenceTrajectory dlc_ref = control::ReferenceTrajectory::constant_speed(dlc.to_path(), v_dlc);
-  // The parking path's speed profile as the stack drives one (sim::speed_profile
-  // of a lot scenario: the EPS's rate limits the speed where the steering
-  // changes, the wheel turns at a cusp before the van moves off).
-  sim::Scenario lot;
-  lot.speed.max_speed_mps = kph_to_mps(8.0);
-  const control::ReferenceTrajectory park_ref(parking_path(), sim::speed_profile(lot, p));
+  // The parking path's speed profile as the stack drives one
+  // (stack::planned_speed_profile: the EPS's rate limits the speed where the
+  // steering changes, the wheel turns at a cusp before the van moves off).
+  control::SpeedProfileConfig lot_speed;
+  lot_speed.max_speed_mps = kph_to_mps(8.0);
+  const control::ReferenceTrajectory park_ref(parking_path(), stack::planned_speed_profile(lot_speed, p));
 
   if (!opt.export_dir.empty()) {
     std::filesystem::create_directories(opt.export_dir);

@@ -1,32 +1,19 @@
 #include "autodrive/sim/scenario.hpp"
 
+#include <algorithm>
+#include <filesystem>
 #include <random>
 
 #include "autodrive/core/angles.hpp"
 #include "autodrive/core/error.hpp"
 #include "autodrive/core/validate.hpp"
+#include "autodrive/control/config_io.hpp"
+#include "autodrive/planning/config_io.hpp"
+#include "autodrive/vehicle/params.hpp"
 
 #include "util/yaml_fields.hpp"
 
 namespace autodrive::sim {
-
-void SafetyConfig::validate() const {
-  require::in_range(emergency_decel_mps2, 0.5, 10.0, "safety.emergency_decel_mps2");
-  require::non_negative(stop_margin_m, "safety.stop_margin_m");
-  require::positive(lookahead_m, "safety.lookahead_m");
-  require::non_negative(resume_delay_s, "safety.resume_delay_s");
-  require::in_range(planning_margin_m, 0.0, 2.0, "safety.planning_margin_m");
-  require::in_range(assumed_obstacle_depth_m, 0.0, 10.0, "safety.assumed_obstacle_depth_m");
-  require::in_range(blocked_margin_m, 0.0, planning_margin_m, "safety.blocked_margin_m");
-  require::in_range(gps_gate_m, 0.05, 100.0, "safety.gps_gate_m");
-  require::in_range(gps_gate_growth_mps, 0.0, 10.0, "safety.gps_gate_growth_mps");
-  require::in_range(localization_timeout_s, 0.1, 60.0, "safety.localization_timeout_s");
-  require::in_range(max_tracking_error_m, 0.1, 100.0, "safety.max_tracking_error_m");
-  require::in_range(max_steering_deviation_rad, 0.01, 2.0, "safety.max_steering_deviation_rad");
-  require::in_range(steering_fault_time_s, 0.0, 10.0, "safety.steering_fault_time_s");
-  require::in_range(close_clearance_m, 0.0, 10.0, "safety.close_clearance_m");
-  require::in_range(close_speed_mps, 0.1, 50.0, "safety.close_speed_mps");
-}
 
 const char* to_string(FaultType t) noexcept {
   switch (t) {
@@ -124,9 +111,7 @@ void Scenario::validate() const {
     if (manual_route.size() < 2) throw Error("manual.route", "needs at least 2 points");
     driver.validate();
   }
-  require::positive(parked.position_m, "parked.position_m");
-  require::positive(parked.yaw_rad, "parked.yaw_deg");
-  require::positive(parked.speed_mps, "parked.speed_mps");
+  parked.validate();
 }
 
 namespace {
@@ -401,6 +386,37 @@ Scenario load_scenario(const std::string& path) {
     throw e.within(path);
   }
   return s;
+}
+
+stack::StackConfig stack_config(const Scenario& sc, const stack::ControllerOverrides& overrides) {
+  stack::StackConfig c;
+  c.vehicle = vehicle::load_vehicle_params(sc.vehicle_file);
+  if (!sc.planner_file.empty()) c.planner = planning::load_planner_config(sc.planner_file);
+  c.use_vehicle();
+  c.controller = sc.controller;
+  if (sc.controller == ControllerType::kMpc) {
+    c.mpc = control::load_mpc_config(sc.controller_file);
+  } else {
+    c.pid = control::load_pid_config(sc.controller_file);
+  }
+  c.apply(overrides);
+  c.speed = sc.speed;
+  c.safety = sc.safety;
+  c.parked = sc.parked;
+  c.localizer = {sc.gps.position_gain, sc.gps.yaw_gain};
+  c.range_noise_m = std::max(sc.lidar.range_noise_m, radar_config(sc, c.vehicle).range_noise_m);
+  c.control_dt_s = sc.control_dt_s;
+  c.validate();
+  return c;
+}
+
+RangeSensorConfig radar_config(const Scenario& sc, const vehicle::VehicleParams& params) {
+  return sc.radar ? *sc.radar : default_radar(params.geometry.length_m - params.geometry.rear_overhang_m);
+}
+
+std::string can_dbc_file(const Scenario& sc) {
+  if (!sc.can_dbc.empty()) return sc.can_dbc;
+  return (std::filesystem::path(sc.vehicle_file).parent_path() / "evan.dbc").string();
 }
 
 }  // namespace autodrive::sim

@@ -1,25 +1,21 @@
 #pragma once
-// The closed-loop scenario runner: plant + sensors + obstacle layer + planner
-// + controller + supervisor (AUTO, EMERGENCY_STOP, PARKED), stepped on a
-// simulated clock; the run folder (run.csv, paths.csv, summary.json).
+// The closed-loop scenario runner: a simulated van (plant, world, sensors,
+// faults, driver, optionally the CAN loop to an emulated rig) driven by the
+// driving stack (stack::Stack), stepped on a simulated clock; the KPIs from
+// the true state, and the run folder (run.csv, paths.csv, summary.json).
 
 #include <functional>
 #include <string>
 #include <vector>
 
 #include "autodrive/sim/scenario.hpp"
-#include "autodrive/sim/stack.hpp"
+#include "autodrive/stack/stack.hpp"
 
 namespace autodrive::sim {
 
-enum class Mode { kManual, kAuto, kEmergencyStop, kParked };
-const char* to_string(Mode m) noexcept;
-
-struct RunEvent {
-  double t_s{0.0};
-  std::string type;  ///< plan, obstacle_appeared, obstacle_detected, emergency_stop, replan, parked, collision, ...
-  std::string detail;
-};
+using stack::Mode;
+/// plan, obstacle_appeared, obstacle_detected, emergency_stop, replan, parked, collision, ...
+using RunEvent = stack::Event;
 
 struct RunSummary {
   std::string scenario;
@@ -68,7 +64,7 @@ struct RunOptions {
   bool deterministic{false};  ///< write wall-clock columns as 0, so run.csv is byte-identical per seed
   /// The MPC's wall-clock cap (> 0 replaces it, so that a test's outcome does
   /// not depend on the machine's speed) and weights (a sweep over weight sets).
-  ControllerOverrides controller;
+  stack::ControllerOverrides controller;
   std::function<void(double sim_s, double duration_s)> progress;  ///< called about once per simulated second
   /// Asked once per control step; true ends the run as "interrupted" (e.g. on
   /// SIGINT). Like every other end, run.csv keeps each step up to then and

@@ -13,43 +13,15 @@
 #include "autodrive/sim/driver_model.hpp"
 #include "autodrive/sim/sensors.hpp"
 #include "autodrive/sim/world.hpp"
+#include "autodrive/stack/config.hpp"
 #include "autodrive/vehicle/plant.hpp"
 
 namespace autodrive::sim {
 
-enum class ControllerType { kMpc, kPid, kPurePursuit };  ///< pure pursuit: the PID's config file, its lateral law
-
-struct SafetyConfig {
-  double emergency_decel_mps2{4.0};  ///< braking assumed for the stopping distance
-  double stop_margin_m{1.5};         ///< added to the stopping distance
-  double lookahead_m{15.0};          ///< the path is checked against what the sensors saw this far ahead
-  double resume_delay_s{0.5};        ///< standstill after an emergency stop before re-planning
-  double planning_margin_m{0.3};     ///< the planner's footprint is this much larger on every side
-  double blocked_margin_m{0.1};      ///< the path ahead is blocked where the body grown by this would touch
-  /// A seen obstacle is assumed to reach this far behind its visible face
-  /// until the sensors see behind it (the obstacle layer's occluded depth).
-  double assumed_obstacle_depth_m{1.0};
-  /// Localisation: a GPS fix farther than gps_gate_m (+ gps_gate_growth_mps per
-  /// second since the last accepted fix) from the dead-reckoned estimate is
-  /// rejected; without an accepted fix for localization_timeout_s the van stops
-  /// until fixes agree again.
-  double gps_gate_m{1.0};
-  double gps_gate_growth_mps{0.2};
-  double localization_timeout_s{1.0};
-  /// Beyond this cross-track error (estimate against the path) the van stops and re-plans from where it is.
-  double max_tracking_error_m{1.5};
-  /// Actuator monitor: while moving, a steering angle this far from the
-  /// command for steering_fault_time_s stops the van (a saturated or failing EPS).
-  double max_steering_deviation_rad{0.15};
-  double steering_fault_time_s{0.5};
-  /// Slow where it is close: where a planned path brings the bare body
-  /// within close_clearance_m of an obstacle, the speed is capped, from
-  /// close_speed_mps at contact rising linearly to the cruise speed at
-  /// close_clearance_m (a driver creeps past a car's bumper). 0 = off.
-  double close_clearance_m{0.6};
-  double close_speed_mps{0.7};
-  void validate() const;
-};
+// The stack's sections of a scenario (stack::StackConfig, see stack_config()).
+using stack::ControllerType;
+using stack::ParkedTolerance;
+using stack::SafetyConfig;
 
 /// A fault injected into a run (the reliability issue's fault matrix).
 enum class FaultType {
@@ -71,12 +43,6 @@ struct Fault {
   double duration_s{1.0};
   double magnitude{0.0};
   bool active(double t_s) const noexcept { return t_s >= start_s && t_s < start_s + duration_s; }
-};
-
-struct ParkedTolerance {
-  double position_m{0.15};
-  double yaw_rad{3.0 * M_PI / 180.0};
-  double speed_mps{0.05};
 };
 
 /// KPI thresholds a scenario test asserts (`autodrive run --check`).
@@ -148,6 +114,17 @@ struct Scenario {
 
 /// Throws autodrive::Error naming the file, the field and the line.
 Scenario load_scenario(const std::string& path);
+
+/// The driving stack's configuration in this scenario: its vehicle, planner
+/// and controller files loaded, with `overrides` applied. Throws
+/// autodrive::Error for a file that cannot be loaded or a bad value.
+stack::StackConfig stack_config(const Scenario& sc, const stack::ControllerOverrides& overrides = {});
+
+/// The scenario's radar, or the default one at the van's front bumper.
+RangeSensorConfig radar_config(const Scenario& sc, const vehicle::VehicleParams& params);
+
+/// The scenario's DBC (`can: {dbc: ...}`), or config/evan.dbc beside its vehicle file.
+std::string can_dbc_file(const Scenario& sc);
 
 /// The scenario with its `randomize` offsets drawn from its seed applied to
 /// `start` (the resolved start pose) and the obstacles; the same seed gives

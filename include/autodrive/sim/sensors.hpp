@@ -10,6 +10,7 @@
 #include "autodrive/core/pose.hpp"
 #include "autodrive/core/state.hpp"
 #include "autodrive/sim/world.hpp"
+#include "autodrive/stack/measurements.hpp"
 
 namespace autodrive::sim {
 
@@ -50,10 +51,7 @@ struct RangeSensorConfig {
 RangeSensorConfig default_radar(double front_bumper_x_m);
 RangeSensorConfig default_lidar();
 
-struct Scan {
-  Point2 origin;             ///< sensor position in the map frame
-  std::vector<Point2> hits;  ///< returns (map frame)
-};
+using stack::Scan;
 
 class Sensors {
  public:

@@ -1,22 +1,20 @@
 #pragma once
-// The van's pose estimate from its sensors, as the stack uses it (the CLI's
-// runner and the ROS sim node): dead reckoning with wheel odometry, corrected
-// by GPS fixes that pass a gate.
+// The van's pose estimate from its sensors: dead reckoning with wheel
+// odometry, corrected by GPS fixes that pass a gate.
 
 #include <cmath>
 
 #include "autodrive/core/angles.hpp"
 #include "autodrive/core/types.hpp"
-#include "autodrive/sim/scenario.hpp"
-#include "autodrive/sim/sensors.hpp"
+#include "autodrive/stack/config.hpp"
 
-namespace autodrive::sim {
+namespace autodrive::stack {
 
 /// Pose estimate of the rear axle: dead reckoning with odometry (speed and
 /// yaw rate, trapezoidal over the step) and the rear axle's lateral velocity
 /// v_y - l_r psi_dot (the velocity state the controller is given too; on the
 /// van an IMU supplies it), corrected towards each GPS fix by fixed gains (a
-/// steady-state Kalman filter, GpsConfig::position_gain and yaw_gain). A fix
+/// steady-state Kalman filter, LocalizerConfig). A fix
 /// farther from the estimate than SafetyConfig::gps_gate_m (growing by
 /// gps_gate_growth_mps per second without an accepted fix) is rejected; the
 /// van is localised while its last accepted fix is at most
@@ -29,10 +27,10 @@ class Localizer {
     double gate_m{0.0};
   };
 
-  Localizer(const Pose2& start, const GpsConfig& gps, const SafetyConfig& safety, double t0_s = 0.0) noexcept
+  Localizer(const Pose2& start, const LocalizerConfig& gains, const SafetyConfig& safety, double t0_s = 0.0) noexcept
       : pose_(start),
-        position_gain_(gps.position_gain),
-        yaw_gain_(gps.yaw_gain),
+        position_gain_(gains.position_gain),
+        yaw_gain_(gains.yaw_gain),
         gate_m_(safety.gps_gate_m),
         gate_growth_mps_(safety.gps_gate_growth_mps),
         timeout_s_(safety.localization_timeout_s),
@@ -83,4 +81,4 @@ class Localizer {
   bool have_last_{false};
 };
 
-}  // namespace autodrive::sim
+}  // namespace autodrive::stack

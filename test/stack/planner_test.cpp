@@ -1,4 +1,4 @@
-#include "autodrive/sim/stack.hpp"
+#include "autodrive/stack/planner.hpp"
 
 #include <algorithm>
 #include <string>
@@ -11,7 +11,7 @@
 #include "autodrive/sim/scenario.hpp"
 #include "autodrive/vehicle/params.hpp"
 
-namespace autodrive::sim {
+namespace autodrive::stack {
 namespace {
 
 // A 40 x 20 m lot with a parked car's side (a wall of cells) along y = 10.
@@ -32,7 +32,7 @@ Path straight(double y0) {
 
 }  // namespace
 
-TEST(Stack, APathPastAnObstacleIsSlowWhereTheBodyComesClose) {
+TEST(Planner, APathPastAnObstacleIsSlowWhereTheBodyComesClose) {
   Lot lot;
   const collision::FclCollisionChecker checker(lot.body, lot.grid, {});
   SafetyConfig safety;  // 0.7 m/s at contact up to the cruise speed at 0.6 m
@@ -58,19 +58,17 @@ TEST(Stack, APathPastAnObstacleIsSlowWhereTheBodyComesClose) {
 // ran to its budget (100,000 expansions, 5-7 s) before the thin margin found
 // a path in about seventy. Side by side, the wide search stops at the race's
 // bound and the thin margin's path is taken; the outcome repeats exactly.
-TEST(Stack, WhereThePlanningMarginLeavesNoWayOutTheThinMarginsPathComesAfterABoundedSearch) {
-  Scenario sc = load_scenario(std::string(AUTODRIVE_SOURCE_DIR) + "/config/scenarios/soak.yaml");
-  sc.target_space = "P4";
-  sc.target_direction = planning::ParkingChoice::kForwardIn;
-  const vehicle::VehicleParams params = vehicle::load_vehicle_params(sc.vehicle_file);
+TEST(Planner, WhereThePlanningMarginLeavesNoWayOutTheThinMarginsPathComesAfterABoundedSearch) {
+  const sim::Scenario sc = sim::load_scenario(std::string(AUTODRIVE_SOURCE_DIR) + "/config/scenarios/soak.yaml");
+  const StackConfig config = sim::stack_config(sc);
   const map::ParkingLot lot = map::load_parking_lot(sc.lot_file);
-  MarginPlanner planner(sc, params, map::load_map(lot.map_file));
+  MarginPlanner planner(config, map::load_map(lot.map_file));
   planning::PlanRequest req;
   req.start = {40.2447, 35.0079, -1.5517};
-  req.goals = target_goals(sc, lot, params);
+  req.goals = space_goals(config, lot, "P4", planning::ParkingChoice::kForwardIn);
   const MarginPlanner::Outcome a = planner.plan(req);
   ASSERT_TRUE(a.result.solved()) << a.result.message;
-  EXPECT_DOUBLE_EQ(a.margin_m, sc.safety.blocked_margin_m);
+  EXPECT_DOUBLE_EQ(a.margin_m, config.safety.blocked_margin_m);
   const long long bound =
       std::max(MarginPlanner::kRaceFloorExpansions, MarginPlanner::kRaceRatio * a.result.stats.expansions);
   EXPECT_NE(a.note.find("no path within " + std::to_string(bound) + " expansions"), std::string::npos) << a.note;
@@ -84,14 +82,12 @@ TEST(Stack, WhereThePlanningMarginLeavesNoWayOutTheThinMarginsPathComesAfterABou
   // From the entrance to B05, reverse-in, the planning margin has room: its path.
   // (To P4 it has none: from the entrance too the planning margin's search
   // ran to its budget, 5.8 s, where the thin margin's took 4,884 expansions.)
-  sc.target_space = "B05";
-  sc.target_direction = planning::ParkingChoice::kReverseIn;
   req.start = lot.entrance;
-  req.goals = target_goals(sc, lot, params);
+  req.goals = space_goals(config, lot, "B05", planning::ParkingChoice::kReverseIn);
   const MarginPlanner::Outcome c = planner.plan(req);
   ASSERT_TRUE(c.result.solved()) << c.result.message;
-  EXPECT_DOUBLE_EQ(c.margin_m, sc.safety.planning_margin_m);
+  EXPECT_DOUBLE_EQ(c.margin_m, config.safety.planning_margin_m);
   EXPECT_EQ(c.note, "");
 }
 
-}  // namespace autodrive::sim
+}  // namespace autodrive::stack

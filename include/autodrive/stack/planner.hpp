@@ -1,6 +1,6 @@
 #pragma once
-// The pieces of the driving stack that a scenario configures, built one way
-// for every user: the scenario runner and the ROS nodes (ros/) both call these.
+// The stack's planning: the margin planner, the controller it feeds, the speed
+// caps near obstacles and the watch of the path ahead, made from a StackConfig.
 
 #include <memory>
 #include <optional>
@@ -10,56 +10,21 @@
 #include "autodrive/collision/collision_checker.hpp"
 #include "autodrive/collision/footprint.hpp"
 #include "autodrive/control/controller.hpp"
-#include "autodrive/control/mpc.hpp"
-#include "autodrive/control/reference.hpp"
-#include "autodrive/hil/gate.hpp"
 #include "autodrive/map/occupancy_grid.hpp"
 #include "autodrive/map/parking_lot.hpp"
 #include "autodrive/planning/hybrid_astar.hpp"
-#include "autodrive/sim/scenario.hpp"
-#include "autodrive/vehicle/params.hpp"
+#include "autodrive/stack/config.hpp"
 
-namespace autodrive::sim {
-
-/// Overrides of the controller's configuration (a test's time cap, a sweep's weights).
-struct ControllerOverrides {
-  double mpc_time_cap_s{0.0};  ///< > 0: the MPC's wall-clock cap per solve
-  std::optional<control::MpcWeights> mpc_weights;
-};
-
-/// The scenario's radar, or the default one at the van's front bumper.
-RangeSensorConfig radar_config(const Scenario& sc, const vehicle::VehicleParams& params);
-
-/// The drive-by-wire gate for this van and control period: its steering
-/// limits, and a command timeout of 1.5 control periods (one missed step disengages).
-hil::GateConfig gate_config(const Scenario& sc, const vehicle::VehicleParams& params);
-
-/// The scenario's DBC (`can: {dbc: ...}`), or config/evan.dbc beside its vehicle file.
-std::string can_dbc_file(const Scenario& sc);
+namespace autodrive::stack {
 
 /// The van's footprint from its geometry (margin 0).
 collision::Footprint van_footprint(const vehicle::VehicleParams& params);
 
-/// A correction plan from where the van stopped at the end of its path,
-/// off the goal, ends with a straight move this long into the goal
-/// (planning::PlanRequest::final_straight_m): a short plan from beside the
-/// goal (0.3-1.7 m, one cusp) ends about as far off in heading as the van stood.
-inline constexpr double kCorrectionStraightM = 3.0;
-
-/// The planner's configuration: the scenario's planner file (or defaults)
-/// with the van's wheelbase and steering lock.
-planning::PlannerConfig planner_config(const Scenario& sc, const vehicle::VehicleParams& params);
-
 /// The footprint the planner plans with: the van's, grown by the safety margin.
-collision::Footprint planning_footprint(const Scenario& sc, const vehicle::VehicleParams& params);
+collision::Footprint planning_footprint(const StackConfig& config);
 
-/// The scenario's MPC or PID. Throws autodrive::Error for a bad config file.
-std::unique_ptr<control::Controller> make_controller(const Scenario& sc, const vehicle::VehicleParams& params,
-                                                     const ControllerOverrides& overrides = {});
-
-/// The speed profile a path of this scenario is driven with: the scenario's,
-/// plus (for planned paths, not routes) the steering-rate limit of the EPS.
-control::SpeedProfileConfig speed_profile(const Scenario& sc, const vehicle::VehicleParams& params);
+/// The configured MPC or PID.
+std::unique_ptr<control::Controller> make_controller(const StackConfig& config);
 
 /// Speed caps along a planned path (one per point, for
 /// control::ReferenceTrajectory) from the bare body's clearance to what
@@ -77,9 +42,9 @@ struct Blocked {
 std::optional<Blocked> first_blocked(const Path& path, std::size_t from_index, double s_now_m, double lookahead_m,
                                      const collision::FclCollisionChecker& checker);
 
-/// The candidate goals of the scenario's target on `lot` (a space: its
-/// direction choice; a pose: that pose).
-std::vector<Pose2> target_goals(const Scenario& sc, const map::ParkingLot& lot, const vehicle::VehicleParams& params);
+/// The candidate goals of a space on `lot` (its direction choice), for the planning footprint.
+std::vector<Pose2> space_goals(const StackConfig& config, const map::ParkingLot& lot, const std::string& space,
+                               planning::ParkingChoice direction);
 
 /// The stack's planner: hybrid A* with the planning footprint (the van grown
 /// by safety.planning_margin_m) and, where no path keeps that margin (a
@@ -90,8 +55,8 @@ std::vector<Pose2> target_goals(const Scenario& sc, const map::ParkingLot& lot, 
 /// path after fewer than kHemmedExpansions expansions: leaving a parallel
 /// space between two cars), a third attempt with the bare body when
 /// `options.bare_body_escape` is on: a way out, to be replaced by a plan with the margins
-/// once the van is clear, which the caller must do (the runner does; the ROS
-/// planner node does not yet). Further planners are made on first need.
+/// once the van is clear, which the caller must do (stack::Supervisor does).
+/// Further planners are made on first need.
 /// The first two attempts run side by side (see race()): where the planning
 /// margin leaves no way (out of a space between two cars) its search would
 /// otherwise run to its budget (100,000 expansions, 5-7 s in the soak) before
@@ -110,7 +75,7 @@ class MarginPlanner {
   static constexpr long long kRaceFloorExpansions = 20000;
   static constexpr long long kRaceRatio = 4;
 
-  MarginPlanner(const Scenario& sc, const vehicle::VehicleParams& params, const map::OccupancyGrid& grid,
+  MarginPlanner(const StackConfig& config, const map::OccupancyGrid& grid,
                 const MarginPlannerOptions& options = {});
 
   struct Outcome {
@@ -140,4 +105,4 @@ class MarginPlanner {
   std::vector<std::unique_ptr<planning::HybridAStar>> planners_;  ///< one per margin, null until needed
 };
 
-}  // namespace autodrive::sim
+}  // namespace autodrive::stack

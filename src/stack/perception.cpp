@@ -1,9 +1,9 @@
-#include "autodrive/sim/perception.hpp"
+#include "autodrive/stack/perception.hpp"
 
 #include <algorithm>
 #include <cmath>
 
-namespace autodrive::sim {
+namespace autodrive::stack {
 namespace {
 
 collision::ObstacleLayerOptions layer_options(const SafetyConfig& safety) {
@@ -40,4 +40,4 @@ std::vector<map::CellIndex> Perception::project(const map::Polygon* body) {
   return layer_.project(static_map_, &perceived_, body);
 }
 
-}  // namespace autodrive::sim
+}  // namespace autodrive::stack

@@ -1,17 +1,16 @@
 #pragma once
-// What the sensors add to the static map, as the stack uses it (the CLI's
-// runner and the ROS planner node): returns the map does not explain go into
-// the OctoMap obstacle layer, which is projected onto a copy of the static map.
+// What the sensors add to the static map: returns the map does not explain go
+// into the OctoMap obstacle layer, which is projected onto a copy of the static map.
 
 #include <vector>
 
 #include "autodrive/collision/distance_field.hpp"
 #include "autodrive/collision/obstacle_layer.hpp"
 #include "autodrive/map/occupancy_grid.hpp"
-#include "autodrive/sim/scenario.hpp"
-#include "autodrive/sim/sensors.hpp"
+#include "autodrive/stack/config.hpp"
+#include "autodrive/stack/measurements.hpp"
 
-namespace autodrive::sim {
+namespace autodrive::stack {
 
 class Perception {
  public:
@@ -42,4 +41,4 @@ class Perception {
   map::OccupancyGrid perceived_;
 };
 
-}  // namespace autodrive::sim
+}  // namespace autodrive::stack

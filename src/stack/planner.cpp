@@ -1,81 +1,35 @@
-#include "autodrive/sim/stack.hpp"
+#include "autodrive/stack/planner.hpp"
 
 #include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <cstdio>
-#include <filesystem>
 #include <future>
 #include <string>
 
-#include "autodrive/control/config_io.hpp"
+#include "autodrive/control/mpc.hpp"
 #include "autodrive/control/pid.hpp"
-#include "autodrive/planning/config_io.hpp"
 
-namespace autodrive::sim {
-
-RangeSensorConfig radar_config(const Scenario& sc, const vehicle::VehicleParams& params) {
-  return sc.radar ? *sc.radar : default_radar(params.geometry.length_m - params.geometry.rear_overhang_m);
-}
+namespace autodrive::stack {
 
 collision::Footprint van_footprint(const vehicle::VehicleParams& params) {
   const auto& g = params.geometry;
   return collision::Footprint::from_dimensions(g.wheelbase_m, g.front_overhang_m(), g.rear_overhang_m, g.width_m);
 }
 
-planning::PlannerConfig planner_config(const Scenario& sc, const vehicle::VehicleParams& params) {
-  planning::PlannerConfig c =
-      sc.planner_file.empty() ? planning::PlannerConfig{} : planning::load_planner_config(sc.planner_file);
-  c.wheelbase_m = params.geometry.wheelbase_m;
-  c.max_steering_rad = params.steering.max_angle_rad;
-  return c;
-}
-
-collision::Footprint planning_footprint(const Scenario& sc, const vehicle::VehicleParams& params) {
-  collision::Footprint f = van_footprint(params);
-  f.margin_m = sc.safety.planning_margin_m;
+collision::Footprint planning_footprint(const StackConfig& config) {
+  collision::Footprint f = van_footprint(config.vehicle);
+  f.margin_m = config.safety.planning_margin_m;
   return f;
 }
 
-std::unique_ptr<control::Controller> make_controller(const Scenario& sc, const vehicle::VehicleParams& params,
-                                                     const ControllerOverrides& o) {
-  if (sc.controller != ControllerType::kMpc) {
-    control::PidConfig c = control::load_pid_config(sc.controller_file);
-    if (sc.controller == ControllerType::kPurePursuit) c.lateral_law = control::LateralLaw::kPurePursuit;
-    return std::make_unique<control::PidController>(params, c);
+std::unique_ptr<control::Controller> make_controller(const StackConfig& config) {
+  if (config.controller == ControllerType::kMpc) {
+    return std::make_unique<control::MpcController>(config.vehicle, config.mpc);
   }
-  control::MpcConfig mc = control::load_mpc_config(sc.controller_file);
-  if (o.mpc_time_cap_s > 0.0) mc.solver.max_cpu_time_s = o.mpc_time_cap_s;
-  if (o.mpc_weights) mc.weights = *o.mpc_weights;  // the controller validates them
-  return std::make_unique<control::MpcController>(params, mc);
-}
-
-control::SpeedProfileConfig speed_profile(const Scenario& sc, const vehicle::VehicleParams& params) {
-  control::SpeedProfileConfig speed = sc.speed;
-  // A planner's path may switch the steering quickly; a route's reference is
-  // smooth and its scenario states the speed it is driven at.
-  if (sc.route_file.empty() && speed.max_steering_rate_radps == 0.0) {
-    speed.max_steering_rate_radps = 0.8 * params.steering.max_rate_radps;  // with a fifth in reserve for corrections
-    speed.wheelbase_m = params.geometry.wheelbase_m;
-  }
-  if (sc.route_file.empty() && speed.standstill_steering_tolerance_rad == 0.0) {
-    speed.standstill_steering_tolerance_rad = 0.05;  // turn the wheel at a cusp before moving off
-    speed.wheelbase_m = params.geometry.wheelbase_m;
-  }
-  return speed;
-}
-
-hil::GateConfig gate_config(const Scenario& sc, const vehicle::VehicleParams& params) {
-  hil::GateConfig gc;
-  gc.max_steer_rad = params.steering.max_angle_rad;
-  gc.max_steer_rate_radps = params.steering.max_rate_radps;
-  gc.command_timeout_s = 1.5 * sc.control_dt_s;
-  return gc;
-}
-
-std::string can_dbc_file(const Scenario& sc) {
-  if (!sc.can_dbc.empty()) return sc.can_dbc;
-  return (std::filesystem::path(sc.vehicle_file).parent_path() / "evan.dbc").string();
+  control::PidConfig c = config.pid;
+  if (config.controller == ControllerType::kPurePursuit) c.lateral_law = control::LateralLaw::kPurePursuit;
+  return std::make_unique<control::PidController>(config.vehicle, c);
 }
 
 std::optional<Blocked> first_blocked(const Path& path, std::size_t from_index, double s_now_m, double lookahead_m,
@@ -106,17 +60,17 @@ std::vector<double> close_speed_caps(const Path& path, const collision::FclColli
   return caps;
 }
 
-std::vector<Pose2> target_goals(const Scenario& sc, const map::ParkingLot& lot, const vehicle::VehicleParams& params) {
-  if (sc.target_pose) return {*sc.target_pose};
-  return planning::parking_goals(lot.space(sc.target_space), sc.target_direction, planning_footprint(sc, params));
+std::vector<Pose2> space_goals(const StackConfig& config, const map::ParkingLot& lot, const std::string& space,
+                               planning::ParkingChoice direction) {
+  return planning::parking_goals(lot.space(space), direction, planning_footprint(config));
 }
 
-MarginPlanner::MarginPlanner(const Scenario& sc, const vehicle::VehicleParams& params, const map::OccupancyGrid& grid,
+MarginPlanner::MarginPlanner(const StackConfig& config, const map::OccupancyGrid& grid,
                              const MarginPlannerOptions& options)
-    : config_(planner_config(sc, params)), van_(van_footprint(params)), grid_(grid) {
+    : config_(config.planner), van_(van_footprint(config.vehicle)), grid_(grid) {
   config_.record_tree = config_.record_tree || options.record_tree;
-  margins_.push_back(sc.safety.planning_margin_m);
-  if (sc.safety.blocked_margin_m < margins_.back()) margins_.push_back(sc.safety.blocked_margin_m);
+  margins_.push_back(config.safety.planning_margin_m);
+  if (config.safety.blocked_margin_m < margins_.back()) margins_.push_back(config.safety.blocked_margin_m);
   if (options.bare_body_escape && margins_.back() > 0.0) {
     escape_ = margins_.size();
     margins_.push_back(0.0);
@@ -244,4 +198,4 @@ void MarginPlanner::update_grid(const map::OccupancyGrid& grid, const std::vecto
   }
 }
 
-}  // namespace autodrive::sim
+}  // namespace autodrive::stack

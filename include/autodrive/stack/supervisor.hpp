@@ -1,0 +1,142 @@
+#pragma once
+// The stack's supervisor: the mode of the van (MANUAL, AUTO, EMERGENCY_STOP,
+// PARKED) and the monitors that change it. Shaped like hil::DriveByWireGate:
+// a configuration, injected time, the inputs a van has (its estimate and
+// localisation, measured speed and steering, the controller's output, the
+// perceived map through two collision checkers, the path), and per step at
+// most one transition with its reason. It commands nothing itself: it
+// overrides the controller's command with a stop and asks its host
+// (stack::Stack) for plans.
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "autodrive/collision/collision_checker.hpp"
+#include "autodrive/control/controller.hpp"
+#include "autodrive/core/command.hpp"
+#include "autodrive/core/path.hpp"
+#include "autodrive/core/pose.hpp"
+#include "autodrive/core/state.hpp"
+#include "autodrive/stack/config.hpp"
+
+namespace autodrive::stack {
+
+enum class Mode { kManual, kAuto, kEmergencyStop, kParked };
+const char* to_string(Mode m) noexcept;
+
+/// A line of the run's story (summary.json's events, the ROS node's log).
+struct Event {
+  double t_s{0.0};
+  std::string type;  ///< mode, emergency_stop, plan, replan, stalled, off_target, escaped, parked, ...
+  std::string detail;
+};
+
+/// Why the supervisor asks for a plan from where the van is.
+enum class PlanReason {
+  kStart,      ///< AUTO begins (at the start, or at the handover from MANUAL)
+  kResume,     ///< standing after an emergency stop
+  kBlocked,    ///< the path ahead is blocked beyond the stopping distance: around it, on the move
+  kEscaped,    ///< the bare-body way out is a metre out: the rest with the margins
+  kStalled,    ///< standing without arriving (a correction)
+  kOffTarget,  ///< stopped at the path's end outside the tolerance (a correction)
+};
+const char* to_string(PlanReason r) noexcept;
+
+struct PlanRequest {
+  PlanReason reason{PlanReason::kStart};
+  double final_straight_m{0.0};  ///< planning::PlanRequest::final_straight_m
+};
+
+/// How a run of the stack ends (none while it drives).
+enum class End { kNone, kParked, kFinished, kFinishedOffTarget, kNoPath };
+const char* to_string(End e) noexcept;  ///< parked, finished, finished_off_target, no_path
+
+struct SupervisorInput {
+  double t_s{0.0};
+  Pose2 pose;                 ///< the estimate (rear axle)
+  double speed_mps{0.0};      ///< measured (odometry), signed
+  double steering_rad{0.0};   ///< measured road-wheel angle (the EPS's sensor)
+  bool localized{true};       ///< the localiser's verdict
+  double last_fix_s{0.0};     ///< of its last accepted GPS fix
+  /// This step's controller output when it ran (may_drive() was true), else null.
+  const control::ControlOutput* control{nullptr};
+  /// The path being followed (the reference's), when there is one.
+  const Path* path{nullptr};
+  const VehicleState* truth{nullptr};  // TEMPORARY A/B
+};
+
+struct SupervisorOutput {
+  Mode mode{Mode::kAuto};
+  std::optional<Command> command;  ///< replaces the controller's: a stop
+  std::optional<PlanRequest> plan;  ///< the host plans, then calls on_plan()
+};
+
+class Supervisor {
+ public:
+  /// `body` (the bare body) and `blocked` (the body grown by
+  /// safety.blocked_margin_m) check against the perceived map, which their
+  /// owner keeps current; both null on a route (nothing to re-plan around:
+  /// no path watch, no collision-imminent check).
+  Supervisor(const StackConfig& config, const collision::FclCollisionChecker* body,
+             const collision::FclCollisionChecker* blocked);
+
+  /// What to park at (the nearest of these counts) or, with `route`, that the
+  /// path is a route: followed to its end, never corrected.
+  void set_goals(std::vector<Pose2> goals, bool route);
+  /// MANUAL or AUTO at t_s (an event); AUTO asks for the first plan.
+  std::optional<PlanRequest> start(Mode mode, double t_s);
+  /// MANUAL -> AUTO (the driver handed over): asks for a plan.
+  std::optional<PlanRequest> engage(double t_s);
+
+  /// Whether the controller may drive this step (AUTO with a plan, localised).
+  bool may_drive(bool localized) const noexcept { return mode_ == Mode::kAuto && planned_ && localized; }
+  /// One control step: at most one transition.
+  SupervisorOutput step(const SupervisorInput& in);
+  /// The outcome of a plan asked for by start(), engage() or step().
+  /// `margin_m`: the margin the planner kept (below safety.blocked_margin_m: a way out).
+  void on_plan(const PlanRequest& request, bool solved, double margin_m, double t_s);
+
+  Mode mode() const noexcept { return mode_; }
+  End end() const noexcept { return end_; }
+  /// A plan is being followed (or held while stopped).
+  bool planned() const noexcept { return planned_; }
+  /// Driving or able to drive on (not ended; AUTO with a plan, or stopped, or MANUAL).
+  bool active() const noexcept { return end_ == End::kNone && (planned_ || mode_ != Mode::kAuto); }
+  int emergency_stops() const noexcept { return emergency_stops_; }
+  int replans() const noexcept { return replans_; }  ///< plans asked for after the first of AUTO
+  /// Events since the last call, oldest first.
+  std::vector<Event> take_events();
+
+ private:
+  void emergency_stop(double t, const std::string& why, bool full_brake = false);
+  void set_mode(Mode m, double t);
+  void event(double t, std::string type, std::string detail = {});
+  std::optional<PlanRequest> ask(PlanReason reason, double t, double final_straight_m = 0.0);
+  /// Position and heading error to the nearest goal.
+  std::pair<double, double> goal_error(const Pose2& p) const;
+  /// The AUTO monitors, in order of priority; the first that fires is the step's transition.
+  std::optional<PlanRequest> watch(const SupervisorInput& in, const control::ControlOutput& out);
+
+  SafetyConfig safety_;
+  ParkedTolerance parked_;
+  SupervisorConfig rules_;
+  double wheelbase_m_, full_brake_decel_mps2_;
+  const collision::FclCollisionChecker* body_;
+  const collision::FclCollisionChecker* blocked_;
+  std::vector<Pose2> goals_;
+  bool route_{false};
+
+  Mode mode_{Mode::kManual};
+  End end_{End::kNone};
+  bool planned_{false};        ///< a plan is being followed (or held while stopped)
+  double plan_margin_m_{0.0};  ///< the margin it was made with
+  bool full_brake_{false};     ///< this stop brakes with all the brakes have (a collision was imminent)
+  Gear gear_{Gear::kDrive};    ///< of the last command (a stop holds it)
+  double stalled_since_{-1.0}, stopped_since_{-1.0}, deviating_since_{-1.0}, next_retry_{0.0};
+  int corrections_{0}, emergency_stops_{0}, replans_{0};
+  double transition_t_{-1.0};  ///< when the last transition happened (one per step)
+  std::vector<Event> events_;
+};
+
+}  // namespace autodrive::stack
