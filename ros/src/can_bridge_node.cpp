@@ -28,7 +28,7 @@
 #include "autodrive/hil/can_loop.hpp"
 #include "autodrive/hil/transport.hpp"
 #include "autodrive/sim/scenario.hpp"
-#include "autodrive/sim/stack.hpp"
+#include "autodrive/stack/config.hpp"
 
 #include "conversions.hpp"
 #include "node.hpp"
@@ -57,7 +57,7 @@ class CanBridgeNode {
   CanBridgeNode(ros::NodeHandle& nh, ros::NodeHandle& pnh)
       : sc_(sim::load_scenario(ros_bridge::scenario_file(pnh))),
         params_(vehicle::load_vehicle_params(sc_.vehicle_file)),
-        link_(hil::DbcDatabase::load(sim::can_dbc_file(sc_)), sim::gate_config(sc_, params_), params_.steering.ratio) {
+        link_(hil::DbcDatabase::load(sim::can_dbc_file(sc_)), stack::gate_config(sim::stack_config(sc_)), params_.steering.ratio) {
     const std::string url = ros_bridge::required_string(pnh, "bus");
     double connect_timeout_s = 10.0;
     pnh.param("connect_timeout_s", connect_timeout_s, connect_timeout_s);
@@ -77,7 +77,7 @@ class CanBridgeNode {
     diagnostics_timer_ = nh.createTimer(ros::Duration(1.0), [this](const ros::TimerEvent&) { diagnostics_.update(); });
     publish_gate();
     ROS_INFO("can_bridge: on %s, DBC %s, command timeout %.2f s", url.c_str(), sim::can_dbc_file(sc_).c_str(),
-             sim::gate_config(sc_, params_).command_timeout_s);
+             stack::gate_config(sim::stack_config(sc_)).command_timeout_s);
   }
 
  private:

@@ -35,7 +35,7 @@
 #include "autodrive/core/error.hpp"
 #include "autodrive/core/stats.hpp"
 #include "autodrive/sim/scenario.hpp"
-#include "autodrive/sim/stack.hpp"
+#include "autodrive/stack/planner.hpp"
 
 #include "conversions.hpp"
 #include "node.hpp"
@@ -49,8 +49,8 @@ class ControllerNode {
   ControllerNode(ros::NodeHandle& nh, ros::NodeHandle& pnh)
       : sc_(sim::load_scenario(ros_bridge::scenario_file(pnh))),
         params_(vehicle::load_vehicle_params(sc_.vehicle_file)),
-        controller_(sim::make_controller(sc_, params_, overrides(pnh))),
-        speed_(sim::speed_profile(sc_, params_)) {
+        controller_(stack::make_controller(sim::stack_config(sc_, overrides(pnh)))),
+        speed_(sc_.route_file.empty() ? stack::planned_speed_profile(sc_.speed, params_) : sc_.speed) {
     cmd_pub_ = nh.advertise<autodrive::DriveCommand>("cmd", 10);
     status_pub_ = nh.advertise<std_msgs::String>("controller/status", 10, true);
     prediction_pub_ = nh.advertise<visualization_msgs::Marker>("mpc/prediction", 2);
@@ -94,8 +94,8 @@ class ControllerNode {
   }
 
  private:
-  static sim::ControllerOverrides overrides(const ros::NodeHandle& pnh) {
-    sim::ControllerOverrides o;
+  static stack::ControllerOverrides overrides(const ros::NodeHandle& pnh) {
+    stack::ControllerOverrides o;
     pnh.param("mpc_time_cap_s", o.mpc_time_cap_s, 0.0);
     if (!(o.mpc_time_cap_s >= 0.0 && o.mpc_time_cap_s <= 60.0)) {
       throw Error(pnh.resolveName("mpc_time_cap_s"), "expected 0 (the config's cap) .. 60 s");

@@ -1,6 +1,6 @@
 // planner: hybrid A* from the van's pose to a parking space of the lot, and
 // the path's watch: what the sensors see goes into the obstacle layer
-// (sim::Perception) and the planner's map; a path blocked within the stopping
+// (stack::Perception) and the planner's map; a path blocked within the stopping
 // distance is an emergency stop (/emergency_stop), then, stopped for
 // safety.resume_delay_s, a re-plan (farther ahead too: a stop, then a re-plan);
 // standing still for 3 s outside the scenario's parking tolerance (stalled
@@ -37,9 +37,9 @@
 #include "autodrive/core/angles.hpp"
 #include "autodrive/core/error.hpp"
 #include "autodrive/map/map_io.hpp"
-#include "autodrive/sim/perception.hpp"
+#include "autodrive/stack/perception.hpp"
 #include "autodrive/sim/scenario.hpp"
-#include "autodrive/sim/stack.hpp"
+#include "autodrive/stack/planner.hpp"
 
 #include "conversions.hpp"
 #include "node.hpp"
@@ -53,12 +53,13 @@ class PlannerNode {
   PlannerNode(ros::NodeHandle& nh, ros::NodeHandle& pnh)
       : sc_(sim::load_scenario(ros_bridge::scenario_file(pnh))),
         params_(vehicle::load_vehicle_params(sc_.vehicle_file)),
+        cfg_(sim::stack_config(sc_)),
         lot_(map::load_parking_lot(sc_.lot_file.empty() ? throw Error("~scenario", "the planner needs a lot (map:)")
                                                         : sc_.lot_file)),
         grid_(map::load_map(lot_.map_file)),
-        planner_(sc_, params_, grid_, sim::MarginPlannerOptions{false, search_tree_param(pnh)}),
+        planner_(cfg_, grid_, stack::MarginPlannerOptions{false, search_tree_param(pnh)}),
         radar_(sim::radar_config(sc_, params_)),
-        perception_(grid_, sc_.safety, std::max(sc_.lidar.range_noise_m, radar_.range_noise_m)),
+        perception_(grid_, cfg_.safety, cfg_.range_noise_m),
         blocked_(blocked_footprint(), grid_, std::vector<map::Polygon>{}) {
     std::string direction;
     if (pnh.getParam("direction", direction) && !direction.empty()) {  // empty: the scenario's
@@ -121,7 +122,7 @@ class PlannerNode {
   }
 
   collision::Footprint blocked_footprint() const {
-    collision::Footprint f = sim::van_footprint(params_);
+    collision::Footprint f = stack::van_footprint(params_);
     f.margin_m = sc_.safety.blocked_margin_m;
     return f;
   }
@@ -136,13 +137,13 @@ class PlannerNode {
   // A scan into the obstacle layer; changed cells reach the planner and the path's watch.
   void on_scan(const sensor_msgs::PointCloud2& c, const sim::RangeSensorConfig& sensor) {
     if (!pose_) return;
-    sim::Scan scan;
+    stack::Scan scan;
     scan.origin = pose_->compose(sensor.mount).position();
     for (sensor_msgs::PointCloud2ConstIterator<float> x(c, "x"), y(c, "y"); x != x.end(); ++x, ++y) {
       scan.hits.push_back({*x, *y});
     }
     perception_.insert(scan, c.header.stamp.toSec());
-    const map::Polygon body = sim::van_footprint(params_).polygon(*pose_);  // where the van stands is free
+    const map::Polygon body = stack::van_footprint(params_).polygon(*pose_);  // where the van stands is free
     const std::vector<map::CellIndex> changed = perception_.project(&body);
     if (changed.empty()) return;
     planner_.update_grid(perception_.perceived(), changed);
@@ -189,9 +190,9 @@ class PlannerNode {
                       off_rad * 180.0 / M_PI);
         event("correction", b);
         still_since_s_ = -1.0;
-        // At the end of the path: come back in straight (sim::kCorrectionStraightM).
+        // At the end of the path: come back in straight (supervisor.correction_straight_m).
         const bool at_end = progress_ + 5 >= path.size();
-        plan_to(target_, at_end ? sim::kCorrectionStraightM : 0.0);
+        plan_to(target_, at_end ? cfg_.supervisor.correction_straight_m : 0.0);
         return;
       }
     } else {
@@ -212,7 +213,7 @@ class PlannerNode {
       }
       return;
     }
-    const auto blocked = sim::first_blocked(path, progress_, path[progress_].s_m, sc_.safety.lookahead_m, blocked_);
+    const auto blocked = stack::first_blocked(path, progress_, path[progress_].s_m, sc_.safety.lookahead_m, blocked_);
     if (!blocked) return;
     const double v = std::abs(speed_mps_);
     const double stop = v * v / (2.0 * sc_.safety.emergency_decel_mps2) + sc_.safety.stop_margin_m;
@@ -268,14 +269,11 @@ class PlannerNode {
     }
     if (space == nullptr) return status("unknown parking space '" + id + "'"), false;
     if (space->occupied) return status("space " + id + " is occupied"), false;
-    sim::Scenario target = sc_;
-    target.target_space = id;
-    target.target_pose.reset();
     planning::PlanRequest req;
     req.start = *pose_;
-    req.goals = sim::target_goals(target, lot_, params_);
+    req.goals = stack::space_goals(cfg_, lot_, id, sc_.target_direction);
     req.final_straight_m = final_straight_m;
-    const sim::MarginPlanner::Outcome planned = planner_.plan(req);
+    const stack::MarginPlanner::Outcome planned = planner_.plan(req);
     const planning::PlanResult& r = planned.result;
     ++plans_;
     last_solved_ = r.solved();
@@ -291,7 +289,7 @@ class PlannerNode {
     if (!r.solved()) return status(std::string(buf) + ": " + r.message + planned.note), false;
     path_pub_.publish(ros_bridge::to_msg(r.path, "map", now));
     drive_path_pub_.publish(ros_bridge::to_drive_msg(r.path, "map", now));
-    path_markers_pub_.publish(ros_bridge::footprint_markers(r.path, sim::van_footprint(params_), 2.0, "map", now));
+    path_markers_pub_.publish(ros_bridge::footprint_markers(r.path, stack::van_footprint(params_), 2.0, "map", now));
     geometry_msgs::PoseStamped goal;
     goal.header.frame_id = "map";
     goal.header.stamp = now;
@@ -308,16 +306,17 @@ class PlannerNode {
 
   sim::Scenario sc_;
   vehicle::VehicleParams params_;
+  stack::StackConfig cfg_;
   map::ParkingLot lot_;
   map::OccupancyGrid grid_;
-  sim::MarginPlanner planner_;
+  stack::MarginPlanner planner_;
   std::optional<Pose2> pose_;
   ros::Publisher map_pub_, spaces_pub_, space_markers_pub_, path_pub_, drive_path_pub_, path_markers_pub_, goal_pub_,
       status_pub_;
   ros::Subscriber odom_sub_, select_sub_, goal_sub_, lidar_sub_, radar_sub_;
   ros::Publisher stop_pub_, events_pub_, tree_pub_;
   sim::RangeSensorConfig radar_;
-  sim::Perception perception_;
+  stack::Perception perception_;
   collision::FclCollisionChecker blocked_;  ///< the van grown by safety.blocked_margin_m, on the perceived map
   std::optional<Path> path_;                ///< the path being driven
   std::string target_, pending_;            ///< the space being driven to; one selected before any odometry

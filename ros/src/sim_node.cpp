@@ -2,7 +2,7 @@
 // simulated clock (published on /clock, optionally faster than real time).
 // In:  /cmd (autodrive/DriveCommand)
 // Out: /odom (nav_msgs/Odometry, 50 Hz: the rear axle's pose estimated from the
-//      scenario's noisy GPS and wheel odometry by sim::Localizer, as `autodrive run`
+//      scenario's noisy GPS and wheel odometry by stack::Localizer, as `autodrive run`
 //      gives its controller; ~odom_source: truth publishes the true state instead),
 //      /sim/truth (nav_msgs/Odometry: the true state, for evaluation), tf map -> base_link (of /odom),
 //      /vehicle/status (actual steering and pedals), /lidar/points and
@@ -46,10 +46,10 @@
 #include "autodrive/map/map_io.hpp"
 #include "autodrive/map/parking_lot.hpp"
 #include "autodrive/sim/driver_model.hpp"
-#include "autodrive/sim/localizer.hpp"
 #include "autodrive/sim/scenario.hpp"
 #include "autodrive/sim/sensors.hpp"
-#include "autodrive/sim/stack.hpp"
+#include "autodrive/stack/localizer.hpp"
+#include "autodrive/stack/planner.hpp"
 #include "autodrive/sim/world.hpp"
 #include "autodrive/vehicle/plant.hpp"
 
@@ -60,7 +60,7 @@ namespace {
 
 using namespace autodrive;
 
-sensor_msgs::PointCloud2 to_cloud(const sim::Scan& scan, const ros::Time& stamp) {
+sensor_msgs::PointCloud2 to_cloud(const stack::Scan& scan, const ros::Time& stamp) {
   sensor_msgs::PointCloud2 c;
   c.header.frame_id = "map";
   c.header.stamp = stamp;
@@ -87,8 +87,8 @@ class SimNode {
         plant_(params_, sc_.plant, initial_state()),
         world_(map::load_map(lot_.map_file), sc_.obstacles),
         sensors_(sc_.gps, sc_.odometry, sim::radar_config(sc_, params_), sc_.lidar, sc_.seed),
-        footprint_(sim::van_footprint(params_)),
-        localizer_(start_, sc_.gps, sc_.safety) {
+        footprint_(stack::van_footprint(params_)),
+        localizer_(start_, stack::LocalizerConfig{sc_.gps.position_gain, sc_.gps.yaw_gain}, sc_.safety) {
     double rtf = 1.0;
     pnh.param("real_time_factor", rtf, 1.0);
     pnh.param("command_timeout_s", command_timeout_s_, 0.5);
@@ -298,7 +298,7 @@ class SimNode {
       rig_pub_.publish(m);
     }
     if (ticks_ % ticks_per_control_ == 0) wait_for_command();
-    sim::Scan scan;
+    stack::Scan scan;
     if (sensors_.lidar(t_, snap.state.pose, world_, scan)) lidar_pub_.publish(to_cloud(scan, now));
     if (sensors_.radar(t_, snap.state.pose, world_, scan)) radar_pub_.publish(to_cloud(scan, now));
     const bool hit = world_.collides(footprint_.polygon(snap.state.pose));
@@ -316,7 +316,7 @@ class SimNode {
     localizer_.predict(odo_v, truth.vy_mps - params_.geometry.lr_m * truth.yaw_rate_radps, odo_r, dt_s);
     Pose2 fix;
     if (sensors_.gps(t_, truth.pose, fix)) {
-      const sim::Localizer::FixOutcome o = localizer_.offer_fix(t_, fix);
+      const stack::Localizer::FixOutcome o = localizer_.offer_fix(t_, fix);
       if (!o.accepted && !rejecting_) {
         char b[96];
         std::snprintf(b, sizeof b, "gps_rejected: fix %.2f m from the estimate (gate %.2f m)", o.offset_m, o.gate_m);
@@ -356,7 +356,7 @@ class SimNode {
   sim::World world_;
   sim::Sensors sensors_;
   collision::Footprint footprint_;
-  sim::Localizer localizer_;
+  stack::Localizer localizer_;
   std::unique_ptr<sim::DriverModel> driver_;  ///< MANUAL: the scenario's driver, if it has a route
   Command driver_cmd_{0.0, 0.0, 100.0, Gear::kDrive};
   bool handed_over_{false};
