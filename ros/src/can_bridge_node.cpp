@@ -57,7 +57,8 @@ class CanBridgeNode {
   CanBridgeNode(ros::NodeHandle& nh, ros::NodeHandle& pnh)
       : sc_(sim::load_scenario(ros_bridge::scenario_file(pnh))),
         params_(vehicle::load_vehicle_params(sc_.vehicle_file)),
-        link_(hil::DbcDatabase::load(sim::can_dbc_file(sc_)), stack::gate_config(sim::stack_config(sc_)), params_.steering.ratio) {
+        link_(hil::DbcDatabase::load(sim::can_dbc_file(sc_)), stack::gate_config(sim::stack_config(sc_)),
+              params_.steering.ratio) {
     const std::string url = ros_bridge::required_string(pnh, "bus");
     double connect_timeout_s = 10.0;
     pnh.param("connect_timeout_s", connect_timeout_s, connect_timeout_s);

@@ -37,8 +37,8 @@
 #include "autodrive/core/angles.hpp"
 #include "autodrive/core/error.hpp"
 #include "autodrive/map/map_io.hpp"
-#include "autodrive/stack/perception.hpp"
 #include "autodrive/sim/scenario.hpp"
+#include "autodrive/stack/perception.hpp"
 #include "autodrive/stack/planner.hpp"
 
 #include "conversions.hpp"

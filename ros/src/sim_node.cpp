@@ -48,9 +48,9 @@
 #include "autodrive/sim/driver_model.hpp"
 #include "autodrive/sim/scenario.hpp"
 #include "autodrive/sim/sensors.hpp"
+#include "autodrive/sim/world.hpp"
 #include "autodrive/stack/localizer.hpp"
 #include "autodrive/stack/planner.hpp"
-#include "autodrive/sim/world.hpp"
 #include "autodrive/vehicle/plant.hpp"
 
 #include "conversions.hpp"

@@ -235,8 +235,8 @@ RunSummary run_scenario(const Scenario& sc, const RunOptions& opt) {
   // MANUAL first when the scenario has a route for the driver, else AUTO.
   std::unique_ptr<DriverModel> driver;
   if (!sc.manual_route.empty()) {
-    driver = std::make_unique<DriverModel>(sc.manual_route, params.geometry.wheelbase_m,
-                                           params.steering.max_angle_rad, sc.driver);
+    driver = std::make_unique<DriverModel>(sc.manual_route, params.geometry.wheelbase_m, params.steering.max_angle_rad,
+                                           sc.driver);
   }
 
   RunFolder folder(opt.out_dir);
@@ -363,7 +363,6 @@ RunSummary run_scenario(const Scenario& sc, const RunOptions& opt) {
           m.handover = !can || engage_gate(t);
         }
       }
-      m.truth = &truth;  // TEMPORARY A/B
 
       stack::StackOutput out = stack.step(m);
       record(std::move(out.events), out.plans);

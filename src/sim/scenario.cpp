@@ -4,10 +4,10 @@
 #include <filesystem>
 #include <random>
 
+#include "autodrive/control/config_io.hpp"
 #include "autodrive/core/angles.hpp"
 #include "autodrive/core/error.hpp"
 #include "autodrive/core/validate.hpp"
-#include "autodrive/control/config_io.hpp"
 #include "autodrive/planning/config_io.hpp"
 #include "autodrive/vehicle/params.hpp"
 

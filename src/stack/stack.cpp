@@ -20,8 +20,9 @@ double ms_since(Clock::time_point t0) {
 }  // namespace
 
 Stack::Stack(const StackConfig& config, const map::OccupancyGrid& static_map, Task task, const Pose2& start,
-             Mode initial, double t0_s)
+             Mode initial, double t0_s, const StackOptions& options)
     : config_(config),
+      options_(options),
       task_(std::move(task)),
       speed_(task_.is_route() ? config.speed : planned_speed_profile(config.speed, config.vehicle)),
       static_map_(static_map),
@@ -42,8 +43,7 @@ Stack::Stack(const StackConfig& config, const map::OccupancyGrid& static_map, Ta
     body_checker_.emplace(f, static_map, std::vector<map::Polygon>{});
     supervisor_ = Supervisor(config_, &*body_checker_, &*blocked_checker_);
   }
-  supervisor_.set_goals(task_.is_route() ? std::vector<Pose2>{task_.route.back().pose} : task_.goals,
-                        task_.is_route());
+  supervisor_.set_goals(task_.is_route() ? std::vector<Pose2>{task_.route.back().pose} : task_.goals, task_.is_route());
   if (const auto request = supervisor_.start(initial, t0_s)) {
     drain_supervisor();
     plan(*request, t0_s, 0.0);
@@ -51,7 +51,10 @@ Stack::Stack(const StackConfig& config, const map::OccupancyGrid& static_map, Ta
   drain_supervisor();
 }
 
-Stack::~Stack() = default;
+Stack::~Stack() {
+  cancel_.store(true);
+  if (search_) search_->outcome.wait();
+}
 
 void Stack::drain_supervisor() {
   for (Event& e : supervisor_.take_events()) events_.push_back(std::move(e));
@@ -98,7 +101,11 @@ void Stack::perceive(const Measurements& m) {
   const std::vector<map::CellIndex> changed = perception_.project(&body);
   if (changed.empty() || !planner_) return;
   const map::OccupancyGrid& perceived = perception_.perceived();
-  planner_->update_grid(perceived, changed);
+  if (search_) {  // the planner is searching: it follows when done
+    unseen_changes_.insert(unseen_changes_.end(), changed.begin(), changed.end());
+  } else {
+    planner_->update_grid(perceived, changed);
+  }
   blocked_checker_->update_grid(perceived, changed);
   body_checker_->update_grid(perceived, changed);
   if (!detected_reported_) {
@@ -115,15 +122,15 @@ void Stack::perceive(const Measurements& m) {
 }
 
 void Stack::plan(const PlanRequest& request, double t, double speed_mps) {
-  PlanReport report;
-  report.t_s = t;
-  report.reason = request.reason;
   if (task_.is_route()) {
     // A route is followed as it is: its reference is the plan.
     reference_ = control::ReferenceTrajectory(task_.route, speed_);
     events_.push_back({t, "plan", "route " + task_.route_name + ": " + std::to_string(task_.route.length_m()) + " m"});
-    report.solved = true;
     supervisor_.on_plan(request, true, 0.0, t);
+    PlanReport report;
+    report.t_s = t;
+    report.reason = request.reason;
+    report.solved = true;
     plans_.push_back(std::move(report));
     return;
   }
@@ -134,21 +141,41 @@ void Stack::plan(const PlanRequest& request, double t, double speed_mps) {
   if (std::abs(speed_mps) > config_.supervisor.plan_on_move_mps) {
     req.moving = speed_mps > 0.0 ? Direction::kForward : Direction::kReverse;
   }
-  const MarginPlanner::Outcome planned = planner_->plan(req);
+  if (!options_.plan_async) {
+    take(request, t, speed_mps, planner_->plan(req), t);
+    return;
+  }
+  req.cancel = [this] { return cancel_.load(); };
+  Search s{request, t, speed_mps, {}};
+  s.outcome = std::async(std::launch::async, [this, req] { return planner_->plan(req); });
+  search_ = std::move(s);
+}
+
+void Stack::take(const PlanRequest& request, double t, double speed_mps, MarginPlanner::Outcome planned, double now) {
   const planning::PlanResult& r = planned.result;
+  PlanReport report;
+  report.t_s = now;
+  report.reason = request.reason;
   report.time_ms = planned.time_ms;
   char buf[160];
   std::snprintf(buf, sizeof buf, "%s: %.1f m, %zu cusps, %lld expansions", planning::to_string(r.status),
                 r.path.length_m(), r.path.cusp_count(), static_cast<long long>(r.stats.expansions));
-  events_.push_back({t, plan_count_ == 0 ? "plan" : "replan",
-                     std::string(buf) + (r.solved() ? "" : ": " + r.message) + planned.note});
+  std::string detail = std::string(buf) + (r.solved() ? "" : ": " + r.message) + planned.note;
+  if (now != t) {
+    std::snprintf(buf, sizeof buf, " (asked at %.2f s)", t);
+    detail += buf;
+  }
+  events_.push_back({now, plan_count_ == 0 ? "plan" : "replan", std::move(detail)});
+  if (!supervisor_.on_plan(request, r.solved(), planned.margin_m, now)) {
+    events_.push_back({now, "plan_dropped", "the van stopped while it was planned"});
+    return;
+  }
   report.solved = r.solved();
   if (report.solved) {
     ++plan_count_;
     // The speed caps near obstacles are part of making the plan (timed with it).
     const auto caps_start = Clock::now();
-    const std::vector<double> caps =
-        close_speed_caps(r.path, *body_checker_, config_.safety, speed_.max_speed_mps);
+    const std::vector<double> caps = close_speed_caps(r.path, *body_checker_, config_.safety, speed_.max_speed_mps);
     report.time_ms += ms_since(caps_start);
     // On the move in the path's first direction: its profile starts at the van's speed.
     const bool same_way = (speed_mps > 0.0) == (r.path.front().direction == Direction::kForward);
@@ -156,7 +183,6 @@ void Stack::plan(const PlanRequest& request, double t, double speed_mps) {
     controller_->new_reference();
     report.path = r.path;
   }
-  supervisor_.on_plan(request, report.solved, planned.margin_m, t);
   plans_.push_back(std::move(report));
 }
 
@@ -166,6 +192,17 @@ StackOutput Stack::step(const Measurements& m) {
   perceive(m);
   stepped_ = true;
   last_t_ = t;
+  if (search_ && search_->outcome.wait_for(std::chrono::seconds(0)) == std::future_status::ready) {
+    Search done = std::move(*search_);
+    search_.reset();
+    MarginPlanner::Outcome planned = done.outcome.get();
+    if (!unseen_changes_.empty()) {
+      planner_->update_grid(perception_.perceived(), unseen_changes_);
+      unseen_changes_.clear();
+    }
+    take(done.request, done.t_s, done.speed_mps, std::move(planned), t);
+    drain_supervisor();
+  }
   if (m.handover && supervisor_.mode() == Mode::kManual) {
     if (const auto request = supervisor_.engage(t)) {
       drain_supervisor();
@@ -198,7 +235,6 @@ StackOutput Stack::step(const Measurements& m) {
   in.last_fix_s = localizer_.last_fix_s();
   in.control = out.controlled ? &out.control : nullptr;
   in.path = reference_.path().empty() ? nullptr : &reference_.path();
-  in.truth = m.truth;  // TEMPORARY A/B
   const SupervisorOutput so = supervisor_.step(in);
   drain_supervisor();
   if (so.plan) {

@@ -92,7 +92,8 @@ void Supervisor::set_mode(Mode m, double t) {
 std::optional<PlanRequest> Supervisor::start(Mode mode, double t_s) {
   set_mode(mode, t_s);
   if (mode != Mode::kAuto) return std::nullopt;
-  return PlanRequest{PlanReason::kStart, 0.0};
+  pending_ = true;
+  return PlanRequest{PlanReason::kStart, 0.0, emergency_stops_};
 }
 
 std::optional<PlanRequest> Supervisor::engage(double t_s) {
@@ -113,7 +114,8 @@ std::optional<PlanRequest> Supervisor::ask(PlanReason reason, double t, double f
   if (reason != PlanReason::kStart) ++replans_;
   if (reason == PlanReason::kStalled || reason == PlanReason::kOffTarget) ++corrections_;
   transition_t_ = t;
-  return PlanRequest{reason, final_straight_m};
+  pending_ = true;
+  return PlanRequest{reason, final_straight_m, emergency_stops_};
 }
 
 std::pair<double, double> Supervisor::goal_error(const Pose2& p) const {
@@ -127,8 +129,7 @@ std::pair<double, double> Supervisor::goal_error(const Pose2& p) const {
 
 std::optional<PlanRequest> Supervisor::watch(const SupervisorInput& in, const control::ControlOutput& out) {
   const double t = in.t_s;
-  const double v = in.speed_mps;
-  const double tv = in.truth ? in.truth->vx_mps : v, speed = std::abs(tv);  // TEMPORARY A/B
+  const double v = in.speed_mps, speed = std::abs(v);
   const control::Tracking& tr = out.tracking;
 
   // Timers first: they follow the van whichever monitor fires.
@@ -150,10 +151,10 @@ std::optional<PlanRequest> Supervisor::watch(const SupervisorInput& in, const co
   // what the sensors saw (the bare body). Catches an actuator that does not
   // follow and any deviation from the checked path; the van then brakes with
   // all it has (other stops brake at safety.emergency_decel_mps2).
-  if (body_ && std::abs(v) > rules_.monitor_speed_mps) {
+  if (body_ && speed > rules_.monitor_speed_mps) {
     // Not past the segment's end, where the van stops anyway (a space's end, a cusp).
-    const double reach = std::min(v * v / (2.0 * safety_.emergency_decel_mps2) + rules_.imminent_margin_m,
-                                  tr.remaining_in_segment_m);
+    const double reach =
+        std::min(v * v / (2.0 * safety_.emergency_decel_mps2) + rules_.imminent_margin_m, tr.remaining_in_segment_m);
     const double kappa = std::tan(in.steering_rad) / wheelbase_m_;
     const double sign = v > 0.0 ? 1.0 : -1.0;
     for (double s = rules_.imminent_step_m; s <= reach + 1e-9; s += rules_.imminent_step_m) {
@@ -186,7 +187,7 @@ std::optional<PlanRequest> Supervisor::watch(const SupervisorInput& in, const co
   if (body_ && blocked_ && in.path) {
     const bool escaping = plan_margin_m_ < safety_.blocked_margin_m;
     const auto blocked = first_blocked(*in.path, tr.index, tr.s_m, safety_.lookahead_m, escaping ? *body_ : *blocked_);
-    if (!blocked && escaping && t >= next_retry_ && tr.s_m >= rules_.escape_out_m &&
+    if (!blocked && escaping && !pending_ && t >= next_retry_ && tr.s_m >= rules_.escape_out_m &&
         !blocked_->in_collision(in.pose)) {
       // Out and clear of the thin margin: the rest of the way with the
       // margins, or a stop (the way out is not a way to the goal).
@@ -202,6 +203,7 @@ std::optional<PlanRequest> Supervisor::watch(const SupervisorInput& in, const co
         emergency_stop(t, b);
         return std::nullopt;
       }
+      if (pending_) return std::nullopt;    // a plan is coming (from farther back): the watch goes on
       return ask(PlanReason::kBlocked, t);  // around it, on the move
     }
   }
@@ -209,6 +211,7 @@ std::optional<PlanRequest> Supervisor::watch(const SupervisorInput& in, const co
   // Stalled: standing still without finishing (e.g. stopped beside the goal
   // with a lateral offset the tracker cannot remove): a new plan from here, a
   // few times. (A route is not corrected: its run ends by timeout instead.)
+  if (pending_) return std::nullopt;
   if (stalled_since_ >= 0.0 && t - stalled_since_ >= rules_.stall_time_s && corrections_ < rules_.max_corrections) {
     stalled_since_ = -1.0;
     char b[64];
@@ -224,7 +227,7 @@ std::optional<PlanRequest> Supervisor::watch(const SupervisorInput& in, const co
     transition_t_ = t;
     return std::nullopt;
   }
-  const auto [pos_err, yaw_err] = goal_error(in.truth ? in.truth->pose : in.pose);  // TEMPORARY A/B
+  const auto [pos_err, yaw_err] = goal_error(in.pose);
   if (pos_err <= parked_.position_m && yaw_err <= parked_.yaw_rad && speed <= parked_.speed_mps) {
     end_ = End::kParked;
     event(t, "parked");
@@ -263,9 +266,10 @@ SupervisorOutput Supervisor::step(const SupervisorInput& in) {
     const double pct =
         full_brake_ ? 100.0 : std::min(100.0, 100.0 * safety_.emergency_decel_mps2 / full_brake_decel_mps2_);
     o.command = Command{in.steering_rad, 0.0, pct, gear_};
-    if (std::abs(in.truth ? in.truth->vx_mps : in.speed_mps) < rules_.standstill_mps) {  // TEMPORARY A/B
+    if (std::abs(in.speed_mps) < rules_.standstill_mps) {
       if (stopped_since_ < 0.0) stopped_since_ = t;
-      if (transition_t_ != t && t - stopped_since_ >= safety_.resume_delay_s && t >= next_retry_ && in.localized) {
+      if (!pending_ && transition_t_ != t && t - stopped_since_ >= safety_.resume_delay_s && t >= next_retry_ &&
+          in.localized) {
         o.plan = ask(PlanReason::kResume, t);
       }
     }
@@ -274,7 +278,10 @@ SupervisorOutput Supervisor::step(const SupervisorInput& in) {
   return o;
 }
 
-void Supervisor::on_plan(const PlanRequest& request, bool solved, double margin_m, double t_s) {
+bool Supervisor::on_plan(const PlanRequest& request, bool solved, double margin_m, double t_s) {
+  pending_ = false;
+  const bool asked_in_auto = request.reason != PlanReason::kStart && request.reason != PlanReason::kResume;
+  if (asked_in_auto && request.epoch != emergency_stops_) return false;  // stopped since: stale
   if (solved) {
     planned_ = true;
     plan_margin_m_ = margin_m;
@@ -306,7 +313,7 @@ void Supervisor::on_plan(const PlanRequest& request, bool solved, double margin_
       if (!solved) {
         planned_ = false;
         emergency_stop(t_s, request.reason == PlanReason::kBlocked ? "no path around the blocked path"
-                                                                     : "no path from where the van stalled");
+                                                                   : "no path from where the van stalled");
         next_retry_ = t_s + rules_.retry_s;
       }
       break;
@@ -317,6 +324,7 @@ void Supervisor::on_plan(const PlanRequest& request, bool solved, double margin_
       }
       break;
   }
+  return true;
 }
 
 }  // namespace autodrive::stack

@@ -59,11 +59,11 @@ struct ParkedTolerance {
 
 /// The supervisor's rules that are not safety limits (stack::Supervisor).
 struct SupervisorConfig {
-  double standstill_mps{0.05};   ///< slower than this the van stands (stall, resume)
+  double standstill_mps{0.05};    ///< slower than this the van stands (stall, resume)
   double monitor_speed_mps{0.1};  ///< the steering and collision-imminent monitors watch above this speed
-  double stall_time_s{3.0};      ///< standing this long in AUTO without arriving: a correction
-  int max_corrections{3};        ///< re-plans from where the van stands (stalled, stopped off the goal) per run
-  double retry_s{1.0};           ///< after a re-plan that found no path, the next try waits this long
+  double stall_time_s{3.0};       ///< standing this long in AUTO without arriving: a correction
+  int max_corrections{3};         ///< re-plans from where the van stands (stalled, stopped off the goal) per run
+  double retry_s{1.0};            ///< after a re-plan that found no path, the next try waits this long
   /// Collision imminent: the van's own arc is checked over its stopping
   /// distance plus this, at this step.
   double imminent_margin_m{0.5};

@@ -29,7 +29,6 @@ struct Measurements {
   /// The driver hands over this step (MANUAL -> AUTO: the HMI's request, the
   /// gate engaged): the stack plans from its estimate and drives.
   bool handover{false};
-  const VehicleState* truth{nullptr};  // TEMPORARY A/B
 };
 
 }  // namespace autodrive::stack

@@ -75,8 +75,7 @@ class MarginPlanner {
   static constexpr long long kRaceFloorExpansions = 20000;
   static constexpr long long kRaceRatio = 4;
 
-  MarginPlanner(const StackConfig& config, const map::OccupancyGrid& grid,
-                const MarginPlannerOptions& options = {});
+  MarginPlanner(const StackConfig& config, const map::OccupancyGrid& grid, const MarginPlannerOptions& options = {});
 
   struct Outcome {
     planning::PlanResult result;

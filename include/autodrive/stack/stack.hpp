@@ -6,6 +6,8 @@
 // scenario runner (sim::run_scenario, with a simulated van) and the ROS
 // nodes (ros/), which feed it the same measurements.
 
+#include <atomic>
+#include <future>
 #include <memory>
 #include <optional>
 #include <string>
@@ -40,18 +42,28 @@ struct PlanReport {
   double t_s{0.0};
   PlanReason reason{PlanReason::kStart};
   bool solved{false};
-  Path path;             ///< when solved
-  double time_ms{0.0};   ///< the search and the speed caps (wall time)
+  Path path;            ///< when solved
+  double time_ms{0.0};  ///< the search and the speed caps (wall time)
 };
 
 struct StackOutput {
   Mode mode{Mode::kAuto};
   /// The command to the actuators; none in MANUAL (the driver drives).
   std::optional<Command> command;
-  bool controlled{false};           ///< the controller ran this step
-  control::ControlOutput control;   ///< its output, when it ran
-  std::vector<PlanReport> plans;    ///< made this step
-  std::vector<Event> events;        ///< this step's, oldest first
+  bool controlled{false};          ///< the controller ran this step
+  control::ControlOutput control;  ///< its output, when it ran
+  std::vector<PlanReport> plans;   ///< made this step
+  std::vector<Event> events;       ///< this step's, oldest first
+};
+
+/// How the host runs the stack.
+struct StackOptions {
+  /// The planner searches on its own thread while the steps go on (a host
+  /// on a real clock: the monitors keep watching, the van stands braked or
+  /// drives on its old path, and a plan is taken at the first step after it
+  /// is done). Off: each plan is made within the step that asks for it (the
+  /// scenario runner, whose simulated clock waits; the run repeats exactly).
+  bool plan_async{false};
 };
 
 class Stack {
@@ -59,8 +71,8 @@ class Stack {
   /// Starts at `start` (the estimate's initial pose) at t0_s, in MANUAL (a
   /// driver drives until engage()) or AUTO (the first plan is made now; see
   /// take_events() and take_plans() for its report).
-  Stack(const StackConfig& config, const map::OccupancyGrid& static_map, Task task, const Pose2& start,
-        Mode initial, double t0_s = 0.0);
+  Stack(const StackConfig& config, const map::OccupancyGrid& static_map, Task task, const Pose2& start, Mode initial,
+        double t0_s = 0.0, const StackOptions& options = {});
   ~Stack();
   Stack(const Stack&) = delete;
   Stack& operator=(const Stack&) = delete;
@@ -84,12 +96,23 @@ class Stack {
   std::vector<PlanReport> take_plans();
 
  private:
+  /// A search under way (async): what it was asked for, and its result to come.
+  struct Search {
+    PlanRequest request;
+    double t_s{0.0}, speed_mps{0.0};
+    std::future<MarginPlanner::Outcome> outcome;
+  };
+
   void localize(const Measurements& m);
   void perceive(const Measurements& m);
+  /// Plans (sync) or starts a search (async).
   void plan(const PlanRequest& request, double t_s, double speed_mps);
+  /// A search's outcome: the event, the reference, the supervisor's verdict.
+  void take(const PlanRequest& request, double t_s, double speed_mps, MarginPlanner::Outcome planned, double now_s);
   void drain_supervisor();
 
   StackConfig config_;
+  StackOptions options_;
   Task task_;
   control::SpeedProfileConfig speed_;
   map::OccupancyGrid static_map_;
@@ -114,6 +137,11 @@ class Stack {
   control::ControlStatus last_status_{control::ControlStatus::kOk};
   std::vector<Event> events_;
   std::vector<PlanReport> plans_;
+  // Async: the search in flight, the map changes it has not seen yet (the
+  // planner follows them when it is done), and the flag that cancels it.
+  std::optional<Search> search_;
+  std::vector<map::CellIndex> unseen_changes_;
+  std::atomic<bool> cancel_{false};
 };
 
 }  // namespace autodrive::stack

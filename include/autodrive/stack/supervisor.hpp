@@ -17,7 +17,6 @@
 #include "autodrive/core/command.hpp"
 #include "autodrive/core/path.hpp"
 #include "autodrive/core/pose.hpp"
-#include "autodrive/core/state.hpp"
 #include "autodrive/stack/config.hpp"
 
 namespace autodrive::stack {
@@ -46,6 +45,7 @@ const char* to_string(PlanReason r) noexcept;
 struct PlanRequest {
   PlanReason reason{PlanReason::kStart};
   double final_straight_m{0.0};  ///< planning::PlanRequest::final_straight_m
+  int epoch{0};                  ///< the supervisor's count of emergency stops when it asked
 };
 
 /// How a run of the stack ends (none while it drives).
@@ -54,21 +54,20 @@ const char* to_string(End e) noexcept;  ///< parked, finished, finished_off_targ
 
 struct SupervisorInput {
   double t_s{0.0};
-  Pose2 pose;                 ///< the estimate (rear axle)
-  double speed_mps{0.0};      ///< measured (odometry), signed
-  double steering_rad{0.0};   ///< measured road-wheel angle (the EPS's sensor)
-  bool localized{true};       ///< the localiser's verdict
-  double last_fix_s{0.0};     ///< of its last accepted GPS fix
+  Pose2 pose;                ///< the estimate (rear axle)
+  double speed_mps{0.0};     ///< measured (odometry), signed
+  double steering_rad{0.0};  ///< measured road-wheel angle (the EPS's sensor)
+  bool localized{true};      ///< the localiser's verdict
+  double last_fix_s{0.0};    ///< of its last accepted GPS fix
   /// This step's controller output when it ran (may_drive() was true), else null.
   const control::ControlOutput* control{nullptr};
   /// The path being followed (the reference's), when there is one.
   const Path* path{nullptr};
-  const VehicleState* truth{nullptr};  // TEMPORARY A/B
 };
 
 struct SupervisorOutput {
   Mode mode{Mode::kAuto};
-  std::optional<Command> command;  ///< replaces the controller's: a stop
+  std::optional<Command> command;   ///< replaces the controller's: a stop
   std::optional<PlanRequest> plan;  ///< the host plans, then calls on_plan()
 };
 
@@ -93,9 +92,15 @@ class Supervisor {
   bool may_drive(bool localized) const noexcept { return mode_ == Mode::kAuto && planned_ && localized; }
   /// One control step: at most one transition.
   SupervisorOutput step(const SupervisorInput& in);
-  /// The outcome of a plan asked for by start(), engage() or step().
+  /// The outcome of a plan asked for by start(), engage() or step(); until
+  /// it comes, no other plan is asked for (the search may run beside the
+  /// steps: the monitors go on, and may stop the van meanwhile). False: the
+  /// plan is stale, to be dropped (asked for in AUTO, and the van has
+  /// stopped since; the stop re-plans from where it stands).
   /// `margin_m`: the margin the planner kept (below safety.blocked_margin_m: a way out).
-  void on_plan(const PlanRequest& request, bool solved, double margin_m, double t_s);
+  bool on_plan(const PlanRequest& request, bool solved, double margin_m, double t_s);
+  /// A plan asked for has not come yet.
+  bool planning() const noexcept { return pending_; }
 
   Mode mode() const noexcept { return mode_; }
   End end() const noexcept { return end_; }
@@ -131,6 +136,7 @@ class Supervisor {
   End end_{End::kNone};
   bool planned_{false};        ///< a plan is being followed (or held while stopped)
   double plan_margin_m_{0.0};  ///< the margin it was made with
+  bool pending_{false};        ///< a plan was asked for and has not come
   bool full_brake_{false};     ///< this stop brakes with all the brakes have (a collision was imminent)
   Gear gear_{Gear::kDrive};    ///< of the last command (a stop holds it)
   double stalled_since_{-1.0}, stopped_since_{-1.0}, deviating_since_{-1.0}, next_retry_{0.0};
