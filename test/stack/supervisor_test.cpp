@@ -243,6 +243,36 @@ TEST(Supervisor, APathBlockedAheadIsAStopWithinTheStoppingDistanceElseAReplanOnT
   }
 }
 
+// A plan searched beside the steps (stack::StackOptions::plan_async): no
+// other is asked for until it comes, the watch goes on, and a stop in the
+// meantime makes it stale.
+TEST(Supervisor, WhileAPlanIsComingTheWatchGoesOnAndAStopMakesThePlanStale) {
+  Lane lane;
+  lane.occupy(20.0, 9.5, 21.0, 10.5);
+  lane.start();
+  Step s;
+  s.v = 2.0;
+  const SupervisorOutput asked = lane.step(s);
+  ASSERT_TRUE(asked.plan);
+  EXPECT_TRUE(lane.sup->planning());
+  s.x = 11.0;
+  EXPECT_FALSE(lane.step(s).plan);  // still blocked far ahead: the plan is coming
+  s.x = 15.0;
+  EXPECT_EQ(lane.step(s).mode, Mode::kEmergencyStop);  // now within the stopping distance
+  EXPECT_FALSE(lane.sup->on_plan(*asked.plan, true, 0.3, lane.t));
+  EXPECT_FALSE(lane.sup->planning());
+  EXPECT_EQ(lane.sup->mode(), Mode::kEmergencyStop);
+  EXPECT_EQ(lane.sup->replans(), 1);
+  // The same plan in time is taken.
+  Lane fresh;
+  fresh.occupy(20.0, 9.5, 21.0, 10.5);
+  fresh.start();
+  const SupervisorOutput o = fresh.step(Step{10.0, 10.0, 0.0, 2.0});
+  ASSERT_TRUE(o.plan);
+  EXPECT_TRUE(fresh.sup->on_plan(*o.plan, true, 0.3, fresh.t));
+  EXPECT_EQ(fresh.sup->mode(), Mode::kAuto);
+}
+
 // A bare-body way out (margin 0) is followed for escape_out_m, then the rest
 // is planned with the margins once the van is clear of the thin margin.
 TEST(Supervisor, AWayOutIsReplacedByAPlanWithTheMarginsOnceTheVanIsClear) {

@@ -106,8 +106,8 @@ class Supervisor {
   End end() const noexcept { return end_; }
   /// A plan is being followed (or held while stopped).
   bool planned() const noexcept { return planned_; }
-  /// Driving or able to drive on (not ended; AUTO with a plan, or stopped, or MANUAL).
-  bool active() const noexcept { return end_ == End::kNone && (planned_ || mode_ != Mode::kAuto); }
+  /// Driving or able to drive on (not ended; AUTO with a plan or one coming, or stopped, or MANUAL).
+  bool active() const noexcept { return end_ == End::kNone && (planned_ || pending_ || mode_ != Mode::kAuto); }
   int emergency_stops() const noexcept { return emergency_stops_; }
   int replans() const noexcept { return replans_; }  ///< plans asked for after the first of AUTO
   /// Events since the last call, oldest first.
