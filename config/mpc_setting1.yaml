@@ -27,6 +27,7 @@ slack_linear_weight: 100.0
 solver:
   max_iterations: 100
   max_cpu_time_s: 0.035          # wall clock: with the stack's checks and map updates a step stays under 50 ms
+  deadline_s: 0.040              # the step never waits longer: a late solve finishes beside it (fallback meanwhile)
   tolerance: 1.0e-8
   mu_strategy: adaptive           # quality-function oracle; bench mpc: ~40 % fewer iterations than monotone
   mu_init: 1.0e-4                # monotone warm starts only

@@ -35,6 +35,7 @@ MpcConfig load_mpc_config(const std::string& path) {
                                {"speed_mps", set_number(s.speed_mps)}};
     const FieldTable solver = {{"max_iterations", set_int(o.max_iterations)},
                                {"max_cpu_time_s", set_number(o.max_cpu_time_s)},
+                               {"deadline_s", set_number(o.deadline_s)},
                                {"tolerance", set_number(o.tolerance)},
                                {"mu_strategy", util::set_choice(o.mu_strategy, {{"adaptive", MuStrategy::kAdaptive},
                                                                                 {"monotone", MuStrategy::kMonotone}})},

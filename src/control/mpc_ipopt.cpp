@@ -2,9 +2,12 @@
 // TNLP interface, fallback and controlled stop. Ipopt types stay here.
 
 #include <algorithm>
+#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <cstdlib>
+#include <future>
+#include <optional>
 
 #include <IpIpoptApplication.hpp>
 #include <IpSolveStatistics.hpp>
@@ -64,6 +67,7 @@ void MpcConfig::validate() const {
   require::non_negative(slack_linear_weight, "mpc.slack_linear_weight");
   if (solver.max_iterations < 1) throw Error("mpc.solver.max_iterations", "expected >= 1");
   require::positive(solver.max_cpu_time_s, "mpc.solver.max_cpu_time_s");
+  require::in_range(solver.deadline_s, 0.0, 10.0, "mpc.solver.deadline_s");
   require::positive(solver.tolerance, "mpc.solver.tolerance");
   require::positive(solver.mu_init, "mpc.solver.mu_init");
   if (solver.mumps_pivot_order < 0 || solver.mumps_pivot_order > 7 || solver.mumps_pivot_order == 1) {
@@ -452,8 +456,12 @@ struct MpcController::Impl {
   detail::LateralPlan lateral_plan;               // of the last solved dynamic plan
   std::size_t plan_cursor{0};
   int failures{0};
-  std::uint64_t solves{0};
+  std::atomic<std::uint64_t> solves{0};
+  std::uint64_t late{0};  ///< steps whose solve missed the deadline (or could not start: one was still running)
   Command previous{};
+  // A solve that missed its step's deadline, still running (last member: it
+  // is waited for before the rest is destroyed).
+  std::future<MpcSolution> inflight;
 
   Impl(const vehicle::VehicleParams& v, const MpcConfig& c) : vehicle(v), config(c) {
     app = IpoptApplicationFactory();
@@ -471,6 +479,36 @@ struct MpcController::Impl {
   }
 
   double brake_gain() const { return detail::brake_gain_per_pct(vehicle); }
+
+  /// Waits for a late solve (before anything it reads or writes changes).
+  void settle() {
+    if (inflight.valid()) inflight.wait();
+    if (inflight.valid()) (void)inflight.get();
+  }
+
+  /// This step's solve within the deadline from `step_start`; none when it is
+  /// late, or when an earlier step's late solve is still running (a single
+  /// solver: one solve at a time).
+  std::optional<MpcSolution> timed_solve(const VehicleState& s, const Command& prev,
+                                         const std::vector<ReferencePoint>& ref,
+                                         std::chrono::steady_clock::time_point step_start) {
+    if (inflight.valid()) {
+      if (inflight.wait_for(std::chrono::seconds(0)) != std::future_status::ready) {
+        ++late;
+        return std::nullopt;
+      }
+      (void)inflight.get();  // too late for its step; its iterate warm-starts this one
+    }
+    if (config.solver.deadline_s <= 0.0) return solve(s, prev, ref);
+    inflight = std::async(std::launch::async, [this, s, prev, ref] { return solve(s, prev, ref); });
+    const auto until = step_start + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                                        std::chrono::duration<double>(config.solver.deadline_s));
+    if (inflight.wait_until(until) != std::future_status::ready) {
+      ++late;
+      return std::nullopt;
+    }
+    return inflight.get();
+  }
 
   bool use_dynamic(double speed) const {
     switch (config.model) {
@@ -686,8 +724,12 @@ MpcController::MpcController(const vehicle::VehicleParams& vehicle, const MpcCon
 
 MpcController::~MpcController() = default;
 
+std::uint64_t MpcController::late_solves() const noexcept {
+  return impl_->late;
+}
+
 std::uint64_t MpcController::solve_count() const noexcept {
-  return impl_->solves;
+  return impl_->solves.load();
 }
 
 const MpcSolution& MpcController::last_solution() const noexcept {
@@ -699,6 +741,7 @@ const MpcConfig& MpcController::config() const noexcept {
 
 void MpcController::set_weights(const MpcWeights& w) {
   w.validate();
+  impl_->settle();
   impl_->config.weights = w;
 }
 
@@ -706,6 +749,7 @@ void MpcController::set_solver_options(const MpcSolverOptions& o) {
   MpcConfig c = impl_->config;
   c.solver = o;
   c.validate();
+  impl_->settle();
   Ipopt::OptionsList trial(*impl_->app->Options());  // Ipopt's refusal leaves the live options as they were
   apply_extra_options(trial, o);
   impl_->config = c;
@@ -713,6 +757,10 @@ void MpcController::set_solver_options(const MpcSolverOptions& o) {
 }
 
 void MpcController::reset() noexcept {
+  try {
+    impl_->settle();
+  } catch (...) {  // a late solve's exception: nothing of it is kept
+  }
   impl_->have_warm = false;
   impl_->tracking = Tracking{};
   impl_->plan_steering.clear();
@@ -731,6 +779,7 @@ void MpcController::new_reference() noexcept {
 
 MpcSolution MpcController::solve(const VehicleState& state, const Command& previous,
                                  const std::vector<ReferencePoint>& window) {
+  impl_->settle();
   return impl_->solve(state, previous, window);
 }
 
@@ -749,8 +798,9 @@ ControlOutput MpcController::step(const VehicleState& state, const ReferenceTraj
     } else if (const auto delta = reference.steer_before_moving(m.tracking, state)) {
       out.command = Command{*delta, 0.0, 30.0, gear};  // held on the brake; the EPS turns the wheel
     } else {
-      m.last = m.solve(state, m.previous, window);
-      if (m.last.status == MpcStatus::kSolved) {
+      const std::optional<MpcSolution> solved = m.timed_solve(state, m.previous, window, t0);
+      if (solved) m.last = *solved;
+      if (solved && m.last.status == MpcStatus::kSolved) {
         m.failures = 0;
         m.plan_steering = m.last.steering_rad;
         m.plan_pedal = m.last.pedal_pct;

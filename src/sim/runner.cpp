@@ -82,7 +82,8 @@ std::string summary_json(const RunSummary& s) {
       {"emergency_stops", s.emergency_stops},
       {"replans", s.replans},
       {"planning_time_ms", s.planning_time_ms},
-      {"solve_time_ms", {{"median", s.solve_median_ms}, {"p99", s.solve_p99_ms}, {"max", s.solve_max_ms}}},
+      {"solve_time_ms",
+       {{"median", s.solve_median_ms}, {"p99", s.solve_p99_ms}, {"max", s.solve_max_ms}, {"late", s.solves_late}}},
       {"step_time_ms",
        {{"median", s.step_median_ms}, {"p99", s.step_p99_ms}, {"max", s.step_max_ms}, {"over_50", s.steps_over_50ms}}},
       {"final_pose", {s.final_pose.x_m, s.final_pose.y_m, s.final_pose.yaw_rad}},
@@ -466,6 +467,7 @@ RunSummary run_scenario(const Scenario& sc, const RunOptions& opt) {
   sum.emergency_stops = stack.supervisor().emergency_stops();
   sum.replans = stack.supervisor().replans();
   sum.gps_fixes_rejected = stack.gps_fixes_rejected();
+  if (mpc) sum.solves_late = static_cast<int>(mpc->late_solves());
   if (sum.end_reason != "collision") {
     std::tie(sum.final_position_error_m, sum.final_yaw_error_rad) = goal_error(goals, last.state.pose);
   }

@@ -56,7 +56,10 @@ void StackConfig::use_vehicle() {
 }
 
 void StackConfig::apply(const ControllerOverrides& o) {
-  if (o.mpc_time_cap_s > 0.0) mpc.solver.max_cpu_time_s = o.mpc_time_cap_s;
+  if (o.mpc_time_cap_s > 0.0) {  // a test's cap: its steps wait for their solves
+    mpc.solver.max_cpu_time_s = o.mpc_time_cap_s;
+    mpc.solver.deadline_s = 0.0;
+  }
   if (o.mpc_weights) mpc.weights = *o.mpc_weights;  // validated with the rest
 }
 

@@ -280,6 +280,46 @@ TEST(Mpc, ForcedNonConvergenceFallsBackToThePlanThenStops) {
   EXPECT_LT(std::abs(plant.snapshot().state.vx_mps), 0.05);  // a controlled stop
 }
 
+// A step whose solve misses the deadline drives the shifted previous plan
+// and does not wait: the solve goes on beside the steps and its iterate
+// warm-starts the next solve; with the deadline off, steps solve again.
+TEST(Mpc, AStepWhoseSolveIsLateDrivesTheShiftedPlanAndTheSolveGoesOnBesideIt) {
+  const vehicle::VehicleParams p;
+  MpcConfig cfg = test_config();
+  cfg.model = PredictionModel::kKinematic;
+  MpcController mpc(p, cfg);
+  SpeedProfileConfig sp;
+  sp.max_speed_mps = 2.0;
+  const ReferenceTrajectory ref(straight_path(60.0, Direction::kForward), sp);
+  VehicleState s0;
+  s0.pose = {0.0, 0.5, 0.0};
+  vehicle::VehiclePlant plant(p, vehicle::BodyModel::kFourWheel, s0);
+  auto step = [&](int k) {
+    const ControlOutput out = mpc.step(plant.snapshot().state, ref, 0.1 * k);
+    for (int i = 0; i < 50; ++i) plant.step(out.command, 0.002);
+    return out;
+  };
+  for (int k = 0; k < 20; ++k) ASSERT_EQ(step(k).status, ControlStatus::kOk) << k;
+  const std::uint64_t solves = mpc.solve_count();
+  MpcSolverOptions o = cfg.solver;
+  o.deadline_s = 1e-6;  // shorter than any solve (a thread takes longer to start)
+  mpc.set_solver_options(o);
+  const ControlOutput late = step(20);
+  EXPECT_EQ(late.status, ControlStatus::kFallback);
+  EXPECT_TRUE(late.command.is_finite());
+  EXPECT_EQ(mpc.late_solves(), 1u);
+  // Late again and again: after max_consecutive_failures, a controlled stop.
+  for (int k = 21; k < 24; ++k) step(k);
+  EXPECT_EQ(step(24).status, ControlStatus::kStopping);
+  EXPECT_GE(mpc.late_solves(), 3u);
+  o.deadline_s = 0.0;
+  mpc.set_solver_options(o);  // waits for the solve in flight
+  EXPECT_GT(mpc.solve_count(), solves);
+  int ok = 0;
+  for (int k = 25; k < 60; ++k) ok += step(k).status == ControlStatus::kOk;
+  EXPECT_GE(ok, 30);
+}
+
 TEST(Mpc, BadConfigurationIsRejected) {
   const vehicle::VehicleParams p;
   MpcConfig cfg = test_config();

@@ -84,6 +84,13 @@ enum class MuStrategy {
 struct MpcSolverOptions {
   int max_iterations{100};
   double max_cpu_time_s{0.05};  ///< wall-clock cap per solve: half the 100 ms period
+  /// The control step's hard deadline (wall clock from the step's start; 0:
+  /// none, the step waits for its solve, as a deterministic run does). The
+  /// cap above is checked between Ipopt's iterations, so one stalled
+  /// iteration overruns it; with a deadline the solve runs on its own thread,
+  /// and a step whose solve is late drives the shifted previous plan (a
+  /// fallback) while the solve finishes; its iterate warm-starts the next.
+  double deadline_s{0.0};
   double tolerance{1e-8};
   MuStrategy mu_strategy{MuStrategy::kAdaptive};
   double mu_init{1e-4};  ///< monotone warm starts (measured: about half the time of a cold start)
@@ -163,6 +170,8 @@ class MpcController final : public Controller {
   /// Solves since construction: step() does not solve while the van is held
   /// on the brake (the wheel turning before a segment, the end reached).
   std::uint64_t solve_count() const noexcept;
+  /// Steps whose solve missed MpcSolverOptions::deadline_s.
+  std::uint64_t late_solves() const noexcept;
   const MpcConfig& config() const noexcept;
   /// Weights may change at run time (e.g. dynamic_reconfigure); validated.
   void set_weights(const MpcWeights& w);

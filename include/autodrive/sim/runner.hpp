@@ -40,6 +40,7 @@ struct RunSummary {
   int gps_fixes_rejected{0};  ///< by the localisation gate (safety.gps_gate_m)
   std::vector<double> planning_time_ms;
   double solve_median_ms{0.0}, solve_p99_ms{0.0}, solve_max_ms{0.0};
+  int solves_late{0};  ///< MPC steps whose solve missed its deadline (MpcSolverOptions::deadline_s)
   /// Wall time of each control step's work (sensors, obstacle layer,
   /// supervisor, controller, logging; not the plant's integration, and not
   /// the planner, whose times are planning_time_ms: on the van it runs beside

@@ -90,7 +90,7 @@ struct LocalizerConfig {
 
 /// Overrides of the controller's configuration (a test's time cap, a sweep's weights).
 struct ControllerOverrides {
-  double mpc_time_cap_s{0.0};  ///< > 0: the MPC's wall-clock cap per solve
+  double mpc_time_cap_s{0.0};  ///< > 0: the MPC's wall-clock cap per solve, and no step deadline (steps wait)
   std::optional<control::MpcWeights> mpc_weights;
 };
 
