@@ -166,11 +166,13 @@ autodrive_add_module(hil
 autodrive_add_module(stack
   SOURCES
     src/stack/config.cpp
+    src/stack/config_io.cpp
     src/stack/perception.cpp
     src/stack/planner.cpp
     src/stack/supervisor.cpp
     src/stack/stack.cpp
-  PUBLIC_DEPS autodrive::planning autodrive::control autodrive::hil)
+  PUBLIC_DEPS autodrive::planning autodrive::control autodrive::hil
+  PRIVATE_DEPS yaml-cpp)
 
 # What simulates the world: plant, world, sensors, faults, driver model, the runner.
 autodrive_add_module(sim
@@ -187,6 +189,7 @@ target_include_directories(autodrive_map PRIVATE ${PROJECT_SOURCE_DIR}/src)
 target_include_directories(autodrive_vehicle PRIVATE ${PROJECT_SOURCE_DIR}/src)
 target_include_directories(autodrive_control PRIVATE ${PROJECT_SOURCE_DIR}/src)
 target_include_directories(autodrive_planning PRIVATE ${PROJECT_SOURCE_DIR}/src)
+target_include_directories(autodrive_stack PRIVATE ${PROJECT_SOURCE_DIR}/src)
 target_include_directories(autodrive_sim PRIVATE ${PROJECT_SOURCE_DIR}/src)
 target_include_directories(autodrive_hil PRIVATE ${PROJECT_SOURCE_DIR}/src)
 

@@ -7,15 +7,11 @@
 name: aisle_obstacle
 description: "aisle 1 east, a box appears in front of the van: emergency stop, re-plan, arrive"
 map: ../../maps/parking_lot.lot.yaml
-vehicle: ../evan.yaml
-planner: ../planner.yaml
-controller: {type: mpc, config: ../mpc_setting1_parking.yaml}
+stack: ../stack.yaml   # the van's computer: vehicle, planner, controller, speed, safety
 start: {x: 12.0, y: 9.5, yaw: 0.0}
 target: {pose: {x: 47.0, y: 9.5, yaw: 0.0}}
-speed: {max_speed_mps: 2.0, max_lat_accel_mps2: 1.0}
 duration_s: 90
 sim: {seed: 4}
 obstacles:
   - {id: box, pose: {x: 26.0, y: 9.3, yaw: 0.0}, length_m: 1.0, width_m: 1.5, trigger: {x: 26.0, y: 9.5, radius_m: 7.5}}
-safety: {emergency_decel_mps2: 4.0, stop_margin_m: 3.0, lookahead_m: 15.0}
 checks: {parked: true, collisions: 0, emergency_stops: 1, replans: 1}

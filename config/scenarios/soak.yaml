@@ -11,16 +11,12 @@
 name: soak
 description: "leave a space, drive, park in the next; boxes appear in the connectors and aisle 2"
 map: ../../maps/parking_lot.lot.yaml
-vehicle: ../evan.yaml
-planner: ../planner.yaml
-controller: {type: mpc, config: ../mpc_setting1_parking.yaml}
+stack: ../stack.yaml   # the van's computer: vehicle, planner, controller, speed, safety
 target: {space: A05, direction: reverse}  # each leg replaces it
-speed: {max_speed_mps: 2.0, max_lat_accel_mps2: 1.0}
 duration_s: 180
 sim: {seed: 100}
 obstacles:
   - {id: box_west, pose: {x: 10.0, y: 18.5, yaw: 0.0}, length_m: 1.0, width_m: 1.5, trigger: {x: 10.0, y: 18.5, radius_m: 8.0}}
   - {id: box_east, pose: {x: 61.0, y: 18.5, yaw: 0.0}, length_m: 1.0, width_m: 1.5, trigger: {x: 61.0, y: 18.5, radius_m: 8.0}}
   - {id: box_aisle2, pose: {x: 35.0, y: 27.3, yaw: 0.0}, length_m: 1.0, width_m: 1.5, trigger: {x: 35.0, y: 27.5, radius_m: 7.5}}
-safety: {emergency_decel_mps2: 4.0, stop_margin_m: 3.0, lookahead_m: 15.0}
 randomize: {obstacle_xy_m: 0.5, obstacle_trigger_m: 1.0}

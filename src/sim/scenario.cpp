@@ -9,8 +9,10 @@
 #include "autodrive/core/error.hpp"
 #include "autodrive/core/validate.hpp"
 #include "autodrive/planning/config_io.hpp"
+#include "autodrive/stack/config_io.hpp"
 #include "autodrive/vehicle/params.hpp"
 
+#include "stack/config_fields.hpp"
 #include "util/yaml_fields.hpp"
 
 namespace autodrive::sim {
@@ -231,27 +233,16 @@ Scenario load_scenario(const std::string& path) {
   Scenario s;
   s.file = path;
   try {
-    std::string controller_type = "mpc", plant = "four_wheel", direction = "auto";
+    std::string plant = "four_wheel", direction = "auto";
     RangeSensorConfig radar = default_radar(0.0);
     bool radar_given = false;
     double yaw_deg = 3.0;
-    const FieldTable controller = {
-        {"type", [&](const YAML::Node& n, const std::string& w) { controller_type = util::as_string(n, w); }},
-        {"config", set_path(s.controller_file, path)}};
+    const FieldTable controller = stack::detail::controller_fields(s.controller, s.controller_file, path);
     const FieldTable target = {
         {"space", [&](const YAML::Node& n, const std::string& w) { s.target_space = util::as_string(n, w); }},
         {"direction", [&](const YAML::Node& n, const std::string& w) { direction = util::as_string(n, w); }},
         {"pose", set_pose(s.target_pose)}};
-    control::SpeedProfileConfig& sp = s.speed;
-    const FieldTable speed = {{"max_speed_mps", set_number(sp.max_speed_mps)},
-                              {"max_lat_accel_mps2", set_number(sp.max_lat_accel_mps2)},
-                              {"max_accel_mps2", set_number(sp.max_accel_mps2)},
-                              {"max_decel_mps2", set_number(sp.max_decel_mps2)},
-                              {"min_speed_mps", set_number(sp.min_speed_mps)},
-                              {"stop_tolerance_m", set_number(sp.stop_tolerance_m)},
-                              {"max_steering_rate_radps", set_number(sp.max_steering_rate_radps)},
-                              {"standstill_steering_tolerance_rad", set_number(sp.standstill_steering_tolerance_rad)},
-                              {"stop_at_end", set_bool(sp.stop_at_end)}};
+    const FieldTable speed = stack::detail::speed_fields(s.speed);
     const FieldTable sim = {
         {"plant_dt_s", set_number(s.plant_dt_s)},
         {"control_dt_s", set_number(s.control_dt_s)},
@@ -274,21 +265,8 @@ Scenario load_scenario(const std::string& path) {
                                    radar_given = true;
                                  }},
                                 {"lidar", util::nested(lidar_t)}};
-    const FieldTable safety = {{"emergency_decel_mps2", set_number(s.safety.emergency_decel_mps2)},
-                               {"stop_margin_m", set_number(s.safety.stop_margin_m)},
-                               {"lookahead_m", set_number(s.safety.lookahead_m)},
-                               {"resume_delay_s", set_number(s.safety.resume_delay_s)},
-                               {"planning_margin_m", set_number(s.safety.planning_margin_m)},
-                               {"assumed_obstacle_depth_m", set_number(s.safety.assumed_obstacle_depth_m)},
-                               {"blocked_margin_m", set_number(s.safety.blocked_margin_m)},
-                               {"gps_gate_m", set_number(s.safety.gps_gate_m)},
-                               {"gps_gate_growth_mps", set_number(s.safety.gps_gate_growth_mps)},
-                               {"localization_timeout_s", set_number(s.safety.localization_timeout_s)},
-                               {"max_tracking_error_m", set_number(s.safety.max_tracking_error_m)},
-                               {"max_steering_deviation_rad", set_number(s.safety.max_steering_deviation_rad)},
-                               {"steering_fault_time_s", set_number(s.safety.steering_fault_time_s)},
-                               {"close_clearance_m", set_number(s.safety.close_clearance_m)},
-                               {"close_speed_mps", set_number(s.safety.close_speed_mps)}};
+    const FieldTable safety = stack::detail::safety_fields(s.safety);
+    const FieldTable supervisor = stack::detail::supervisor_fields(s.supervisor);
     Randomization& rz = s.randomize;
     const FieldTable randomize = {{"start_xy_m", set_number(rz.start_xy_m)},
                                   {"start_yaw_rad", set_number(rz.start_yaw_rad)},
@@ -310,9 +288,7 @@ Scenario load_scenario(const std::string& path) {
                                   }
                                 }},
                                {"driver", util::nested(driver)}};
-    const FieldTable parked = {{"position_m", set_number(s.parked.position_m)},
-                               {"yaw_deg", set_number(yaw_deg)},
-                               {"speed_mps", set_number(s.parked.speed_mps)}};
+    const FieldTable parked = stack::detail::parked_fields(s.parked, yaw_deg);
     const FieldTable checks = {{"parked", set_optional(s.checks.parked)},
                                {"emergency_stops", set_optional(s.checks.emergency_stops)},
                                {"replans", set_optional(s.checks.replans)},
@@ -345,6 +321,8 @@ Scenario load_scenario(const std::string& path) {
            }
          }},
         {"safety", util::nested(safety)},
+        {"supervisor", util::nested(supervisor)},
+        {"stack", util::ignore_field()},  // read first (below)
         {"faults",
          [&](const YAML::Node& n, const std::string& w) {
            if (!n.IsSequence()) throw Error(w + util::yaml_line(n), "expected a list");
@@ -357,19 +335,40 @@ Scenario load_scenario(const std::string& path) {
         {"manual", util::nested(manual)},
         {"parked", util::nested(parked)},
         {"checks", util::nested(checks)}};
-    for (const char* k : {"vehicle", "controller"}) util::require_field(root, k, "");
+    if (const YAML::Node file = root["stack"]) {
+      // The stack's sections from its own file: none of them here too.
+      s.stack_file = util::resolve_beside(path, util::as_string(file, "stack"));
+      for (const char* k : {"vehicle", "planner", "controller", "speed", "safety", "parked", "supervisor"}) {
+        if (root[k]) throw Error(std::string(k) + util::yaml_line(root[k]), "given by the stack file " + s.stack_file);
+      }
+      if (root["sim"] && root["sim"]["control_dt_s"]) {
+        throw Error("sim.control_dt_s", "given by the stack file " + s.stack_file + " (control_dt_s)");
+      }
+      if (root["sensors"] && root["sensors"]["gps"]) {
+        for (const char* k : {"position_gain", "yaw_gain"}) {
+          if (root["sensors"]["gps"][k]) {
+            throw Error(std::string("sensors.gps.") + k, "given by the stack file " + s.stack_file + " (localizer)");
+          }
+        }
+      }
+      const stack::StackFile f = stack::parse_stack_file(s.stack_file);
+      s.vehicle_file = f.vehicle_file;
+      s.planner_file = f.planner_file;
+      s.controller = f.controller;
+      s.controller_file = f.controller_file;
+      s.speed = f.speed;
+      s.safety = f.safety;
+      s.parked = f.parked;
+      yaw_deg = f.parked.yaw_rad * 180.0 / M_PI;
+      s.supervisor = f.supervisor;
+      s.gps.position_gain = f.localizer.position_gain;
+      s.gps.yaw_gain = f.localizer.yaw_gain;
+      s.control_dt_s = f.control_dt_s;
+    } else {
+      for (const char* k : {"vehicle", "controller"}) util::require_field(root, k, "");
+    }
     if (!root["route"]) util::require_field(root, "target", "");
     util::apply_fields(root, "", top);
-
-    if (controller_type == "mpc") {
-      s.controller = ControllerType::kMpc;
-    } else if (controller_type == "pid") {
-      s.controller = ControllerType::kPid;
-    } else if (controller_type == "pure_pursuit") {
-      s.controller = ControllerType::kPurePursuit;
-    } else {
-      throw Error("controller.type", "expected mpc, pid or pure_pursuit, got '" + controller_type + "'");
-    }
     if (plant == "four_wheel") {
       s.plant = vehicle::BodyModel::kFourWheel;
     } else if (plant == "dynamic_bicycle") {
@@ -403,9 +402,11 @@ stack::StackConfig stack_config(const Scenario& sc, const stack::ControllerOverr
   c.speed = sc.speed;
   c.safety = sc.safety;
   c.parked = sc.parked;
+  c.supervisor = sc.supervisor;
   c.localizer = {sc.gps.position_gain, sc.gps.yaw_gain};
   c.range_noise_m = std::max(sc.lidar.range_noise_m, radar_config(sc, c.vehicle).range_noise_m);
   c.control_dt_s = sc.control_dt_s;
+  c.can_dbc = can_dbc_file(sc);
   c.validate();
   return c;
 }

@@ -73,7 +73,11 @@ struct Randomization {
 
 struct Scenario {
   std::string name;
-  std::string file;        ///< where it was loaded from
+  std::string file;  ///< where it was loaded from
+  /// Non-empty: the stack's sections (vehicle, planner, controller, speed,
+  /// safety, parked, supervisor, the GPS gains, the control period) came from
+  /// this stack file (stack::parse_stack_file), as the van's computer loads them.
+  std::string stack_file;
   std::string lot_file;    ///< a parking lot (`map:`): plan to a space, park
   std::string route_file;  ///< or a route (`route:`): follow it to its end (route tracking, lane change)
   std::string vehicle_file;
@@ -99,6 +103,7 @@ struct Scenario {
   std::vector<Fault> faults;
   Randomization randomize;
   SafetyConfig safety;
+  stack::SupervisorConfig supervisor;
   /// Non-empty: commands go through the drive-by-wire gate and a CAN bus
   /// (this DBC) to an emulator of the rig; the run folder gets can.log.
   std::string can_dbc;

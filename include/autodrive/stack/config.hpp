@@ -5,6 +5,7 @@
 // sim::stack_config(), or by a host (a ROS node) from its own files.
 
 #include <optional>
+#include <string>
 
 #include "autodrive/control/mpc.hpp"
 #include "autodrive/control/pid.hpp"
@@ -110,6 +111,7 @@ struct StackConfig {
   LocalizerConfig localizer;
   double range_noise_m{0.02};  ///< the larger range noise of the van's lidar and radar (perception)
   double control_dt_s{0.1};
+  std::string can_dbc;  ///< the DBC of the van's bus (the drive-by-wire gate's frames)
 
   /// Copies the van's wheelbase and steering lock into the planner and speed profile.
   void use_vehicle();

@@ -1,0 +1,35 @@
+#pragma once
+// The stack file (format: config/stack.yaml): the driving stack's
+// configuration as the van's computer loads it, without a scenario.
+
+#include <string>
+
+#include "autodrive/stack/config.hpp"
+
+namespace autodrive::stack {
+
+/// A stack file as written: the files it names (resolved beside it) and its sections.
+struct StackFile {
+  std::string file;
+  std::string vehicle_file;
+  std::string planner_file;  ///< may be empty: the planner's defaults
+  ControllerType controller{ControllerType::kMpc};
+  std::string controller_file;
+  std::string can_dbc;  ///< may be empty: evan.dbc beside the vehicle file
+  control::SpeedProfileConfig speed;
+  SafetyConfig safety;
+  ParkedTolerance parked;
+  SupervisorConfig supervisor;
+  LocalizerConfig localizer;
+  double range_noise_m{0.02};
+  double control_dt_s{0.1};
+};
+
+/// Throws autodrive::Error naming the file, the field and the line.
+StackFile parse_stack_file(const std::string& path);
+
+/// The stack file with the files it names loaded, `overrides` applied;
+/// validated. Throws autodrive::Error naming the file and the field.
+StackConfig load_stack_config(const std::string& path, const ControllerOverrides& overrides = {});
+
+}  // namespace autodrive::stack
