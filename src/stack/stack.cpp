@@ -34,7 +34,6 @@ Stack::Stack(const StackConfig& config, const map::OccupancyGrid& static_map, Ta
       last_t_(t0_s) {
   config_.validate();
   if (!task_.is_route()) {
-    if (task_.goals.empty()) throw Error("task", "no goal to park at");
     planner_.emplace(config_, static_map, MarginPlannerOptions{/*bare_body_escape=*/true, false});
     collision::Footprint f = footprint_;
     f.margin_m = config_.safety.blocked_margin_m;
@@ -54,6 +53,16 @@ Stack::Stack(const StackConfig& config, const map::OccupancyGrid& static_map, Ta
 Stack::~Stack() {
   cancel_.store(true);
   if (search_) search_->outcome.wait();
+}
+
+bool Stack::set_goals(std::vector<Pose2> goals, double t_s) {
+  if (task_.is_route() || goals.empty() || supervisor_.planning()) return false;
+  task_.goals = goals;
+  const auto request = supervisor_.retarget(std::move(goals), t_s);
+  drain_supervisor();
+  if (request) plan(*request, t_s, last_speed_mps_);
+  drain_supervisor();
+  return true;
 }
 
 void Stack::drain_supervisor() {
@@ -192,6 +201,7 @@ StackOutput Stack::step(const Measurements& m) {
   perceive(m);
   stepped_ = true;
   last_t_ = t;
+  last_speed_mps_ = m.speed_mps;
   if (search_ && search_->outcome.wait_for(std::chrono::seconds(0)) == std::future_status::ready) {
     Search done = std::move(*search_);
     search_.reset();

@@ -91,8 +91,24 @@ void Supervisor::set_mode(Mode m, double t) {
 
 std::optional<PlanRequest> Supervisor::start(Mode mode, double t_s) {
   set_mode(mode, t_s);
-  if (mode != Mode::kAuto) return std::nullopt;
+  if (mode != Mode::kAuto || goals_.empty()) return std::nullopt;
   pending_ = true;
+  return PlanRequest{PlanReason::kStart, 0.0, emergency_stops_};
+}
+
+std::optional<PlanRequest> Supervisor::retarget(std::vector<Pose2> goals, double t_s) {
+  if (pending_ || route_ || goals.empty()) return std::nullopt;
+  goals_ = std::move(goals);
+  if (mode_ == Mode::kManual) return std::nullopt;
+  end_ = End::kNone;
+  corrections_ = 0;
+  planned_ = false;
+  full_brake_ = false;
+  stalled_since_ = deviating_since_ = -1.0;
+  event(t_s, "target", std::to_string(goals_.size()) + " goal poses");
+  if (mode_ != Mode::kAuto) set_mode(Mode::kAuto, t_s);
+  pending_ = true;
+  transition_t_ = t_s;
   return PlanRequest{PlanReason::kStart, 0.0, emergency_stops_};
 }
 

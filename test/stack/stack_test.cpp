@@ -94,17 +94,41 @@ TEST(Stack, ParksTheVanWithTheSearchBesideTheSteps) {
   EXPECT_NEAR(r.plan_taken_s, r.steps_before_plan * d.config.control_dt_s, 1e-9);
 }
 
-TEST(Stack, ABadConfigurationOrTaskIsRefusedWithTheField) {
+TEST(Stack, ABadConfigurationIsRefusedWithTheField) {
   Drive d;
   StackConfig bad = d.config;
   bad.safety.blocked_margin_m = 0.5;  // above the planning margin
-  EXPECT_THROW(Stack(bad, d.grid, Task::park({d.lot.entrance}), d.lot.entrance, Mode::kManual), Error);
   try {
-    Stack(d.config, d.grid, Task::park({}), d.lot.entrance, Mode::kManual);
-    ADD_FAILURE() << "no goal accepted";
+    Stack(bad, d.grid, Task::park({d.lot.entrance}), d.lot.entrance, Mode::kManual);
+    ADD_FAILURE() << "a bad configuration accepted";
   } catch (const Error& e) {
-    EXPECT_NE(std::string(e.what()).find("task"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("safety.blocked_margin_m"), std::string::npos) << e.what();
   }
+}
+
+// A host whose space is picked later (the ROS stack node): AUTO without
+// goals stands braked and plans nothing; the goals come, it plans at once.
+TEST(Stack, WithoutGoalsTheVanStandsUntilASpaceIsPicked) {
+  Drive d;
+  Stack stack(d.config, d.grid, Task::park({}), d.lot.entrance, Mode::kAuto);
+  EXPECT_TRUE(stack.take_plans().empty());
+  Measurements m;
+  m.motion.pose = d.lot.entrance;
+  m.gps = d.lot.entrance;
+  for (int i = 0; i < 5; ++i) {
+    m.t_s = 0.1 * i;
+    const StackOutput out = stack.step(m);
+    EXPECT_FALSE(out.controlled);
+    ASSERT_TRUE(out.command);
+    EXPECT_GT(out.command->brake_pct, 0.0);
+  }
+  ASSERT_TRUE(stack.set_goals(space_goals(d.config, d.lot, "B05", planning::ParkingChoice::kReverseIn), 0.5));
+  const std::vector<PlanReport> plans = stack.take_plans();
+  ASSERT_EQ(plans.size(), 1u);
+  EXPECT_TRUE(plans.front().solved);
+  m.t_s = 0.6;
+  EXPECT_TRUE(stack.step(m).controlled);
+  EXPECT_EQ(stack.mode(), Mode::kAuto);
 }
 
 }  // namespace

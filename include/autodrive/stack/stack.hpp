@@ -69,8 +69,10 @@ struct StackOptions {
 class Stack {
  public:
   /// Starts at `start` (the estimate's initial pose) at t0_s, in MANUAL (a
-  /// driver drives until engage()) or AUTO (the first plan is made now; see
-  /// take_events() and take_plans() for its report).
+  /// driver drives until Measurements::handover) or AUTO (the first plan is
+  /// made now, or searched from now with plan_async; see take_events() and
+  /// take_plans()). A parking task may have no goals yet (a host whose
+  /// space is picked later: set_goals()); the van then stands braked.
   Stack(const StackConfig& config, const map::OccupancyGrid& static_map, Task task, const Pose2& start, Mode initial,
         double t0_s = 0.0, const StackOptions& options = {});
   ~Stack();
@@ -79,6 +81,10 @@ class Stack {
 
   /// One control step.
   StackOutput step(const Measurements& m);
+  /// Park at these goal poses instead (another space picked; the first, when
+  /// the stack was made with none): AUTO plans to them at once, MANUAL at the
+  /// handover. False while a plan is being searched (try again) or on a route.
+  bool set_goals(std::vector<Pose2> goals, double t_s);
 
   Mode mode() const noexcept { return supervisor_.mode(); }
   End end() const noexcept { return supervisor_.end(); }
@@ -130,7 +136,7 @@ class Stack {
   control::ReferenceTrajectory reference_;
   collision::Footprint footprint_;
 
-  double last_t_{0.0};
+  double last_t_{0.0}, last_speed_mps_{0.0};
   bool stepped_{false};
   bool rejecting_{false}, was_localized_{true}, detected_reported_{false};
   int gps_rejected_{0}, plan_count_{0};

@@ -83,8 +83,14 @@ class Supervisor {
   /// What to park at (the nearest of these counts) or, with `route`, that the
   /// path is a route: followed to its end, never corrected.
   void set_goals(std::vector<Pose2> goals, bool route);
-  /// MANUAL or AUTO at t_s (an event); AUTO asks for the first plan.
+  /// MANUAL or AUTO at t_s (an event); AUTO with goals asks for the first
+  /// plan (without: it waits, braked, for retarget()).
   std::optional<PlanRequest> start(Mode mode, double t_s);
+  /// New goals (another space picked, or the first): in MANUAL they wait for
+  /// engage(); else the run starts again towards them (AUTO, corrections
+  /// and the end forgotten) and asks for a plan. Not while a plan is coming
+  /// (nullopt: ask again when planning() is false).
+  std::optional<PlanRequest> retarget(std::vector<Pose2> goals, double t_s);
   /// MANUAL -> AUTO (the driver handed over): asks for a plan.
   std::optional<PlanRequest> engage(double t_s);
 
