@@ -124,19 +124,10 @@ using util::set_bool;
 using util::set_int;
 using util::set_number;
 
-Pose2 as_pose(const YAML::Node& n, const std::string& where) {
-  Pose2 p;
-  const FieldTable t = {{"x", set_number(p.x_m)}, {"y", set_number(p.y_m)}, {"yaw", set_number(p.yaw_rad)}};
-  for (const char* k : {"x", "y", "yaw"}) util::require_field(n, k, where);
-  util::apply_fields(n, where, t);
-  return p;
-}
+using util::set_pose;
 
 FieldSetter set_pose(std::optional<Pose2>& target) {
-  return [&target](const YAML::Node& n, const std::string& w) { target = as_pose(n, w); };
-}
-FieldSetter set_pose(Pose2& target) {
-  return [&target](const YAML::Node& n, const std::string& w) { target = as_pose(n, w); };
+  return [&target](const YAML::Node& n, const std::string& w) { target = util::as_pose(n, w); };
 }
 FieldSetter set_path(std::string& target, const std::string& file) {
   return [&target, file](const YAML::Node& n, const std::string& w) {
@@ -404,7 +395,10 @@ stack::StackConfig stack_config(const Scenario& sc, const stack::ControllerOverr
   c.parked = sc.parked;
   c.supervisor = sc.supervisor;
   c.localizer = {sc.gps.position_gain, sc.gps.yaw_gain};
-  c.range_noise_m = std::max(sc.lidar.range_noise_m, radar_config(sc, c.vehicle).range_noise_m);
+  const RangeSensorConfig radar = radar_config(sc, c.vehicle);
+  c.range_noise_m = std::max(sc.lidar.range_noise_m, radar.range_noise_m);
+  c.lidar_mount = sc.lidar.mount;
+  c.radar_mount = radar.mount;
   c.control_dt_s = sc.control_dt_s;
   c.can_dbc = can_dbc_file(sc);
   c.validate();

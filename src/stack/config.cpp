@@ -76,7 +76,9 @@ void StackConfig::validate() const {
   parked.validate();
   supervisor.validate();
   localizer.validate();
-  require::non_negative(range_noise_m, "range_noise_m");
+  require::non_negative(range_noise_m, "perception.range_noise_m");
+  if (!lidar_mount.is_finite()) throw Error("perception.lidar_mount", "not finite");
+  if (!radar_mount.is_finite()) throw Error("perception.radar_mount", "not finite");
   require::in_range(control_dt_s, 0.01, 1.0, "control_dt_s");
 }
 

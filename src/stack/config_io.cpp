@@ -31,7 +31,10 @@ StackFile parse_stack_file(const std::string& path) {
     const util::FieldTable supervisor = detail::supervisor_fields(f.supervisor);
     const util::FieldTable localizer = {{"position_gain", util::set_number(f.localizer.position_gain)},
                                         {"yaw_gain", util::set_number(f.localizer.yaw_gain)}};
-    const util::FieldTable perception = {{"range_noise_m", util::set_number(f.range_noise_m)}};
+    const util::FieldTable perception = {
+        {"range_noise_m", util::set_number(f.range_noise_m)},
+        {"lidar_mount", util::set_pose(f.lidar_mount)},
+        {"radar_mount", [&f](const YAML::Node& n, const std::string& w) { f.radar_mount = util::as_pose(n, w); }}};
     const util::FieldTable can = {{"dbc", beside(f.can_dbc)}};
     const util::FieldTable top = {{"name", util::ignore_field()},
                                   {"description", util::ignore_field()},
@@ -76,6 +79,9 @@ StackConfig load_stack_config(const std::string& path, const ControllerOverrides
     c.supervisor = f.supervisor;
     c.localizer = f.localizer;
     c.range_noise_m = f.range_noise_m;
+    c.lidar_mount = f.lidar_mount;
+    const auto& g = c.vehicle.geometry;
+    c.radar_mount = f.radar_mount ? *f.radar_mount : Pose2{g.length_m - g.rear_overhang_m, 0.0, 0.0};
     c.control_dt_s = f.control_dt_s;
     c.can_dbc =
         f.can_dbc.empty() ? (std::filesystem::path(f.vehicle_file).parent_path() / "evan.dbc").string() : f.can_dbc;

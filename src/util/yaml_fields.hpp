@@ -144,6 +144,17 @@ FieldSetter set_choice(T& target, std::vector<std::pair<std::string, T>> choices
     throw Error(w + yaml_line(n), "expected " + names + ", got '" + v + "'");
   };
 }
+/// A pose written as {x, y, yaw} (all three required).
+inline Pose2 as_pose(const YAML::Node& n, const std::string& where) {
+  Pose2 p;
+  const FieldTable t = {{"x", set_number(p.x_m)}, {"y", set_number(p.y_m)}, {"yaw", set_number(p.yaw_rad)}};
+  for (const char* k : {"x", "y", "yaw"}) require_field(n, k, where);
+  apply_fields(n, where, t);
+  return p;
+}
+inline FieldSetter set_pose(Pose2& target) {
+  return [&target](const YAML::Node& n, const std::string& w) { target = as_pose(n, w); };
+}
 /// A field that documents the file (name, description) and sets nothing.
 inline FieldSetter ignore_field() {
   return [](const YAML::Node&, const std::string&) {};

@@ -10,6 +10,7 @@
 #include "autodrive/control/mpc.hpp"
 #include "autodrive/control/pid.hpp"
 #include "autodrive/control/reference.hpp"
+#include "autodrive/core/pose.hpp"
 #include "autodrive/hil/gate.hpp"
 #include "autodrive/planning/hybrid_astar.hpp"
 #include "autodrive/vehicle/params.hpp"
@@ -109,7 +110,10 @@ struct StackConfig {
   ParkedTolerance parked;
   SupervisorConfig supervisor;
   LocalizerConfig localizer;
-  double range_noise_m{0.02};  ///< the larger range noise of the van's lidar and radar (perception)
+  double range_noise_m{0.05};  ///< the larger range noise of the van's lidar and radar (perception)
+  /// Where the range sensors sit on the van (rear-axle frame): a scan's rays start there.
+  Pose2 lidar_mount{1.2, 0.0, 0.0};
+  Pose2 radar_mount{3.521, 0.0, 0.0};  ///< the front bumper of the default van
   double control_dt_s{0.1};
   std::string can_dbc;  ///< the DBC of the van's bus (the drive-by-wire gate's frames)
 

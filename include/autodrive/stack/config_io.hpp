@@ -2,6 +2,7 @@
 // The stack file (format: config/stack.yaml): the driving stack's
 // configuration as the van's computer loads it, without a scenario.
 
+#include <optional>
 #include <string>
 
 #include "autodrive/stack/config.hpp"
@@ -21,7 +22,9 @@ struct StackFile {
   ParkedTolerance parked;
   SupervisorConfig supervisor;
   LocalizerConfig localizer;
-  double range_noise_m{0.02};
+  double range_noise_m{0.05};
+  Pose2 lidar_mount{1.2, 0.0, 0.0};
+  std::optional<Pose2> radar_mount;  ///< default: the front bumper
   double control_dt_s{0.1};
 };
 
