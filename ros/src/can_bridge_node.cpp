@@ -12,8 +12,8 @@
 //      when the gate gave one), /can/driver (autodrive/DriveCommand, 20 Hz:
 //      the driver's wheel over the steering ratio and pedals as read on the bus),
 //      /diagnostics ("can_bridge: drive-by-wire gate": mode, faults, frames).
-// Parameters: ~scenario (vehicle: steering limits and ratio; control period;
-//      its can: dbc, or config/evan.dbc beside the scenario's vehicle file),
+// Parameters: ~stack (a stack file: the van's steering limits and ratio, the
+//      control period, the DBC of its can: section, or evan.dbc beside its vehicle file),
 //      ~bus (socketcand://127.0.0.1:29536/can0, or socketcan://can0 for a real rig),
 //      ~connect_timeout_s (10: wall seconds to wait for the bus to come up).
 
@@ -27,8 +27,8 @@
 #include "autodrive/core/error.hpp"
 #include "autodrive/hil/can_loop.hpp"
 #include "autodrive/hil/transport.hpp"
-#include "autodrive/sim/scenario.hpp"
 #include "autodrive/stack/config.hpp"
+#include "autodrive/stack/config_io.hpp"
 
 #include "conversions.hpp"
 #include "node.hpp"
@@ -55,10 +55,8 @@ std::unique_ptr<hil::CanTransport> connect(const std::string& url, double timeou
 class CanBridgeNode {
  public:
   CanBridgeNode(ros::NodeHandle& nh, ros::NodeHandle& pnh)
-      : sc_(sim::load_scenario(ros_bridge::scenario_file(pnh))),
-        params_(vehicle::load_vehicle_params(sc_.vehicle_file)),
-        link_(hil::DbcDatabase::load(sim::can_dbc_file(sc_)), stack::gate_config(sim::stack_config(sc_)),
-              params_.steering.ratio) {
+      : config_(stack::load_stack_config(ros_bridge::required_string(pnh, "stack"))),
+        link_(hil::DbcDatabase::load(config_.can_dbc), stack::gate_config(config_), config_.vehicle.steering.ratio) {
     const std::string url = ros_bridge::required_string(pnh, "bus");
     double connect_timeout_s = 10.0;
     pnh.param("connect_timeout_s", connect_timeout_s, connect_timeout_s);
@@ -71,14 +69,14 @@ class CanBridgeNode {
     // The bus is read every 2 ms of wall time; the silent-controller frames
     // and /can/driver run on the (simulated) control clock.
     read_timer_ = nh.createWallTimer(ros::WallDuration(0.002), [this](const ros::WallTimerEvent&) { drain(); });
-    bus_timer_ = nh.createTimer(ros::Duration(sc_.control_dt_s), [this](const ros::TimerEvent&) { on_bus_tick(); });
+    bus_timer_ = nh.createTimer(ros::Duration(config_.control_dt_s), [this](const ros::TimerEvent&) { on_bus_tick(); });
     driver_timer_ = nh.createTimer(ros::Duration(0.05), [this](const ros::TimerEvent&) { publish_driver(); });
     diagnostics_.setHardwareID("autodrive van");
     diagnostics_.add("drive-by-wire gate", this, &CanBridgeNode::diagnose);
     diagnostics_timer_ = nh.createTimer(ros::Duration(1.0), [this](const ros::TimerEvent&) { diagnostics_.update(); });
     publish_gate();
-    ROS_INFO("can_bridge: on %s, DBC %s, command timeout %.2f s", url.c_str(), sim::can_dbc_file(sc_).c_str(),
-             stack::gate_config(sim::stack_config(sc_)).command_timeout_s);
+    ROS_INFO("can_bridge: on %s, DBC %s, command timeout %.2f s", url.c_str(), config_.can_dbc.c_str(),
+             stack::gate_config(config_).command_timeout_s);
   }
 
  private:
@@ -138,7 +136,7 @@ class CanBridgeNode {
 
   void on_bus_tick() {
     const double t = now();
-    if (last_cmd_t_ >= 0.0 && t - last_cmd_t_ < 1.5 * sc_.control_dt_s) return;  // the commands keep the rate
+    if (last_cmd_t_ >= 0.0 && t - last_cmd_t_ < 1.5 * config_.control_dt_s) return;  // the commands keep the rate
     send(link_.frames(t));
     publish_gate();
   }
@@ -177,8 +175,7 @@ class CanBridgeNode {
     d.add("frames received", received_);
   }
 
-  sim::Scenario sc_;
-  vehicle::VehicleParams params_;
+  stack::StackConfig config_;
   hil::CarComputerLink link_;
   std::unique_ptr<hil::CanTransport> bus_;
   Gear gear_{Gear::kDrive};

@@ -2,6 +2,9 @@
 
 #include <array>
 #include <cmath>
+#include <cstdio>
+
+#include <sensor_msgs/point_cloud2_iterator.h>
 
 #include "autodrive/core/angles.hpp"
 #include "autodrive/core/error.hpp"
@@ -135,6 +138,99 @@ VehicleState to_state(const nav_msgs::Odometry& odom, double steering_rad) {
   s.yaw_rate_radps = odom.twist.twist.angular.z;
   s.steering_rad = steering_rad;
   return s;
+}
+
+nav_msgs::Odometry to_wheel_odometry(double speed_mps, double yaw_rate_radps, double lateral_mps,
+                                     const ros::Time& stamp) {
+  nav_msgs::Odometry o;
+  o.header.frame_id = "base_link";
+  o.header.stamp = stamp;
+  o.child_frame_id = "base_link";
+  o.pose.pose.orientation.w = 1.0;
+  o.twist.twist.linear.x = speed_mps;
+  o.twist.twist.linear.y = lateral_mps;
+  o.twist.twist.angular.z = yaw_rate_radps;
+  return o;
+}
+
+sensor_msgs::Imu to_imu(const VehicleState& s, const ros::Time& stamp) {
+  sensor_msgs::Imu m;
+  m.header.frame_id = "base_link";
+  m.header.stamp = stamp;
+  m.orientation_covariance[0] = -1.0;  // no orientation (REP-145)
+  m.angular_velocity.z = s.yaw_rate_radps;
+  m.linear_acceleration.x = s.ax_mps2;
+  return m;
+}
+
+stack::Measurements to_measurements(const nav_msgs::Odometry& wheels, const sensor_msgs::Imu* imu,
+                                    double steering_rad, double lr_m) {
+  stack::Measurements m;
+  m.t_s = wheels.header.stamp.toSec();
+  m.speed_mps = wheels.twist.twist.linear.x;
+  m.yaw_rate_radps = wheels.twist.twist.angular.z;
+  m.lateral_mps = wheels.twist.twist.linear.y;
+  const double yaw_rate = imu ? imu->angular_velocity.z : m.yaw_rate_radps;
+  m.motion.vx_mps = m.speed_mps;
+  m.motion.yaw_rate_radps = yaw_rate;
+  m.motion.vy_mps = m.lateral_mps + lr_m * yaw_rate;
+  m.motion.ax_mps2 = imu ? imu->linear_acceleration.x : 0.0;
+  m.motion.steering_rad = steering_rad;
+  return m;
+}
+
+sensor_msgs::PointCloud2 to_cloud(const stack::Scan& scan, const std::string& frame, const ros::Time& stamp) {
+  sensor_msgs::PointCloud2 c;
+  c.header.frame_id = frame;
+  c.header.stamp = stamp;
+  sensor_msgs::PointCloud2Modifier mod(c);
+  mod.setPointCloud2FieldsByString(1, "xyz");
+  mod.resize(scan.hits.size());
+  sensor_msgs::PointCloud2Iterator<float> x(c, "x"), y(c, "y"), z(c, "z");
+  for (const Point2& h : scan.hits) {
+    *x = static_cast<float>(h.x_m);
+    *y = static_cast<float>(h.y_m);
+    *z = 0.5f;
+    ++x, ++y, ++z;
+  }
+  return c;
+}
+
+stack::Scan to_scan(const sensor_msgs::PointCloud2& cloud, const Point2& origin) {
+  stack::Scan scan;
+  scan.origin = origin;
+  if (cloud.width * cloud.height == 0) return scan;
+  scan.hits.reserve(cloud.width * cloud.height);
+  for (sensor_msgs::PointCloud2ConstIterator<float> x(cloud, "x"), y(cloud, "y"); x != x.end(); ++x, ++y) {
+    if (std::isfinite(*x) && std::isfinite(*y)) scan.hits.push_back({*x, *y});
+  }
+  return scan;
+}
+
+std::string to_line(const stack::Event& e) {
+  char t[32];
+  std::snprintf(t, sizeof t, "%.2f ", e.t_s);
+  std::string line = t + e.type;
+  if (!e.detail.empty()) line += " " + e.detail;
+  return line;
+}
+
+stack::Event event_from_line(const std::string& line) {
+  stack::Event e;
+  const std::size_t a = line.find(' ');
+  if (a == std::string::npos || a == 0) throw Error("stack event '" + line + "'", "expected '<t_s> <type>[ <detail>]'");
+  try {
+    std::size_t used = 0;
+    e.t_s = std::stod(line.substr(0, a), &used);
+    if (used != a) throw std::invalid_argument("time");
+  } catch (const std::exception&) {
+    throw Error("stack event '" + line + "'", "the time is not a number");
+  }
+  const std::size_t b = line.find(' ', a + 1);
+  e.type = line.substr(a + 1, b == std::string::npos ? std::string::npos : b - a - 1);
+  if (e.type.empty()) throw Error("stack event '" + line + "'", "no type");
+  if (b != std::string::npos) e.detail = line.substr(b + 1);
+  return e;
 }
 
 autodrive::DriveCommand to_msg(const Command& c, const std::string& mode, const ros::Time& stamp) {

@@ -10,6 +10,8 @@
 #include <nav_msgs/Odometry.h>
 #include <nav_msgs/Path.h>
 #include <ros/time.h>
+#include <sensor_msgs/Imu.h>
+#include <sensor_msgs/PointCloud2.h>
 #include <visualization_msgs/MarkerArray.h>
 
 #include <autodrive/DriveCommand.h>
@@ -24,6 +26,8 @@
 #include "autodrive/map/occupancy_grid.hpp"
 #include "autodrive/map/parking_lot.hpp"
 #include "autodrive/planning/hybrid_astar.hpp"
+#include "autodrive/stack/measurements.hpp"
+#include "autodrive/stack/supervisor.hpp"
 
 namespace autodrive::ros_bridge {
 
@@ -50,6 +54,37 @@ nav_msgs::Odometry to_odometry(const VehicleState& s, const std::string& frame, 
 /// The state a controller sees: pose and velocities from odometry, the actual
 /// steering angle from the vehicle's status.
 VehicleState to_state(const nav_msgs::Odometry& odom, double steering_rad);
+
+/// The van's own motion sensors as the sim publishes them and the stack node
+/// reads them, once per control period, stamped with the sample's time:
+/// wheel odometry (nav_msgs/Odometry, /vehicle/odometry; pose unused):
+///   twist.linear.x the wheel speed [m/s, signed by the direction of travel],
+///   twist.angular.z the yaw rate the wheels give [rad/s] (dead reckoning),
+///   twist.linear.y the rear axle's lateral velocity from the IMU [m/s];
+/// the IMU (sensor_msgs/Imu, /vehicle/imu, frame base_link):
+///   angular_velocity.z the yaw rate [rad/s], linear_acceleration.x the
+///   longitudinal acceleration [m/s^2], linear_acceleration.y unused.
+nav_msgs::Odometry to_wheel_odometry(double speed_mps, double yaw_rate_radps, double lateral_mps,
+                                     const ros::Time& stamp);
+sensor_msgs::Imu to_imu(const VehicleState& s, const ros::Time& stamp);
+/// Measurements of one control step from those two and the EPS's measured
+/// angle (/vehicle/status): t_s, speed, yaw rate, lateral velocity, and the
+/// motion the controller is given (vy = lateral + lr * yaw rate, with the
+/// van's lr_m; the IMU's yaw rate and ax; the measured steering). Without an
+/// IMU message the wheels' yaw rate stands in and ax is 0. No GPS, no scans.
+stack::Measurements to_measurements(const nav_msgs::Odometry& wheels, const sensor_msgs::Imu* imu,
+                                    double steering_rad, double lr_m);
+
+/// A range sensor's returns as a point cloud in `frame` (x, y; z = 0.5 m) and back:
+/// the scan's origin is not in the cloud; the reader gives it.
+sensor_msgs::PointCloud2 to_cloud(const stack::Scan& scan, const std::string& frame, const ros::Time& stamp);
+stack::Scan to_scan(const sensor_msgs::PointCloud2& cloud, const Point2& origin);
+
+/// A stack event as one line of /stack/events: "<t_s, 2 decimals> <type>[ <detail>]",
+/// e.g. "19.90 emergency_stop path blocked 2.6 m ahead (pose 14.38, 10.44) at 1.99 m/s";
+/// the type has no spaces. from_line reads it back (throws autodrive::Error if malformed).
+std::string to_line(const stack::Event& e);
+stack::Event event_from_line(const std::string& line);
 
 autodrive::DriveCommand to_msg(const Command& c, const std::string& mode, const ros::Time& stamp);
 Command to_command(const autodrive::DriveCommand& msg);

@@ -1,11 +1,12 @@
 // hmi: the driver's side in RViz. Every free parking space is a clickable
 // interactive marker (RViz's Interact tool): a click selects it (/select_space).
 // The mode (MANUAL or AUTO) is switched on /hmi/set_mode and published on
-// /hmi/mode (latched; the controller drives only in AUTO); the mode, the
-// planner's and controller's status and the last event are shown as text.
-// In:  /hmi/set_mode (std_msgs/String), /planner/status, /controller/status, /sim/events
+// /hmi/mode (latched; the stack starts in its mode, and MANUAL -> AUTO is the
+// driver's handover); the mode, the planner's and controller's status and the
+// last event are shown as text.
+// In:  /hmi/set_mode (std_msgs/String), /planner/status, /controller/status, /stack/events, /sim/events
 // Out: /select_space, /hmi/mode, /hmi/text (visualization_msgs/Marker), /hmi/update (interactive markers)
-// Parameters: ~scenario (file: the lot), ~mode (initial: AUTO).
+// Parameters: ~lot (a parking-lot file), ~mode (initial: AUTO).
 
 #include <memory>
 
@@ -15,7 +16,6 @@
 
 #include "autodrive/core/error.hpp"
 #include "autodrive/map/parking_lot.hpp"
-#include "autodrive/sim/scenario.hpp"
 
 #include "conversions.hpp"
 #include "node.hpp"
@@ -27,7 +27,7 @@ using namespace autodrive;
 class HmiNode {
  public:
   HmiNode(ros::NodeHandle& nh, ros::NodeHandle& pnh)
-      : lot_(map::load_parking_lot(lot_file(pnh))),
+      : lot_(map::load_parking_lot(ros_bridge::required_string(pnh, "lot"))),
         server_(std::make_unique<interactive_markers::InteractiveMarkerServer>("hmi")) {
     pnh.param<std::string>("mode", mode_, "AUTO");
     if (mode_ != "AUTO" && mode_ != "MANUAL")
@@ -41,6 +41,7 @@ class HmiNode {
     subs_.push_back(
         nh.subscribe<std_msgs::String>("controller/status", 5, [this](const auto& m) { show(controller_, m->data); }));
     subs_.push_back(nh.subscribe<std_msgs::String>("sim/events", 5, [this](const auto& m) { show(event_, m->data); }));
+    subs_.push_back(nh.subscribe<std_msgs::String>("stack/events", 5, [this](const auto& m) { show(event_, m->data); }));
     for (const map::ParkingSpace& s : lot_.spaces) {
       if (!s.occupied) add_space(s);
     }
@@ -49,12 +50,6 @@ class HmiNode {
   }
 
  private:
-  static std::string lot_file(const ros::NodeHandle& pnh) {
-    const sim::Scenario sc = sim::load_scenario(ros_bridge::scenario_file(pnh));
-    if (sc.lot_file.empty()) throw Error("~scenario", "the hmi needs a lot (map:)");
-    return sc.lot_file;
-  }
-
   void add_space(const map::ParkingSpace& s) {
     visualization_msgs::InteractiveMarker im;
     im.header.frame_id = "map";

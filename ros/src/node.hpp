@@ -18,7 +18,4 @@ int run_node(int argc, char** argv, const std::string& name,
 /// A parameter that must be given (throws autodrive::Error naming it).
 std::string required_string(const ros::NodeHandle& pnh, const std::string& name);
 
-/// The scenario that configures the stack: ~scenario, a path to a scenario file.
-std::string scenario_file(const ros::NodeHandle& pnh);
-
 }  // namespace autodrive::ros_bridge

@@ -32,8 +32,4 @@ std::string required_string(const ros::NodeHandle& pnh, const std::string& name)
   return v;
 }
 
-std::string scenario_file(const ros::NodeHandle& pnh) {
-  return required_string(pnh, "scenario");
-}
-
 }  // namespace autodrive::ros_bridge

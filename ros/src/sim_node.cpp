@@ -1,29 +1,38 @@
-// sim: the plant, the world and the sensors of a scenario, stepped on a
-// simulated clock (published on /clock, optionally faster than real time).
-// In:  /cmd (autodrive/DriveCommand)
-// Out: /odom (nav_msgs/Odometry, 50 Hz: the rear axle's pose estimated from the
-//      scenario's noisy GPS and wheel odometry by stack::Localizer, as `autodrive run`
-//      gives its controller; ~odom_source: truth publishes the true state instead),
-//      /sim/truth (nav_msgs/Odometry: the true state, for evaluation), tf map -> base_link (of /odom),
-//      /vehicle/status (actual steering and pedals), /lidar/points and
-//      /radar/points (sensor_msgs/PointCloud2, map frame), /vehicle/marker,
-//      /sim/events (obstacle appeared; a collision, after which the van stays put),
-//      with the rig /sim/rig (std_msgs/String: command frames accepted, rejected, watchdog trips).
+// sim: the simulated van of a scenario and its world: plant, world, sensors,
+// faults, the driver model and the rig emulator, stepped on a simulated clock
+// (published on /clock, optionally faster than real time). No part of the
+// driving stack runs here: the sensors' raw outputs go out, /cmd comes in.
+// In:  /cmd (autodrive/DriveCommand; mode MANUAL: the driver drives, or the van brakes)
+// Out, once per control period (the scenario's control_dt_s), the sample that
+//      `autodrive run` gives its stack, in its order and with its noise:
+//      /vehicle/status (actual steering and pedals), /gps/pose
+//      (geometry_msgs/PoseStamped, map frame, when a fix is due and no fault
+//      drops it), /lidar/points and /radar/points (sensor_msgs/PointCloud2,
+//      map frame, when due), /vehicle/imu (sensor_msgs/Imu), then
+//      /vehicle/odometry (nav_msgs/Odometry: wheel speed, yaw rate and the IMU's
+//      lateral velocity; the stack steps on it; field use in conversions.hpp);
+//      at 50 Hz /sim/truth (nav_msgs/Odometry: the true state, for evaluation);
+//      /vehicle/marker; /sim/events (std_msgs/String: obstacle_appeared ID,
+//      fault_start TYPE, fault_end TYPE, handover: ..., collision: ...; after a
+//      collision the van stays put); with the rig /sim/rig (command frames
+//      accepted, rejected, watchdog trips).
+// Faults (the scenario's faults:): gps_dropout, gps_jump, lidar_miss,
+//      radar_miss and steering_rate_limit as `autodrive run` injects them
+//      (magnitude 0: a stuck steering actuator); mpc_timeout (car-side) and the
+//      CAN link faults are refused at start-up.
 // MANUAL: a scenario with a `manual:` route has a driver (sim::DriverModel) who
-//      drives the van down it while no controller commands, stops at its end and
-//      says so on /sim/events ("handover: ..."); then the van waits, braked, for
-//      the commands of AUTO (the paper's integral test: a space is picked at the entrance).
+//      drives the van down it while the commands say MANUAL (or none come),
+//      stops at its end and says so on /sim/events ("handover: ..."); then the
+//      van stands braked until the commands of AUTO.
 // The rig (~rig_bus): the sim is also the emulator of the EPS and the pedal box
 //      on a CAN bus (hil::RigEmulator): it reports the steering angle and the
-//      pedals (and, while the driver drives, the hand wheel) every tick, and in
-//      AUTO the van gets the steering and pedals it decoded from the command
-//      frames (sent by the can_bridge node), not those of /cmd (whose gear it
-//      takes: the bus has no gear message). In MANUAL the driver model still
-//      drives the van directly; its wheel and pedals go on the bus (the
-//      bridge's /can/driver shows what the car computer read).
+//      pedals (and, while the driver drives, the hand wheel) every tick, and
+//      out of MANUAL the van gets the steering and pedals it decoded from the
+//      command frames (sent by the can_bridge node), not those of /cmd (whose
+//      gear it takes: the bus has no gear message).
 // Parameters: ~scenario (file), ~real_time_factor (1.0), ~command_timeout_s (0.5),
-//      ~lockstep (true: while a controller is active, each control period waits
-//      for its command, stamped with the period's odometry, for up to
+//      ~lockstep (true: while commands come, each control period waits for
+//      the command stamped with that period's time, for up to
 //      ~lockstep_wait_s of wall time, so that a slow machine slows the
 //      simulation instead of delaying the commands; with the rig also for
 //      the command frames), ~rig_bus ("": no rig; socketcand://127.0.0.1:29536/can0),
@@ -32,13 +41,12 @@
 
 #include <memory>
 
-#include <geometry_msgs/TransformStamped.h>
+#include <algorithm>
+
+#include <geometry_msgs/PoseStamped.h>
 #include <ros/ros.h>
 #include <rosgraph_msgs/Clock.h>
-#include <sensor_msgs/PointCloud2.h>
-#include <sensor_msgs/point_cloud2_iterator.h>
 #include <std_msgs/String.h>
-#include <tf2_ros/transform_broadcaster.h>
 
 #include "autodrive/core/error.hpp"
 #include "autodrive/hil/can_loop.hpp"
@@ -49,7 +57,6 @@
 #include "autodrive/sim/scenario.hpp"
 #include "autodrive/sim/sensors.hpp"
 #include "autodrive/sim/world.hpp"
-#include "autodrive/stack/localizer.hpp"
 #include "autodrive/stack/planner.hpp"
 #include "autodrive/vehicle/plant.hpp"
 
@@ -60,27 +67,54 @@ namespace {
 
 using namespace autodrive;
 
-sensor_msgs::PointCloud2 to_cloud(const stack::Scan& scan, const ros::Time& stamp) {
-  sensor_msgs::PointCloud2 c;
-  c.header.frame_id = "map";
-  c.header.stamp = stamp;
-  sensor_msgs::PointCloud2Modifier mod(c);
-  mod.setPointCloud2FieldsByString(1, "xyz");
-  mod.resize(scan.hits.size());
-  sensor_msgs::PointCloud2Iterator<float> x(c, "x"), y(c, "y"), z(c, "z");
-  for (const Point2& h : scan.hits) {
-    *x = static_cast<float>(h.x_m);
-    *y = static_cast<float>(h.y_m);
-    *z = 0.5f;
-    ++x, ++y, ++z;
+// The scenario's faults that the sim injects, and which of them is active.
+// mpc_timeout is the car computer's (its MPC), the CAN link faults need a
+// lossy link the rig path does not have: refused, never silently ignored.
+class Faults {
+ public:
+  explicit Faults(const std::vector<sim::Fault>& faults) : faults_(faults), on_(faults.size(), false) {
+    for (const sim::Fault& f : faults_) {
+      switch (f.type) {
+        case sim::FaultType::kMpcTimeout:
+          throw Error("~scenario: faults", "mpc_timeout is a fault of the car computer's MPC, not of the simulated van: "
+                                           "the sim node cannot inject it (autodrive run can)");
+        case sim::FaultType::kCanLoss:
+        case sim::FaultType::kCanCorrupt:
+        case sim::FaultType::kCanDelay:
+          throw Error("~scenario: faults", std::string(sim::to_string(f.type)) +
+                                               ": the sim node's CAN path has no link faults (autodrive run injects them)");
+        default:
+          break;
+      }
+    }
   }
-  return c;
-}
+  const sim::Fault* active(sim::FaultType type, double t) const {
+    for (const sim::Fault& f : faults_) {
+      if (f.type == type && f.active(t)) return &f;
+    }
+    return nullptr;
+  }
+  /// The starts and ends at t, as "fault_start TYPE" / "fault_end TYPE".
+  std::vector<std::string> update(double t) {
+    std::vector<std::string> out;
+    for (std::size_t i = 0; i < faults_.size(); ++i) {
+      const bool on = faults_[i].active(t);
+      if (on == on_[i]) continue;
+      out.push_back(std::string(on ? "fault_start " : "fault_end ") + sim::to_string(faults_[i].type));
+      on_[i] = on;
+    }
+    return out;
+  }
+
+ private:
+  std::vector<sim::Fault> faults_;
+  std::vector<bool> on_;
+};
 
 class SimNode {
  public:
   SimNode(ros::NodeHandle& nh, ros::NodeHandle& pnh)
-      : sc_(sim::load_scenario(ros_bridge::scenario_file(pnh))),
+      : sc_(sim::load_scenario(ros_bridge::required_string(pnh, "scenario"))),
         params_(vehicle::load_vehicle_params(sc_.vehicle_file)),
         lot_(map::load_parking_lot(sc_.lot_file.empty() ? throw Error("~scenario", "the sim node needs a lot (map:)")
                                                         : sc_.lot_file)),
@@ -88,18 +122,12 @@ class SimNode {
         world_(map::load_map(lot_.map_file), sc_.obstacles),
         sensors_(sc_.gps, sc_.odometry, sim::radar_config(sc_, params_), sc_.lidar, sc_.seed),
         footprint_(stack::van_footprint(params_)),
-        localizer_(start_, stack::LocalizerConfig{sc_.gps.position_gain, sc_.gps.yaw_gain}, sc_.safety) {
+        faults_(sc_.faults) {
     double rtf = 1.0;
     pnh.param("real_time_factor", rtf, 1.0);
     pnh.param("command_timeout_s", command_timeout_s_, 0.5);
     if (!(rtf > 0.0 && rtf <= 100.0)) throw Error(pnh.resolveName("real_time_factor"), "expected 0 < value <= 100");
     if (!(command_timeout_s_ > 0.0)) throw Error(pnh.resolveName("command_timeout_s"), "expected a positive time");
-    std::string odom_source = "estimate";
-    pnh.param("odom_source", odom_source, odom_source);
-    if (odom_source != "estimate" && odom_source != "truth") {
-      throw Error(pnh.resolveName("odom_source"), "expected estimate or truth, got '" + odom_source + "'");
-    }
-    odom_truth_ = odom_source == "truth";
     pnh.param("lockstep", lockstep_, true);
     pnh.param("lockstep_wait_s", lockstep_wait_s_, 1.0);
     if (!(lockstep_wait_s_ > 0.0)) throw Error(pnh.resolveName("lockstep_wait_s"), "expected a positive time");
@@ -112,7 +140,9 @@ class SimNode {
     substeps_ = static_cast<int>(std::lround(kTick / sc_.plant_dt_s));
     ticks_per_control_ = std::max(1L, std::lround(sc_.control_dt_s / kTick));
     clock_pub_ = nh.advertise<rosgraph_msgs::Clock>("/clock", 10);
-    odom_pub_ = nh.advertise<nav_msgs::Odometry>("odom", 10);
+    wheels_pub_ = nh.advertise<nav_msgs::Odometry>("vehicle/odometry", 10);
+    imu_pub_ = nh.advertise<sensor_msgs::Imu>("vehicle/imu", 10);
+    gps_pub_ = nh.advertise<geometry_msgs::PoseStamped>("gps/pose", 10);
     truth_pub_ = nh.advertise<nav_msgs::Odometry>("sim/truth", 10);
     status_pub_ = nh.advertise<autodrive::DriveCommand>("vehicle/status", 10);
     lidar_pub_ = nh.advertise<sensor_msgs::PointCloud2>("lidar/points", 2);
@@ -120,12 +150,13 @@ class SimNode {
     events_pub_ = nh.advertise<std_msgs::String>("sim/events", 20);
     marker_pub_ = nh.advertise<visualization_msgs::Marker>("vehicle/marker", 2);
     cmd_sub_ = nh.subscribe("cmd", 10, &SimNode::on_command, this);
-    ROS_INFO("sim: scenario %s, start (%.2f, %.2f, %.2f), %.1fx real time", sc_.name.c_str(), start_.x_m, start_.y_m,
-             start_.yaw_rad, rtf);
+    ROS_INFO("sim: scenario %s, start (%.2f, %.2f, %.2f), %.1fx real time, %zu faults", sc_.name.c_str(), start_.x_m,
+             start_.y_m, start_.yaw_rad, rtf, sc_.faults.size());
   }
 
   /// Runs until shutdown: one tick per kTick / real_time_factor of wall time.
   void spin() {
+    control_tick(plant_.snapshot(), cmd_.gear, ros::Time(t_));  // t = 0: the first sample, the driver's first command
     ros::WallTime next = ros::WallTime::now();
     while (ros::ok()) {
       tick();
@@ -237,30 +268,33 @@ class SimNode {
     ROS_INFO("sim: t = %.2f s: %s", t_, text.c_str());
   }
 
+  // The commands are fresh and not MANUAL: the stack drives.
+  bool stack_drives() const {
+    return last_cmd_t_ >= 0.0 && t_ - last_cmd_t_ <= command_timeout_s_ && mode_ != "MANUAL";
+  }
+
   void tick() {
-    // Without a fresh command (none yet, or the controller stopped): the
-    // driver drives while there is one with a route left, else brake.
+    // MANUAL (or no fresh command): the driver drives while there is one with
+    // a route left, else the van brakes.
     Command applied = cmd_;
-    if (last_cmd_t_ < 0.0 || t_ - last_cmd_t_ > command_timeout_s_) {
+    if (!stack_drives()) {
       applied = Command{plant_.snapshot().state.steering_rad, 0.0, 100.0, cmd_.gear};
-      if (driver_ && !handed_over_) {
-        const VehicleState s = plant_.snapshot().state;
-        if (ticks_ % ticks_per_control_ == 0) driver_cmd_ = driver_->step(s, sc_.control_dt_s);
-        applied = driver_cmd_;
-        mode_ = "MANUAL";
-        if (driver_->arrived(s)) {
-          handed_over_ = true;
-          event("handover: the driver stopped at the end of the manual route");
-        }
-      }
+      if (driver_ && !handed_over_) applied = driver_cmd_;
     }
     if (rig_) {
       const hil::RigState r = rig_state();
       for (const hil::CanFrame& f : rig_->report(r)) bus_->send(f);
       drain_rig(r);
-      // In AUTO the actuators do what the rig decoded from the bus.
-      if (last_cmd_t_ >= 0.0 && t_ - last_cmd_t_ <= command_timeout_s_) applied = rig_->applied(r, cmd_.gear, t_);
+      // Out of MANUAL the actuators do what the rig decoded from the bus.
+      if (stack_drives()) applied = rig_->applied(r, cmd_.gear, t_);
     }
+    // A weak (magnitude 0: stuck) steering actuator, whichever way the command came.
+    if (const sim::Fault* weak = faults_.active(sim::FaultType::kSteeringRateLimit, t_)) {
+      const double step_rad = weak->magnitude * kTick;
+      applied.steering_rad =
+          applied_steering_ + std::clamp(applied.steering_rad - applied_steering_, -step_rad, step_rad);
+    }
+    applied_steering_ = applied.steering_rad;
     // After a collision the van stays where it hit (as a run of autodrive run ends there).
     if (!crashed_) {
       for (int i = 0; i < substeps_; ++i) plant_.step(applied, sc_.plant_dt_s);
@@ -273,23 +307,7 @@ class SimNode {
     clock_pub_.publish(clock);
 
     const vehicle::PlantSnapshot snap = plant_.snapshot();
-    for (const std::string& id : world_.update(t_, snap.state.pose.position())) event("obstacle_appeared " + id);
-    if (ticks_ % 2 == 0) {  // 50 Hz
-      const VehicleState odom = estimate(snap.state, 2.0 * kTick);
-      odom_pub_.publish(ros_bridge::to_odometry(odom, "map", "base_link", now));
-      truth_pub_.publish(ros_bridge::to_odometry(snap.state, "map", "base_link", now));
-      geometry_msgs::TransformStamped tf;
-      tf.header.stamp = now;
-      tf.header.frame_id = "map";
-      tf.child_frame_id = "base_link";
-      const geometry_msgs::Pose p = ros_bridge::to_msg(odom.pose);
-      tf.transform.translation.x = p.position.x;
-      tf.transform.translation.y = p.position.y;
-      tf.transform.rotation = p.orientation;
-      tf_.sendTransform(tf);
-      Command actual{snap.state.steering_rad, snap.pedal_pct, snap.brake_pct, applied.gear};
-      status_pub_.publish(ros_bridge::to_msg(actual, mode_, now));
-    }
+    if (ticks_ % 2 == 0) truth_pub_.publish(ros_bridge::to_odometry(snap.state, "map", "base_link", now));
     if (ticks_ % 10 == 0) marker_pub_.publish(van_marker(snap.state.pose, now));
     if (rig_ && ticks_ % 100 == 0) {
       std_msgs::String m;
@@ -297,38 +315,58 @@ class SimNode {
                ", watchdog trips " + std::to_string(rig_->timeouts());
       rig_pub_.publish(m);
     }
-    if (ticks_ % ticks_per_control_ == 0) wait_for_command();
-    stack::Scan scan;
-    if (sensors_.lidar(t_, snap.state.pose, world_, scan)) lidar_pub_.publish(to_cloud(scan, now));
-    if (sensors_.radar(t_, snap.state.pose, world_, scan)) radar_pub_.publish(to_cloud(scan, now));
     const bool hit = world_.collides(footprint_.polygon(snap.state.pose));
     if (hit && !crashed_) event("collision: the van stops here");
     crashed_ = crashed_ || hit;
+    if (ticks_ % ticks_per_control_ == 0) control_tick(snap, applied.gear, now);
   }
 
-  // What the stack knows of the van: the Localizer's pose from this period's
-  // odometry and any GPS fix (both with the scenario's noise), the odometry's
-  // speed and yaw rate; the truth's other states (as the CLI's runner does).
-  VehicleState estimate(const VehicleState& truth, double dt_s) {
-    double odo_v = 0.0, odo_r = 0.0;
-    sensors_.odometry(truth, odo_v, odo_r);
-    if (odom_truth_) return truth;
-    localizer_.predict(odo_v, truth.vy_mps - params_.geometry.lr_m * truth.yaw_rate_radps, odo_r, dt_s);
-    Pose2 fix;
-    if (sensors_.gps(t_, truth.pose, fix)) {
-      const stack::Localizer::FixOutcome o = localizer_.offer_fix(t_, fix);
-      if (!o.accepted && !rejecting_) {
-        char b[96];
-        std::snprintf(b, sizeof b, "gps_rejected: fix %.2f m from the estimate (gate %.2f m)", o.offset_m, o.gate_m);
-        event(b);
+  // The start of a control period: the sample, the driver's next command, and
+  // (lockstep) the wait for the stack's command of this period.
+  void control_tick(const vehicle::PlantSnapshot& snap, Gear gear, const ros::Time& now) {
+    sample(snap, gear, now);
+    if (driver_ && !handed_over_ && !stack_drives()) {
+      driver_cmd_ = driver_->step(snap.state, sc_.control_dt_s);
+      if (driver_->arrived(snap.state)) {
+        handed_over_ = true;
+        event("handover: the driver stopped at the end of the manual route");
       }
-      rejecting_ = !o.accepted;
     }
-    VehicleState e = truth;
-    e.pose = localizer_.pose();
-    e.vx_mps = odo_v;
-    e.yaw_rate_radps = odo_r;
-    return e;
+    wait_for_command();
+  }
+
+  // One control period's sample, as sim::run_scenario takes it: the faults'
+  // changes, the world, then odometry, GPS, lidar and radar in that order
+  // (every sensor sampled even when a fault drops its output, so that the
+  // noise sequence stays that of a run without the fault). The wheel
+  // odometry goes out last: the stack steps on it.
+  void sample(const vehicle::PlantSnapshot& snap, Gear gear, const ros::Time& now) {
+    const VehicleState& truth = snap.state;
+    for (const std::string& e : faults_.update(t_)) event(e);
+    for (const std::string& id : world_.update(t_, truth.pose.position())) event("obstacle_appeared " + id);
+    double speed = 0.0, yaw_rate = 0.0;
+    sensors_.odometry(truth, speed, yaw_rate);
+    const double lateral = truth.vy_mps - params_.geometry.lr_m * truth.yaw_rate_radps;  // the IMU's
+    const Command actual{truth.steering_rad, snap.pedal_pct, snap.brake_pct, gear};
+    status_pub_.publish(ros_bridge::to_msg(actual, mode_, now));
+    Pose2 fix;
+    if (sensors_.gps(t_, truth.pose, fix) && !faults_.active(sim::FaultType::kGpsDropout, t_)) {
+      if (const sim::Fault* jump = faults_.active(sim::FaultType::kGpsJump, t_)) fix.x_m += jump->magnitude;
+      geometry_msgs::PoseStamped g;
+      g.header.frame_id = "map";
+      g.header.stamp = now;
+      g.pose = ros_bridge::to_msg(fix);
+      gps_pub_.publish(g);
+    }
+    stack::Scan scan;
+    if (sensors_.lidar(t_, truth.pose, world_, scan) && !faults_.active(sim::FaultType::kLidarMiss, t_)) {
+      lidar_pub_.publish(ros_bridge::to_cloud(scan, "map", now));
+    }
+    if (sensors_.radar(t_, truth.pose, world_, scan) && !faults_.active(sim::FaultType::kRadarMiss, t_)) {
+      radar_pub_.publish(ros_bridge::to_cloud(scan, "map", now));
+    }
+    imu_pub_.publish(ros_bridge::to_imu(truth, now));
+    wheels_pub_.publish(ros_bridge::to_wheel_odometry(speed, yaw_rate, lateral, now));
   }
 
   // The van's body as a box (frame map: RViz needs no tf for it).
@@ -356,11 +394,11 @@ class SimNode {
   sim::World world_;
   sim::Sensors sensors_;
   collision::Footprint footprint_;
-  stack::Localizer localizer_;
+  Faults faults_;
+  double applied_steering_{0.0};
   std::unique_ptr<sim::DriverModel> driver_;  ///< MANUAL: the scenario's driver, if it has a route
   Command driver_cmd_{0.0, 0.0, 100.0, Gear::kDrive};
   bool handed_over_{false};
-  bool odom_truth_{false}, rejecting_{false};
   Command cmd_{0.0, 0.0, 100.0, Gear::kDrive};
   std::string mode_{"MANUAL"};
   double t_{0.0}, last_cmd_t_{-1.0}, last_cmd_stamp_{-1.0}, command_timeout_s_{0.5};
@@ -374,9 +412,8 @@ class SimNode {
   std::unique_ptr<hil::CanTransport> bus_;
   std::uint64_t rig_frames_seen_{0};
   ros::Publisher rig_pub_;  ///< sim/rig: the rig's counts of command frames, each simulated second
-  ros::Publisher clock_pub_, odom_pub_, truth_pub_, status_pub_, lidar_pub_, radar_pub_, events_pub_, marker_pub_;
+  ros::Publisher clock_pub_, wheels_pub_, imu_pub_, gps_pub_, truth_pub_, status_pub_, lidar_pub_, radar_pub_, events_pub_, marker_pub_;
   ros::Subscriber cmd_sub_;
-  tf2_ros::TransformBroadcaster tf_;
 };
 
 }  // namespace

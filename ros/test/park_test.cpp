@@ -1,6 +1,10 @@
-// rostest: the simulated stack parks the van in the space selected through
-// the HMI's topic (/select_space), within the scenario's parking tolerance,
-// without a collision, within a limit of simulated time.
+// rostest: the simulated van and the stack node park the van in the space
+// selected through the HMI's topic (/select_space), within the parking
+// tolerance, without a collision, within a limit of simulated time. Options:
+// the events' sequence against `autodrive run`'s (~expected_events), an
+// emergency stop for a named reason (~expect_stop_reason), the handover of a
+// scenario whose driver drives first, the CAN gate, diagnostics and a weight
+// changed through dynamic_reconfigure.
 
 #include <algorithm>
 #include <atomic>
@@ -23,6 +27,8 @@
 #include <autodrive/DrivePath.h>
 #include <autodrive/ParkingSpaceArray.h>
 
+#include "conversions.hpp"
+
 namespace {
 
 // The value of one key of a diagnostic status ("" if it has none).
@@ -31,6 +37,46 @@ std::string value_of(const diagnostic_msgs::DiagnosticStatus& d, const std::stri
     if (kv.key == key) return kv.value;
   }
   return "";
+}
+
+std::vector<std::string> split(const std::string& s) {
+  std::vector<std::string> out;
+  std::size_t i = 0;
+  while (i < s.size()) {
+    const std::size_t j = s.find(' ', i);
+    if (j != i) out.push_back(s.substr(i, j == std::string::npos ? std::string::npos : j - i));
+    if (j == std::string::npos) break;
+    i = j + 1;
+  }
+  return out;
+}
+
+std::string join(const std::vector<std::string>& v) {
+  std::string s;
+  for (const std::string& x : v) s += (s.empty() ? "" : " ") + x;
+  return s;
+}
+
+// The events that parity compares, in order: the mode changes (with the
+// mode), the emergency stops, the plans and re-plans, parked. The same
+// tokens as ros_test.sh takes from summary.json of `autodrive run`.
+std::vector<std::string> parity_tokens(const std::string& log) {
+  std::vector<std::string> out;
+  std::size_t i = 0;
+  while (i < log.size()) {
+    std::size_t j = log.find('\n', i);
+    if (j == std::string::npos) j = log.size();
+    const std::string line = log.substr(i, j - i);
+    i = j + 1;
+    if (line.empty()) continue;
+    const autodrive::stack::Event e = autodrive::ros_bridge::event_from_line(line);
+    if (e.type == "mode") {
+      out.push_back("mode:" + e.detail);
+    } else if (e.type == "emergency_stop" || e.type == "plan" || e.type == "replan" || e.type == "parked") {
+      out.push_back(e.type);
+    }
+  }
+  return out;
 }
 
 double yaw_of(const geometry_msgs::Quaternion& q) {
@@ -55,11 +101,17 @@ TEST(ParkThroughRos, SelectingASpaceParksTheVanInIt) {
   int min_stops = 0, max_stops = 0;  // emergency stops expected (an obstacle on the way: at least one)
   pnh.param("min_emergency_stops", min_stops, min_stops);
   pnh.param("max_emergency_stops", max_stops, max_stops);
-  // >= 0: how many of the stops are emergency stops in the CLI's sense (the
-  // path blocked within the stopping distance); the others are stops to
-  // re-plan (blocked farther ahead, where the CLI re-plans on the move).
-  int stops_within_stopping_distance = -1;
-  pnh.param("stops_within_stopping_distance", stops_within_stopping_distance, stops_within_stopping_distance);
+
+  std::string expected_events;  // parity: the tokens of autodrive run's events (see parity_tokens)
+  pnh.param("expected_events", expected_events, expected_events);
+  std::string stop_reason;  // an emergency stop whose reason starts with this must happen
+  pnh.param("expect_stop_reason", stop_reason, stop_reason);
+  bool check_diagnostics = true, check_reconfigure = true;
+  pnh.param("check_diagnostics", check_diagnostics, check_diagnostics);
+  pnh.param("check_reconfigure", check_reconfigure, check_reconfigure);
+  std::string event_log;  // the stack's, latched: every event line so far
+  auto s15 = nh.subscribe<std_msgs::String>("stack/event_log", 2, [&](const auto& m) { event_log = m->data; });
+  ros::Publisher set_mode = nh.advertise<std_msgs::String>("hmi/set_mode", 1, true);
 
   bool expect_gate_auto = false;  // through the CAN bridge: its gate must have engaged
   pnh.param("expect_gate_auto", expect_gate_auto, expect_gate_auto);
@@ -100,8 +152,8 @@ TEST(ParkThroughRos, SelectingASpaceParksTheVanInIt) {
     ros::spinOnce();
     ros::WallDuration(0.05).sleep();
   }
-  ASSERT_TRUE(spaces.has_value()) << "no /parking_spaces from the planner";
-  ASSERT_TRUE(odom.has_value()) << "no /odom from the sim";
+  ASSERT_TRUE(spaces.has_value()) << "no /parking_spaces from the stack node";
+  ASSERT_TRUE(odom.has_value()) << "no /odom from the stack node";
   bool listed = false;
   for (const auto& s : spaces->spaces) listed = listed || s.id == space;
   ASSERT_TRUE(listed) << space << " is not in /parking_spaces";
@@ -121,11 +173,22 @@ TEST(ParkThroughRos, SelectingASpaceParksTheVanInIt) {
   std_msgs::String msg;
   msg.data = space;
   select.publish(msg);
+  if (wait_for_handover) {  // the driver has stopped and the space is picked: AUTO (the driver hands over)
+    ros::WallDuration(0.3).sleep();
+    std_msgs::String m;
+    m.data = "AUTO";
+    set_mode.publish(m);
+  }
   while (ros::ok() && !goal && (ros::WallTime::now() - t0).toSec() < 90.0) {
     ros::spinOnce();
     ros::WallDuration(0.05).sleep();
   }
   ASSERT_TRUE(goal.has_value()) << "no path to " << space << "; planner status: " << status;
+  const bool expect_parked = [&] {
+    bool v = true;
+    pnh.param("expect_parked", v, v);
+    return v;
+  }();
   if (expect_tree) {
     for (int i = 0; i < 100 && tree_points == 0; ++i) {
       ros::spinOnce();
@@ -141,14 +204,29 @@ TEST(ParkThroughRos, SelectingASpaceParksTheVanInIt) {
     ros::spinOnce();
     ros::WallDuration(0.02).sleep();
   }
-  ASSERT_EQ(mode, "PARKED") << "not parked after " << sim_limit_s
+  ASSERT_TRUE(mode == "PARKED" || !expect_parked) << "not parked after " << sim_limit_s
                             << " s of simulated time; controller: " << controller_status << "; the van at "
                             << (truth ? std::to_string(truth->pose.pose.position.x) + ", " +
                                             std::to_string(truth->pose.pose.position.y)
                                       : std::string("?"))
                             << ", the goal at " << goal->pose.position.x << ", " << goal->pose.position.y;
-  ros::WallDuration(0.3).sleep();
+  ros::WallDuration(0.5).sleep();
   ros::spinOnce();
+  // The stack's story: the whole log, and the parity with the CLI's.
+  std::printf("stack events:\n%s", event_log.c_str());
+  const std::vector<std::string> got = parity_tokens(event_log);
+  if (!expected_events.empty()) {
+    EXPECT_EQ(join(got), expected_events) << "the events through ROS differ from autodrive run's";
+    std::printf("parity: %s the events of autodrive run (%zu: %s)\n", join(got) == expected_events ? "equal to" : "DIFFERENT FROM",
+                got.size(), join(got).c_str());
+  }
+  if (!stop_reason.empty()) {
+    const std::vector<std::string>& why = stops;
+    const bool found = std::any_of(why.begin(), why.end(), [&](const std::string& w) { return w.rfind(stop_reason, 0) == 0; });
+    EXPECT_TRUE(found) << "no emergency stop for '" << stop_reason << "'";
+    std::printf("fault: %s an emergency stop for '%s'\n", found ? "found" : "NO", stop_reason.c_str());
+  }
+  if (!expect_parked) return;
   ASSERT_TRUE(truth.has_value()) << "no /sim/truth from the sim";
   const auto& p = truth->pose.pose;
   const auto& e = odom->pose.pose;
@@ -161,17 +239,10 @@ TEST(ParkThroughRos, SelectingASpaceParksTheVanInIt) {
   EXPECT_LE(std::abs(err_yaw) * 180.0 / M_PI, tol_deg);
   EXPECT_LT(std::abs(truth->twist.twist.linear.x), 0.05);
   for (const std::string& e : events) EXPECT_EQ(e.find("collision"), std::string::npos) << e;
-  // Each emergency stop is followed by a new path (the planner's re-plan).
+  // Each emergency stop is followed by a new path (the stack's re-plan).
   EXPECT_GE(static_cast<int>(stops.size()), min_stops);
   EXPECT_LE(static_cast<int>(stops.size()), max_stops);
   for (const std::string& s : stops) std::printf("emergency stop: %s\n", s.c_str());
-  if (stops_within_stopping_distance >= 0) {
-    const std::string replan = ": stopping to re-plan";  // the planner's words for a stop beyond it
-    const auto within = std::count_if(stops.begin(), stops.end(), [&](const std::string& s) {
-      return s.size() < replan.size() || s.compare(s.size() - replan.size(), replan.size(), replan) != 0;
-    });
-    EXPECT_EQ(static_cast<int>(within), stops_within_stopping_distance) << "stops within the stopping distance";
-  }
   EXPECT_GE(paths, 1 + static_cast<int>(stops.size())) << "a stop without a re-plan";
   std::printf("parked in %s: %.3f m, %.2f deg from the goal after %.1f s simulated (/odom %.3f m from the truth)\n",
               space.c_str(), err_m, std::abs(err_yaw) * 180.0 / M_PI, ros::Time::now().toSec() - start_s,
@@ -203,14 +274,15 @@ TEST(ParkThroughRos, SelectingASpaceParksTheVanInIt) {
                 value_of(bridge->second, "frames sent").c_str(), value_of(bridge->second, "frames received").c_str());
   }
 
-  // Diagnostics: the planner's last plan and the controller's loop at its period.
-  const auto planner = diagnostics.find("planner: planning");
-  ASSERT_NE(planner, diagnostics.end()) << "no planner diagnostics";
+  if (!check_diagnostics) return;
+  // Diagnostics: the stack node's last plan and its control loop at its period.
+  const auto planner = diagnostics.find("stack: planning");
+  ASSERT_NE(planner, diagnostics.end()) << "no planning diagnostics";
   EXPECT_EQ(planner->second.level, diagnostic_msgs::DiagnosticStatus::OK) << planner->second.message;
   EXPECT_EQ(planner->second.message.rfind("solved to " + space, 0), 0u) << planner->second.message;
   EXPECT_GT(std::stod(value_of(planner->second, "last planning time [ms]")), 0.0);
-  const auto control = diagnostics.find("controller: control loop");
-  ASSERT_NE(control, diagnostics.end()) << "no controller diagnostics";
+  const auto control = diagnostics.find("stack: control loop");
+  ASSERT_NE(control, diagnostics.end()) << "no control loop diagnostics";
   const diagnostic_msgs::DiagnosticStatus& c = control->second;
   EXPECT_NE(c.level, diagnostic_msgs::DiagnosticStatus::ERROR) << c.message;
   EXPECT_NEAR(std::stod(value_of(c, "control rate [Hz]")), 10.0, 0.5);
@@ -224,15 +296,16 @@ TEST(ParkThroughRos, SelectingASpaceParksTheVanInIt) {
       value_of(c, "MPC solve max [ms]").c_str(), value_of(c, "fallbacks in window").c_str(),
       value_of(c, "steps in window").c_str(), value_of(c, "w_et").c_str());
 
-  // The MPC's weights at run time (dynamic_reconfigure): the controller takes
+  if (!check_reconfigure) return;
+  // The MPC's weights at run time (dynamic_reconfigure): the stack's controller takes
   // the new value and says so in its next diagnostics.
   dynamic_reconfigure::Reconfigure srv;
   dynamic_reconfigure::DoubleParameter w_et;
   w_et.name = "w_et";
   w_et.value = 12.5;
   srv.request.config.doubles.push_back(w_et);
-  ASSERT_TRUE(ros::service::waitForService("controller/set_parameters", ros::Duration(10.0)));
-  ASSERT_TRUE(ros::service::call("controller/set_parameters", srv));
+  ASSERT_TRUE(ros::service::waitForService("stack/set_parameters", ros::Duration(10.0)));
+  ASSERT_TRUE(ros::service::call("stack/set_parameters", srv));
   double echoed = -1.0;
   for (const auto& d : srv.response.config.doubles) {
     if (d.name == "w_et") echoed = d.value;
@@ -242,7 +315,7 @@ TEST(ParkThroughRos, SelectingASpaceParksTheVanInIt) {
   std::string in_use;
   while (ros::ok() && ros::Time::now().toSec() - asked_s < 10.0) {
     ros::spinOnce();
-    in_use = value_of(diagnostics["controller: control loop"], "w_et");
+    in_use = value_of(diagnostics["stack: control loop"], "w_et");
     if (!in_use.empty() && std::stod(in_use) == 12.5) break;
     ros::WallDuration(0.05).sleep();
   }
