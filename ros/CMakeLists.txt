@@ -14,15 +14,14 @@ endforeach()
 
 # The check: a car-side source that includes a simulator header fails the
 # configure step (and so the build: the sources are configure dependencies,
-# an edit re-runs it).
+# an edit re-runs it). scripts/ros_test.sh also runs it on a bad file.
+include(${CMAKE_CURRENT_SOURCE_DIR}/cmake/car_side_check.cmake)
+set(_car_side_files "")
 foreach(f ${_autodrive_car_side_sources})
-  set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${f})
-  file(STRINGS ${CMAKE_CURRENT_SOURCE_DIR}/${f} _sim_includes REGEX "^[ \t]*#[ \t]*include[ \t]*[<\"]autodrive/sim/")
-  if(_sim_includes)
-    message(FATAL_ERROR "ros/${f} is car-side and includes the simulator (${_sim_includes}): "
-      "car-side nodes may use autodrive::stack and below, never autodrive/sim/ headers")
-  endif()
+  list(APPEND _car_side_files ${CMAKE_CURRENT_SOURCE_DIR}/${f})
 endforeach()
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${_car_side_files})
+autodrive_check_car_side(${_car_side_files})
 
 add_library(autodrive_ros_common STATIC src/conversions.cpp src/node_main.cpp)
 target_include_directories(autodrive_ros_common PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)

@@ -5,16 +5,20 @@
 # package.xml at its root). Both are built from clean on every run (ccache
 # keeps that fast): an incremental build would keep the binaries and message
 # headers of a removed or renamed node or message, and the tests would still
-# find them. The colcon install: rospack must find the package there, and the
-# whole stack is started from it (roslaunch, all five nodes, the installed
-# launch file, scenario and maps) and parks the van. Then, in the catkin
-# workspace: rostest park.test (the whole simulated stack parks the van in a
-# space selected on /select_space), obstacle.test (the same with a box on the
-# way: emergency stop, re-plan, park), integral.test (the paper's integral test:
-# MANUAL with the sim's driver to the entrance first) and can.test (through the
-# CAN bridge), all with the shipped MPC cap (0.035 s); a real click in RViz
-# under Xvfb selects a space and the recorder's video and still show it; and
-# nodes given bad parameters exit 2 with a clear message.
+# find them. The car-side nodes (stack, can_bridge, hmi) must not link the
+# simulator (ldd) nor include its headers (the configure check, also shown to
+# refuse a bad file). The colcon install: rospack must find the package
+# there, and the whole stack is started from it (roslaunch, all four nodes and
+# the CAN bridge, the installed launch file, scenario, stack file and maps)
+# and parks the van. Then, in the catkin workspace, with the shipped MPC cap
+# and deadline: the parity tests park.test, obstacle.test and integral.test,
+# five runs each, whose events (mode changes, emergency stops, plans,
+# re-plans, parked, in order) must equal those of `autodrive run` on the same
+# scenario (computed here with the workspace's CLI); can.test (through the CAN
+# bridge); the fault tests (a GPS dropout: stop, localised again, park; a
+# stuck steering actuator: stop); a real click in RViz under Xvfb selects a
+# space and the recorder's video and still show it; and nodes given bad
+# parameters exit 2 with a clear message.
 # Usage: scripts/ros_test.sh [WORKDIR]   (needs scripts/setup.sh)
 # WORKDIR (default ~/.cache/autodrive/ros) holds the two workspaces; it must be
 # outside the repository, or rosrun and roslaunch, which search the package's
@@ -52,6 +56,18 @@ stage_start
   || { tail -40 "$work/colcon_ws/build.log"; echo "== colcon build: FAILED"; exit 1; }
 echo "== colcon build (clean): $(stage_secs)"
 
+# The car side never links nor includes the simulator; the sim node does link it.
+lib="$work/catkin_ws/devel_isolated/autodrive/lib/autodrive"
+for node in stack can_bridge hmi; do
+  if ldd "$lib/$node" | grep -q 'libautodrive_sim'; then echo "== car side: $node links autodrive::sim: FAILED"; exit 1; fi
+done
+ldd "$lib/sim" | grep -q 'libautodrive_sim' || { echo "== the sim node does not link autodrive::sim (is the ldd check blind?)"; exit 1; }
+printf '#include <ros/ros.h>\n#include "autodrive/sim/world.hpp"\n' > "$work/car_side_bad.cpp"
+if cmake -DFILES="$work/car_side_bad.cpp" -P "$repo/ros/cmake/car_side_check.cmake" > /dev/null 2>&1; then
+  echo "== car side: the configure check let a sim include through: FAILED"; exit 1
+fi
+echo "== car side: stack, can_bridge and hmi link no autodrive::sim (ldd; sim does); the configure check refuses a car-side file that includes autodrive/sim/"
+
 # A private master on a free port (one for each check that starts its own).
 start_master() {  # start_master LOG: sets ROS_MASTER_URI and master_pid, waits for it
   local log="$1" i
@@ -75,8 +91,8 @@ trap stop_started EXIT
 
 # The colcon install: rospack finds the package there (a failed lookup fails
 # the script), every node resolves to the install's lib/autodrive, and the
-# stack started from it with roslaunch (sim, planner, controller, hmi and
-# can_bridge, the installed launch file, scenario and maps; the shipped MPC
+# stack started from it with roslaunch (sim, stack, hmi and can_bridge, the
+# installed launch file, scenario, stack file and maps; the shipped MPC
 # cap) parks the van in B05 through the CAN bridge. The test node is park_test
 # from the colcon build (rostest would need it installed): it only watches
 # and selects. Each node's process is checked to run the install's binary.
@@ -92,7 +108,7 @@ colcon_check() {
   if [[ "$(realpath "$share")" != "$(realpath "$install/autodrive/share/autodrive")" ]]; then
     echo "== colcon install: rospack finds autodrive at $share, not in $install"; return 1
   fi
-  for node in sim planner controller hmi can_bridge; do
+  for node in sim stack hmi can_bridge; do
     if ! exe=$(catkin_find --without-underlays --libexec autodrive "$node") ||
        [[ ! -x "$exe" || "$(realpath "$exe")" != "$(realpath "$install/autodrive/lib/autodrive/$node")" ]]; then
       echo "== colcon install: node $node resolves to '${exe:-nothing}', not $install/autodrive/lib/autodrive/$node"
@@ -110,7 +126,7 @@ colcon_check() {
     _space:=B05 _sim_time_limit_s:=120 _expect_gate_auto:=true > "$log" 2>&1
   rc=$?
   set -e
-  for node in sim planner controller hmi can_bridge; do
+  for node in sim stack hmi can_bridge; do
     pid=$(rosnode info "/$node" 2> /dev/null | sed -n 's/^Pid: //p')
     exe=$(readlink "/proc/${pid:-0}/exe" 2> /dev/null || true)
     if [[ -z "$exe" || "$exe" != "$(realpath "$install/autodrive/lib/autodrive/$node")" ]]; then
@@ -134,22 +150,55 @@ fail=0
 "$work/catkin_ws/devel_isolated/autodrive/lib/autodrive/conversions_test" --gtest_brief=1 || fail=1
 # rostest --text exits 0 even when its gtest fails ("overall test result is not
 # accurate when --text is enabled"): the test's own verdict decides.
-run_rostest() {  # run_rostest NAME: ros/test/NAME.test, its log in $work/rostest_NAME.log
-  local name="$1" log="$work/rostest_$1.log" t0
+run_rostest() {  # run_rostest NAME LABEL [ARG:=VALUE...]: ros/test/NAME.test, its log in $work/rostest_LABEL.log
+  local name="$1" label="$2" log="$work/rostest_$2.log" t0
+  shift 2
   t0=$(date +%s)
-  if rostest --text "$repo/ros/test/$name.test" > "$log" 2>&1 &&
+  if rostest --text "$repo/ros/test/$name.test" "$@" > "$log" 2>&1 &&
      grep -a -q '^\[  PASSED  \] 1 test' "$log" && ! grep -a -q '^\[  FAILED  \]' "$log"; then
-    echo "== rostest $name.test: passed, $(grep -a -o 'parked in.*' "$log" | tail -1) ($(( $(date +%s) - t0 )) s)"
-    grep -a -o -E '^(diagnostics|dynamic_reconfigure|emergency stop|handover after|search tree|CAN gate|rig|can_bridge): .*' "$log" |
+    echo "== rostest $label: passed, $(grep -a -o -E '(parked in|fault:).*' "$log" | tail -1) ($(( $(date +%s) - t0 )) s)"
+    grep -a -o -E '^(parity|fault|diagnostics|dynamic_reconfigure|emergency stop|handover after|search tree|CAN gate|rig|can_bridge): .*' "$log" |
       sed 's/^/   /' || true
   else
-    tail -40 "$log"; echo "== rostest $name.test: FAILED"; fail=1
+    grep -a -E '^[0-9]+\.[0-9]+ [a-z_]+' "$log" | sed 's/^/   event: /' || true
+    tail -40 "$log"; echo "== rostest $label: FAILED"; fail=1
   fi
 }
-run_rostest park       # select B05, park; diagnostics; a weight by dynamic_reconfigure
-run_rostest obstacle   # A15 with a box on the way: emergency stop, re-plan, park
-run_rostest integral   # the integral test: the driver to the entrance, B05, the box, stop, re-plan, park
-run_rostest can        # park.test through the can_bridge's gate and a CAN bus, the sim as the rig
+
+# Parity: the events of `autodrive run` on the same scenario (deterministic,
+# the MPC's cap out of play), as the tokens the test node compares: the mode
+# changes with their mode, emergency_stop, plan, replan, parked, in order.
+cli="$work/catkin_ws/build_isolated/autodrive/apps/autodrive"
+expected_events() {  # expected_events SCENARIO: prints the tokens
+  local sc="$1" out="$work/cli_$(basename "$1" .yaml)"
+  "$cli" run "$sc" --out "$out" --deterministic --mpc-time-cap 2 --no-plots > "$out.log" 2>&1 ||
+    { cat "$out.log" >&2; return 1; }
+  /usr/bin/python3 - "$out/summary.json" <<'PY'
+import json, sys
+tokens = []
+for e in json.load(open(sys.argv[1]))["events"]:
+    if e["type"] == "mode":
+        tokens.append("mode:" + e["detail"])
+    elif e["type"] in ("emergency_stop", "plan", "replan", "parked"):
+        tokens.append(e["type"])
+print(" ".join(tokens))
+PY
+}
+stage_start
+declare -A parity_scenario=([park]=reverse_parking [obstacle]=obstacle_replan [integral]=integral)
+for t in park obstacle integral; do
+  want=$(expected_events "$repo/config/scenarios/${parity_scenario[$t]}.yaml") || { echo "== autodrive run ${parity_scenario[$t]}: FAILED"; exit 1; }
+  echo "== parity $t.test: autodrive run ${parity_scenario[$t]}: $want"
+  for run in 1 2 3 4 5; do
+    run_rostest "$t" "$t.test (parity run $run of 5)" expected_events:="$want"
+  done
+done
+echo "== parity tests: $(stage_secs)"
+stage_start
+run_rostest can can.test                    # park.test through the can_bridge's gate and a CAN bus, the sim as the rig
+run_rostest fault_gps_dropout fault_gps_dropout.test        # no fixes for 4 s: stop, localised again, park
+run_rostest fault_steering_stuck fault_steering_stuck.test  # the actuator stuck: stop
+echo "== can and fault tests: $(stage_secs)"
 
 # The GUI and the off-screen recorder: real RViz under Xvfb. A real click
 # (xdotool) on space B05's interactive marker (the hmi node's, RViz's Interact
@@ -195,11 +244,17 @@ expect_exit2() {  # expect_exit2 "message part" node args...
     echo "== rosrun autodrive $*: expected exit 2 with '$want', got $code: $out"; fail=1
   fi
 }
-expect_exit2 "mpc.weights.w_v" controller _scenario:="$repo/test/data/bad_weight_scenario.yaml"
-expect_exit2 "cannot open parking-lot file" planner _scenario:="$repo/test/data/missing_map_scenario.yaml"
+lot="$repo/maps/parking_lot.lot.yaml"
+# (rosrun leaves its _param:=value on the master: each node's missing-parameter case comes first)
+expect_exit2 "/stack/stack: missing parameter" stack _lot:="$lot"
+expect_exit2 "mpc.weights.w_v" stack _stack:="$repo/test/data/ros_bad_weight_stack.yaml" _lot:="$lot"
+expect_exit2 "cannot open parking-lot file" stack _stack:="$repo/config/stack.yaml" _lot:="$repo/maps/no_such_lot.lot.yaml"
+expect_exit2 "/stack/direction" stack _stack:="$repo/config/stack.yaml" _lot:="$lot" _direction:=sideways
 expect_exit2 "missing parameter" sim
 expect_exit2 "real_time_factor" sim _scenario:="$repo/config/scenarios/reverse_parking.yaml" _real_time_factor:=-1
-expect_exit2 "unknown scheme" can_bridge _scenario:="$repo/config/scenarios/reverse_parking.yaml" _bus:=vcan0
-expect_exit2 "/hmi/mode: expected AUTO or MANUAL, got 'SEMI'" hmi _scenario:="$repo/config/scenarios/reverse_parking.yaml" _mode:=SEMI
+expect_exit2 "mpc_timeout is a fault of the car computer" sim _scenario:="$repo/config/scenarios/fault_mpc_timeout.yaml"
+expect_exit2 "can_loss: the sim node's CAN path has no link faults" sim _scenario:="$repo/config/scenarios/fault_can_loss.yaml"
+expect_exit2 "unknown scheme" can_bridge _stack:="$repo/config/stack.yaml" _bus:=vcan0
+expect_exit2 "/hmi/mode: expected AUTO or MANUAL, got 'SEMI'" hmi _lot:="$lot" _mode:=SEMI
 echo "== bad parameters: $(stage_secs)"
 exit $fail

@@ -72,16 +72,17 @@ using namespace autodrive;
 // lossy link the rig path does not have: refused, never silently ignored.
 class Faults {
  public:
-  explicit Faults(const std::vector<sim::Fault>& faults) : faults_(faults), on_(faults.size(), false) {
+  /// `file`: the scenario's, for the messages.
+  Faults(const std::vector<sim::Fault>& faults, const std::string& file) : faults_(faults), on_(faults.size(), false) {
     for (const sim::Fault& f : faults_) {
       switch (f.type) {
         case sim::FaultType::kMpcTimeout:
-          throw Error("~scenario: faults", "mpc_timeout is a fault of the car computer's MPC, not of the simulated van: "
+          throw Error(file + ": faults", "mpc_timeout is a fault of the car computer's MPC, not of the simulated van: "
                                            "the sim node cannot inject it (autodrive run can)");
         case sim::FaultType::kCanLoss:
         case sim::FaultType::kCanCorrupt:
         case sim::FaultType::kCanDelay:
-          throw Error("~scenario: faults", std::string(sim::to_string(f.type)) +
+          throw Error(file + ": faults", std::string(sim::to_string(f.type)) +
                                                ": the sim node's CAN path has no link faults (autodrive run injects them)");
         default:
           break;
@@ -122,7 +123,7 @@ class SimNode {
         world_(map::load_map(lot_.map_file), sc_.obstacles),
         sensors_(sc_.gps, sc_.odometry, sim::radar_config(sc_, params_), sc_.lidar, sc_.seed),
         footprint_(stack::van_footprint(params_)),
-        faults_(sc_.faults) {
+        faults_(sc_.faults, sc_.file) {
     double rtf = 1.0;
     pnh.param("real_time_factor", rtf, 1.0);
     pnh.param("command_timeout_s", command_timeout_s_, 0.5);
@@ -172,7 +173,8 @@ class SimNode {
   }
 
  private:
-  static constexpr double kTick = 0.01;  // simulated seconds per timer tick (= /clock resolution)
+  static constexpr double kTicksPerSecond = 100.0;
+  static constexpr double kTick = 1.0 / kTicksPerSecond;  // simulated seconds per timer tick (= /clock resolution)
 
   // The start, and the scenario's Monte Carlo draw from its seed (`randomize`:
   // start and obstacles moved), as `autodrive run` draws them.
@@ -299,8 +301,8 @@ class SimNode {
     if (!crashed_) {
       for (int i = 0; i < substeps_; ++i) plant_.step(applied, sc_.plant_dt_s);
     }
-    t_ += kTick;
     ++ticks_;
+    t_ = static_cast<double>(ticks_) / kTicksPerSecond;  // exact at each control period (8.0, not 7.9999...)
     const ros::Time now(t_);
     rosgraph_msgs::Clock clock;
     clock.clock = now;

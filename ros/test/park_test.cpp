@@ -226,7 +226,12 @@ TEST(ParkThroughRos, SelectingASpaceParksTheVanInIt) {
     EXPECT_TRUE(found) << "no emergency stop for '" << stop_reason << "'";
     std::printf("fault: %s an emergency stop for '%s'\n", found ? "found" : "NO", stop_reason.c_str());
   }
-  if (!expect_parked) return;
+  for (const std::string& e : events) EXPECT_EQ(e.find("collision"), std::string::npos) << e;
+  if (!expect_parked) {  // a stop, and a new path after it
+    EXPECT_GE(static_cast<int>(stops.size()), min_stops);
+    EXPECT_GE(paths, 1 + min_stops) << "a stop without a re-plan";
+    return;
+  }
   ASSERT_TRUE(truth.has_value()) << "no /sim/truth from the sim";
   const auto& p = truth->pose.pose;
   const auto& e = odom->pose.pose;
@@ -238,7 +243,6 @@ TEST(ParkThroughRos, SelectingASpaceParksTheVanInIt) {
   EXPECT_LE(err_m, tol_m);
   EXPECT_LE(std::abs(err_yaw) * 180.0 / M_PI, tol_deg);
   EXPECT_LT(std::abs(truth->twist.twist.linear.x), 0.05);
-  for (const std::string& e : events) EXPECT_EQ(e.find("collision"), std::string::npos) << e;
   // Each emergency stop is followed by a new path (the stack's re-plan).
   EXPECT_GE(static_cast<int>(stops.size()), min_stops);
   EXPECT_LE(static_cast<int>(stops.size()), max_stops);
