@@ -1,5 +1,6 @@
 // The message conversions keep what the stack needs: a path's directions and
-// cusps through nav_msgs/Path, poses through quaternions, commands clamped.
+// cusps through nav_msgs/Path, poses through quaternions, commands clamped,
+// the motion sensors' fields, scans, and the event lines.
 
 #include "conversions.hpp"
 
@@ -90,6 +91,55 @@ TEST(Conversions, TreeAndPredictionBecomeLinesOfTheirPoints) {
   EXPECT_DOUBLE_EQ(line.points[1].x, 0.5);
   EXPECT_EQ(line.ns, "mpc_prediction");
   EXPECT_GT(line.color.a, 0.0f);
+}
+
+TEST(Conversions, AStackEventIsOneLineAndReadsBack) {
+  const stack::Event e{19.9, "emergency_stop", "path blocked 2.6 m ahead (pose 14.38, 10.44) at 1.99 m/s"};
+  const std::string line = to_line(e);
+  EXPECT_EQ(line, "19.90 emergency_stop path blocked 2.6 m ahead (pose 14.38, 10.44) at 1.99 m/s");
+  const stack::Event back = event_from_line(line);
+  EXPECT_DOUBLE_EQ(back.t_s, 19.9);
+  EXPECT_EQ(back.type, e.type);
+  EXPECT_EQ(back.detail, e.detail);
+  EXPECT_EQ(to_line({44.1, "parked", ""}), "44.10 parked");  // no detail: no trailing space
+  EXPECT_EQ(event_from_line("44.10 parked").detail, "");
+  EXPECT_THROW(event_from_line("parked"), Error);
+  EXPECT_THROW(event_from_line("x1 parked"), Error);
+}
+
+TEST(Conversions, MotionSensorsGiveTheStacksMeasurements) {
+  VehicleState truth;
+  truth.vx_mps = 1.5;
+  truth.vy_mps = 0.08;
+  truth.yaw_rate_radps = 0.2;
+  truth.ax_mps2 = -0.4;
+  const double lr_m = 1.4;
+  const double lateral = truth.vy_mps - lr_m * truth.yaw_rate_radps;  // the rear axle's
+  const nav_msgs::Odometry wheels = to_wheel_odometry(1.49, 0.21, lateral, ros::Time(3.2));
+  const sensor_msgs::Imu imu = to_imu(truth, ros::Time(3.2));
+  const stack::Measurements m = to_measurements(wheels, &imu, 0.12, lr_m);
+  EXPECT_DOUBLE_EQ(m.t_s, 3.2);
+  EXPECT_DOUBLE_EQ(m.speed_mps, 1.49);
+  EXPECT_DOUBLE_EQ(m.yaw_rate_radps, 0.21);  // the wheels' (dead reckoning)
+  EXPECT_DOUBLE_EQ(m.lateral_mps, lateral);
+  EXPECT_DOUBLE_EQ(m.motion.yaw_rate_radps, 0.2);  // the IMU's (the controller)
+  EXPECT_NEAR(m.motion.vy_mps, truth.vy_mps, 1e-12);
+  EXPECT_DOUBLE_EQ(m.motion.ax_mps2, -0.4);
+  EXPECT_DOUBLE_EQ(m.motion.steering_rad, 0.12);
+  EXPECT_FALSE(m.gps.has_value());
+  EXPECT_TRUE(m.scans.empty());
+}
+
+TEST(Conversions, AScanKeepsItsHitsAndTakesTheGivenOrigin) {
+  stack::Scan s;
+  s.origin = {1.0, 2.0};
+  s.hits = {{3.0, 4.0}, {5.5, -1.25}};
+  const stack::Scan back = to_scan(to_cloud(s, "map", ros::Time(1.0)), {7.0, 8.0});
+  ASSERT_EQ(back.hits.size(), 2u);
+  EXPECT_FLOAT_EQ(static_cast<float>(back.hits[1].x_m), 5.5f);
+  EXPECT_FLOAT_EQ(static_cast<float>(back.hits[1].y_m), -1.25f);
+  EXPECT_DOUBLE_EQ(back.origin.x_m, 7.0);
+  EXPECT_TRUE(to_scan(to_cloud(stack::Scan{}, "map", ros::Time(1.0)), {0.0, 0.0}).hits.empty());
 }
 
 }  // namespace
