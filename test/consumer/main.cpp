@@ -1,12 +1,16 @@
 // Links libautodrive from an installed package, loads the e-van, drives the
-// plant for a second and plans a path on an empty map (the planner pulls in
-// OMPL). Exit code 0 when the numbers make sense.
+// plant for a second, plans a path on an empty map (the planner pulls in
+// OMPL) and hosts the driving stack (config/stack.yaml beside the vehicle
+// file) for a few steps. Exit code 0 when the numbers make sense.
 
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 
 #include <autodrive/core/types.hpp>
 #include <autodrive/planning/hybrid_astar.hpp>
+#include <autodrive/stack/config_io.hpp>
+#include <autodrive/stack/stack.hpp>
 #include <autodrive/vehicle/kinematic_bicycle.hpp>
 #include <autodrive/vehicle/params.hpp>
 #include <autodrive/vehicle/plant.hpp>
@@ -30,7 +34,21 @@ int main(int argc, char** argv) {
     autodrive::planning::HybridAStar planner(pc, fp, autodrive::map::OccupancyGrid(60, 60, 0.5, {0.0, 0.0}));
     const auto r = planner.plan({5.0, 15.0, 0.0}, {20.0, 20.0, 1.5});
     std::printf("consumer: planned %s, %.2f m\n", autodrive::planning::to_string(r.status), r.path.length_m());
-    return (v > 0.5 && v < 5.0 && r.solved()) ? 0 : 1;
+    // The stack: AUTO plans at once to the goal; a step drives it.
+    namespace stack = autodrive::stack;
+    const stack::StackConfig sc =
+        stack::load_stack_config((std::filesystem::path(argv[1]).parent_path() / "stack.yaml").string());
+    stack::Stack van(sc, autodrive::map::OccupancyGrid(60, 60, 0.5, {0.0, 0.0}),
+                     stack::Task::park({{20.0, 20.0, 1.5}}), {5.0, 15.0, 0.0}, stack::Mode::kAuto);
+    const bool planned = !van.take_plans().empty();
+    stack::Measurements m;
+    m.motion.pose = {5.0, 15.0, 0.0};
+    m.gps = m.motion.pose;
+    const stack::StackOutput out = van.step(m);
+    std::printf("consumer: stack %s, planned %s, command %s\n", stack::to_string(out.mode), planned ? "yes" : "no",
+                out.command && out.command->is_finite() ? "finite" : "missing");
+    const bool stack_ok = planned && out.mode == stack::Mode::kAuto && out.controlled && out.command;
+    return (v > 0.5 && v < 5.0 && r.solved() && stack_ok) ? 0 : 1;
   } catch (const autodrive::Error& e) {
     std::fprintf(stderr, "consumer: %s\n", e.what());
     return 1;
