@@ -102,10 +102,12 @@ std::optional<PlanRequest> Supervisor::retarget(std::vector<Pose2> goals, double
   if (mode_ == Mode::kManual) return std::nullopt;
   end_ = End::kNone;
   corrections_ = 0;
+  event(t_s, "target", std::to_string(goals_.size()) + " goal poses");
+  // Stopped: the stop's own rules (standstill, localised) re-plan, to the new goals.
+  if (mode_ == Mode::kEmergencyStop) return std::nullopt;
   planned_ = false;
   full_brake_ = false;
   stalled_since_ = deviating_since_ = -1.0;
-  event(t_s, "target", std::to_string(goals_.size()) + " goal poses");
   if (mode_ != Mode::kAuto) set_mode(Mode::kAuto, t_s);
   pending_ = true;
   transition_t_ = t_s;

@@ -462,6 +462,45 @@ TEST(Supervisor, ManualUntilEngagedThenAutoWithAPlan) {
   EXPECT_EQ(sup.replans(), 0);  // the first plan of AUTO is not a re-plan
 }
 
+// Another space picked: parked or driving, AUTO plans to it at once; stopped,
+// the stop's re-plan (standing, localised) goes to it; in MANUAL it waits.
+TEST(Supervisor, NewGoalsArePlannedToAtOnceExceptWhileStoppedOrManual) {
+  const std::vector<Pose2> other{{20.0, 14.0, 0.0}};
+  Lane parked;
+  parked.start();
+  Step end;
+  end.x = parked.path.back().pose.x_m;
+  end.v = 0.0;
+  end.status = ControlStatus::kFinished;
+  parked.step(end);
+  ASSERT_EQ(parked.sup->end(), End::kParked);
+  const auto r = parked.sup->retarget(other, parked.t);
+  ASSERT_TRUE(r);
+  EXPECT_EQ(r->reason, PlanReason::kStart);
+  EXPECT_EQ(parked.sup->mode(), Mode::kAuto);
+  EXPECT_EQ(parked.sup->end(), End::kNone);
+  EXPECT_FALSE(parked.sup->retarget(other, parked.t)) << "a second plan while one is coming";
+
+  Lane stopped;
+  stopped.start();
+  Step lost;
+  lost.localized = false;
+  stopped.step(lost);
+  ASSERT_EQ(stopped.sup->mode(), Mode::kEmergencyStop);
+  EXPECT_FALSE(stopped.sup->retarget(other, stopped.t));
+  EXPECT_EQ(stopped.sup->mode(), Mode::kEmergencyStop);
+
+  Lane manual;
+  collision::FclCollisionChecker body(van_footprint(manual.config.vehicle), manual.grid, {});
+  Supervisor sup(manual.config, &body, &body);
+  EXPECT_FALSE(sup.start(Mode::kAuto, 0.0)) << "no goals yet: nothing to plan";
+  EXPECT_TRUE(sup.retarget(other, 1.0));
+  Supervisor m(manual.config, &body, &body);
+  m.start(Mode::kManual, 0.0);
+  EXPECT_FALSE(m.retarget(other, 1.0));
+  EXPECT_TRUE(m.engage(2.0));
+}
+
 TEST(Supervisor, ItsConfigurationIsValidated) {
   StackConfig c;
   c.supervisor.stall_time_s = 0.0;

@@ -87,9 +87,10 @@ class Supervisor {
   /// plan (without: it waits, braked, for retarget()).
   std::optional<PlanRequest> start(Mode mode, double t_s);
   /// New goals (another space picked, or the first): in MANUAL they wait for
-  /// engage(); else the run starts again towards them (AUTO, corrections
-  /// and the end forgotten) and asks for a plan. Not while a plan is coming
-  /// (nullopt: ask again when planning() is false).
+  /// engage(), in EMERGENCY_STOP for the stop's re-plan; else the run starts
+  /// again towards them (AUTO, corrections and the end forgotten) and asks
+  /// for a plan. Ignored while a plan is coming (ask again when planning()
+  /// is false).
   std::optional<PlanRequest> retarget(std::vector<Pose2> goals, double t_s);
   /// MANUAL -> AUTO (the driver handed over): asks for a plan.
   std::optional<PlanRequest> engage(double t_s);
