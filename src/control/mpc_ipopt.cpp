@@ -457,6 +457,7 @@ struct MpcController::Impl {
   std::size_t plan_cursor{0};
   int failures{0};
   std::atomic<std::uint64_t> solves{0};
+  std::optional<std::chrono::steady_clock::time_point> host_step_start;  ///< of the next step (begin_step)
   std::uint64_t late{0};  ///< steps whose solve missed the deadline (or could not start: one was still running)
   Command previous{};
   // A solve that missed its step's deadline, still running (last member: it
@@ -770,6 +771,10 @@ void MpcController::reset() noexcept {
   impl_->previous = Command{};
 }
 
+void MpcController::begin_step(std::chrono::steady_clock::time_point started) noexcept {
+  impl_->host_step_start = started;
+}
+
 void MpcController::new_reference() noexcept {
   // The vehicle's motion goes on: the last solution (states and inputs over
   // the horizon) is a better start than the reference of a cold solve, and
@@ -798,7 +803,8 @@ ControlOutput MpcController::step(const VehicleState& state, const ReferenceTraj
     } else if (const auto delta = reference.steer_before_moving(m.tracking, state)) {
       out.command = Command{*delta, 0.0, 30.0, gear};  // held on the brake; the EPS turns the wheel
     } else {
-      const std::optional<MpcSolution> solved = m.timed_solve(state, m.previous, window, t0);
+      const std::optional<MpcSolution> solved =
+          m.timed_solve(state, m.previous, window, m.host_step_start.value_or(t0));
       if (solved) m.last = *solved;
       if (solved && m.last.status == MpcStatus::kSolved) {
         m.failures = 0;
@@ -822,6 +828,7 @@ ControlOutput MpcController::step(const VehicleState& state, const ReferenceTraj
     out.command = Command{state.steering_rad, 0.0, 30.0, m.previous.gear};
   }
   if (!out.command.is_finite()) out.command = Command{0.0, 0.0, 30.0, m.previous.gear};
+  m.host_step_start.reset();
   m.previous = out.command;
   out.compute_time_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
   return out;

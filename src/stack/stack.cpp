@@ -196,6 +196,7 @@ void Stack::take(const PlanRequest& request, double t, double speed_mps, MarginP
 }
 
 StackOutput Stack::step(const Measurements& m) {
+  controller_->begin_step(Clock::now());  // the step's deadline covers the sensing and perception below
   const double t = m.t_s;
   localize(m);
   perceive(m);

@@ -3,6 +3,7 @@
 // PID, ...) turns a state and a reference into a command, at the rate the
 // caller drives it (10 Hz in the paper).
 
+#include <chrono>
 #include <string>
 
 #include "autodrive/control/reference.hpp"
@@ -38,6 +39,10 @@ class Controller {
   /// re-plan): forgets where it was on the old one; by default everything
   /// (reset()), the MPC keeps its last solution as the next warm start.
   virtual void new_reference() noexcept { reset(); }
+  /// The host's control step began at this wall-clock time (before its
+  /// sensing and perception): a controller with a step deadline counts it from
+  /// here for the next step() (by default, from step()'s own start).
+  virtual void begin_step(std::chrono::steady_clock::time_point /*started*/) noexcept {}
   virtual std::string name() const = 0;
 };
 

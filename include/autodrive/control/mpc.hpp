@@ -84,7 +84,8 @@ enum class MuStrategy {
 struct MpcSolverOptions {
   int max_iterations{100};
   double max_cpu_time_s{0.05};  ///< wall-clock cap per solve: half the 100 ms period
-  /// The control step's hard deadline (wall clock from the step's start; 0:
+  /// The control step's hard deadline (wall clock from the step's start, the
+  /// host's when it says (Controller::begin_step), else step()'s; 0:
   /// none, the step waits for its solve, as a deterministic run does). The
   /// cap above is checked between Ipopt's iterations, so one stalled
   /// iteration overruns it; with a deadline the solve runs on its own thread,
@@ -163,6 +164,7 @@ class MpcController final : public Controller {
   ControlOutput step(const VehicleState& state, const ReferenceTrajectory& reference, double t_s) noexcept override;
   void reset() noexcept override;
   void new_reference() noexcept override;
+  void begin_step(std::chrono::steady_clock::time_point started) noexcept override;
   std::string name() const override { return "mpc"; }
 
   /// The last solve (also when it failed).
