@@ -180,6 +180,7 @@ autodrive_add_module(sim
     src/sim/world.cpp
     src/sim/sensors.cpp
     src/sim/scenario.cpp
+    src/sim/simulated_van.cpp
     src/sim/runner.cpp
     src/sim/driver_model.cpp
   PUBLIC_DEPS autodrive::stack

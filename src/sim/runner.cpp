@@ -19,10 +19,10 @@
 #include "autodrive/core/angles.hpp"
 #include "autodrive/core/error.hpp"
 #include "autodrive/core/stats.hpp"
-#include "autodrive/hil/can_loop.hpp"
 #include "autodrive/map/map_io.hpp"
 #include "autodrive/map/parking_lot.hpp"
 #include "autodrive/map/route.hpp"
+#include "autodrive/sim/simulated_van.hpp"
 #include "autodrive/stack/stack.hpp"
 #include "autodrive/vehicle/params.hpp"
 
@@ -99,36 +99,6 @@ std::string summary_json(const RunSummary& s) {
 namespace {
 
 using Clock = std::chrono::steady_clock;
-
-/// The scenario's faults on a simulated clock: which is active, and the
-/// fault_start / fault_end events as they change.
-class FaultSchedule {
- public:
-  explicit FaultSchedule(const std::vector<Fault>& faults) : faults_(faults), was_active_(faults.size(), false) {}
-
-  const Fault* active(FaultType type, double t) const {
-    for (const Fault& f : faults_) {
-      if (f.type == type && f.active(t)) return &f;
-    }
-    return nullptr;
-  }
-  /// The changes at t: appended to `events`; returns how many faults began.
-  int update(double t, std::vector<RunEvent>& events) {
-    int started = 0;
-    for (std::size_t i = 0; i < faults_.size(); ++i) {
-      const bool on = faults_[i].active(t);
-      if (on == was_active_[i]) continue;
-      events.push_back({t, on ? "fault_start" : "fault_end", to_string(faults_[i].type)});
-      started += on ? 1 : 0;
-      was_active_[i] = on;
-    }
-    return started;
-  }
-
- private:
-  const std::vector<Fault>& faults_;
-  std::vector<bool> was_active_;
-};
 
 /// The run folder: run.csv (a row per control step), paths.csv (every plan),
 /// and at the end obstacles.csv and summary.json.
@@ -226,21 +196,10 @@ RunSummary run_scenario(const Scenario& sc, const RunOptions& opt) {
   // The simulated van and its world.
   Pose2 start = sc.start ? *sc.start : (on_route ? route_path.front().pose : lot->entrance);
   const Scenario drawn = randomized(sc, &start);  // Monte Carlo offsets from the seed (if any)
-  VehicleState init;
-  init.pose = start;
-  init.vx_mps = sc.start_speed_mps;
-  vehicle::VehiclePlant plant(params, sc.plant, init);
-  World world(static_map, drawn.obstacles);
-  Sensors sensors(sc.gps, sc.odometry, radar_config(sc, params), sc.lidar, sc.seed);
-  FaultSchedule faults(sc.faults);
-  // MANUAL first when the scenario has a route for the driver, else AUTO.
-  std::unique_ptr<DriverModel> driver;
-  if (!sc.manual_route.empty()) {
-    driver = std::make_unique<DriverModel>(sc.manual_route, params.geometry.wheelbase_m, params.steering.max_angle_rad,
-                                           sc.driver);
-  }
-
   RunFolder folder(opt.out_dir);
+  SimulatedVan van(drawn, params, static_map, start, stack::gate_config(config), folder.file("can.log"));
+  const bool manual_first = !sc.manual_route.empty();  // MANUAL first when the scenario has a route for the driver
+
   RunSummary sum;
   sum.scenario = sc.name;
   std::vector<double> cross, solve_ms, speed_error, step_ms;
@@ -264,42 +223,22 @@ RunSummary run_scenario(const Scenario& sc, const RunOptions& opt) {
   // The driving stack, as on the van.
   stack::Stack stack(config, static_map,
                      on_route ? stack::Task::follow(route_path, route->name) : stack::Task::park(goals), start,
-                     driver ? Mode::kManual : Mode::kAuto, 0.0);
+                     manual_first ? Mode::kManual : Mode::kAuto, 0.0);
   record(stack.take_events(), stack.take_plans());
   if (stack.end() != stack::End::kNone) sum.end_reason = to_string(stack.end());
+  // Optionally through CAN: stack -> gate -> bus -> rig emulator -> plant.
+  van.start(!manual_first && sum.end_reason.empty(), sum.events);
+  if (van.gate_refused()) sum.end_reason = "gate_refused";
   Command cmd;
   cmd.gear = Gear::kDrive;
-
-  // Optionally through CAN: stack -> gate -> bus -> rig emulator -> plant.
-  std::unique_ptr<hil::CanLoop> can;
-  hil::GateMode gate_mode = hil::GateMode::kManual;
-  auto engage_gate = [&](double t) {
-    hil::RigState rig;
-    rig.steering_rad = plant.snapshot().state.steering_rad;
-    if (can->engage(rig, t)) return true;
-    sum.events.push_back({t, "gate", can->gate().reason()});
-    sum.end_reason = "gate_refused";
-    return false;
-  };
-  if (!sc.can_dbc.empty()) {
-    can = std::make_unique<hil::CanLoop>(hil::DbcDatabase::load(sc.can_dbc), stack::gate_config(config),
-                                         folder.file("can.log"), 0.25, params.steering.ratio);
-    // With a driver the gate stays in MANUAL (the driver drives through the
-    // rig's wheel and pedals) until the handover engages it.
-    if (!driver && sum.end_reason.empty()) engage_gate(0.0);
-    gate_mode = can->gate().mode();
-    sum.events.push_back({0.0, "gate", hil::to_string(gate_mode)});
-  }
 
   auto* mpc = dynamic_cast<control::MpcController*>(&stack.controller());
   const control::MpcSolverOptions mpc_solver = mpc ? mpc->config().solver : control::MpcSolverOptions{};
   bool mpc_forced = false;
   std::uint64_t solves_logged = 0;
-  double applied_steering = plant.snapshot().state.steering_rad;
   double prev_lat = 0.0, last_progress = 0.0;
   sum.min_clearance_m = std::numeric_limits<double>::infinity();
   const double dt = sc.control_dt_s;
-  const int substeps = static_cast<int>(std::lround(dt / sc.plant_dt_s));
   std::size_t step = 0;
 
   // An exception inside the loop ends the run as "error": what was logged
@@ -318,8 +257,9 @@ RunSummary run_scenario(const Scenario& sc, const RunOptions& opt) {
         sum.events.push_back({t, "interrupted", "stop requested"});
         break;
       }
-      sum.faults_injected += faults.update(t, sum.events);
-      if (mpc && (faults.active(FaultType::kMpcTimeout, t) != nullptr) != mpc_forced) {
+      // The simulated world and what the van's sensors make of it.
+      stack::Measurements m = van.sense(t, sum.events);
+      if (mpc && (van.fault(FaultType::kMpcTimeout, t) != nullptr) != mpc_forced) {
         mpc_forced = !mpc_forced;
         control::MpcSolverOptions o = mpc_solver;
         if (mpc_forced) o.max_cpu_time_s = 1e-9;  // every solve times out: the fallback, then a controlled stop
@@ -329,40 +269,11 @@ RunSummary run_scenario(const Scenario& sc, const RunOptions& opt) {
         opt.progress(t, sc.duration_s);
         last_progress = t;
       }
-      const vehicle::PlantSnapshot snap = plant.snapshot();
+      const vehicle::PlantSnapshot& snap = van.truth();
       const VehicleState& truth = snap.state;
-
-      // The world and what the van's sensors make of it. Every sensor is
-      // sampled even when a fault drops its output, so that the noise
-      // sequence (and a run without the fault) stays the same.
-      for (const std::string& id : world.update(t, truth.pose.position())) {
-        sum.events.push_back({t, "obstacle_appeared", id});
-      }
-      stack::Measurements m;
-      m.t_s = t;
-      sensors.odometry(truth, m.speed_mps, m.yaw_rate_radps);
-      m.lateral_mps = truth.vy_mps - params.geometry.lr_m * truth.yaw_rate_radps;  // the IMU's
-      m.motion = truth;  // the IMU and the EPS's angle sensor, noise-free
-      Pose2 fix;
-      if (sensors.gps(t, truth.pose, fix) && faults.active(FaultType::kGpsDropout, t) == nullptr) {
-        if (const Fault* jump = faults.active(FaultType::kGpsJump, t)) fix.x_m += jump->magnitude;
-        m.gps = fix;
-      }
-      Scan scan;
-      if (sensors.lidar(t, truth.pose, world, scan) && faults.active(FaultType::kLidarMiss, t) == nullptr) {
-        m.scans.push_back(scan);
-      }
-      if (sensors.radar(t, truth.pose, world, scan) && faults.active(FaultType::kRadarMiss, t) == nullptr) {
-        m.scans.push_back(scan);
-      }
       if (stack.mode() == Mode::kManual) {
-        cmd = driver->step(truth, dt);
-        if (driver->arrived(truth)) {
-          // The driver stopped at the entrance and hands over: the space was
-          // picked; the driver lets go of the wheel and the pedals, the gate engages.
-          sum.events.push_back({t, "handover", "driver stopped at the end of the manual route"});
-          m.handover = !can || engage_gate(t);
-        }
+        cmd = van.drive(t, m.handover, sum.events);
+        if (van.gate_refused()) sum.end_reason = "gate_refused";
       }
 
       stack::StackOutput out = stack.step(m);
@@ -374,7 +285,7 @@ RunSummary run_scenario(const Scenario& sc, const RunOptions& opt) {
 
       // Record this step.
       const map::Polygon body = footprint.polygon(truth.pose);
-      const double clearance = world.clearance_m(body);
+      const double clearance = van.world().clearance_m(body);
       sum.min_clearance_m = std::min(sum.min_clearance_m, clearance);
       const double lat = snap.lat_accel_mps2;
       if (step > 0) sum.max_lat_jerk_mps3 = std::max(sum.max_lat_jerk_mps3, std::abs(lat - prev_lat) / dt);
@@ -419,40 +330,9 @@ RunSummary run_scenario(const Scenario& sc, const RunOptions& opt) {
       }
       if (!sum.end_reason.empty()) break;
 
-      Command applied = cmd;
-      if (can) {
-        hil::RigState rig;
-        rig.steering_rad = truth.steering_rad;
-        if (mode == Mode::kManual) {  // the driver model at the rig's wheel and pedals
-          rig.driver_present = true;
-          rig.driver_wheel_rad = cmd.steering_rad * params.steering.ratio;
-          rig.driver_accel_pct = cmd.pedal_pct;
-          rig.driver_brake_pct = cmd.brake_pct;
-        }
-        const Fault* delay = faults.active(FaultType::kCanDelay, t);
-        can->set_link_fault({faults.active(FaultType::kCanLoss, t) != nullptr,
-                             faults.active(FaultType::kCanCorrupt, t) != nullptr, delay ? delay->magnitude : 0.0});
-        const int watchdog = can->rig_timeouts();
-        applied = can->step(cmd, rig, t);
-        if (can->rig_timeouts() != watchdog) {
-          sum.events.push_back({t, "rig_watchdog", "no valid command frame for 0.25 s: the rig brakes"});
-        }
-        if (can->gate().mode() != gate_mode) {
-          gate_mode = can->gate().mode();
-          sum.events.push_back({t, "gate", std::string(hil::to_string(gate_mode)) + ": " + can->gate().reason()});
-        }
-      }
-      // A weak EPS limits what the actuator does, whichever way the command
-      // reached it (directly or through the CAN loop's rig).
-      if (const Fault* weak = faults.active(FaultType::kSteeringRateLimit, t)) {
-        const double step_rad = weak->magnitude * dt;
-        applied.steering_rad =
-            applied_steering + std::clamp(applied.steering_rad - applied_steering, -step_rad, step_rad);
-      }
-      applied_steering = applied.steering_rad;
       step_ms.push_back(std::chrono::duration<double, std::milli>(Clock::now() - step_t0).count() -
                         planning_in_step_ms);
-      for (int i = 0; i < substeps; ++i) plant.step(applied, sc.plant_dt_s);
+      van.actuate(cmd, mode == Mode::kManual, t, sum.events);
     }
   } catch (const std::exception& e) {
     sum.end_reason = "error";
@@ -460,7 +340,8 @@ RunSummary run_scenario(const Scenario& sc, const RunOptions& opt) {
     sum.events.push_back({static_cast<double>(step) * dt, "error", e.what()});
   }
 
-  const vehicle::PlantSnapshot last = plant.snapshot();
+  const vehicle::PlantSnapshot last = van.final_state();
+  sum.faults_injected = van.faults_injected();
   sum.final_pose = last.state.pose;
   sum.sim_time_s = static_cast<double>(step) * dt;
   sum.energy_wh = last.energy_used_wh;
@@ -495,7 +376,7 @@ RunSummary run_scenario(const Scenario& sc, const RunOptions& opt) {
   }
   sum.wall_time_s = std::chrono::duration<double>(Clock::now() - wall0).count();
   sum.real_time_factor = sum.wall_time_s > 0.0 ? sum.sim_time_s / sum.wall_time_s : 0.0;
-  folder.finish(world, sum);
+  folder.finish(van.world(), sum);
   return sum;
 }
 
