@@ -41,9 +41,10 @@ struct RunSummary {
   std::vector<double> planning_time_ms;
   double solve_median_ms{0.0}, solve_p99_ms{0.0}, solve_max_ms{0.0};
   int solves_late{0};  ///< MPC steps whose solve missed its deadline (MpcSolverOptions::deadline_s)
-  /// Wall time of each control step's work (sensors, obstacle layer,
-  /// supervisor, controller, logging; not the plant's integration, and not
-  /// the planner, whose times are planning_time_ms: on the van it runs beside
+  /// Wall time of each control step's work (the simulated sensors, the
+  /// stack's step: localisation, obstacle layer, controller, supervisor; the
+  /// logging; not the actuators and the plant's integration, and not the
+  /// planner, whose times are planning_time_ms: on the van it runs beside
   /// the control loop): median, 99th percentile, maximum, and the steps over
   /// 50 ms (half the control period). Zero when deterministic.
   double step_median_ms{0.0}, step_p99_ms{0.0}, step_max_ms{0.0};
