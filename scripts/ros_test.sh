@@ -253,7 +253,8 @@ expect_exit2 "/stack/direction" stack _stack:="$repo/config/stack.yaml" _lot:="$
 expect_exit2 "missing parameter" sim
 expect_exit2 "real_time_factor" sim _scenario:="$repo/config/scenarios/reverse_parking.yaml" _real_time_factor:=-1
 expect_exit2 "mpc_timeout is a fault of the car computer" sim _scenario:="$repo/config/scenarios/fault_mpc_timeout.yaml"
-expect_exit2 "can_loss: the sim node's CAN path has no link faults" sim _scenario:="$repo/config/scenarios/fault_can_loss.yaml"
+expect_exit2 "has its own CAN loop" sim _scenario:="$repo/config/scenarios/fault_can_loss.yaml" _real_time_factor:=1 \
+  _rig_bus:=socketcand://127.0.0.1:1/can0
 expect_exit2 "unknown scheme" can_bridge _stack:="$repo/config/stack.yaml" _bus:=vcan0
 expect_exit2 "/hmi/mode: expected AUTO or MANUAL, got 'SEMI'" hmi _lot:="$lot" _mode:=SEMI
 echo "== bad parameters: $(stage_secs)"

@@ -159,8 +159,9 @@ TEST(ParkThroughRos, SelectingASpaceParksTheVanInIt) {
   ASSERT_TRUE(listed) << space << " is not in /parking_spaces";
   if (wait_for_handover) {
     auto handed_over = [&] {
-      return std::any_of(events.begin(), events.end(),
-                         [](const std::string& e) { return e.rfind("handover", 0) == 0; });
+      return std::any_of(events.begin(), events.end(), [](const std::string& e) {
+        return autodrive::ros_bridge::event_from_line(e).type == "handover";
+      });
     };
     const double manual_s = ros::Time::now().toSec();
     while (ros::ok() && !handed_over() && ros::Time::now().toSec() - manual_s < 60.0) {
