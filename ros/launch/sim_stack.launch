@@ -19,6 +19,7 @@
   <arg name="rate" default="1.0"/>
   <arg name="rviz" default="false"/>
   <arg name="mode" default="AUTO"/>
+  <arg name="driver_presses_auto" default="false"/>  <!-- true: the sim's driver sets AUTO at the handover -->
   <arg name="mpc_time_cap" default="0"/>  <!-- > 0: the MPC's wall-clock cap per solve [s] -->
   <arg name="lockstep_wait" default="1.0"/>  <!-- wall seconds the sim waits for a command -->
   <arg name="direction" default="reverse"/>  <!-- auto, forward, reverse: the shipped scenarios park reverse-in -->
@@ -31,6 +32,7 @@
     <param name="scenario" value="$(arg scenario)"/>
     <param name="real_time_factor" value="$(arg rate)"/>
     <param name="lockstep_wait_s" value="$(arg lockstep_wait)"/>
+    <param name="driver_presses_auto" value="$(arg driver_presses_auto)"/>
     <param if="$(arg can)" name="hub_port" value="$(arg can_port)"/>
     <param if="$(arg can)" name="rig_bus" value="socketcand://127.0.0.1:$(arg can_port)/can0"/>
   </node>

@@ -35,7 +35,7 @@ class HmiNode {
     select_pub_ = nh.advertise<std_msgs::String>("select_space", 1);
     mode_pub_ = nh.advertise<std_msgs::String>("hmi/mode", 1, true);
     text_pub_ = nh.advertise<visualization_msgs::Marker>("hmi/text", 1, true);
-    subs_.push_back(nh.subscribe("hmi/set_mode", 5, &HmiNode::on_set_mode, this));
+    subs_.push_back(nh.subscribe("hmi/set_mode", 5, &HmiNode::on_set_mode, this, ros::TransportHints().tcpNoDelay()));
     subs_.push_back(
         nh.subscribe<std_msgs::String>("planner/status", 5, [this](const auto& m) { show(planner_, m->data); }));
     subs_.push_back(

@@ -27,7 +27,9 @@
 // MANUAL: a scenario with a `manual:` route has a driver (sim::DriverModel) who
 //      drives the van down it while the commands say MANUAL (or none come),
 //      stops at its end and says so on /sim/events (handover); then the
-//      van stands braked until the commands of AUTO.
+//      van stands braked until the commands of AUTO. With ~driver_presses_auto
+//      the driver also sets AUTO on /hmi/set_mode then, before that period's
+//      sample goes out (as autodrive run hands over in the step the driver stops).
 // The rig (~rig_bus): the sim is also the emulator of the EPS and the pedal box
 //      on a CAN bus (hil::RigEmulator): it reports the steering angle and the
 //      pedals (and, while the driver drives, the hand wheel) every tick, and
@@ -42,7 +44,8 @@
 //      simulation instead of delaying the commands; with the rig also for
 //      the command frames), ~rig_bus ("": no rig; socketcand://127.0.0.1:29536/can0),
 //      ~hub_port (0: none; else a socketcand hub on 127.0.0.1 at this port, bus
-//      can0, that the rig, the bridge and other tools join), ~rig_timeout_s (0.25).
+//      can0, that the rig, the bridge and other tools join), ~rig_timeout_s (0.25),
+//      ~driver_presses_auto (false).
 
 #include <algorithm>
 #include <cmath>
@@ -102,6 +105,8 @@ class SimNode {
     pnh.param("lockstep_wait_s", lockstep_wait_s_, 1.0);
     if (!(lockstep_wait_s_ > 0.0)) throw Error(pnh.resolveName("lockstep_wait_s"), "expected a positive time");
     has_driver_ = !drawn_.manual_route.empty();
+    pnh.param("driver_presses_auto", driver_presses_auto_, false);
+    if (driver_presses_auto_) set_mode_pub_ = nh.advertise<std_msgs::String>("hmi/set_mode", 1);
     open_rig(pnh);
     period_ = kTick / rtf;
     ticks_per_control_ = std::max(1L, std::lround(drawn_.control_dt_s / kTick));
@@ -115,7 +120,7 @@ class SimNode {
     radar_pub_ = nh.advertise<sensor_msgs::PointCloud2>("radar/points", 2);
     events_pub_ = nh.advertise<std_msgs::String>("sim/events", 20);
     marker_pub_ = nh.advertise<visualization_msgs::Marker>("vehicle/marker", 2);
-    cmd_sub_ = nh.subscribe("cmd", 10, &SimNode::on_command, this);
+    cmd_sub_ = nh.subscribe("cmd", 10, &SimNode::on_command, this, ros::TransportHints().tcpNoDelay());
     // With its own CAN loop the scenario's gate engages at once when no driver drives first (as autodrive run).
     std::vector<stack::Event> events;
     van_.start(!has_driver_, events);
@@ -258,7 +263,6 @@ class SimNode {
     std::vector<stack::Event> events;
     const stack::Measurements m = van_.sense(t_, events);
     const vehicle::PlantSnapshot& snap = van_.truth();
-    publish_sample(m, snap, now);
     if (!crashed_ && van_.world().collides(footprint_.polygon(snap.state.pose))) {
       crashed_ = true;  // the van stays where it hit (as a run of autodrive run ends there)
       events.push_back({t_, "collision", "the van stops here"});
@@ -267,9 +271,15 @@ class SimNode {
       bool handed_over = false;
       driver_cmd_ = van_.drive(t_, handed_over, events);
       handed_over_ = handed_over;
+      if (handed_over_ && driver_presses_auto_) {  // the driver presses the HMI's AUTO as they stop
+        std_msgs::String a;
+        a.data = "AUTO";
+        set_mode_pub_.publish(a);
+      }
     }
     publish(events);
     events.clear();
+    publish_sample(m, snap, now);  // after the handover's AUTO: the stack steps on the sample's odometry
     wait_for_command();
 
     // Out of MANUAL the stack's command (through the rig: what it decoded);
@@ -358,6 +368,8 @@ class SimNode {
   sim::SimulatedVan van_;
   collision::Footprint footprint_;
   bool has_driver_{false}, handed_over_{false}, crashed_{false};
+  bool driver_presses_auto_{false};  ///< the driver sets AUTO on /hmi/set_mode at the handover
+  ros::Publisher set_mode_pub_;
   Command driver_cmd_{0.0, 0.0, 100.0, Gear::kDrive};
   Command cmd_{0.0, 0.0, 100.0, Gear::kDrive};
   Gear gear_{Gear::kDrive};

@@ -59,6 +59,7 @@
 #include "autodrive/map/map_io.hpp"
 #include "autodrive/map/parking_lot.hpp"
 #include "autodrive/stack/config_io.hpp"
+#include "autodrive/stack/localizer.hpp"
 #include "autodrive/stack/planner.hpp"
 #include "autodrive/stack/stack.hpp"
 
@@ -105,19 +106,26 @@ class StackNode {
     prediction_pub_ = nh.advertise<visualization_msgs::Marker>("mpc/prediction", 2);
     if (search_tree_) tree_pub_ = nh.advertise<visualization_msgs::Marker>("planner/search_tree", 1, true);
 
-    subs_.push_back(nh.subscribe("vehicle/odometry", 20, &StackNode::on_wheels, this));
-    subs_.push_back(nh.subscribe<sensor_msgs::Imu>("vehicle/imu", 20, [this](const auto& m) { imu_ = *m; }));
-    subs_.push_back(nh.subscribe<autodrive::DriveCommand>("vehicle/status", 20,
-                                                          [this](const auto& m) { steering_rad_ = m->steering_rad; }));
-    subs_.push_back(nh.subscribe<geometry_msgs::PoseStamped>("gps/pose", 20, [this](const auto& m) {
-      fix_ = ros_bridge::to_pose2(m->pose);
-      fix_t_ = m->header.stamp.toSec();
-    }));
+    // The sensors without Nagle's delay: a period's messages come as they are
+    // sent, not up to a delayed ACK later (they would miss their step).
+    const ros::TransportHints no_delay = ros::TransportHints().tcpNoDelay();
+    subs_.push_back(nh.subscribe("vehicle/odometry", 20, &StackNode::on_wheels, this, no_delay));
+    subs_.push_back(nh.subscribe<sensor_msgs::Imu>(
+        "vehicle/imu", 20, [this](const auto& m) { imu_ = *m; }, nullptr, no_delay));
+    subs_.push_back(nh.subscribe<autodrive::DriveCommand>(
+        "vehicle/status", 20, [this](const auto& m) { steering_rad_ = m->steering_rad; }, nullptr, no_delay));
+    subs_.push_back(nh.subscribe<geometry_msgs::PoseStamped>(
+        "gps/pose", 20,
+        [this](const auto& m) {
+          fix_ = ros_bridge::to_pose2(m->pose);
+          fix_t_ = m->header.stamp.toSec();
+        },
+        nullptr, no_delay));
     subs_.push_back(nh.subscribe<sensor_msgs::PointCloud2>(
-        "lidar/points", 5, [this](const auto& m) { clouds_.push_back({*m, &config_.lidar_mount}); }));
+        "lidar/points", 5, [this](const auto& m) { clouds_.push_back({*m, &config_.lidar_mount}); }, nullptr, no_delay));
     subs_.push_back(nh.subscribe<sensor_msgs::PointCloud2>(
-        "radar/points", 5, [this](const auto& m) { clouds_.push_back({*m, &config_.radar_mount}); }));
-    subs_.push_back(nh.subscribe("hmi/mode", 5, &StackNode::on_mode, this));
+        "radar/points", 5, [this](const auto& m) { clouds_.push_back({*m, &config_.radar_mount}); }, nullptr, no_delay));
+    subs_.push_back(nh.subscribe("hmi/mode", 5, &StackNode::on_mode, this, no_delay));
     subs_.push_back(nh.subscribe<std_msgs::String>("select_space", 5, [this](const auto& m) { select(m->data); }));
     subs_.push_back(nh.subscribe("move_base_simple/goal", 5, &StackNode::on_click, this));
 
@@ -244,6 +252,7 @@ class StackNode {
         ROS_INFO_THROTTLE(5.0, "stack: waiting for %s", !fix_ ? "a GPS fix (the start pose)" : "the HMI's mode");
         return;
       }
+      last_step_s_ = t;
       stack_.emplace(config_, grid_, stack::Task::park({}), *fix_,
                      hmi_mode_ == "MANUAL" ? Mode::kManual : Mode::kAuto, t, stack::StackOptions{true});
       handover_ = false;
@@ -274,9 +283,17 @@ class StackNode {
                         late_fixes_);
     }
     fix_.reset();
-    // Scans start where the sensor sits on the estimated van (the estimate of the last step).
-    for (const Cloud& c : clouds_) {
-      m.scans.push_back(ros_bridge::to_scan(c.msg, stack_->estimate().compose(*c.mount).position()));
+    // Scans start where the sensor sits on the estimated van at this step: the
+    // stack localises inside step(), after taking the scans, so the last
+    // estimate is carried forward over this step's odometry by a
+    // stack::Localizer of its own (dead reckoning only; at 2 m/s the last
+    // estimate alone would put the origin 0.2 m behind).
+    if (!clouds_.empty()) {
+      stack::Localizer ahead(stack_->estimate(), config_.localizer, config_.safety, t);
+      ahead.predict(m.speed_mps, m.lateral_mps, m.yaw_rate_radps, t - last_step_s_);
+      for (const Cloud& c : clouds_) {
+        m.scans.push_back(ros_bridge::to_scan(c.msg, ahead.pose().compose(*c.mount).position()));
+      }
     }
     clouds_.clear();
     m.handover = handover_;
@@ -284,6 +301,7 @@ class StackNode {
 
     const auto t0 = std::chrono::steady_clock::now();
     stack::StackOutput out = stack_->step(m);
+    last_step_s_ = t;
     const double step_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
 
     const Command cmd = out.command ? *out.command : Command{m.motion.steering_rad, 0.0, 0.0, Gear::kDrive};
@@ -496,7 +514,7 @@ class StackNode {
   // What came since the last step.
   std::optional<nav_msgs::Odometry> due_;  ///< the period's wheel odometry, stepped at due_wall_
   ros::WallTime due_wall_;
-  double next_step_s_{0.0};
+  double next_step_s_{0.0}, last_step_s_{0.0};
   std::optional<sensor_msgs::Imu> imu_;
   std::optional<Pose2> fix_;
   double fix_t_{0.0};

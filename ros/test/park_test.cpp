@@ -98,6 +98,12 @@ TEST(ParkThroughRos, SelectingASpaceParksTheVanInIt) {
                                                       [&](const auto& m) { tree_points = m->points.size(); });
   bool wait_for_handover = false;  // a scenario with a driver: select once the driver has stopped at the entrance
   pnh.param("wait_for_handover", wait_for_handover, wait_for_handover);
+  // ... or select at once (the stack keeps the space for AUTO) and let the
+  // sim's driver set AUTO as they stop (the sim's ~driver_presses_auto).
+  bool driver_engages = false;
+  pnh.param("driver_engages", driver_engages, driver_engages);
+  std_msgs::String msg;
+  msg.data = space;
   int min_stops = 0, max_stops = 0;  // emergency stops expected (an obstacle on the way: at least one)
   pnh.param("min_emergency_stops", min_stops, min_stops);
   pnh.param("max_emergency_stops", max_stops, max_stops);
@@ -157,6 +163,7 @@ TEST(ParkThroughRos, SelectingASpaceParksTheVanInIt) {
   bool listed = false;
   for (const auto& s : spaces->spaces) listed = listed || s.id == space;
   ASSERT_TRUE(listed) << space << " is not in /parking_spaces";
+  if (driver_engages) select.publish(msg);
   if (wait_for_handover) {
     auto handed_over = [&] {
       return std::any_of(events.begin(), events.end(), [](const std::string& e) {
@@ -171,10 +178,8 @@ TEST(ParkThroughRos, SelectingASpaceParksTheVanInIt) {
     ASSERT_TRUE(handed_over()) << "the driver did not reach the end of the manual route";
     std::printf("handover after %.1f s simulated\n", ros::Time::now().toSec() - manual_s);
   }
-  std_msgs::String msg;
-  msg.data = space;
-  select.publish(msg);
-  if (wait_for_handover) {  // the driver has stopped and the space is picked: AUTO (the driver hands over)
+  if (!driver_engages) select.publish(msg);
+  if (wait_for_handover && !driver_engages) {  // the driver has stopped and the space is picked: AUTO (the driver hands over)
     ros::WallDuration(0.3).sleep();
     std_msgs::String m;
     m.data = "AUTO";
