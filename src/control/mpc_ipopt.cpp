@@ -459,6 +459,8 @@ struct MpcController::Impl {
   std::atomic<std::uint64_t> solves{0};
   std::optional<std::chrono::steady_clock::time_point> host_step_start;  ///< of the next step (begin_step)
   std::uint64_t late{0};  ///< steps whose solve missed the deadline (or could not start: one was still running)
+  int inflight_age{0};    ///< steps since the solve in flight was started
+  std::chrono::steady_clock::time_point inflight_start;
   Command previous{};
   // A solve that missed its step's deadline, still running (last member: it
   // is waited for before the rest is destroyed).
@@ -487,6 +489,18 @@ struct MpcController::Impl {
     if (inflight.valid()) (void)inflight.get();
   }
 
+  /// A late solve's solution, `age` steps after the step it was made for:
+  /// the plan of the fallback (shifted previous plan) from now on, `age`
+  /// stages in (the fallback advances the cursor before it reads).
+  void adopt(const MpcSolution& solution, int age) {
+    if (solution.status != MpcStatus::kSolved || solution.pedal_pct.empty()) return;
+    last = solution;
+    plan_steering = solution.steering_rad;
+    plan_pedal = solution.pedal_pct;
+    plan_cursor = static_cast<std::size_t>(std::max(0, age - 1));
+    failures = 0;
+  }
+
   /// This step's solve within the deadline from `step_start`; none when it is
   /// late, or when an earlier step's late solve is still running (a single
   /// solver: one solve at a time).
@@ -494,14 +508,24 @@ struct MpcController::Impl {
                                          const std::vector<ReferencePoint>& ref,
                                          std::chrono::steady_clock::time_point step_start) {
     if (inflight.valid()) {
-      if (inflight.wait_for(std::chrono::seconds(0)) != std::future_status::ready) {
+      // At most a control period after it started: on a host on a real clock
+      // that has passed (no wait); a simulation stepping faster than real
+      // time waits as long as a real step would have.
+      const auto period =
+          std::chrono::duration_cast<std::chrono::steady_clock::duration>(std::chrono::duration<double>(config.dt_s));
+      if (inflight.wait_until(inflight_start + period) != std::future_status::ready) {
         ++late;
+        ++inflight_age;
         return std::nullopt;
       }
-      (void)inflight.get();  // too late for its step; its iterate warm-starts this one
+      // Too late for its step; its iterate warm-starts this one, and a
+      // solution is the plan the fallback follows, shifted by its age.
+      adopt(inflight.get(), inflight_age + 1);
     }
     if (config.solver.deadline_s <= 0.0) return solve(s, prev, ref);
     inflight = std::async(std::launch::async, [this, s, prev, ref] { return solve(s, prev, ref); });
+    inflight_start = std::chrono::steady_clock::now();
+    inflight_age = 0;
     const auto until = step_start + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
                                         std::chrono::duration<double>(config.solver.deadline_s));
     if (inflight.wait_until(until) != std::future_status::ready) {

@@ -281,8 +281,11 @@ TEST(Mpc, ForcedNonConvergenceFallsBackToThePlanThenStops) {
 }
 
 // A step whose solve misses the deadline drives the shifted previous plan
-// and does not wait: the solve goes on beside the steps and its iterate
-// warm-starts the next solve; with the deadline off, steps solve again.
+// and does not wait: the solve goes on beside the steps, and when it is done
+// (at the latest a control period after it started: a simulation waits that
+// long) its solution, one step old, is the plan the next late step follows.
+// A van whose every solve is late still tracks; with the deadline off, steps
+// solve again.
 TEST(Mpc, AStepWhoseSolveIsLateDrivesTheShiftedPlanAndTheSolveGoesOnBesideIt) {
   const vehicle::VehicleParams p;
   MpcConfig cfg = test_config();
@@ -300,24 +303,23 @@ TEST(Mpc, AStepWhoseSolveIsLateDrivesTheShiftedPlanAndTheSolveGoesOnBesideIt) {
     return out;
   };
   for (int k = 0; k < 20; ++k) ASSERT_EQ(step(k).status, ControlStatus::kOk) << k;
-  const std::uint64_t solves = mpc.solve_count();
   MpcSolverOptions o = cfg.solver;
   o.deadline_s = 1e-6;  // shorter than any solve (a thread takes longer to start)
   mpc.set_solver_options(o);
-  const ControlOutput late = step(20);
-  EXPECT_EQ(late.status, ControlStatus::kFallback);
-  EXPECT_TRUE(late.command.is_finite());
-  EXPECT_EQ(mpc.late_solves(), 1u);
-  // Late again and again: after max_consecutive_failures, a controlled stop.
-  for (int k = 21; k < 24; ++k) step(k);
-  EXPECT_EQ(step(24).status, ControlStatus::kStopping);
-  EXPECT_GE(mpc.late_solves(), 3u);
+  for (int k = 20; k < 60; ++k) {
+    const ControlOutput late = step(k);
+    ASSERT_EQ(late.status, ControlStatus::kFallback) << k;
+    ASSERT_TRUE(late.command.is_finite());
+  }
+  EXPECT_EQ(mpc.late_solves(), 40u);
+  const VehicleState s = plant.snapshot().state;
+  EXPECT_GT(s.vx_mps, 1.0);               // driving on, not stopping
+  EXPECT_LT(std::abs(s.pose.y_m), 0.15);  // on the path (it started 0.5 m off)
   o.deadline_s = 0.0;
   mpc.set_solver_options(o);  // waits for the solve in flight
-  EXPECT_GT(mpc.solve_count(), solves);
   int ok = 0;
-  for (int k = 25; k < 60; ++k) ok += step(k).status == ControlStatus::kOk;
-  EXPECT_GE(ok, 30);
+  for (int k = 60; k < 80; ++k) ok += step(k).status == ControlStatus::kOk;
+  EXPECT_EQ(ok, 20);
 }
 
 TEST(Mpc, BadConfigurationIsRejected) {
