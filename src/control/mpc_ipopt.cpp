@@ -460,6 +460,7 @@ struct MpcController::Impl {
   std::optional<std::chrono::steady_clock::time_point> host_step_start;  ///< of the next step (begin_step)
   std::uint64_t late{0};  ///< steps whose solve missed the deadline (or could not start: one was still running)
   int inflight_age{0};    ///< steps since the solve in flight was started
+  double waited_ms{0.0};  ///< this step's wait for it (ControlOutput::waited_ms)
   std::chrono::steady_clock::time_point inflight_start;
   Command previous{};
   // A solve that missed its step's deadline, still running (last member: it
@@ -513,7 +514,10 @@ struct MpcController::Impl {
       // time waits as long as a real step would have.
       const auto period =
           std::chrono::duration_cast<std::chrono::steady_clock::duration>(std::chrono::duration<double>(config.dt_s));
-      if (inflight.wait_until(inflight_start + period) != std::future_status::ready) {
+      const auto wait_start = std::chrono::steady_clock::now();
+      const bool done = inflight.wait_until(inflight_start + period) == std::future_status::ready;
+      waited_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - wait_start).count();
+      if (!done) {
         ++late;
         ++inflight_age;
         return std::nullopt;
@@ -526,8 +530,12 @@ struct MpcController::Impl {
     inflight = std::async(std::launch::async, [this, s, prev, ref] { return solve(s, prev, ref); });
     inflight_start = std::chrono::steady_clock::now();
     inflight_age = 0;
-    const auto until = step_start + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
-                                        std::chrono::duration<double>(config.solver.deadline_s));
+    // After a wait for a late solve the step starts later (a simulation's stand-in for real time).
+    const auto waited = std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+        std::chrono::duration<double, std::milli>(waited_ms));
+    const auto until = step_start + waited +
+                       std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                           std::chrono::duration<double>(config.solver.deadline_s));
     if (inflight.wait_until(until) != std::future_status::ready) {
       ++late;
       return std::nullopt;
@@ -816,6 +824,7 @@ ControlOutput MpcController::step(const VehicleState& state, const ReferenceTraj
   Impl& m = *impl_;
   ControlOutput out;
   const auto t0 = std::chrono::steady_clock::now();
+  m.waited_ms = 0.0;
   try {
     m.tracking = reference.track(state, m.tracking);
     out.tracking = m.tracking;
@@ -854,7 +863,9 @@ ControlOutput MpcController::step(const VehicleState& state, const ReferenceTraj
   if (!out.command.is_finite()) out.command = Command{0.0, 0.0, 30.0, m.previous.gear};
   m.host_step_start.reset();
   m.previous = out.command;
-  out.compute_time_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+  out.waited_ms = m.waited_ms;
+  out.compute_time_ms =
+      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count() - m.waited_ms;
   return out;
 }
 

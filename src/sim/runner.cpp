@@ -330,8 +330,9 @@ RunSummary run_scenario(const Scenario& sc, const RunOptions& opt) {
       }
       if (!sum.end_reason.empty()) break;
 
+      // Not the planner's time, nor the wait that stands in for real time between steps.
       step_ms.push_back(std::chrono::duration<double, std::milli>(Clock::now() - step_t0).count() -
-                        planning_in_step_ms);
+                        planning_in_step_ms - out.control.waited_ms);
       van.actuate(cmd, mode == Mode::kManual, t, sum.events);
     }
   } catch (const std::exception& e) {

@@ -24,8 +24,12 @@ const char* to_string(ControlStatus s) noexcept;
 struct ControlOutput {
   Command command;
   ControlStatus status{ControlStatus::kOk};
-  Tracking tracking;  ///< where the vehicle was on the reference
-  double compute_time_ms{0.0};
+  Tracking tracking;            ///< where the vehicle was on the reference
+  double compute_time_ms{0.0};  ///< wall time of step(), without waited_ms
+  /// Wall time step() waited for an earlier step's late solve: what a host
+  /// stepping faster than real time spends in place of the time between two
+  /// real steps; not computation (MpcSolverOptions::deadline_s).
+  double waited_ms{0.0};
 };
 
 class Controller {
