@@ -70,11 +70,19 @@ echo "== car side: stack, can_bridge and hmi link no autodrive::sim (ldd; sim do
 
 # A private master on a free port (one for each check that starts its own).
 start_master() {  # start_master LOG: sets ROS_MASTER_URI and master_pid, waits for it
-  local log="$1" i
-  export ROS_MASTER_URI="http://localhost:$(( 20000 + RANDOM % 20000 ))"
-  roscore -p "${ROS_MASTER_URI##*:}" > "$log" 2>&1 &
-  master_pid=$!
-  for i in $(seq 50); do rostopic list > /dev/null 2>&1 && return 0; sleep 0.2; done
+  local log="$1" i try
+  for try in 1 2 3 4 5; do  # a random port may be taken: another one
+    export ROS_MASTER_URI="http://localhost:$(( 20000 + RANDOM % 20000 ))"
+    roscore -p "${ROS_MASTER_URI##*:}" > "$log" 2>&1 &
+    master_pid=$!
+    for i in $(seq 50); do
+      kill -0 "$master_pid" 2> /dev/null || break  # it gave up (e.g. the port is in use)
+      rostopic list > /dev/null 2>&1 && return 0
+      sleep 0.2
+    done
+    kill -INT "$master_pid" 2> /dev/null || true
+    wait "$master_pid" 2> /dev/null || true
+  done
   echo "== roscore did not come up (see $log)"; return 1
 }
 pids_to_stop=()
