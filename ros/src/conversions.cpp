@@ -163,8 +163,8 @@ sensor_msgs::Imu to_imu(const VehicleState& s, const ros::Time& stamp) {
   return m;
 }
 
-stack::Measurements to_measurements(const nav_msgs::Odometry& wheels, const sensor_msgs::Imu* imu,
-                                    double steering_rad, double lr_m) {
+stack::Measurements to_measurements(const nav_msgs::Odometry& wheels, const sensor_msgs::Imu* imu, double steering_rad,
+                                    double lr_m) {
   stack::Measurements m;
   m.t_s = wheels.header.stamp.toSec();
   m.speed_mps = wheels.twist.twist.linear.x;

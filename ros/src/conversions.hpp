@@ -72,8 +72,8 @@ sensor_msgs::Imu to_imu(const VehicleState& s, const ros::Time& stamp);
 /// motion the controller is given (vy = lateral + lr * yaw rate, with the
 /// van's lr_m; the IMU's yaw rate and ax; the measured steering). Without an
 /// IMU message the wheels' yaw rate stands in and ax is 0. No GPS, no scans.
-stack::Measurements to_measurements(const nav_msgs::Odometry& wheels, const sensor_msgs::Imu* imu,
-                                    double steering_rad, double lr_m);
+stack::Measurements to_measurements(const nav_msgs::Odometry& wheels, const sensor_msgs::Imu* imu, double steering_rad,
+                                    double lr_m);
 
 /// A range sensor's returns as a point cloud in `frame` (x, y; z = 0.5 m) and back:
 /// the scan's origin is not in the cloud; the reader gives it.

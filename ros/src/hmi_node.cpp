@@ -41,7 +41,8 @@ class HmiNode {
     subs_.push_back(
         nh.subscribe<std_msgs::String>("controller/status", 5, [this](const auto& m) { show(controller_, m->data); }));
     subs_.push_back(nh.subscribe<std_msgs::String>("sim/events", 5, [this](const auto& m) { show(event_, m->data); }));
-    subs_.push_back(nh.subscribe<std_msgs::String>("stack/events", 5, [this](const auto& m) { show(event_, m->data); }));
+    subs_.push_back(
+        nh.subscribe<std_msgs::String>("stack/events", 5, [this](const auto& m) { show(event_, m->data); }));
     for (const map::ParkingSpace& s : lot_.spaces) {
       if (!s.occupied) add_space(s);
     }

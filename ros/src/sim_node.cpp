@@ -77,8 +77,9 @@ sim::Scenario load_for_ros(const std::string& file) {
   sim::Scenario sc = sim::load_scenario(file);
   for (const sim::Fault& f : sc.faults) {
     if (f.type == sim::FaultType::kMpcTimeout) {
-      throw Error(sc.file + ": faults", "mpc_timeout is a fault of the car computer's MPC, not of the simulated van: "
-                                        "the sim node cannot inject it (autodrive run can)");
+      throw Error(sc.file + ": faults",
+                  "mpc_timeout is a fault of the car computer's MPC, not of the simulated van: "
+                  "the sim node cannot inject it (autodrive run can)");
     }
   }
   if (sc.lot_file.empty()) throw Error(sc.file, "the sim node needs a lot (map:)");
@@ -126,9 +127,8 @@ class SimNode {
     van_.start(!has_driver_, events);
     publish(events);
     if (van_.gate_refused()) throw Error(sc_.file, "the scenario's CAN gate refused AUTO at the start");
-    ROS_INFO("sim: scenario %s, start (%.2f, %.2f, %.2f), %.1fx real time, %zu faults%s", sc_.name.c_str(),
-             start_.x_m, start_.y_m, start_.yaw_rad, rtf, sc_.faults.size(),
-             van_.has_can() ? ", its own CAN loop" : "");
+    ROS_INFO("sim: scenario %s, start (%.2f, %.2f, %.2f), %.1fx real time, %zu faults%s", sc_.name.c_str(), start_.x_m,
+             start_.y_m, start_.yaw_rad, rtf, sc_.faults.size(), van_.has_can() ? ", its own CAN loop" : "");
   }
 
   /// Runs until shutdown: one tick per kTick / real_time_factor of wall time;
@@ -174,7 +174,8 @@ class SimNode {
     pnh.param("rig_bus", url, url);
     if (url.empty()) return;
     if (van_.has_can()) {
-      throw Error(pnh.resolveName("rig_bus"), sc_.file + " has its own CAN loop (a can: section): no rig on a bus beside it");
+      throw Error(pnh.resolveName("rig_bus"),
+                  sc_.file + " has its own CAN loop (a can: section): no rig on a bus beside it");
     }
     double timeout_s = 0.25;
     pnh.param("rig_timeout_s", timeout_s, timeout_s);

@@ -122,9 +122,17 @@ class StackNode {
         },
         nullptr, no_delay));
     subs_.push_back(nh.subscribe<sensor_msgs::PointCloud2>(
-        "lidar/points", 5, [this](const auto& m) { clouds_.push_back({*m, &config_.lidar_mount}); }, nullptr, no_delay));
+        "lidar/points", 5,
+        [this](const auto& m) {
+          clouds_.push_back({*m, &config_.lidar_mount});
+        },
+        nullptr, no_delay));
     subs_.push_back(nh.subscribe<sensor_msgs::PointCloud2>(
-        "radar/points", 5, [this](const auto& m) { clouds_.push_back({*m, &config_.radar_mount}); }, nullptr, no_delay));
+        "radar/points", 5,
+        [this](const auto& m) {
+          clouds_.push_back({*m, &config_.radar_mount});
+        },
+        nullptr, no_delay));
     subs_.push_back(nh.subscribe("hmi/mode", 5, &StackNode::on_mode, this, no_delay));
     subs_.push_back(nh.subscribe<std_msgs::String>("select_space", 5, [this](const auto& m) { select(m->data); }));
     subs_.push_back(nh.subscribe("move_base_simple/goal", 5, &StackNode::on_click, this));
@@ -141,8 +149,9 @@ class StackNode {
     spaces_pub_.publish(ros_bridge::to_msg(lot_, "map", now));
     space_markers_pub_.publish(ros_bridge::space_markers(lot_, "", "map", now));
     planner_status("ready: select a space (select_space or 2D Nav Goal)");
-    ROS_INFO("stack: %s every %.0f ms, lot %s (%zu spaces)", config_.controller == stack::ControllerType::kMpc ? "MPC" : "PID",
-             1000.0 * dt_, lot_.name.c_str(), lot_.spaces.size());
+    ROS_INFO("stack: %s every %.0f ms, lot %s (%zu spaces)",
+             config_.controller == stack::ControllerType::kMpc ? "MPC" : "PID", 1000.0 * dt_, lot_.name.c_str(),
+             lot_.spaces.size());
   }
 
   /// The callbacks and, once a period's odometry is in and its wait is over, the step.
@@ -235,8 +244,8 @@ class StackNode {
 
   // A space picked: checked here, handed to the stack at the next step (set_goals).
   void select(const std::string& id) {
-    const auto it = std::find_if(lot_.spaces.begin(), lot_.spaces.end(),
-                                 [&](const map::ParkingSpace& s) { return s.id == id; });
+    const auto it =
+        std::find_if(lot_.spaces.begin(), lot_.spaces.end(), [&](const map::ParkingSpace& s) { return s.id == id; });
     if (it == lot_.spaces.end()) return planner_status("unknown parking space '" + id + "'");
     if (it->occupied) return planner_status("space " + id + " is occupied");
     picked_ = id;
@@ -253,13 +262,13 @@ class StackNode {
         return;
       }
       last_step_s_ = t;
-      stack_.emplace(config_, grid_, stack::Task::park({}), *fix_,
-                     hmi_mode_ == "MANUAL" ? Mode::kManual : Mode::kAuto, t, stack::StackOptions{true});
+      stack_.emplace(config_, grid_, stack::Task::park({}), *fix_, hmi_mode_ == "MANUAL" ? Mode::kManual : Mode::kAuto,
+                     t, stack::StackOptions{true});
       handover_ = false;
       apply_weights();
       publish_events(stack_->take_events());
-      ROS_INFO("stack: started in %s at (%.2f, %.2f, %.2f) at t = %.2f s", stack::to_string(stack_->mode()),
-               fix_->x_m, fix_->y_m, fix_->yaw_rad, t);
+      ROS_INFO("stack: started in %s at (%.2f, %.2f, %.2f) at t = %.2f s", stack::to_string(stack_->mode()), fix_->x_m,
+               fix_->y_m, fix_->yaw_rad, t);
     }
     if (!picked_.empty()) {
       if (stack_->set_goals(stack::space_goals(config_, lot_, picked_, direction_), t)) {
@@ -442,7 +451,8 @@ class StackNode {
   // over half the control period in the window.
   void diagnose_control(diagnostic_updater::DiagnosticStatusWrapper& d) {
     if (steps_.empty()) {
-      d.summary(diagnostic_msgs::DiagnosticStatus::OK, stack_ ? "no steps yet" : "waiting for a GPS fix and the HMI's mode");
+      d.summary(diagnostic_msgs::DiagnosticStatus::OK,
+                stack_ ? "no steps yet" : "waiting for a GPS fix and the HMI's mode");
       return;
     }
     std::vector<double> step_ms, solve_ms;

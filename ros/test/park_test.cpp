@@ -179,7 +179,8 @@ TEST(ParkThroughRos, SelectingASpaceParksTheVanInIt) {
     std::printf("handover after %.1f s simulated\n", ros::Time::now().toSec() - manual_s);
   }
   if (!driver_engages) select.publish(msg);
-  if (wait_for_handover && !driver_engages) {  // the driver has stopped and the space is picked: AUTO (the driver hands over)
+  if (wait_for_handover &&
+      !driver_engages) {  // the driver has stopped and the space is picked: AUTO (the driver hands over)
     ros::WallDuration(0.3).sleep();
     std_msgs::String m;
     m.data = "AUTO";
@@ -210,12 +211,12 @@ TEST(ParkThroughRos, SelectingASpaceParksTheVanInIt) {
     ros::spinOnce();
     ros::WallDuration(0.02).sleep();
   }
-  ASSERT_TRUE(mode == "PARKED" || !expect_parked) << "not parked after " << sim_limit_s
-                            << " s of simulated time; controller: " << controller_status << "; the van at "
-                            << (truth ? std::to_string(truth->pose.pose.position.x) + ", " +
-                                            std::to_string(truth->pose.pose.position.y)
-                                      : std::string("?"))
-                            << ", the goal at " << goal->pose.position.x << ", " << goal->pose.position.y;
+  ASSERT_TRUE(mode == "PARKED" || !expect_parked)
+      << "not parked after " << sim_limit_s << " s of simulated time; controller: " << controller_status
+      << "; the van at "
+      << (truth ? std::to_string(truth->pose.pose.position.x) + ", " + std::to_string(truth->pose.pose.position.y)
+                : std::string("?"))
+      << ", the goal at " << goal->pose.position.x << ", " << goal->pose.position.y;
   ros::WallDuration(0.5).sleep();
   ros::spinOnce();
   // The stack's story: the whole log, and the parity with the CLI's.
@@ -223,12 +224,13 @@ TEST(ParkThroughRos, SelectingASpaceParksTheVanInIt) {
   const std::vector<std::string> got = parity_tokens(event_log);
   if (!expected_events.empty()) {
     EXPECT_EQ(join(got), expected_events) << "the events through ROS differ from autodrive run's";
-    std::printf("parity: %s the events of autodrive run (%zu: %s)\n", join(got) == expected_events ? "equal to" : "DIFFERENT FROM",
-                got.size(), join(got).c_str());
+    std::printf("parity: %s the events of autodrive run (%zu: %s)\n",
+                join(got) == expected_events ? "equal to" : "DIFFERENT FROM", got.size(), join(got).c_str());
   }
   if (!stop_reason.empty()) {
     const std::vector<std::string>& why = stops;
-    const bool found = std::any_of(why.begin(), why.end(), [&](const std::string& w) { return w.rfind(stop_reason, 0) == 0; });
+    const bool found =
+        std::any_of(why.begin(), why.end(), [&](const std::string& w) { return w.rfind(stop_reason, 0) == 0; });
     EXPECT_TRUE(found) << "no emergency stop for '" << stop_reason << "'";
     std::printf("fault: %s an emergency stop for '%s'\n", found ? "found" : "NO", stop_reason.c_str());
   }
