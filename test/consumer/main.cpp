@@ -38,8 +38,8 @@ int main(int argc, char** argv) {
     namespace stack = autodrive::stack;
     const stack::StackConfig sc =
         stack::load_stack_config((std::filesystem::path(argv[1]).parent_path() / "stack.yaml").string());
-    stack::Stack van(sc, autodrive::map::OccupancyGrid(60, 60, 0.5, {0.0, 0.0}),
-                     stack::Task::park({{20.0, 20.0, 1.5}}), {5.0, 15.0, 0.0}, stack::Mode::kAuto);
+    stack::Stack van(sc, autodrive::map::OccupancyGrid(60, 60, 0.5, {0.0, 0.0}), stack::Task::park({{20.0, 20.0, 1.5}}),
+                     {5.0, 15.0, 0.0}, stack::Mode::kAuto);
     const bool planned = !van.take_plans().empty();
     stack::Measurements m;
     m.motion.pose = {5.0, 15.0, 0.0};
