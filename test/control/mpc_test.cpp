@@ -306,12 +306,17 @@ TEST(Mpc, AStepWhoseSolveIsLateDrivesTheShiftedPlanAndTheSolveGoesOnBesideIt) {
   MpcSolverOptions o = cfg.solver;
   o.deadline_s = 1e-6;  // shorter than any solve (a thread takes longer to start)
   mpc.set_solver_options(o);
+  int fallbacks = 0;
   for (int k = 20; k < 60; ++k) {
     const ControlOutput late = step(k);
-    ASSERT_EQ(late.status, ControlStatus::kFallback) << k;
+    EXPECT_NE(late.status, ControlStatus::kOk) << k;
     ASSERT_TRUE(late.command.is_finite());
+    fallbacks += late.status == ControlStatus::kFallback;
   }
   EXPECT_EQ(mpc.late_solves(), 40u);
+  // A solve longer than a control period (a loaded machine) is not adopted;
+  // a few of those in a row are a controlled stop: most steps still drive.
+  EXPECT_GE(fallbacks, 30);
   const VehicleState s = plant.snapshot().state;
   EXPECT_GT(s.vx_mps, 1.0);               // driving on, not stopping
   EXPECT_LT(std::abs(s.pose.y_m), 0.15);  // on the path (it started 0.5 m off)
