@@ -326,16 +326,17 @@ Scenario load_scenario(const std::string& path) {
         {"manual", util::nested(manual)},
         {"parked", util::nested(parked)},
         {"checks", util::nested(checks)}};
+    if (!root.IsMap()) throw Error(util::yaml_line(root), "expected a map of the scenario's fields");
     if (const YAML::Node file = root["stack"]) {
       // The stack's sections from its own file: none of them here too.
       s.stack_file = util::resolve_beside(path, util::as_string(file, "stack"));
       for (const char* k : {"vehicle", "planner", "controller", "speed", "safety", "parked", "supervisor"}) {
         if (root[k]) throw Error(std::string(k) + util::yaml_line(root[k]), "given by the stack file " + s.stack_file);
       }
-      if (root["sim"] && root["sim"]["control_dt_s"]) {
+      if (root["sim"] && root["sim"].IsMap() && root["sim"]["control_dt_s"]) {
         throw Error("sim.control_dt_s", "given by the stack file " + s.stack_file + " (control_dt_s)");
       }
-      if (root["sensors"] && root["sensors"]["gps"]) {
+      if (root["sensors"] && root["sensors"].IsMap() && root["sensors"]["gps"] && root["sensors"]["gps"].IsMap()) {
         for (const char* k : {"position_gain", "yaw_gain"}) {
           if (root["sensors"]["gps"][k]) {
             throw Error(std::string("sensors.gps.") + k, "given by the stack file " + s.stack_file + " (localizer)");
