@@ -188,7 +188,13 @@ nlohmann::json export_problem(const vehicle::VehicleParams& p, const control::Mp
 
 int run_bench_mpc(const BenchMpcOptions& opt) {
   const vehicle::VehicleParams p = vehicle::load_vehicle_params(opt.source_dir + "/config/evan.yaml");
-  const control::MpcConfig base = control::load_mpc_config(opt.source_dir + "/config/mpc_setting1.yaml");
+  // The benchmark times every solve to its end: no step deadline (a late
+  // solve would leave its step to the shifted plan and go uncounted).
+  const control::MpcConfig base = [&] {
+    control::MpcConfig c = control::load_mpc_config(opt.source_dir + "/config/mpc_setting1.yaml");
+    c.solver.deadline_s = 0.0;
+    return c;
+  }();
   const std::optional<control::MpcConfig> compare =
       opt.compare_config.empty() ? std::nullopt : std::optional(control::load_mpc_config(opt.compare_config));
   const map::Route dlc = map::load_route(opt.source_dir + "/maps/dlc.route.yaml");
@@ -237,6 +243,7 @@ int run_bench_mpc(const BenchMpcOptions& opt) {
       cfg.horizon = n;
       control::MpcConfig shadow = compare.value_or(cfg);
       shadow.horizon = n;
+      shadow.solver.deadline_s = 0.0;
       const control::MpcConfig* shadow_cfg = compare ? &shadow : nullptr;
       VehicleState s0;
       Run r;
