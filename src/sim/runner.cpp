@@ -16,7 +16,6 @@
 #include <nlohmann/json.hpp>
 
 #include "autodrive/control/mpc.hpp"
-#include "autodrive/core/angles.hpp"
 #include "autodrive/core/error.hpp"
 #include "autodrive/core/stats.hpp"
 #include "autodrive/map/map_io.hpp"
@@ -154,16 +153,6 @@ class RunFolder {
   std::ofstream csv_, paths_;
   int plans_{0};
 };
-
-/// Position and heading error to the nearest of the candidate goals.
-std::pair<double, double> goal_error(const std::vector<Pose2>& goals, const Pose2& p) {
-  std::pair<double, double> best{std::numeric_limits<double>::infinity(), 0.0};
-  for (const Pose2& g : goals) {
-    const double d = distance(p, g);
-    if (d < best.first) best = {d, std::abs(angle_diff(p.yaw_rad, g.yaw_rad))};
-  }
-  return best;
-}
 
 }  // namespace
 
@@ -351,7 +340,7 @@ RunSummary run_scenario(const Scenario& sc, const RunOptions& opt) {
   sum.gps_fixes_rejected = stack.gps_fixes_rejected();
   if (mpc) sum.solves_late = static_cast<int>(mpc->late_solves());
   if (sum.end_reason != "collision") {
-    std::tie(sum.final_position_error_m, sum.final_yaw_error_rad) = goal_error(goals, last.state.pose);
+    std::tie(sum.final_position_error_m, sum.final_yaw_error_rad) = stack::goal_error(goals, last.state.pose);
   }
   if (!cross.empty()) {
     double s2 = 0.0;

@@ -4,13 +4,10 @@
 #include <filesystem>
 #include <random>
 
-#include "autodrive/control/config_io.hpp"
 #include "autodrive/core/angles.hpp"
 #include "autodrive/core/error.hpp"
 #include "autodrive/core/validate.hpp"
-#include "autodrive/planning/config_io.hpp"
 #include "autodrive/stack/config_io.hpp"
-#include "autodrive/vehicle/params.hpp"
 
 #include "stack/config_fields.hpp"
 #include "util/yaml_fields.hpp"
@@ -380,30 +377,25 @@ Scenario load_scenario(const std::string& path) {
 }
 
 stack::StackConfig stack_config(const Scenario& sc, const stack::ControllerOverrides& overrides) {
-  stack::StackConfig c;
-  c.vehicle = vehicle::load_vehicle_params(sc.vehicle_file);
-  if (!sc.planner_file.empty()) c.planner = planning::load_planner_config(sc.planner_file);
-  c.use_vehicle();
-  c.controller = sc.controller;
-  if (sc.controller == ControllerType::kMpc) {
-    c.mpc = control::load_mpc_config(sc.controller_file);
-  } else {
-    c.pid = control::load_pid_config(sc.controller_file);
-  }
-  c.apply(overrides);
-  c.speed = sc.speed;
-  c.safety = sc.safety;
-  c.parked = sc.parked;
-  c.supervisor = sc.supervisor;
-  c.localizer = {sc.gps.position_gain, sc.gps.yaw_gain};
-  const RangeSensorConfig radar = radar_config(sc, c.vehicle);
-  c.range_noise_m = std::max(sc.lidar.range_noise_m, radar.range_noise_m);
-  c.lidar_mount = sc.lidar.mount;
-  c.radar_mount = radar.mount;
-  c.control_dt_s = sc.control_dt_s;
-  c.can_dbc = can_dbc_file(sc);
-  c.validate();
-  return c;
+  // The scenario's stack sections as a stack file's, resolved the same way.
+  stack::StackFile f;
+  f.file = sc.file;
+  f.vehicle_file = sc.vehicle_file;
+  f.planner_file = sc.planner_file;
+  f.controller = sc.controller;
+  f.controller_file = sc.controller_file;
+  f.can_dbc = sc.can_dbc;
+  f.speed = sc.speed;
+  f.safety = sc.safety;
+  f.parked = sc.parked;
+  f.supervisor = sc.supervisor;
+  f.localizer = {sc.gps.position_gain, sc.gps.yaw_gain};
+  const double radar_noise_m = sc.radar ? sc.radar->range_noise_m : default_radar(0.0).range_noise_m;
+  f.range_noise_m = std::max(sc.lidar.range_noise_m, radar_noise_m);
+  f.lidar_mount = sc.lidar.mount;
+  if (sc.radar) f.radar_mount = sc.radar->mount;  // else the front bumper, as default_radar()
+  f.control_dt_s = sc.control_dt_s;
+  return stack::resolve_stack_file(f, overrides);
 }
 
 RangeSensorConfig radar_config(const Scenario& sc, const vehicle::VehicleParams& params) {

@@ -59,37 +59,41 @@ StackFile parse_stack_file(const std::string& path) {
   return f;
 }
 
+StackConfig resolve_stack_file(const StackFile& f, const ControllerOverrides& overrides) {
+  StackConfig c;
+  c.vehicle = vehicle::load_vehicle_params(f.vehicle_file);
+  if (!f.planner_file.empty()) c.planner = planning::load_planner_config(f.planner_file);
+  c.use_vehicle();
+  c.controller = f.controller;
+  if (f.controller == ControllerType::kMpc) {
+    c.mpc = control::load_mpc_config(f.controller_file);
+  } else {
+    c.pid = control::load_pid_config(f.controller_file);
+  }
+  c.apply(overrides);
+  c.speed = f.speed;
+  c.safety = f.safety;
+  c.parked = f.parked;
+  c.supervisor = f.supervisor;
+  c.localizer = f.localizer;
+  c.range_noise_m = f.range_noise_m;
+  c.lidar_mount = f.lidar_mount;
+  const auto& g = c.vehicle.geometry;
+  c.radar_mount = f.radar_mount ? *f.radar_mount : Pose2{g.length_m - g.rear_overhang_m, 0.0, 0.0};
+  c.control_dt_s = f.control_dt_s;
+  c.can_dbc =
+      f.can_dbc.empty() ? (std::filesystem::path(f.vehicle_file).parent_path() / "evan.dbc").string() : f.can_dbc;
+  c.validate();
+  return c;
+}
+
 StackConfig load_stack_config(const std::string& path, const ControllerOverrides& overrides) {
   const StackFile f = parse_stack_file(path);
-  StackConfig c;
   try {
-    c.vehicle = vehicle::load_vehicle_params(f.vehicle_file);
-    if (!f.planner_file.empty()) c.planner = planning::load_planner_config(f.planner_file);
-    c.use_vehicle();
-    c.controller = f.controller;
-    if (f.controller == ControllerType::kMpc) {
-      c.mpc = control::load_mpc_config(f.controller_file);
-    } else {
-      c.pid = control::load_pid_config(f.controller_file);
-    }
-    c.apply(overrides);
-    c.speed = f.speed;
-    c.safety = f.safety;
-    c.parked = f.parked;
-    c.supervisor = f.supervisor;
-    c.localizer = f.localizer;
-    c.range_noise_m = f.range_noise_m;
-    c.lidar_mount = f.lidar_mount;
-    const auto& g = c.vehicle.geometry;
-    c.radar_mount = f.radar_mount ? *f.radar_mount : Pose2{g.length_m - g.rear_overhang_m, 0.0, 0.0};
-    c.control_dt_s = f.control_dt_s;
-    c.can_dbc =
-        f.can_dbc.empty() ? (std::filesystem::path(f.vehicle_file).parent_path() / "evan.dbc").string() : f.can_dbc;
-    c.validate();
+    return resolve_stack_file(f, overrides);
   } catch (const Error& e) {
     throw e.within(path);
   }
-  return c;
 }
 
 }  // namespace autodrive::stack

@@ -136,9 +136,9 @@ std::optional<PlanRequest> Supervisor::ask(PlanReason reason, double t, double f
   return PlanRequest{reason, final_straight_m, emergency_stops_};
 }
 
-std::pair<double, double> Supervisor::goal_error(const Pose2& p) const {
+std::pair<double, double> goal_error(const std::vector<Pose2>& goals, const Pose2& p) {
   std::pair<double, double> best{std::numeric_limits<double>::infinity(), 0.0};
-  for (const Pose2& g : goals_) {
+  for (const Pose2& g : goals) {
     const double d = distance(p, g);
     if (d < best.first) best = {d, std::abs(angle_diff(p.yaw_rad, g.yaw_rad))};
   }
@@ -245,7 +245,7 @@ std::optional<PlanRequest> Supervisor::watch(const SupervisorInput& in, const co
     transition_t_ = t;
     return std::nullopt;
   }
-  const auto [pos_err, yaw_err] = goal_error(in.pose);
+  const auto [pos_err, yaw_err] = goal_error(goals_, in.pose);
   if (pos_err <= parked_.position_m && yaw_err <= parked_.yaw_rad && speed <= parked_.speed_mps) {
     end_ = End::kParked;
     event(t, "parked");

@@ -250,34 +250,52 @@ TEST(Mpc, SettingOneTracksTighterAndSettingTwoIsSmootherOnTheRouteLoop) {
   EXPECT_LT(peak_ay[1], peak_ay[0]);
 }
 
+// The kinematic MPC closing the loop on the four-wheel plant along a straight
+// line at 2 m/s, starting 0.5 m off it; step(k) is control step k.
+struct StraightLoop {
+  vehicle::VehicleParams p;
+  MpcConfig cfg = [] {
+    MpcConfig c = test_config();
+    c.model = PredictionModel::kKinematic;
+    return c;
+  }();
+  MpcController mpc{p, cfg};
+  ReferenceTrajectory ref{straight_path(60.0, Direction::kForward), [] {
+                            SpeedProfileConfig sp;
+                            sp.max_speed_mps = 2.0;
+                            return sp;
+                          }()};
+  vehicle::VehiclePlant plant{p, vehicle::BodyModel::kFourWheel, [] {
+                                VehicleState s0;
+                                s0.pose = {0.0, 0.5, 0.0};
+                                return s0;
+                              }()};
+  ControlOutput step(int k) {
+    const ControlOutput out = mpc.step(plant.snapshot().state, ref, 0.1 * k);
+    for (int i = 0; i < 50; ++i) plant.step(out.command, 0.002);
+    return out;
+  }
+};
+
 TEST(Mpc, ForcedNonConvergenceFallsBackToThePlanThenStops) {
-  const vehicle::VehicleParams p;
-  MpcConfig cfg = test_config();
-  cfg.model = PredictionModel::kKinematic;
-  MpcController mpc(p, cfg);
-  SpeedProfileConfig sp;
-  sp.max_speed_mps = 2.0;
-  const ReferenceTrajectory ref(straight_path(60.0, Direction::kForward), sp);
-  VehicleState s0;
-  s0.pose = {0.0, 0.5, 0.0};
-  vehicle::VehiclePlant plant(p, vehicle::BodyModel::kFourWheel, s0);
+  StraightLoop loop;
+  MpcController& mpc = loop.mpc;
   std::vector<ControlStatus> statuses;
   for (int k = 0; k < 120; ++k) {
     if (k == 40) {  // the solver stops converging
-      MpcSolverOptions o = cfg.solver;
+      MpcSolverOptions o = loop.cfg.solver;
       o.max_iterations = 1;
       mpc.set_solver_options(o);
     }
-    const ControlOutput out = mpc.step(plant.snapshot().state, ref, 0.1 * k);
+    const ControlOutput out = loop.step(k);
     ASSERT_TRUE(out.command.is_finite());
     statuses.push_back(out.status);
-    for (int i = 0; i < 50; ++i) plant.step(out.command, 0.002);
   }
   for (int k = 0; k < 40; ++k) EXPECT_EQ(statuses[static_cast<std::size_t>(k)], ControlStatus::kOk) << k;
   for (int k = 40; k < 43; ++k) EXPECT_EQ(statuses[static_cast<std::size_t>(k)], ControlStatus::kFallback) << k;
   for (int k = 43; k < 120; ++k) EXPECT_EQ(statuses[static_cast<std::size_t>(k)], ControlStatus::kStopping) << k;
   EXPECT_NE(mpc.last_solution().status, MpcStatus::kSolved);
-  EXPECT_LT(std::abs(plant.snapshot().state.vx_mps), 0.05);  // a controlled stop
+  EXPECT_LT(std::abs(loop.plant.snapshot().state.vx_mps), 0.05);  // a controlled stop
 }
 
 // A step whose solve misses the deadline drives the shifted previous plan
@@ -287,21 +305,11 @@ TEST(Mpc, ForcedNonConvergenceFallsBackToThePlanThenStops) {
 // A van whose every solve is late still tracks; with the deadline off, steps
 // solve again.
 TEST(Mpc, AStepWhoseSolveIsLateDrivesTheShiftedPlanAndTheSolveGoesOnBesideIt) {
-  const vehicle::VehicleParams p;
-  MpcConfig cfg = test_config();
-  cfg.model = PredictionModel::kKinematic;
-  MpcController mpc(p, cfg);
-  SpeedProfileConfig sp;
-  sp.max_speed_mps = 2.0;
-  const ReferenceTrajectory ref(straight_path(60.0, Direction::kForward), sp);
-  VehicleState s0;
-  s0.pose = {0.0, 0.5, 0.0};
-  vehicle::VehiclePlant plant(p, vehicle::BodyModel::kFourWheel, s0);
-  auto step = [&](int k) {
-    const ControlOutput out = mpc.step(plant.snapshot().state, ref, 0.1 * k);
-    for (int i = 0; i < 50; ++i) plant.step(out.command, 0.002);
-    return out;
-  };
+  StraightLoop loop;
+  MpcController& mpc = loop.mpc;
+  const MpcConfig& cfg = loop.cfg;
+  vehicle::VehiclePlant& plant = loop.plant;
+  auto step = [&loop](int k) { return loop.step(k); };
   for (int k = 0; k < 20; ++k) ASSERT_EQ(step(k).status, ControlStatus::kOk) << k;
   MpcSolverOptions o = cfg.solver;
   o.deadline_s = 1e-6;  // shorter than any solve (a thread takes longer to start)

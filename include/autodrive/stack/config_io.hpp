@@ -31,8 +31,12 @@ struct StackFile {
 /// Throws autodrive::Error naming the file, the field and the line.
 StackFile parse_stack_file(const std::string& path);
 
-/// The stack file with the files it names loaded, `overrides` applied;
-/// validated. Throws autodrive::Error naming the file and the field.
+/// The sections with the files they name loaded (defaults: the radar at the
+/// van's front bumper, evan.dbc beside the vehicle file), `overrides`
+/// applied; validated. Throws autodrive::Error naming the file and the field.
+StackConfig resolve_stack_file(const StackFile& file, const ControllerOverrides& overrides = {});
+
+/// resolve_stack_file(parse_stack_file(path)), errors naming `path`.
 StackConfig load_stack_config(const std::string& path, const ControllerOverrides& overrides = {});
 
 }  // namespace autodrive::stack

@@ -52,6 +52,10 @@ struct PlanRequest {
 enum class End { kNone, kParked, kFinished, kFinishedOffTarget, kNoPath };
 const char* to_string(End e) noexcept;  ///< parked, finished, finished_off_target, no_path
 
+/// Position [m] and heading error [rad] of `pose` to the nearest of `goals`
+/// (the parking tolerance's measure; infinity without goals).
+std::pair<double, double> goal_error(const std::vector<Pose2>& goals, const Pose2& pose);
+
 struct SupervisorInput {
   double t_s{0.0};
   Pose2 pose;                ///< the estimate (rear axle)
@@ -125,8 +129,6 @@ class Supervisor {
   void set_mode(Mode m, double t);
   void event(double t, std::string type, std::string detail = {});
   std::optional<PlanRequest> ask(PlanReason reason, double t, double final_straight_m = 0.0);
-  /// Position and heading error to the nearest goal.
-  std::pair<double, double> goal_error(const Pose2& p) const;
   /// The AUTO monitors, in order of priority; the first that fires is the step's transition.
   std::optional<PlanRequest> watch(const SupervisorInput& in, const control::ControlOutput& out);
 
