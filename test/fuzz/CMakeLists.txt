@@ -35,6 +35,12 @@ target_link_libraries(autodrive_fuzz_stb PRIVATE autodrive_build_flags)
 # PNM header number of more than 10 digits, found here in 5 s, is kept from
 # stb by map::load_map's own header check; its input is the seed
 # corpus/map_image/pnm_width_overflow.pgm.)
-set_source_files_properties(stb_impl.cpp PROPERTIES COMPILE_OPTIONS "-w")
+# stb 2.27 copies a zero-length IDAT chunk that comes before any image data
+# with memcpy(NULL, src, 0) (stbi__getn): UBSan's nonnull-attribute check
+# aborts on it, found here in 20 s (seed corpus/map_image/png_empty_idat.png).
+# A copy of no bytes reads and writes nothing, the PNG stays valid and decodes
+# (or is refused) as in Debian's uninstrumented libstb, so that one check is
+# off for stb's own code; every other check stays on.
+set_source_files_properties(stb_impl.cpp PROPERTIES COMPILE_OPTIONS "-w;-fno-sanitize=nonnull-attribute")
 set_target_properties(PkgConfig::STB PROPERTIES INTERFACE_LINK_LIBRARIES autodrive_fuzz_stb INTERFACE_LINK_OPTIONS ""
                                                 INTERFACE_LINK_DIRECTORIES "")
