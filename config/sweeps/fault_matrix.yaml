@@ -6,4 +6,4 @@
 name: fault_matrix
 scenarios: [../scenarios/fault_gps_dropout.yaml, ../scenarios/fault_gps_jump.yaml, ../scenarios/fault_mpc_timeout.yaml,
             ../scenarios/fault_steering_rate.yaml, ../scenarios/fault_sensor_miss.yaml, ../scenarios/fault_can_loss.yaml,
-            ../scenarios/fault_can_corrupt.yaml, ../scenarios/fault_can_delay.yaml]
+            ../scenarios/fault_steering_stuck.yaml, ../scenarios/fault_can_corrupt.yaml, ../scenarios/fault_can_delay.yaml]

@@ -18,6 +18,7 @@ void SafetyConfig::validate() const {
   require::in_range(localization_timeout_s, 0.1, 60.0, "safety.localization_timeout_s");
   require::in_range(max_tracking_error_m, 0.1, 100.0, "safety.max_tracking_error_m");
   require::in_range(max_steering_deviation_rad, 0.01, 2.0, "safety.max_steering_deviation_rad");
+  require::in_range(steering_follow_rad, 0.005, 1.0, "safety.steering_follow_rad");
   require::in_range(steering_fault_time_s, 0.0, 10.0, "safety.steering_fault_time_s");
   require::in_range(close_clearance_m, 0.0, 10.0, "safety.close_clearance_m");
   require::in_range(close_speed_mps, 0.1, 50.0, "safety.close_speed_mps");

@@ -40,6 +40,7 @@ inline util::FieldTable safety_fields(SafetyConfig& s) {
           {"localization_timeout_s", set_number(s.localization_timeout_s)},
           {"max_tracking_error_m", set_number(s.max_tracking_error_m)},
           {"max_steering_deviation_rad", set_number(s.max_steering_deviation_rad)},
+          {"steering_follow_rad", set_number(s.steering_follow_rad)},
           {"steering_fault_time_s", set_number(s.steering_fault_time_s)},
           {"close_clearance_m", set_number(s.close_clearance_m)},
           {"close_speed_mps", set_number(s.close_speed_mps)}};

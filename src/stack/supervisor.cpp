@@ -65,6 +65,7 @@ Supervisor::Supervisor(const StackConfig& config, const collision::FclCollisionC
       parked_(config.parked),
       rules_(config.supervisor),
       wheelbase_m_(config.vehicle.geometry.wheelbase_m),
+      control_dt_s_(config.control_dt_s),
       full_brake_decel_mps2_(config.vehicle.brakes.max_decel_mps2),
       body_(body),
       blocked_(blocked) {}
@@ -107,7 +108,7 @@ std::optional<PlanRequest> Supervisor::retarget(std::vector<Pose2> goals, double
   if (mode_ == Mode::kEmergencyStop) return std::nullopt;
   planned_ = false;
   full_brake_ = false;
-  stalled_since_ = deviating_since_ = -1.0;
+  stalled_since_ = deviating_since_ = asking_since_ = -1.0;
   if (mode_ != Mode::kAuto) set_mode(Mode::kAuto, t_s);
   pending_ = true;
   transition_t_ = t_s;
@@ -152,10 +153,24 @@ std::optional<PlanRequest> Supervisor::watch(const SupervisorInput& in, const co
 
   // Timers first: they follow the van whichever monitor fires.
   const double deviation = std::abs(out.command.steering_rad - in.steering_rad);
-  if (speed > rules_.monitor_speed_mps && deviation > safety_.max_steering_deviation_rad) {
+  const bool watching_steering = speed > rules_.monitor_speed_mps;
+  if (watching_steering && deviation > safety_.max_steering_deviation_rad) {
     if (deviating_since_ < 0.0) deviating_since_ = t;
   } else {
     deviating_since_ = -1.0;
+  }
+  // Following: asked one way, the measured angle moves that way by half the
+  // threshold within the fault time, or the watch starts again from here.
+  const double asked = out.command.steering_rad - in.steering_rad;
+  const double asked_sign = asked > 0.0 ? 1.0 : -1.0;
+  if (!watching_steering || std::abs(asked) < safety_.steering_follow_rad ||
+      (asking_since_ >= 0.0 && asked_sign != asked_sign_)) {
+    asking_since_ = -1.0;
+  } else if (asking_since_ < 0.0 ||
+             asked_sign_ * (in.steering_rad - asked_from_rad_) >= 0.5 * safety_.steering_follow_rad) {
+    asking_since_ = t;
+    asked_sign_ = asked_sign;
+    asked_from_rad_ = in.steering_rad;
   }
   const bool standing = speed < rules_.standstill_mps;
   if (!route_ && out.status != control::ControlStatus::kFinished && standing) {
@@ -170,12 +185,19 @@ std::optional<PlanRequest> Supervisor::watch(const SupervisorInput& in, const co
   // follow and any deviation from the checked path; the van then brakes with
   // all it has (other stops brake at safety.emergency_decel_mps2).
   if (body_ && speed > rules_.monitor_speed_mps) {
-    // Not past the segment's end, where the van stops anyway (a space's end, a cusp).
+    // What the van covers before it can stand: one control period to the
+    // next check, then its stopping distance. The margin beyond that not past
+    // the segment's end, where the van stops anyway (a space's end, a cusp);
+    // the distance it cannot help covering always (a controller that comes
+    // to the end too fast overshoots it).
+    const double must_cover = speed * control_dt_s_ + v * v / (2.0 * safety_.emergency_decel_mps2);
     const double reach =
-        std::min(v * v / (2.0 * safety_.emergency_decel_mps2) + rules_.imminent_margin_m, tr.remaining_in_segment_m);
+        std::max(must_cover, std::min(must_cover + rules_.imminent_margin_m, tr.remaining_in_segment_m));
     const double kappa = std::tan(in.steering_rad) / wheelbase_m_;
     const double sign = v > 0.0 ? 1.0 : -1.0;
-    for (double s = rules_.imminent_step_m; s <= reach + 1e-9; s += rules_.imminent_step_m) {
+    for (double ahead = 0.0; ahead < reach - 1e-9;) {
+      const double s = std::min(ahead + rules_.imminent_step_m, reach);
+      ahead = s;
       if (body_->in_collision(planning::drive_arc(in.pose, kappa, sign * s))) {
         char b[128];
         std::snprintf(b, sizeof b, "collision imminent %.2f m ahead at steering %.2f rad (command %.2f)", s,
@@ -196,6 +218,14 @@ std::optional<PlanRequest> Supervisor::watch(const SupervisorInput& in, const co
     std::snprintf(b, sizeof b, "steering actuator: %.2f rad from the command for %.1f s", deviation,
                   t - deviating_since_);
     deviating_since_ = -1.0;
+    emergency_stop(t, b);
+    return std::nullopt;
+  }
+  if (asking_since_ >= 0.0 && t - asking_since_ >= safety_.steering_fault_time_s) {
+    char b[144];
+    std::snprintf(b, sizeof b, "steering actuator: not following, asked %.2f rad, moved %.2f rad towards it in %.1f s",
+                  asked, asked_sign_ * (in.steering_rad - asked_from_rad_), t - asking_since_);
+    asking_since_ = -1.0;
     emergency_stop(t, b);
     return std::nullopt;
   }

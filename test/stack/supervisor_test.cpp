@@ -29,6 +29,7 @@ struct Step {
   double cross_track{0.0};
   double remaining{25.0};  ///< in the path's segment
   bool localized{true};
+  bool with_path{true};  ///< false: the supervisor is given no path (only its own-arc check watches)
 };
 
 // A 40 x 20 m lot, the van's default geometry (its body reaches 3.52 m ahead
@@ -84,7 +85,7 @@ struct Lane {
     in.localized = s.localized;
     in.last_fix_s = s.localized ? t : 0.0;
     in.control = sup->may_drive(s.localized) ? &out : nullptr;
-    in.path = &path;
+    in.path = s.with_path ? &path : nullptr;
     const SupervisorOutput o = sup->step(in);
     take();
     return o;
@@ -144,30 +145,39 @@ TEST(Supervisor, LosingLocalisationStopsTheVanAndItResumesOnlyWhenLocalisedAgain
 }
 
 // The van's own arc (measured speed and steering, whatever the command) meets
-// an obstacle within its stopping distance: a full-brake stop. The path
-// itself passes clear of it.
+// an obstacle within what it covers before it can stand (one control period,
+// then its stopping distance) plus a margin up to the segment's end: a
+// full-brake stop. The path itself passes clear of it.
 TEST(Supervisor, ACollisionOnTheVansOwnArcBrakesWithEverything) {
   const double steering = 0.6;
   const double kappa = std::tan(steering) / 2.472;
-  const Pose2 ahead = planning::drive_arc({10.0, 10.0, 0.0}, kappa, 1.5);
-  const Point2 bumper{ahead.x_m + 3.6 * std::cos(ahead.yaw_rad), ahead.y_m + 3.6 * std::sin(ahead.yaw_rad)};
   struct Case {
-    double steering, command, remaining;
+    double steering, v, remaining, obstacle_at_m;  ///< the obstacle ahead of the bumper where the van is this far along
     bool stops;
   };
-  for (const Case c : {Case{steering, 0.0, 25.0, true},     // the EPS turns left while commanded straight
-                       Case{0.0, 0.0, 25.0, false},         // straight on: clear
-                       Case{steering, 0.0, 0.5, false}}) {  // the segment ends first: the van stops there anyway
+  // At 3 m/s: 0.3 m to the next check + 1.125 m stopping distance; + 0.5 m margin.
+  for (const Case c : {Case{steering, 3.0, 25.0, 1.8, true},     // the EPS turns left while commanded straight
+                       Case{0.0, 3.0, 25.0, 1.8, false},         // straight on: clear
+                       Case{steering, 3.0, 1.0, 1.8, false},     // the segment ends first: the van stops there anyway
+                       Case{steering, 3.0, 0.05, 1.2, true},     // too fast to stop at the segment's end
+                       Case{steering, 0.5, 0.0, 0.3, false},     // at 0.5 m/s it covers 0.08 m
+                       Case{steering, 0.5, 0.0, 0.06, true}}) {  // past the end of its segment
+    const Pose2 ahead = planning::drive_arc({10.0, 10.0, 0.0}, kappa, c.obstacle_at_m);
+    // The body reaches 3.52 m ahead of the rear axle: a post (one 5 cm cell) just beyond that.
+    const Point2 post{ahead.x_m + 3.53 * std::cos(ahead.yaw_rad), ahead.y_m + 3.53 * std::sin(ahead.yaw_rad)};
     Lane lane;
-    lane.occupy(bumper.x_m - 0.25, bumper.y_m - 0.25, bumper.x_m + 0.25, bumper.y_m + 0.25);
+    lane.grid = map::OccupancyGrid(800, 400, 0.05, {0.0, 0.0});
+    lane.grid.set(static_cast<int>(post.x_m / 0.05), static_cast<int>(post.y_m / 0.05), map::OccupancyGrid::kOccupied);
     lane.start();
     Step s;
-    s.v = 3.0;  // stopping distance 1.125 m + 0.5 m
+    s.v = c.v;
     s.steering = c.steering;
-    s.command = c.command;
+    s.command = 0.0;
     s.remaining = c.remaining;
+    s.with_path = false;  // the straight path would pass the post too close: its own check would stop the van
     const SupervisorOutput o = lane.step(s);
-    EXPECT_EQ(o.mode == Mode::kEmergencyStop, c.stops) << c.steering << " " << c.remaining;
+    EXPECT_EQ(o.mode == Mode::kEmergencyStop, c.stops) << c.steering << " " << c.v << " " << c.remaining << " "
+                                                       << c.obstacle_at_m << ": " << lane.last("emergency_stop");
     if (!c.stops) continue;
     EXPECT_NE(lane.last("emergency_stop").find("collision imminent"), std::string::npos);
     ASSERT_TRUE(o.command);
@@ -201,12 +211,42 @@ TEST(Supervisor, ASteeringActuatorThatDoesNotFollowStopsTheVanAfterTheFaultTime)
   while (lane.step(s).mode == Mode::kAuto && steps < 20) ++steps;
   EXPECT_EQ(steps, 5);  // 0.5 s at 10 Hz after the first deviating step
   EXPECT_NE(lane.last("emergency_stop").find("steering actuator"), std::string::npos);
-  // Within the deviation limit: no stop.
-  Lane ok;
-  ok.start();
-  Step small;
-  small.command = 0.1;
-  for (int i = 0; i < 20; ++i) EXPECT_EQ(ok.step(small).mode, Mode::kAuto);
+}
+
+// A controller that asks only a step beyond the measured angle (the MPC asks
+// one step of the steering rate): a stuck actuator stays within the deviation
+// limit, and is caught by not following. An actuator that follows, one asked
+// less than steering_follow_rad (a dead band) and one asked back and forth
+// are not stopped.
+TEST(Supervisor, ASteeringActuatorThatStaysWithinTheLimitButDoesNotFollowIsStopped) {
+  struct Case {
+    const char* what;
+    double ask_rad;      ///< the command beyond the measured angle at each step
+    double follows_rad;  ///< how far the measured angle moves towards it per step
+    bool alternate;      ///< the ask changes sign every step
+    bool stops;
+  };
+  for (const Case c : {Case{"stuck", 0.06, 0.0, false, true}, Case{"stuck, turning right", -0.06, 0.0, false, true},
+                       Case{"creeping", 0.06, 0.002, false, true}, Case{"following", 0.06, 0.05, false, false},
+                       Case{"slow but following", 0.06, 0.004, false, false},
+                       Case{"dead band", 0.02, 0.0, false, false}, Case{"back and forth", 0.06, 0.0, true, false}}) {
+    Lane lane;
+    lane.start();
+    Step s;
+    double measured = 0.1;
+    int steps = 0;
+    for (; steps < 30; ++steps) {
+      const double sign = c.alternate && steps % 2 == 1 ? -1.0 : 1.0;
+      s.steering = measured;
+      s.command = measured + sign * c.ask_rad;
+      if (lane.step(s).mode != Mode::kAuto) break;
+      measured += (c.ask_rad > 0.0 ? 1.0 : -1.0) * c.follows_rad;
+    }
+    EXPECT_EQ(steps < 30, c.stops) << c.what;
+    if (!c.stops) continue;
+    EXPECT_EQ(steps, 5) << c.what;  // 0.5 s after the first step that asked
+    EXPECT_NE(lane.last("emergency_stop").find("not following"), std::string::npos) << c.what;
+  }
 }
 
 // The path blocked by what the sensors saw: within the stopping distance

@@ -38,9 +38,15 @@ struct SafetyConfig {
   double localization_timeout_s{1.0};
   /// Beyond this cross-track error (estimate against the path) the van stops and re-plans from where it is.
   double max_tracking_error_m{1.5};
-  /// Actuator monitor: while moving, a steering angle this far from the
-  /// command for steering_fault_time_s stops the van (a saturated or failing EPS).
+  /// Actuator monitor, while moving: a steering angle this far from the
+  /// command for steering_fault_time_s stops the van (a saturated or failing
+  /// EPS); so does one that does not follow: asked at least
+  /// steering_follow_rad one way throughout steering_fault_time_s, it moved
+  /// less than half of that towards the command (a stuck EPS under a
+  /// controller that asks only a step of the steering rate beyond the
+  /// measured angle, as the MPC does).
   double max_steering_deviation_rad{0.15};
+  double steering_follow_rad{0.03};
   double steering_fault_time_s{0.5};
   /// Slow where it is close: where a planned path brings the bare body
   /// within close_clearance_m of an obstacle, the speed is capped, from

@@ -135,7 +135,7 @@ class Supervisor {
   SafetyConfig safety_;
   ParkedTolerance parked_;
   SupervisorConfig rules_;
-  double wheelbase_m_, full_brake_decel_mps2_;
+  double wheelbase_m_, control_dt_s_, full_brake_decel_mps2_;
   const collision::FclCollisionChecker* body_;
   const collision::FclCollisionChecker* blocked_;
   std::vector<Pose2> goals_;
@@ -149,6 +149,9 @@ class Supervisor {
   bool full_brake_{false};     ///< this stop brakes with all the brakes have (a collision was imminent)
   Gear gear_{Gear::kDrive};    ///< of the last command (a stop holds it)
   double stalled_since_{-1.0}, stopped_since_{-1.0}, deviating_since_{-1.0}, next_retry_{0.0};
+  /// The actuator's following: since when the command asks one way (sign)
+  /// beyond steering_follow_rad, and the measured angle then.
+  double asking_since_{-1.0}, asked_sign_{0.0}, asked_from_rad_{0.0};
   int corrections_{0}, emergency_stops_{0}, replans_{0};
   double transition_t_{-1.0};  ///< when the last transition happened (one per step)
   std::vector<Event> events_;
