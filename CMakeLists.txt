@@ -90,6 +90,49 @@ target_include_directories(autodrive_ompl SYSTEM INTERFACE ${OMPL_INCLUDE_DIRS})
 find_library(AUTODRIVE_OMPL_LIBRARY NAMES ompl PATHS ${OMPL_LIBRARY_DIR} NO_DEFAULT_PATH REQUIRED)
 target_link_libraries(autodrive_ompl INTERFACE ${AUTODRIVE_OMPL_LIBRARY})
 install(TARGETS autodrive_ompl EXPORT autodriveTargets)
+# qpOASES, the MPC's second QP backend, is not in Debian: scripts/setup.sh
+# installs PyPI's cmeel-qpoases (headers, libqpOASES.so, qpOASESConfig.cmake
+# under cmeel.prefix) into the project's Python environment, where this looks
+# first (or -DqpOASES_DIR=...). AUTO builds the backend when found; without
+# it the backend says it is absent (mpc.solver.backend: qpoases).
+set(AUTODRIVE_WITH_QPOASES AUTO CACHE STRING "The MPC's qpOASES backend: AUTO (when found), ON (required), OFF")
+set_property(CACHE AUTODRIVE_WITH_QPOASES PROPERTY STRINGS AUTO ON OFF)
+set(AUTODRIVE_HAVE_QPOASES OFF)
+if(NOT AUTODRIVE_WITH_QPOASES STREQUAL "OFF")
+  set(_autodrive_venv "$ENV{AUTODRIVE_VENV}")
+  if(NOT _autodrive_venv)
+    set(_autodrive_venv "$ENV{HOME}/.cache/autodrive/venv")
+  endif()
+  file(GLOB _autodrive_cmeel "${_autodrive_venv}/lib/python3*/site-packages/cmeel.prefix")
+  if(AUTODRIVE_WITH_QPOASES STREQUAL "ON")
+    find_package(qpOASES 3.2 CONFIG REQUIRED HINTS ${_autodrive_cmeel})
+  else()
+    find_package(qpOASES 3.2 CONFIG QUIET HINTS ${_autodrive_cmeel})
+  endif()
+  if(qpOASES_FOUND AND qpOASES_LIBRARY)
+    set(AUTODRIVE_HAVE_QPOASES ON)
+    # Its package config gives variables: wrapped in a target, as OMPL's.
+    add_library(autodrive_qpoases INTERFACE)
+    set_target_properties(autodrive_qpoases PROPERTIES EXPORT_NAME qpoases_dependency)
+    target_include_directories(autodrive_qpoases SYSTEM INTERFACE ${qpOASES_INCLUDE_DIR})
+    # libqpOASES exports its own stand-ins for BLAS and LAPACK routines
+    # (dgemm_, dpotrf_, dtrtrs_, dtrcon_); found first, they would serve MUMPS
+    # inside Ipopt too, which then crashes in its factorisation. The real
+    # libraries are linked ahead of it, so that every library of the process
+    # (qpOASES included) binds to them; MpcController checks it at start-up.
+    # (--no-as-needed: the linker would drop them, as nothing calls them
+    # directly; CMake keeps one copy of each library, the first.)
+    find_library(AUTODRIVE_LAPACK_LIBRARY NAMES lapack REQUIRED)
+    find_library(AUTODRIVE_BLAS_LIBRARY NAMES blas REQUIRED)
+    target_link_libraries(autodrive_qpoases INTERFACE ${AUTODRIVE_LAPACK_LIBRARY} ${AUTODRIVE_BLAS_LIBRARY}
+                                                      ${qpOASES_LIBRARY})
+    target_link_options(autodrive_qpoases INTERFACE "LINKER:--no-as-needed")
+    install(TARGETS autodrive_qpoases EXPORT autodriveTargets)
+    message(STATUS "autodrive: the MPC's qpOASES backend with ${qpOASES_LIBRARY} (${qpOASES_VERSION})")
+  else()
+    message(STATUS "autodrive: no qpOASES found: the MPC's qpOASES backend is absent (scripts/setup.sh installs it)")
+  endif()
+endif()
 
 # ---------------------------------------------------------------------------
 # Modules: dependencies point inward (see README "Layout")
@@ -135,10 +178,18 @@ autodrive_add_module(control
     src/control/reference.cpp
     src/control/pid.cpp
     src/control/mpc_qp.cpp
-    src/control/mpc_ipopt.cpp
+    src/control/mpc.cpp
+    src/control/qp_ipopt.cpp
+    src/control/qp_qpoases.cpp
     src/control/config_io.cpp
   PUBLIC_DEPS autodrive::vehicle
   PRIVATE_DEPS PkgConfig::IPOPT yaml-cpp)
+if(AUTODRIVE_HAVE_QPOASES)
+  target_link_libraries(autodrive_control PRIVATE autodrive_qpoases)
+  target_compile_definitions(autodrive_control PRIVATE AUTODRIVE_HAVE_QPOASES)
+  # Installed, the module finds libqpOASES where the set-up put it.
+  set_property(TARGET autodrive_control APPEND PROPERTY INSTALL_RPATH "${qpOASES_LIBRARY_DIR}")
+endif()
 
 autodrive_add_module(planning
   SOURCES

@@ -85,6 +85,8 @@ int run(int argc, char** argv) {
       ->add_option("--mpc-time-cap", run_opt.mpc_time_cap_s,
                    "Replace the MPC's wall-clock cap per solve [s] (tests on slow builds)")
       ->check(CLI::Range(0.001, 60.0));
+  run_cmd->add_option("--mpc-backend", run_opt.mpc_backend, "The MPC's QP solver instead of its config's")
+      ->check(CLI::IsMember({"ipopt", "qpoases"}));
   run_cmd
       ->add_option("--weights", run_opt.weights,
                    "Replace the MPC's 8 weights (w_et w_epsi w_p w_pdot w_delta w_ddelta w_vdelta w_v)")
@@ -128,6 +130,8 @@ int run(int argc, char** argv) {
   sweep_cmd->add_option("--out", sweep.out_dir, "Folder for the run folders and sweep.csv")->required();
   sweep_cmd->add_option("--mpc-time-cap", sweep.mpc_time_cap_s, "Passed to every run (tests on slow builds)")
       ->check(CLI::Range(0.001, 60.0));
+  sweep_cmd->add_option("--mpc-backend", sweep.mpc_backend, "The MPC's QP solver of every run")
+      ->check(CLI::IsMember({"ipopt", "qpoases"}));
   sweep_cmd->add_option("--jobs", sweep.jobs, "Parallel runs (default: one per core)")->check(CLI::Range(1, 256));
   sweep_cmd->add_option("--shard", shard, "K/N: run every N-th job starting at the K-th (batch systems)");
 
@@ -141,6 +145,8 @@ int run(int argc, char** argv) {
   soak_cmd->add_option("--hours", soak.hours, "Simulated hours to drive (default 1)")->check(CLI::Range(0.001, 100.0));
   soak_cmd->add_option("--mpc-time-cap", soak.mpc_time_cap_s, "Replace the MPC's wall-clock cap per solve [s]")
       ->check(CLI::Range(0.001, 60.0));
+  soak_cmd->add_option("--mpc-backend", soak.mpc_backend, "The MPC's QP solver instead of its config's")
+      ->check(CLI::IsMember({"ipopt", "qpoases"}));
   soak_cmd->add_option("--warmup-legs", soak.warmup_legs, "Legs before the memory baseline (default 3)")
       ->check(CLI::Range(0, 1000));
   soak_cmd->add_flag("--json", soak.json, "Print the summary as one JSON object");
@@ -158,6 +164,12 @@ int run(int argc, char** argv) {
       ->add_option("--compare-config", bench_mpc.compare_config,
                    "Also solve every step with the MPC of this config file (its horizon set to N), side by side")
       ->check(CLI::ExistingFile);
+  bench_mpc_cmd->add_option("--backend", bench_mpc.backend, "The QP solver of the MPC (default: its config's, ipopt)")
+      ->check(CLI::IsMember({"ipopt", "qpoases"}));
+  bench_mpc_cmd
+      ->add_option("--compare-backend", bench_mpc.compare_backend,
+                   "Also solve every step with this QP solver (and --compare-config's file, else the same config)")
+      ->check(CLI::IsMember({"ipopt", "qpoases"}));
   bench_mpc_cmd->add_option("--export-problems", bench_mpc.export_dir,
                             "Write MPC problems as JSON for scripts/casadi_crosscheck.py, then exit");
 

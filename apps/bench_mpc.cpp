@@ -50,6 +50,9 @@ Path parking_path() {
 struct Run {
   std::vector<double> solve_ms;
   std::vector<double> shadow_ms;  ///< the comparison controller's solves of the same problems
+  // Where both solved: the largest differences of their inputs and costs.
+  int agreed_solves{0};
+  double max_steering_diff_rad{0.0}, max_pedal_diff_pct{0.0}, max_cost_diff_rel{0.0};
   std::vector<int> iterations;
   std::vector<int> shadow_iterations;
   int failures{0};         ///< solves that ended unsolved, not by the time cap
@@ -59,9 +62,10 @@ struct Run {
   bool finished{false};
 };
 
-// `shadow`, if given, is a second controller that sees every state the first
-// one sees (its commands are not applied): the two solve the same problems
-// interleaved, so machine noise affects both alike.
+// `shadow`, if given, is a second controller that solves every problem the
+// first one solves (the same state, previous command and reference window;
+// its commands are not applied), each right after the first, so machine noise
+// affects both alike; it warm-starts from its own last solution.
 Run closed_loop(const vehicle::VehicleParams& p, const control::MpcConfig& cfg, const control::ReferenceTrajectory& ref,
                 const VehicleState& start, double duration_s, const control::MpcConfig* shadow_cfg = nullptr) {
   control::MpcController mpc(p, cfg);
@@ -69,20 +73,33 @@ Run closed_loop(const vehicle::VehicleParams& p, const control::MpcConfig& cfg, 
   if (shadow_cfg != nullptr) shadow = std::make_unique<control::MpcController>(p, *shadow_cfg);
   vehicle::VehiclePlant plant(p, vehicle::BodyModel::kFourWheel, start);
   Run run;
+  Command previous{};
   for (double t = 0.0; t < duration_s; t += cfg.dt_s) {
     // Steps that hold the van on the brake (the wheel turning at a segment's
     // start) solve nothing: only steps with a solve are counted.
-    if (shadow) {
-      const std::uint64_t before = shadow->solve_count();
-      shadow->step(plant.snapshot().state, ref, t);
-      if (shadow->solve_count() != before) {
-        run.shadow_ms.push_back(shadow->last_solution().solve_time_ms);
-        run.shadow_iterations.push_back(shadow->last_solution().iterations);
-        if (shadow->last_solution().status != control::MpcStatus::kSolved) ++run.shadow_failures;
+    const VehicleState state = plant.snapshot().state;
+    const std::uint64_t before = mpc.solve_count();
+    const control::ControlOutput out = mpc.step(state, ref, t);
+    if (shadow && mpc.solve_count() != before) {
+      const control::MpcSolution b =
+          shadow->solve(state, previous, ref.window(out.tracking, shadow_cfg->horizon, shadow_cfg->dt_s));
+      run.shadow_ms.push_back(b.solve_time_ms);
+      run.shadow_iterations.push_back(b.iterations);
+      if (b.status != control::MpcStatus::kSolved) ++run.shadow_failures;
+      const control::MpcSolution& a = mpc.last_solution();
+      if (a.status == control::MpcStatus::kSolved && b.status == control::MpcStatus::kSolved &&
+          a.steering_rad.size() == b.steering_rad.size()) {
+        ++run.agreed_solves;
+        for (std::size_t k = 0; k < a.steering_rad.size(); ++k) {
+          run.max_steering_diff_rad =
+              std::max(run.max_steering_diff_rad, std::abs(a.steering_rad[k] - b.steering_rad[k]));
+          run.max_pedal_diff_pct = std::max(run.max_pedal_diff_pct, std::abs(a.pedal_pct[k] - b.pedal_pct[k]));
+        }
+        run.max_cost_diff_rel =
+            std::max(run.max_cost_diff_rel, std::abs(a.cost - b.cost) / std::max(1.0, std::abs(a.cost)));
       }
     }
-    const std::uint64_t before = mpc.solve_count();
-    const control::ControlOutput out = mpc.step(plant.snapshot().state, ref, t);
+    previous = out.command;
     if (out.status == control::ControlStatus::kFinished) {
       run.finished = true;
       break;
@@ -193,10 +210,15 @@ int run_bench_mpc(const BenchMpcOptions& opt) {
   const control::MpcConfig base = [&] {
     control::MpcConfig c = control::load_mpc_config(opt.source_dir + "/config/mpc_setting1.yaml");
     c.solver.deadline_s = 0.0;
+    if (const auto b = control::parse_qp_backend(opt.backend, "--backend")) c.solver.backend = *b;
     return c;
   }();
-  const std::optional<control::MpcConfig> compare =
+  std::optional<control::MpcConfig> compare =
       opt.compare_config.empty() ? std::nullopt : std::optional(control::load_mpc_config(opt.compare_config));
+  if (const auto b = control::parse_qp_backend(opt.compare_backend, "--compare-backend")) {
+    if (!compare) compare = base;
+    compare->solver.backend = *b;
+  }
   const map::Route dlc = map::load_route(opt.source_dir + "/maps/dlc.route.yaml");
   const double v_dlc = kph_to_mps(opt.dlc_speed_kph);
   const control::ReferenceTrajectory dlc_ref = control::ReferenceTrajectory::constant_speed(dlc.to_path(), v_dlc);
@@ -272,6 +294,11 @@ int run_bench_mpc(const BenchMpcOptions& opt) {
         std::vector<double> sit(r.shadow_iterations.begin(), r.shadow_iterations.end());
         nlohmann::json c;
         c["config"] = opt.compare_config;
+        c["backend"] = control::to_string(compare->solver.backend);
+        c["agreed_solves"] = r.agreed_solves;
+        c["max_steering_diff_rad"] = r.max_steering_diff_rad;
+        c["max_pedal_diff_pct"] = r.max_pedal_diff_pct;
+        c["max_cost_diff_rel"] = r.max_cost_diff_rel;
         c["solves"] = r.shadow_ms.size();
         c["median_ms"] = percentile(r.shadow_ms, 0.5);
         c["p99_ms"] = percentile(r.shadow_ms, 0.99);
@@ -295,11 +322,14 @@ int run_bench_mpc(const BenchMpcOptions& opt) {
           const nlohmann::json& c = h["compare"];
           std::printf(
               "  compared config: median %.2f ms (%.2fx), p99 %.2f (%.2fx), max %.2f; mean iterations %.2f vs %.2f; "
-              "failures %d of %zu%s\n",
+              "failures %d of %zu%s\n"
+              "  same problems, both solved: %d; largest differences: steering %.1e rad, pedal %.1e %%, cost %.1e "
+              "(relative)\n",
               c["median_ms"].get<double>(), c["median_ratio"].get<double>(), c["p99_ms"].get<double>(),
               c["p99_ratio"].get<double>(), c["max_ms"].get<double>(), c["mean_iterations"].get<double>(),
               h["mean_iterations"].get<double>(), r.shadow_failures, r.shadow_ms.size(),
-              r.shadow_failures > 0 ? " (its times are not comparable)" : "");
+              r.shadow_failures > 0 ? " (its times are not comparable)" : "", r.agreed_solves, r.max_steering_diff_rad,
+              r.max_pedal_diff_pct, r.max_cost_diff_rel);
         }
       }
     }

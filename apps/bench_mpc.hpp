@@ -13,6 +13,8 @@ struct BenchMpcOptions {
   /// every problem of the same closed loop, interleaved with the first (side
   /// by side, same machine state); its times and iterations are reported too.
   std::string compare_config;
+  std::string backend;          ///< the QP solver of the first MPC ("": its config's)
+  std::string compare_backend;  ///< the second MPC's solver (with the first's config unless compare_config)
   std::string export_dir;  ///< if set: write MPC problems (N = 20, 30, 40) as JSON for the CasADi cross-check
 };
 

@@ -4,6 +4,7 @@
 
 #include <unistd.h>
 
+#include "autodrive/control/config_io.hpp"
 #include "autodrive/core/error.hpp"
 #include "autodrive/planning/hybrid_astar.hpp"
 #include "autodrive/sim/runner.hpp"
@@ -28,6 +29,7 @@ int run_scenario_command(const RunCommandOptions& opt) {
   ro.out_dir = opt.out_dir;
   ro.deterministic = opt.deterministic;
   ro.controller.mpc_time_cap_s = opt.mpc_time_cap_s;
+  ro.controller.mpc_backend = control::parse_qp_backend(opt.mpc_backend, "--mpc-backend");
   if (!opt.weights.empty()) {
     if (opt.weights.size() != 8)
       throw Error("--weights", "expected 8 numbers: w_et w_epsi w_p w_pdot w_delta w_ddelta w_vdelta w_v");

@@ -11,6 +11,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "autodrive/control/config_io.hpp"
 #include "autodrive/core/error.hpp"
 #include "autodrive/map/parking_lot.hpp"
 #include "autodrive/sim/runner.hpp"
@@ -161,6 +162,7 @@ int soak_command(const SoakOptions& opt) {
     ro.out_dir = (std::filesystem::path(opt.out_dir) / dir).string();
     std::filesystem::create_directories(ro.out_dir);
     ro.controller.mpc_time_cap_s = opt.mpc_time_cap_s;
+    ro.controller.mpc_backend = control::parse_qp_backend(opt.mpc_backend, "--mpc-backend");
     ro.stop_requested = [] { return StopOnSignal::requested(); };
     leg.summary = sim::run_scenario(sc, ro);
     for (const sim::RunEvent& e : leg.summary.events) leg.obstacles_appeared += e.type == "obstacle_appeared";

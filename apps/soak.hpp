@@ -12,6 +12,7 @@ struct SoakOptions {
   std::string out_dir;        ///< legs.csv, soak.json and one run folder per leg
   double hours{1.0};          ///< simulated time to drive
   double mpc_time_cap_s{0.0};
+  std::string mpc_backend;  ///< "ipopt" or "qpoases": the MPC's QP solver (empty: the config's)
   int warmup_legs{3};  ///< resident memory is compared with its value after these
   bool json{false};
 };

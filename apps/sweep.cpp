@@ -207,6 +207,10 @@ pid_t start(const SweepOptions& opt, const Job& j) {
     args.emplace_back("--mpc-time-cap");
     args.push_back(std::to_string(opt.mpc_time_cap_s));
   }
+  if (!opt.mpc_backend.empty()) {
+    args.emplace_back("--mpc-backend");
+    args.push_back(opt.mpc_backend);
+  }
   if (j.weights) {
     args.emplace_back("--weights");
     control::MpcWeights w = j.weights->weights;

@@ -34,6 +34,6 @@ esac
 # The project's Python (scripts/python.sh), recorded in the build; every test's
 # prerequisite must be there (configure fails otherwise, instead of leaving
 # tests out).
-cmake -S . -B "$dir" -G Ninja -DAUTODRIVE_WERROR=ON -DAUTODRIVE_REQUIRE_ALL_TESTS=ON \
+cmake -S . -B "$dir" -G Ninja -DAUTODRIVE_WERROR=ON -DAUTODRIVE_REQUIRE_ALL_TESTS=ON -DAUTODRIVE_WITH_QPOASES=ON \
   "-DAUTODRIVE_PYTHON=$(scripts/python.sh)" "${launcher[@]}" "${args[@]}" "$@"
 cmake --build "$dir" --parallel "$(nproc)"

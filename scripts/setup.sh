@@ -43,12 +43,24 @@ PACKAGES=(
 # The project's Python: one virtual environment made from Debian's interpreter
 # (never the first python3 on PATH) with every package pinned in
 # scripts/requirements.txt: matplotlib for the plots and report figures, and
-# CasADi, cantools and python-can for the cross-checks. It lives outside the
+# CasADi, cantools and python-can for the cross-checks, and qpOASES (a C++
+# library packaged for PyPI by cmeel: the MPC's second QP backend, which
+# CMake finds under the environment's cmeel.prefix). It lives outside the
 # clone so that repeated runs on one machine reuse it; it is made anew when the
 # pins or the interpreter change (a stamp holds the hash of both).
 # AUTODRIVE_VENV overrides the place; scripts/python.sh prints the interpreter.
 VENV="${AUTODRIVE_VENV:-$HOME/.cache/autodrive/venv}"
 REQUIREMENTS="$(cd "$(dirname "$0")" && pwd)/requirements.txt"
+# Where qpOASES is (CMakeLists.txt looks there); fails when it is not.
+qpoases_config() {
+  local config
+  config=$(ls "$VENV"/lib/python3*/site-packages/cmeel.prefix/lib/cmake/qpOASES/qpOASESConfig.cmake 2>/dev/null | head -1)
+  if [[ -z "$config" ]]; then
+    echo "setup: qpOASES (cmeel-qpoases) is not in $VENV" >&2
+    exit 2
+  fi
+  echo "setup: qpOASES at $(dirname "$config")"
+}
 setup_venv() {
   local stamp want
   want="$( (sha256sum "$REQUIREMENTS" | cut -d' ' -f1; /usr/bin/python3 --version) | sha256sum | cut -d' ' -f1)"
@@ -56,6 +68,7 @@ setup_venv() {
   if [[ -x "$VENV/bin/python" && -f "$stamp" && "$(cat "$stamp")" == "$want" ]] &&
     "$VENV/bin/python" -c "import matplotlib, numpy, yaml, casadi, cantools, can" 2>/dev/null; then
     echo "setup: Python environment ready at $VENV"
+    qpoases_config
     return
   fi
   if [[ -e "$VENV" && ! -f "$VENV/pyvenv.cfg" ]]; then
@@ -68,6 +81,7 @@ setup_venv() {
   "$VENV/bin/python" -m pip install -q --disable-pip-version-check --no-deps -r "$REQUIREMENTS"
   "$VENV/bin/python" -m pip check
   "$VENV/bin/python" -c "import matplotlib, numpy, yaml, casadi, cantools, can"
+  qpoases_config
   echo "$want" > "$stamp"
 }
 

@@ -12,7 +12,22 @@ using util::nested;
 using util::set_bool;
 using util::set_int;
 using util::set_number;
+
+const std::vector<std::pair<std::string, QpBackend>> kBackends = {{"ipopt", QpBackend::kIpopt},
+                                                                  {"qpoases", QpBackend::kQpoases}};
 }  // namespace
+
+std::optional<QpBackend> parse_qp_backend(const std::string& name, const std::string& where) {
+  if (name.empty()) return std::nullopt;
+  for (const auto& [n, b] : kBackends) {
+    if (n != name) continue;
+    if (b == QpBackend::kQpoases && !qpoases_available()) {
+      throw Error(where, "qpoases: this build has no qpOASES (scripts/setup.sh installs it; see docs/control.md)");
+    }
+    return b;
+  }
+  throw Error(where, "expected ipopt or qpoases, got '" + name + "'");
+}
 
 MpcConfig load_mpc_config(const std::string& path) {
   const YAML::Node root = util::load_yaml_file(path, "MPC config");
@@ -33,7 +48,9 @@ MpcConfig load_mpc_config(const std::string& path) {
                                {"steering_step_rad", set_number(s.steering_step_rad)},
                                {"speed_steering_mps_rad", set_number(s.speed_steering_mps_rad)},
                                {"speed_mps", set_number(s.speed_mps)}};
-    const FieldTable solver = {{"max_iterations", set_int(o.max_iterations)},
+    const FieldTable solver = {{"backend", util::set_choice(o.backend, kBackends)},
+                               {"max_iterations", set_int(o.max_iterations)},
+                               {"max_working_set_changes", set_int(o.max_working_set_changes)},
                                {"max_cpu_time_s", set_number(o.max_cpu_time_s)},
                                {"deadline_s", set_number(o.deadline_s)},
                                {"tolerance", set_number(o.tolerance)},

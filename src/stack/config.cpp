@@ -62,6 +62,7 @@ void StackConfig::apply(const ControllerOverrides& o) {
     mpc.solver.deadline_s = 0.0;
   }
   if (o.mpc_weights) mpc.weights = *o.mpc_weights;  // validated with the rest
+  if (o.mpc_backend) mpc.solver.backend = *o.mpc_backend;
 }
 
 void StackConfig::validate() const {

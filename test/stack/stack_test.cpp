@@ -22,7 +22,7 @@ const std::string kSource = AUTODRIVE_SOURCE_DIR;
 // range sensors. What the host does, in a dozen lines.
 struct Drive {
   sim::Scenario sc = sim::load_scenario(kSource + "/config/scenarios/reverse_parking.yaml");
-  StackConfig config = sim::stack_config(sc, ControllerOverrides{2.0, std::nullopt});
+  StackConfig config = sim::stack_config(sc, ControllerOverrides{2.0, std::nullopt, std::nullopt});
   map::ParkingLot lot = map::load_parking_lot(sc.lot_file);
   map::OccupancyGrid grid = map::load_map(lot.map_file);
 

@@ -4,6 +4,7 @@
 // fields, wrong types and invalid values throw autodrive::Error naming the
 // file, the field and the line.
 
+#include <optional>
 #include <string>
 
 #include "autodrive/control/mpc.hpp"
@@ -13,5 +14,8 @@ namespace autodrive::control {
 
 MpcConfig load_mpc_config(const std::string& path);
 PidConfig load_pid_config(const std::string& path);
+/// "ipopt" or "qpoases" (a command-line option, `where`); "": none. Throws
+/// autodrive::Error for another name, or qpoases in a build without it.
+std::optional<QpBackend> parse_qp_backend(const std::string& name, const std::string& where);
 
 }  // namespace autodrive::control

@@ -1,8 +1,9 @@
 #pragma once
 // Time-varying linearised MPC of the seed paper (sec. 4): the 8-weight cost
 // of eq. (30), hard input and rate constraints and a soft cross-track
-// constraint (eq. 31), solved by Ipopt every control period over the next N
-// reference points. Ipopt stays behind a pimpl (src/control/mpc_ipopt.cpp).
+// constraint (eq. 31), solved every control period over the next N reference
+// points by Ipopt (the paper's solver) or qpOASES (MpcSolverOptions::backend).
+// The solvers stay behind a pimpl (src/control/mpc.cpp, qp_solver.hpp).
 
 #include <array>
 #include <cstdint>
@@ -81,8 +82,22 @@ enum class MuStrategy {
   kAdaptive,
 };
 
+/// The solver of each step's QP.
+enum class QpBackend {
+  kIpopt,  ///< interior point (the paper's solver), sparse or condensed form
+  /// qpOASES's online active-set method on the condensed, dense form,
+  /// hot-started from the last working set (when the build has it: qpoases_available()).
+  kQpoases,
+};
+const char* to_string(QpBackend b) noexcept;
+/// Whether this build has the qpOASES backend (CMake found qpOASES).
+bool qpoases_available() noexcept;
+
 struct MpcSolverOptions {
-  int max_iterations{100};
+  QpBackend backend{QpBackend::kIpopt};
+  int max_iterations{100};  ///< Ipopt's
+  /// qpOASES's working-set changes per solve (its iterations; the wall-clock cap holds too).
+  int max_working_set_changes{500};
   double max_cpu_time_s{0.05};  ///< wall-clock cap per solve: half the 100 ms period
   /// The control step's hard deadline (wall clock from the step's start, the
   /// host's when it says (Controller::begin_step), else step()'s; 0:

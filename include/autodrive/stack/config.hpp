@@ -100,6 +100,7 @@ struct LocalizerConfig {
 struct ControllerOverrides {
   double mpc_time_cap_s{0.0};  ///< > 0: the MPC's wall-clock cap per solve, and no step deadline (steps wait)
   std::optional<control::MpcWeights> mpc_weights;
+  std::optional<control::QpBackend> mpc_backend;  ///< the solver of the MPC's QP
 };
 
 struct StackConfig {

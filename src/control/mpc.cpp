@@ -1,5 +1,8 @@
-// The MPC controller: prediction models, warm-started Ipopt through its C++
-// TNLP interface, fallback and controlled stop. Ipopt types stay here.
+// The MPC controller: prediction models, the QP of each step solved
+// warm-started behind the solver seam (qp_solver.hpp: Ipopt or qpOASES),
+// the step's deadline, fallback and controlled stop.
+
+#include "autodrive/control/mpc.hpp"
 
 #include <algorithm>
 #include <atomic>
@@ -9,12 +12,8 @@
 #include <future>
 #include <optional>
 
-#include <IpIpoptApplication.hpp>
-#include <IpSolveStatistics.hpp>
-#include <IpTNLP.hpp>
 #include <unsupported/Eigen/MatrixFunctions>
 
-#include "autodrive/control/mpc.hpp"
 #include "autodrive/core/angles.hpp"
 #include "autodrive/core/error.hpp"
 #include "autodrive/core/validate.hpp"
@@ -25,6 +24,7 @@
 #include "autodrive/vehicle/powertrain.hpp"
 
 #include "mpc_qp.hpp"
+#include "qp_solver.hpp"
 
 namespace autodrive::control {
 
@@ -66,6 +66,11 @@ void MpcConfig::validate() const {
   require::non_negative(slack_weight, "mpc.slack_weight");
   require::non_negative(slack_linear_weight, "mpc.slack_linear_weight");
   if (solver.max_iterations < 1) throw Error("mpc.solver.max_iterations", "expected >= 1");
+  if (solver.max_working_set_changes < 1) throw Error("mpc.solver.max_working_set_changes", "expected >= 1");
+  if (solver.backend == QpBackend::kQpoases && !qpoases_available()) {
+    throw Error("mpc.solver.backend",
+                "qpoases: this build has no qpOASES (scripts/setup.sh installs it; see docs/control.md)");
+  }
   require::positive(solver.max_cpu_time_s, "mpc.solver.max_cpu_time_s");
   require::in_range(solver.deadline_s, 0.0, 10.0, "mpc.solver.deadline_s");
   require::positive(solver.tolerance, "mpc.solver.tolerance");
@@ -94,6 +99,10 @@ const char* to_string(MpcStatus s) noexcept {
   return "?";
 }
 
+const char* to_string(QpBackend b) noexcept {
+  return b == QpBackend::kQpoases ? "qpoases" : "ipopt";
+}
+
 const char* to_string(ControlStatus s) noexcept {
   switch (s) {
     case ControlStatus::kOk:
@@ -112,162 +121,6 @@ namespace {
 
 using detail::MpcProblem;
 using detail::Qp;
-
-// ---------------------------------------------------------------- Ipopt adapter
-class QpNlp final : public Ipopt::TNLP {
- public:
-  const Qp* qp{nullptr};
-  const std::vector<double>* start{nullptr};     // primal warm start (size n) or null
-  const std::vector<double>* start_zl{nullptr};  // bound multipliers or null
-  const std::vector<double>* start_zu{nullptr};
-  const std::vector<double>* start_lambda{nullptr};
-  std::vector<double> x, zl, zu, lambda;
-  Ipopt::SolverReturn status{Ipopt::INTERNAL_ERROR};
-  double objective{0.0};
-  // Wall-clock cap, checked after every iteration. (Ipopt 3.11's max_cpu_time
-  // keeps counting across ReOptimizeTNLP calls, so it cannot serve as a
-  // per-solve cap.)
-  std::chrono::steady_clock::time_point deadline;
-  bool timed_out{false};
-
-  bool intermediate_callback(Ipopt::AlgorithmMode, Ipopt::Index, Ipopt::Number, Ipopt::Number, Ipopt::Number,
-                             Ipopt::Number, Ipopt::Number, Ipopt::Number, Ipopt::Number, Ipopt::Number, Ipopt::Index,
-                             const Ipopt::IpoptData*, Ipopt::IpoptCalculatedQuantities*) override {
-    timed_out = std::chrono::steady_clock::now() > deadline;
-    return !timed_out;
-  }
-
-  bool get_nlp_info(Ipopt::Index& n, Ipopt::Index& m, Ipopt::Index& nnz_jac, Ipopt::Index& nnz_h,
-                    IndexStyleEnum& style) override {
-    n = qp->n;
-    m = qp->m;
-    nnz_jac = static_cast<Ipopt::Index>(qp->jac_val.size());
-    nnz_h = static_cast<Ipopt::Index>(qp->hess_val.size());
-    style = C_STYLE;
-    return true;
-  }
-  bool get_bounds_info(Ipopt::Index n, Ipopt::Number* xl, Ipopt::Number* xu, Ipopt::Index m, Ipopt::Number* gl,
-                       Ipopt::Number* gu) override {
-    const double big = 1e19;  // Ipopt's infinity
-    for (int i = 0; i < n; ++i) {
-      xl[i] = std::max(qp->x_l[static_cast<std::size_t>(i)], -big);
-      xu[i] = std::min(qp->x_u[static_cast<std::size_t>(i)], big);
-    }
-    for (int i = 0; i < m; ++i) {
-      gl[i] = std::max(qp->g_l[static_cast<std::size_t>(i)], -big);
-      gu[i] = std::min(qp->g_u[static_cast<std::size_t>(i)], big);
-    }
-    return true;
-  }
-  bool get_starting_point(Ipopt::Index n, bool init_x, Ipopt::Number* x0, bool init_z, Ipopt::Number* z_l,
-                          Ipopt::Number* z_u, Ipopt::Index m, bool init_lambda, Ipopt::Number* lam) override {
-    if (init_x) {
-      for (int i = 0; i < n; ++i) {
-        double v = start ? (*start)[static_cast<std::size_t>(i)] : 0.0;
-        v = std::clamp(v, qp->x_l[static_cast<std::size_t>(i)], qp->x_u[static_cast<std::size_t>(i)]);
-        x0[i] = v;
-      }
-    }
-    if (init_z) {
-      for (int i = 0; i < n; ++i) {
-        z_l[i] = start_zl ? (*start_zl)[static_cast<std::size_t>(i)] : 0.0;
-        z_u[i] = start_zu ? (*start_zu)[static_cast<std::size_t>(i)] : 0.0;
-      }
-    }
-    if (init_lambda) {
-      for (int i = 0; i < m; ++i) lam[i] = start_lambda ? (*start_lambda)[static_cast<std::size_t>(i)] : 0.0;
-    }
-    return true;
-  }
-  bool eval_f(Ipopt::Index, const Ipopt::Number* z, bool, Ipopt::Number& f) override {
-    f = qp->objective(z);
-    return true;
-  }
-  bool eval_grad_f(Ipopt::Index, const Ipopt::Number* z, bool, Ipopt::Number* g) override {
-    qp->gradient(z, g);
-    return true;
-  }
-  bool eval_g(Ipopt::Index, const Ipopt::Number* z, bool, Ipopt::Index m, Ipopt::Number* g) override {
-    std::fill(g, g + m, 0.0);
-    for (std::size_t k = 0; k < qp->jac_val.size(); ++k) g[qp->jac_row[k]] += qp->jac_val[k] * z[qp->jac_col[k]];
-    return true;
-  }
-  bool eval_jac_g(Ipopt::Index, const Ipopt::Number*, bool, Ipopt::Index, Ipopt::Index, Ipopt::Index* rows,
-                  Ipopt::Index* cols, Ipopt::Number* values) override {
-    if (values == nullptr) {
-      for (std::size_t k = 0; k < qp->jac_val.size(); ++k) {
-        rows[k] = qp->jac_row[k];
-        cols[k] = qp->jac_col[k];
-      }
-    } else {
-      std::copy(qp->jac_val.begin(), qp->jac_val.end(), values);
-    }
-    return true;
-  }
-  bool eval_h(Ipopt::Index, const Ipopt::Number*, bool, Ipopt::Number obj_factor, Ipopt::Index, const Ipopt::Number*,
-              bool, Ipopt::Index, Ipopt::Index* rows, Ipopt::Index* cols, Ipopt::Number* values) override {
-    if (values == nullptr) {
-      for (std::size_t k = 0; k < qp->hess_val.size(); ++k) {
-        rows[k] = qp->hess_row[k];
-        cols[k] = qp->hess_col[k];
-      }
-    } else {
-      for (std::size_t k = 0; k < qp->hess_val.size(); ++k) values[k] = obj_factor * qp->hess_val[k];
-    }
-    return true;
-  }
-  void finalize_solution(Ipopt::SolverReturn s, Ipopt::Index n, const Ipopt::Number* z, const Ipopt::Number* z_l,
-                         const Ipopt::Number* z_u, Ipopt::Index m, const Ipopt::Number*, const Ipopt::Number* lam,
-                         Ipopt::Number obj, const Ipopt::IpoptData*, Ipopt::IpoptCalculatedQuantities*) override {
-    status = s;
-    objective = obj;
-    x.assign(z, z + n);
-    zl.assign(z_l, z_l + n);
-    zu.assign(z_u, z_u + n);
-    lambda.assign(lam, lam + m);
-  }
-};
-
-// The options that hold for every solve (the per-solve ones are set in solve()).
-// Measured here: MUMPS with a small work-space reserve and the AMD ordering is
-// faster on these small systems than with Ipopt's defaults (README, MPC benchmark).
-void apply_solver_options(Ipopt::IpoptApplication& app, const MpcSolverOptions& o) {
-  auto opt = app.Options();
-  opt->SetIntegerValue("print_level", o.print_level);
-  opt->SetIntegerValue("mumps_mem_percent", o.mumps_mem_percent);
-  opt->SetIntegerValue("mumps_pivot_order", o.mumps_pivot_order);
-}
-
-// solver.ipopt: each value as an integer, a number or a string, whichever
-// the option takes (Ipopt refuses the others).
-void apply_extra_options(Ipopt::OptionsList& opt, const MpcSolverOptions& o) {
-  for (const auto& [name, value] : o.ipopt) {
-    char* end = nullptr;
-    const long i = std::strtol(value.c_str(), &end, 10);
-    const bool is_int = !value.empty() && *end == '\0';
-    const double d = std::strtod(value.c_str(), &end);
-    const bool is_number = !value.empty() && *end == '\0';
-    const bool ok = (is_int && opt.SetIntegerValue(name, static_cast<Ipopt::Index>(i))) ||
-                    (is_number && opt.SetNumericValue(name, d)) || opt.SetStringValue(name, value);
-    if (!ok) throw Error("mpc.solver.ipopt." + name, "Ipopt does not take '" + value + "' for this option");
-  }
-}
-
-MpcStatus map_status(Ipopt::SolverReturn s) {
-  switch (s) {
-    case Ipopt::SUCCESS:
-    case Ipopt::STOP_AT_ACCEPTABLE_POINT:
-      return MpcStatus::kSolved;
-    case Ipopt::MAXITER_EXCEEDED:
-      return MpcStatus::kMaxIterations;
-    case Ipopt::CPUTIME_EXCEEDED:
-      return MpcStatus::kTimeout;
-    case Ipopt::LOCAL_INFEASIBILITY:
-      return MpcStatus::kInfeasible;
-    default:
-      return MpcStatus::kFailed;
-  }
-}
 
 }  // namespace
 
@@ -433,26 +286,15 @@ MpcProblem build_problem(const vehicle::VehicleParams& vehicle, const MpcConfig&
 struct MpcController::Impl {
   vehicle::VehicleParams vehicle;
   MpcConfig config;
-  Ipopt::SmartPtr<Ipopt::IpoptApplication> app;
-  Ipopt::SmartPtr<QpNlp> nlp;
+  std::unique_ptr<detail::QpSolver> solver;
   MpcSolution last;
   Tracking tracking;
   // Warm start: the previous solution and its multipliers, shifted one stage.
   std::vector<double> warm_x, warm_zl, warm_zu, warm_lambda;
   bool have_warm{false};
   bool warm_dynamic{false};
-  // Structure of the last problem handed to Ipopt: equal structure allows
-  // ReOptimizeTNLP, which skips the set-up of a fresh solve (Ipopt 3.11 still
-  // redoes MUMPS's symbolic analysis, even with warm_start_same_structure).
-  struct Shape {
-    int n{-1}, m{-1};
-    std::vector<int> jac_row, jac_col, hess_row, hess_col;
-    bool operator==(const Shape& o) const {
-      return n == o.n && m == o.m && jac_row == o.jac_row && jac_col == o.jac_col && hess_row == o.hess_row &&
-             hess_col == o.hess_col;
-    }
-  } last_shape;
   std::vector<double> plan_steering, plan_pedal;  // inputs of the last good plan, for the fallback
+  std::vector<double> solved_pedal;               // of the last solution: picks the next linearisation's gains
   detail::LateralPlan lateral_plan;               // of the last solved dynamic plan
   std::size_t plan_cursor{0};
   int failures{0};
@@ -467,20 +309,8 @@ struct MpcController::Impl {
   // is waited for before the rest is destroyed).
   std::future<MpcSolution> inflight;
 
-  Impl(const vehicle::VehicleParams& v, const MpcConfig& c) : vehicle(v), config(c) {
-    app = IpoptApplicationFactory();
-    auto opt = app->Options();
-    opt->SetStringValue("sb", "yes");
-    opt->SetStringValue("hessian_constant", "yes");
-    opt->SetStringValue("jac_c_constant", "yes");
-    opt->SetStringValue("jac_d_constant", "yes");
-    opt->SetStringValue("linear_solver", "mumps");
-    apply_solver_options(*app, c.solver);
-    apply_extra_options(*app->Options(), c.solver);
-    // No options file: the configuration is the only source of options.
-    if (app->Initialize("") != Ipopt::Solve_Succeeded) throw Error("mpc", "Ipopt failed to initialise");
-    nlp = new QpNlp();
-  }
+  Impl(const vehicle::VehicleParams& v, const MpcConfig& c)
+      : vehicle(v), config(c), solver(detail::make_qp_solver(c.solver)) {}
 
   double brake_gain() const { return detail::brake_gain_per_pct(vehicle); }
 
@@ -587,7 +417,7 @@ struct MpcController::Impl {
     const bool dynamic = use_dynamic(s.vx_mps);
     out.used_dynamic_model = dynamic;
     const MpcProblem problem =
-        detail::build_problem(vehicle, config, s, prev, ref, dynamic, have_warm ? &plan_pedal : nullptr,
+        detail::build_problem(vehicle, config, s, prev, ref, dynamic, have_warm ? &solved_pedal : nullptr,
                               have_warm && warm_dynamic && dynamic ? &lateral_plan : nullptr);
     const Qp qp = detail::assemble(problem);
     if (dynamic != warm_dynamic) have_warm = false;
@@ -611,30 +441,9 @@ struct MpcController::Impl {
       }
     }
 
-    auto opt = app->Options();
-    opt->SetIntegerValue("max_iter", config.solver.max_iterations);
-    opt->SetStringValue("mehrotra_algorithm", config.solver.mehrotra ? "yes" : "no");
-    opt->SetNumericValue("max_cpu_time", 1e6);  // the cap is the wall-clock deadline below
-    opt->SetNumericValue("tol", config.solver.tolerance);
-    opt->SetNumericValue("acceptable_tol", std::max(1e-6, 100.0 * config.solver.tolerance));
-    // Mehrotra's predictor-corrector needs the adaptive rule with its probing oracle.
-    const bool adaptive = config.solver.mehrotra || config.solver.mu_strategy == MuStrategy::kAdaptive;
-    opt->SetStringValue("mu_strategy", adaptive ? "adaptive" : "monotone");
-    if (adaptive) opt->SetStringValue("mu_oracle", config.solver.mehrotra ? "probing" : "quality-function");
-    if (warm) {
-      opt->SetStringValue("warm_start_init_point", "yes");
-      opt->SetNumericValue("mu_init", config.solver.mu_init);
-      opt->SetNumericValue("warm_start_bound_push", 1e-6);
-      opt->SetNumericValue("warm_start_mult_bound_push", 1e-6);
-      opt->SetNumericValue("warm_start_slack_bound_push", 1e-6);
-    } else {
-      opt->SetStringValue("warm_start_init_point", "no");
-      opt->SetNumericValue("mu_init", 0.1);
-    }
-    apply_extra_options(*opt, config.solver);
-    // The condensed form solves over the inputs and slacks only; starts and
-    // results stay in the full problem's variables.
-    const bool condensed = config.solver.condensed;
+    // The condensed form solves over the inputs and slacks only (qpOASES
+    // solves no other); starts and results stay in the full problem's variables.
+    const bool condensed = config.solver.condensed || solver->dense_only();
     detail::CondensedQp cq;
     std::vector<double> cstart, czl, czu, clambda;
     if (condensed) {
@@ -649,62 +458,47 @@ struct MpcController::Impl {
       }
     }
     const Qp& solved = condensed ? cq.qp : qp;
-    nlp->qp = &solved;
+    detail::QpStart start;
     if (condensed) {
-      nlp->start = &cstart;
-      nlp->start_zl = warm ? &czl : nullptr;
-      nlp->start_zu = warm ? &czu : nullptr;
-      nlp->start_lambda = warm && static_cast<int>(clambda.size()) == solved.m ? &clambda : nullptr;
+      start.x = &cstart;
+      if (warm) {
+        start.zl = &czl;
+        start.zu = &czu;
+        start.lambda = static_cast<int>(clambda.size()) == solved.m ? &clambda : nullptr;
+      }
     } else {
-      nlp->start = warm ? &warm_x : &guess;
-      nlp->start_zl = warm ? &warm_zl : nullptr;
-      nlp->start_zu = warm ? &warm_zu : nullptr;
-      nlp->start_lambda = warm ? &warm_lambda : nullptr;
+      start.x = warm ? &warm_x : &guess;
+      if (warm) {
+        start.zl = &warm_zl;
+        start.zu = &warm_zu;
+        start.lambda = &warm_lambda;
+      }
     }
-    nlp->status = Ipopt::INTERNAL_ERROR;
     const auto t0 = std::chrono::steady_clock::now();
-    nlp->timed_out = false;
-    nlp->deadline = t0 + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
-                             std::chrono::duration<double>(config.solver.max_cpu_time_s));
-    Ipopt::ApplicationReturnStatus rs = Ipopt::Internal_Error;
-    Shape shape{solved.n, solved.m, solved.jac_row, solved.jac_col, solved.hess_row, solved.hess_col};
-    const bool same = shape == last_shape;
-    try {
-      rs = same ? app->ReOptimizeTNLP(Ipopt::SmartPtr<Ipopt::TNLP>(GetRawPtr(nlp)))
-                : app->OptimizeTNLP(Ipopt::SmartPtr<Ipopt::TNLP>(GetRawPtr(nlp)));
-      last_shape = std::move(shape);
-    } catch (...) {
-      rs = Ipopt::NonIpopt_Exception_Thrown;
-    }
-    // A solve Ipopt refused or broke off may leave its structures half made:
-    // the next one sets them up afresh.
-    if (rs == Ipopt::NonIpopt_Exception_Thrown || rs == Ipopt::Invalid_Problem_Definition ||
-        rs == Ipopt::Invalid_Option || rs == Ipopt::Internal_Error || rs == Ipopt::Unrecoverable_Exception) {
-      last_shape = {};
-    }
+    detail::QpResult result = solver->solve(solved, start,
+                                            std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                                                std::chrono::duration<double>(config.solver.max_cpu_time_s)));
     out.solve_time_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
-    Ipopt::SmartPtr<Ipopt::SolveStatistics> stats = app->Statistics();
-    out.iterations = IsValid(stats) ? stats->IterationCount() : 0;
-    out.status = rs == Ipopt::NonIpopt_Exception_Thrown ? MpcStatus::kFailed : map_status(nlp->status);
-    if (nlp->timed_out) out.status = MpcStatus::kTimeout;
+    out.iterations = result.iterations;
+    out.status = result.status;
     // The solution in the full problem's variables.
     std::vector<double> z, zl, zu, lambda;
-    if (static_cast<int>(nlp->x.size()) == solved.n) {
+    if (static_cast<int>(result.x.size()) == solved.n) {
       if (condensed) {
-        z = cq.expand(nlp->x);
+        z = cq.expand(result.x);
         zl.assign(static_cast<std::size_t>(qp.n), 0.0);
         zu.assign(static_cast<std::size_t>(qp.n), 0.0);
         for (std::size_t j = 0; j < cq.kept.size(); ++j) {
-          zl[static_cast<std::size_t>(cq.kept[j])] = nlp->zl[j];
-          zu[static_cast<std::size_t>(cq.kept[j])] = nlp->zu[j];
+          zl[static_cast<std::size_t>(cq.kept[j])] = result.zl[j];
+          zu[static_cast<std::size_t>(cq.kept[j])] = result.zu[j];
         }
         lambda.assign(static_cast<std::size_t>(cq.dynamics_rows), 0.0);
-        lambda.insert(lambda.end(), nlp->lambda.begin(), nlp->lambda.end());
+        lambda.insert(lambda.end(), result.lambda.begin(), result.lambda.end());
       } else {
-        z = nlp->x;
-        zl = nlp->zl;
-        zu = nlp->zu;
-        lambda = nlp->lambda;
+        z = std::move(result.x);
+        zl = std::move(result.zl);
+        zu = std::move(result.zu);
+        lambda = std::move(result.lambda);
       }
     }
     if (static_cast<int>(z.size()) != qp.n) out.status = MpcStatus::kFailed;
@@ -720,6 +514,7 @@ struct MpcController::Impl {
         out.predicted_speed_mps.push_back(z[qp.x_index(k + 1, problem.layout.v)]);
       }
     }
+    if (out.status == MpcStatus::kSolved) solved_pedal = out.pedal_pct;
     lateral_plan = {};
     if (out.status == MpcStatus::kSolved && dynamic) {
       const int N = static_cast<int>(ref.size());
@@ -744,7 +539,6 @@ struct MpcController::Impl {
       warm_lambda = std::move(lambda);
       warm_dynamic = dynamic;
     }
-    nlp->qp = nullptr;
     return out;
   }
 };
@@ -783,10 +577,13 @@ void MpcController::set_solver_options(const MpcSolverOptions& o) {
   c.solver = o;
   c.validate();
   impl_->settle();
-  Ipopt::OptionsList trial(*impl_->app->Options());  // Ipopt's refusal leaves the live options as they were
-  apply_extra_options(trial, o);
+  if (o.backend != impl_->config.solver.backend) {
+    impl_->solver = detail::make_qp_solver(o);  // a refusal leaves the one in use
+    impl_->have_warm = false;
+  } else {
+    impl_->solver->configure(o);
+  }
   impl_->config = c;
-  apply_solver_options(*impl_->app, o);
 }
 
 void MpcController::reset() noexcept {
@@ -798,6 +595,7 @@ void MpcController::reset() noexcept {
   impl_->tracking = Tracking{};
   impl_->plan_steering.clear();
   impl_->plan_pedal.clear();
+  impl_->solved_pedal.clear();
   impl_->lateral_plan = {};
   impl_->failures = 0;
   impl_->previous = Command{};
