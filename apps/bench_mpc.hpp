@@ -15,7 +15,7 @@ struct BenchMpcOptions {
   std::string compare_config;
   std::string backend;          ///< the QP solver of the first MPC ("": its config's)
   std::string compare_backend;  ///< the second MPC's solver (with the first's config unless compare_config)
-  std::string export_dir;  ///< if set: write MPC problems (N = 20, 30, 40) as JSON for the CasADi cross-check
+  std::string export_dir;       ///< if set: write MPC problems (N = 20, 30, 40) as JSON for the CasADi cross-check
 };
 
 int run_bench_mpc(const BenchMpcOptions& opt);

@@ -13,7 +13,7 @@ struct SoakOptions {
   double hours{1.0};          ///< simulated time to drive
   double mpc_time_cap_s{0.0};
   std::string mpc_backend;  ///< "ipopt" or "qpoases": the MPC's QP solver (empty: the config's)
-  int warmup_legs{3};  ///< resident memory is compared with its value after these
+  int warmup_legs{3};       ///< resident memory is compared with its value after these
   bool json{false};
 };
 

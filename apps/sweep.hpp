@@ -13,7 +13,7 @@ struct SweepOptions {
   int shard_index{1};  ///< --shard K/N: this machine runs runs i with i % N == K - 1
   int shard_count{1};
   double mpc_time_cap_s{0.0};  ///< > 0: passed to every run
-  std::string mpc_backend;  ///< "ipopt" or "qpoases": the MPC's QP solver (empty: the config's)
+  std::string mpc_backend;     ///< "ipopt" or "qpoases": the MPC's QP solver (empty: the config's)
   std::string self;            ///< path of this executable (argv[0])
 };
 
