@@ -52,7 +52,8 @@ TEST(StackConfigIo, TheShippedStackFileIsTheStackOfTheObstacleScenarios) {
   EXPECT_EQ(std::filesystem::path(c.can_dbc).filename(), "evan.dbc");
   EXPECT_DOUBLE_EQ(c.mpc.solver.deadline_s, 0.040);
   // A test's raised cap waits for every solve.
-  const StackConfig capped = load_stack_config(kConfig + "/stack.yaml", ControllerOverrides{2.0, std::nullopt, std::nullopt});
+  const StackConfig capped =
+      load_stack_config(kConfig + "/stack.yaml", ControllerOverrides{2.0, std::nullopt, std::nullopt});
   EXPECT_DOUBLE_EQ(capped.mpc.solver.max_cpu_time_s, 2.0);
   EXPECT_DOUBLE_EQ(capped.mpc.solver.deadline_s, 0.0);
   // The scenarios that point to it get the same stack as from their own sections.
