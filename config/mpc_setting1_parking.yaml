@@ -30,7 +30,9 @@ lane_half_width_m: 1.0           # soft bound on |cross-track error| (eq. 31)
 slack_weight: 1000.0
 slack_linear_weight: 100.0
 solver:
-  max_iterations: 100
+  backend: ipopt                  # or qpoases (docs/control.md: same optimum, about 8x faster at N = 30)
+  max_iterations: 100            # Ipopt's
+  max_working_set_changes: 500   # qpOASES's
   max_cpu_time_s: 0.035          # wall clock: with the stack's checks and map updates a step stays under 50 ms
   deadline_s: 0.040              # the step never waits longer: a late solve finishes beside it (fallback meanwhile)
   tolerance: 1.0e-8

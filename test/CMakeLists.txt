@@ -208,77 +208,95 @@ if(AUTODRIVE_BUILD_APPS)
     COMMAND ${_cli} --exit 2 --expect "unknown parking space 'Z99'" --
             ${_cli_exe} run ${PROJECT_SOURCE_DIR}/config/scenarios/reverse_parking.yaml --space Z99
             --out ${PROJECT_BINARY_DIR}/cli_run_unknown_space --no-plots)
-  # The paper's experiments (sec. 5): the runs, then the report script checks
-  # the claims on them (thresholds argued in scripts/report_experiments.py).
-  set(_exp ${PROJECT_BINARY_DIR}/experiments)
-  set(_run "\"$<TARGET_FILE:autodrive_cli>\" run")
-  set(_report "\"${AUTODRIVE_PYTHON}\" ${PROJECT_SOURCE_DIR}/scripts/report_experiments.py")
-  set(_check_figures "\"${AUTODRIVE_PYTHON}\" ${CMAKE_CURRENT_SOURCE_DIR}/cli/check_figures.py")
-  set(_sc ${PROJECT_SOURCE_DIR}/config/scenarios)
-  add_test(NAME experiment.route_setting1_vs_setting2
-    COMMAND sh -c "${_run} ${_sc}/route_setting1.yaml --out ${_exp}/route_setting1 --check --no-plots --mpc-time-cap 2 && ${_run} ${_sc}/route_setting2.yaml --out ${_exp}/route_setting2 --check --no-plots --mpc-time-cap 2 && ${_report} route ${_exp}/route_setting1 ${_exp}/route_setting2 --out ${_exp}/report --check")
-  # The report page as scripts/experiments.sh makes it, with its figure: three
-  # panels of 990x792 pixels, the MPC in matplotlib's first colour, the PID in
-  # its second, pure pursuit in its third.
-  if(AUTODRIVE_PYTHON_COMPLETE)
-    set(_dlc40_figure "--require-figures && grep -q '^!\\[.*\\](dlc_40_histories.png)' ${_exp}/report/dlc_40.md && ${_check_figures} ${_exp}/report/dlc_40_histories.png --size 990x792 --colour MPC=#1f77b4:800 --colour PID=#ff7f0e:800 --colour 'pure pursuit=#2ca02c:800'")
-  else()
-    set(_dlc40_figure "")
-  endif()
-  add_test(NAME experiment.dlc_mpc_vs_pid_40
-    COMMAND sh -c "rm -f ${_exp}/report/dlc_40_histories.png && ${_run} ${_sc}/dlc_mpc_40.yaml --out ${_exp}/dlc_mpc_40 --no-plots --mpc-time-cap 2 && ${_run} ${_sc}/dlc_pid_40.yaml --out ${_exp}/dlc_pid_40 --no-plots && ${_run} ${_sc}/dlc_pure_pursuit_40.yaml --out ${_exp}/dlc_pure_pursuit_40 --no-plots && ${_report} dlc ${_exp}/dlc_mpc_40 ${_exp}/dlc_pid_40 --extra 'pure pursuit=${_exp}/dlc_pure_pursuit_40' --name dlc_40 --out ${_exp}/report --check ${_dlc40_figure}")
-  # The issue's speed: at 60 km/h the van is near its tyres' limit (the line needs
-  # 8.3 m/s^2); measured: the MPC passes on 20 of 20 seeds (README).
-  add_test(NAME experiment.dlc_mpc_vs_pid_60
-    COMMAND sh -c "${_run} ${_sc}/dlc_mpc_60.yaml --out ${_exp}/dlc_mpc_60 --no-plots --mpc-time-cap 2 && ${_run} ${_sc}/dlc_pid_60.yaml --out ${_exp}/dlc_pid_60 --no-plots && ${_report} dlc ${_exp}/dlc_mpc_60 ${_exp}/dlc_pid_60 --name dlc_60 --out ${_exp}/report --check")
-  # At 80 km/h the course needs about 15 m/s^2 of lateral acceleration, beyond
-  # what the e-van's tyres give (friction coefficient 1.0 of config/evan.yaml:
-  # at most 9.81 m/s^2), so every controller must leave its lane and touch a
-  # cone: a run that passes would mean the plant's tyres do not saturate.
-  # Pure pursuit on the route meets its scenario's own checks.
-  foreach(_c mpc pid pure_pursuit)
-    list(APPEND _dlc80 "${_cli_sh} --exit 0 --expect '^dlc_${_c}_80: collision' -- ${_run} ${_sc}/dlc_${_c}_80.yaml --out ${_exp}/dlc_${_c}_80 --no-plots --mpc-time-cap 2")
+  # The paper's experiments and the reliability runs, once with each of the
+  # MPC's QP solvers: Ipopt (the scenarios' own) and qpOASES (--mpc-backend),
+  # whose claims must hold alike; the qpOASES ones are named *.qpoases and
+  # write to experiments_qpoases/.
+  foreach(_backend ipopt qpoases)
+    if(_backend STREQUAL "qpoases" AND NOT AUTODRIVE_HAVE_QPOASES)
+      continue()
+    endif()
+    if(_backend STREQUAL "ipopt")
+      set(_sfx "")
+      set(_mpc "")
+      set(_exp ${PROJECT_BINARY_DIR}/experiments)
+    else()
+      set(_sfx ".qpoases")
+      set(_mpc "--mpc-backend qpoases")
+      set(_exp ${PROJECT_BINARY_DIR}/experiments_qpoases)
+    endif()
+    # The paper's experiments (sec. 5): the runs, then the report script checks
+    # the claims on them (thresholds argued in scripts/report_experiments.py).
+    set(_run "\"$<TARGET_FILE:autodrive_cli>\" run ${_mpc}")
+    set(_report "\"${AUTODRIVE_PYTHON}\" ${PROJECT_SOURCE_DIR}/scripts/report_experiments.py")
+    set(_check_figures "\"${AUTODRIVE_PYTHON}\" ${CMAKE_CURRENT_SOURCE_DIR}/cli/check_figures.py")
+    set(_sc ${PROJECT_SOURCE_DIR}/config/scenarios)
+    add_test(NAME experiment.route_setting1_vs_setting2${_sfx}
+      COMMAND sh -c "${_run} ${_sc}/route_setting1.yaml --out ${_exp}/route_setting1 --check --no-plots --mpc-time-cap 2 && ${_run} ${_sc}/route_setting2.yaml --out ${_exp}/route_setting2 --check --no-plots --mpc-time-cap 2 && ${_report} route ${_exp}/route_setting1 ${_exp}/route_setting2 --out ${_exp}/report --check")
+    # The report page as scripts/experiments.sh makes it, with its figure: three
+    # panels of 990x792 pixels, the MPC in matplotlib's first colour, the PID in
+    # its second, pure pursuit in its third.
+    if(AUTODRIVE_PYTHON_COMPLETE)
+      set(_dlc40_figure "--require-figures && grep -q '^!\\[.*\\](dlc_40_histories.png)' ${_exp}/report/dlc_40.md && ${_check_figures} ${_exp}/report/dlc_40_histories.png --size 990x792 --colour MPC=#1f77b4:800 --colour PID=#ff7f0e:800 --colour 'pure pursuit=#2ca02c:800'")
+    else()
+      set(_dlc40_figure "")
+    endif()
+    add_test(NAME experiment.dlc_mpc_vs_pid_40${_sfx}
+      COMMAND sh -c "rm -f ${_exp}/report/dlc_40_histories.png && ${_run} ${_sc}/dlc_mpc_40.yaml --out ${_exp}/dlc_mpc_40 --no-plots --mpc-time-cap 2 && ${_run} ${_sc}/dlc_pid_40.yaml --out ${_exp}/dlc_pid_40 --no-plots && ${_run} ${_sc}/dlc_pure_pursuit_40.yaml --out ${_exp}/dlc_pure_pursuit_40 --no-plots && ${_report} dlc ${_exp}/dlc_mpc_40 ${_exp}/dlc_pid_40 --extra 'pure pursuit=${_exp}/dlc_pure_pursuit_40' --name dlc_40 --out ${_exp}/report --check ${_dlc40_figure}")
+    # The issue's speed: at 60 km/h the van is near its tyres' limit (the line needs
+    # 8.3 m/s^2); measured: the MPC passes on 20 of 20 seeds (README).
+    add_test(NAME experiment.dlc_mpc_vs_pid_60${_sfx}
+      COMMAND sh -c "${_run} ${_sc}/dlc_mpc_60.yaml --out ${_exp}/dlc_mpc_60 --no-plots --mpc-time-cap 2 && ${_run} ${_sc}/dlc_pid_60.yaml --out ${_exp}/dlc_pid_60 --no-plots && ${_report} dlc ${_exp}/dlc_mpc_60 ${_exp}/dlc_pid_60 --name dlc_60 --out ${_exp}/report --check")
+    # At 80 km/h the course needs about 15 m/s^2 of lateral acceleration, beyond
+    # what the e-van's tyres give (friction coefficient 1.0 of config/evan.yaml:
+    # at most 9.81 m/s^2), so every controller must leave its lane and touch a
+    # cone: a run that passes would mean the plant's tyres do not saturate.
+    # Pure pursuit on the route meets its scenario's own checks.
+    set(_dlc80 "")
+    foreach(_c mpc pid pure_pursuit)
+      list(APPEND _dlc80 "${_cli_sh} --exit 0 --expect '^dlc_${_c}_80: collision' -- ${_run} ${_sc}/dlc_${_c}_80.yaml --out ${_exp}/dlc_${_c}_80 --no-plots --mpc-time-cap 2")
+    endforeach()
+    list(JOIN _dlc80 " && " _dlc80)
+    add_test(NAME experiment.dlc_80_and_pure_pursuit${_sfx}
+      COMMAND sh -c "${_dlc80} && ${_report} dlc ${_exp}/dlc_mpc_80 ${_exp}/dlc_pid_80 --extra 'pure pursuit=${_exp}/dlc_pure_pursuit_80' --name dlc_80 --out ${_exp}/report --beyond-grip --check --require-figures && ${_cli_sh} --exit 0 --expect 'all checks passed' -- ${_run} ${_sc}/route_pure_pursuit.yaml --out ${_exp}/route_pure_pursuit --check --no-plots")
+    set_tests_properties(experiment.route_setting1_vs_setting2${_sfx} experiment.dlc_mpc_vs_pid_40${_sfx} experiment.dlc_mpc_vs_pid_60${_sfx}
+      experiment.dlc_80_and_pure_pursuit${_sfx} PROPERTIES LABELS "scenario;experiment" TIMEOUT 1200)
+    # Eleven route laps: in the release build only (scripts/test.sh skips the
+    # label "long" under the sanitizers; the same code runs in the route test).
+    add_test(NAME experiment.energy_sweep${_sfx}
+      COMMAND sh -c "\"$<TARGET_FILE:autodrive_cli>\" sweep ${PROJECT_SOURCE_DIR}/config/sweeps/energy.yaml --out ${_exp}/energy --jobs 2 --mpc-time-cap 2 ${_mpc} && ${_report} energy ${_exp}/energy --out ${_exp}/report --check")
+    set_tests_properties(experiment.energy_sweep${_sfx} PROPERTIES LABELS "scenario;experiment;long" TIMEOUT 1800)
+    # The fault matrix (reliability): one injected fault per run; all must end
+    # without a collision and, after the fault, parked.
+    add_test(NAME experiment.fault_matrix${_sfx}
+      COMMAND sh -c "\"$<TARGET_FILE:autodrive_cli>\" sweep ${PROJECT_SOURCE_DIR}/config/sweeps/fault_matrix.yaml --out ${_exp}/fault_matrix --jobs 2 --mpc-time-cap 2 ${_mpc} && ${_report} sweep ${_exp}/fault_matrix --name fault_matrix --min-success 1.0 --out ${_exp}/report --check")
+    set_tests_properties(experiment.fault_matrix${_sfx} PROPERTIES LABELS "scenario;experiment;long" TIMEOUT 1200)
+    # The sweeps keep the MPC's cap out of play (--mpc-time-cap 2): with it the
+    # runs are deterministic (the planner's budgets are expansion counts, the
+    # seeds fixed), so each run's outcome is the same on any machine and every
+    # run must park: a user parks in any free space both ways, and the integral
+    # test must hold on every one of its 50 draws (sensor noise, start pose, the
+    # box's position and trigger). One failing run is a regression to look at,
+    # not noise. Release build only (label long).
+    add_test(NAME experiment.integral_monte_carlo${_sfx}
+      COMMAND sh -c "\"$<TARGET_FILE:autodrive_cli>\" sweep ${PROJECT_SOURCE_DIR}/config/sweeps/integral_monte_carlo.yaml --out ${_exp}/integral_monte_carlo --jobs 2 --mpc-time-cap 2 ${_mpc} && ${_report} sweep ${_exp}/integral_monte_carlo --name integral_monte_carlo --min-success 1.0 --out ${_exp}/report --check")
+    add_test(NAME experiment.parking_all_spaces${_sfx}
+      COMMAND sh -c "\"$<TARGET_FILE:autodrive_cli>\" sweep ${PROJECT_SOURCE_DIR}/config/sweeps/parking_all_spaces.yaml --out ${_exp}/parking_all_spaces --jobs 2 --mpc-time-cap 2 ${_mpc} && ${_report} sweep ${_exp}/parking_all_spaces --name parking_all_spaces --min-success 1.0 --out ${_exp}/report --check")
+    # The soak, six simulated minutes of it (the hour is `autodrive soak`):
+    # every leg parks, none collides, and malloc's blocks in use after the
+    # warm-up legs grow by less than 0.06 MB. The bound: a leg plans at least
+    # one path of 30-60 m (0.1 m samples, 32-byte poses: 10-20 kB), so keeping
+    # one path per leg over the run's 7 legs after the warm-up (11 legs in
+    # 0.1 h, the baseline after the 4th) would grow the heap by 0.07 MB or
+    # more (measured: 0.03 MB); resident memory is printed, not bounded (it
+    # moves by whole pages with glibc's arenas).
+    add_test(NAME reliability.soak_short${_sfx}
+      COMMAND sh -c "\"$<TARGET_FILE:autodrive_cli>\" soak ${PROJECT_SOURCE_DIR}/config/scenarios/soak.yaml --out ${_exp}/soak --hours 0.1 --mpc-time-cap 2 ${_mpc} && \"${AUTODRIVE_PYTHON}\" -c \"import json, sys; j = json.load(open('${_exp}/soak/soak.json')); print(j); sys.exit(0 if j['collisions'] == 0 and j['parked'] == j['legs'] and j['legs'] >= 10 and j['heap_in_use_mb']['growth_after_warmup'] < 0.06 else 1)\"")
+    set_tests_properties(experiment.integral_monte_carlo${_sfx} experiment.parking_all_spaces${_sfx} reliability.soak_short${_sfx}
+      PROPERTIES LABELS "scenario;experiment;long" TIMEOUT 2400)
+    set_tests_properties(experiment.energy_sweep${_sfx} experiment.fault_matrix${_sfx} experiment.integral_monte_carlo${_sfx}
+      experiment.parking_all_spaces${_sfx} PROPERTIES PROCESSORS 2)
   endforeach()
-  list(JOIN _dlc80 " && " _dlc80)
-  add_test(NAME experiment.dlc_80_and_pure_pursuit
-    COMMAND sh -c "${_dlc80} && ${_report} dlc ${_exp}/dlc_mpc_80 ${_exp}/dlc_pid_80 --extra 'pure pursuit=${_exp}/dlc_pure_pursuit_80' --name dlc_80 --out ${_exp}/report --beyond-grip --check --require-figures && ${_cli_sh} --exit 0 --expect 'all checks passed' -- ${_run} ${_sc}/route_pure_pursuit.yaml --out ${_exp}/route_pure_pursuit --check --no-plots")
-  set_tests_properties(experiment.route_setting1_vs_setting2 experiment.dlc_mpc_vs_pid_40 experiment.dlc_mpc_vs_pid_60
-    experiment.dlc_80_and_pure_pursuit PROPERTIES LABELS "scenario;experiment" TIMEOUT 1200)
-  # Eleven route laps: in the release build only (scripts/test.sh skips the
-  # label "long" under the sanitizers; the same code runs in the route test).
-  add_test(NAME experiment.energy_sweep
-    COMMAND sh -c "\"$<TARGET_FILE:autodrive_cli>\" sweep ${PROJECT_SOURCE_DIR}/config/sweeps/energy.yaml --out ${_exp}/energy --jobs 2 --mpc-time-cap 2 && ${_report} energy ${_exp}/energy --out ${_exp}/report --check")
-  set_tests_properties(experiment.energy_sweep PROPERTIES LABELS "scenario;experiment;long" TIMEOUT 1800)
-  # The fault matrix (reliability): one injected fault per run; all must end
-  # without a collision and, after the fault, parked.
-  add_test(NAME experiment.fault_matrix
-    COMMAND sh -c "\"$<TARGET_FILE:autodrive_cli>\" sweep ${PROJECT_SOURCE_DIR}/config/sweeps/fault_matrix.yaml --out ${_exp}/fault_matrix --jobs 2 --mpc-time-cap 2 && ${_report} sweep ${_exp}/fault_matrix --name fault_matrix --min-success 1.0 --out ${_exp}/report --check")
-  set_tests_properties(experiment.fault_matrix PROPERTIES LABELS "scenario;experiment;long" TIMEOUT 1200)
-  # The sweeps keep the MPC's cap out of play (--mpc-time-cap 2): with it the
-  # runs are deterministic (the planner's budgets are expansion counts, the
-  # seeds fixed), so each run's outcome is the same on any machine and every
-  # run must park: a user parks in any free space both ways, and the integral
-  # test must hold on every one of its 50 draws (sensor noise, start pose, the
-  # box's position and trigger). One failing run is a regression to look at,
-  # not noise. Release build only (label long).
-  add_test(NAME experiment.integral_monte_carlo
-    COMMAND sh -c "\"$<TARGET_FILE:autodrive_cli>\" sweep ${PROJECT_SOURCE_DIR}/config/sweeps/integral_monte_carlo.yaml --out ${_exp}/integral_monte_carlo --jobs 2 --mpc-time-cap 2 && ${_report} sweep ${_exp}/integral_monte_carlo --name integral_monte_carlo --min-success 1.0 --out ${_exp}/report --check")
-  add_test(NAME experiment.parking_all_spaces
-    COMMAND sh -c "\"$<TARGET_FILE:autodrive_cli>\" sweep ${PROJECT_SOURCE_DIR}/config/sweeps/parking_all_spaces.yaml --out ${_exp}/parking_all_spaces --jobs 2 --mpc-time-cap 2 && ${_report} sweep ${_exp}/parking_all_spaces --name parking_all_spaces --min-success 1.0 --out ${_exp}/report --check")
-  # The soak, six simulated minutes of it (the hour is `autodrive soak`):
-  # every leg parks, none collides, and malloc's blocks in use after the
-  # warm-up legs grow by less than 0.06 MB. The bound: a leg plans at least
-  # one path of 30-60 m (0.1 m samples, 32-byte poses: 10-20 kB), so keeping
-  # one path per leg over the run's 7 legs after the warm-up (11 legs in
-  # 0.1 h, the baseline after the 4th) would grow the heap by 0.07 MB or
-  # more (measured: 0.03 MB); resident memory is printed, not bounded (it
-  # moves by whole pages with glibc's arenas).
-  add_test(NAME reliability.soak_short
-    COMMAND sh -c "\"$<TARGET_FILE:autodrive_cli>\" soak ${PROJECT_SOURCE_DIR}/config/scenarios/soak.yaml --out ${_exp}/soak --hours 0.1 --mpc-time-cap 2 && \"${AUTODRIVE_PYTHON}\" -c \"import json, sys; j = json.load(open('${_exp}/soak/soak.json')); print(j); sys.exit(0 if j['collisions'] == 0 and j['parked'] == j['legs'] and j['legs'] >= 10 and j['heap_in_use_mb']['growth_after_warmup'] < 0.06 else 1)\"")
-  set_tests_properties(experiment.integral_monte_carlo experiment.parking_all_spaces reliability.soak_short
-    PROPERTIES LABELS "scenario;experiment;long" TIMEOUT 2400)
-  set_tests_properties(experiment.energy_sweep experiment.fault_matrix experiment.integral_monte_carlo
-    experiment.parking_all_spaces PROPERTIES PROCESSORS 2)
   add_test(NAME cli.sweep_bad_file
     COMMAND ${_cli} --exit 2 --expect "bad_sweep.yaml: seed \\(line 2\\): unknown field" --
             ${_cli_exe} sweep ${CMAKE_CURRENT_SOURCE_DIR}/data/bad_sweep.yaml --out ${PROJECT_BINARY_DIR}/cli_sweep_bad)

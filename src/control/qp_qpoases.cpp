@@ -66,13 +66,17 @@ class QpoasesQpSolver final : public QpSolver {
 
   QpResult solve(const Qp& qp, const QpStart& start, std::chrono::steady_clock::duration cap) override {
     const auto t0 = std::chrono::steady_clock::now();
+    QpResult r;
+    if (cap <= std::chrono::steady_clock::duration::zero() || seconds_left(t0, cap) <= 0.0) {
+      r.status = MpcStatus::kTimeout;  // no time to start (a cap of nothing: the fault injection's)
+      return r;
+    }
     densify(qp);
     const bool resized = qp.n != n_ || qp.m != m_;
     if (resized || !problem_) reset(qp.n, qp.m);
     const bool guess = start.zl != nullptr && start.zu != nullptr && start.lambda != nullptr &&
                        static_cast<int>(start.zl->size()) == n_ && static_cast<int>(start.zu->size()) == n_ &&
                        static_cast<int>(start.lambda->size()) == m_;
-    QpResult r;
     qpOASES::returnValue rv = qpOASES::RET_QP_NOT_SOLVED;
     int changes = 0;
     if (initialised_ && guess) {
@@ -83,7 +87,7 @@ class QpoasesQpSolver final : public QpSolver {
     } else if (initialised_) {
       rv = hotstart(t0, cap, changes, nullptr, nullptr);  // the last working set as it is
     }
-    if (!initialised_ || !usable(rv)) {
+    if ((!initialised_ || !usable(rv)) && seconds_left(t0, cap) > 0.0) {
       // From scratch: a first solve, or a hot start qpOASES could not make
       // (a guessed working set it found dependent, a failed factorisation).
       reset(n_, m_);
@@ -93,10 +97,12 @@ class QpoasesQpSolver final : public QpSolver {
     }
     initialised_ = usable(rv);
     r.iterations = changes;
-    const bool late = std::chrono::steady_clock::now() - t0 >= cap;
+    // As Ipopt's cap: a solve that ends past it is a timeout (its iterate
+    // still starts the next one).
+    const bool late = std::chrono::steady_clock::now() - t0 > cap;
     switch (rv) {
       case qpOASES::SUCCESSFUL_RETURN:
-        r.status = MpcStatus::kSolved;
+        r.status = late ? MpcStatus::kTimeout : MpcStatus::kSolved;
         break;
       case qpOASES::RET_MAX_NWSR_REACHED:
         r.status = late ? MpcStatus::kTimeout : MpcStatus::kMaxIterations;
@@ -189,9 +195,8 @@ class QpoasesQpSolver final : public QpSolver {
     }
   }
 
-  double seconds_left(std::chrono::steady_clock::time_point t0, std::chrono::steady_clock::duration cap) const {
-    const double left = std::chrono::duration<double>(t0 + cap - std::chrono::steady_clock::now()).count();
-    return std::max(left, 1e-4);
+  static double seconds_left(std::chrono::steady_clock::time_point t0, std::chrono::steady_clock::duration cap) {
+    return std::chrono::duration<double>(t0 + cap - std::chrono::steady_clock::now()).count();
   }
 
   qpOASES::returnValue hotstart(std::chrono::steady_clock::time_point t0, std::chrono::steady_clock::duration cap,
