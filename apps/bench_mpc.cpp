@@ -50,7 +50,7 @@ Path parking_path() {
 struct Run {
   std::vector<double> solve_ms;
   std::vector<double> shadow_ms;  ///< the comparison controller's solves of the same problems
-  // Where both solved: the largest differences of their inputs and costs.
+  // Where both solved the same problem: the largest differences of their inputs and costs.
   int agreed_solves{0};
   double max_steering_diff_rad{0.0}, max_pedal_diff_pct{0.0}, max_cost_diff_rel{0.0};
   std::vector<int> iterations;
@@ -74,6 +74,9 @@ Run closed_loop(const vehicle::VehicleParams& p, const control::MpcConfig& cfg, 
   vehicle::VehiclePlant plant(p, vehicle::BodyModel::kFourWheel, start);
   Run run;
   Command previous{};
+  // The next problems are the same only after both solved the last one (a
+  // solution picks the next linearisation's pedal gains).
+  bool in_step = true;
   for (double t = 0.0; t < duration_s; t += cfg.dt_s) {
     // Steps that hold the van on the brake (the wheel turning at a segment's
     // start) solve nothing: only steps with a solve are counted.
@@ -87,8 +90,10 @@ Run closed_loop(const vehicle::VehicleParams& p, const control::MpcConfig& cfg, 
       run.shadow_iterations.push_back(b.iterations);
       if (b.status != control::MpcStatus::kSolved) ++run.shadow_failures;
       const control::MpcSolution& a = mpc.last_solution();
-      if (a.status == control::MpcStatus::kSolved && b.status == control::MpcStatus::kSolved &&
-          a.steering_rad.size() == b.steering_rad.size()) {
+      const bool both = a.status == control::MpcStatus::kSolved && b.status == control::MpcStatus::kSolved;
+      const bool same_problem = in_step;
+      in_step = both;
+      if (both && same_problem && a.steering_rad.size() == b.steering_rad.size()) {
         ++run.agreed_solves;
         for (std::size_t k = 0; k < a.steering_rad.size(); ++k) {
           run.max_steering_diff_rad =
@@ -323,7 +328,8 @@ int run_bench_mpc(const BenchMpcOptions& opt) {
           std::printf(
               "  compared config: median %.2f ms (%.2fx), p99 %.2f (%.2fx), max %.2f; mean iterations %.2f vs %.2f; "
               "failures %d of %zu%s\n"
-              "  same problems, both solved: %d; largest differences: steering %.1e rad, pedal %.1e %%, cost %.1e "
+              "  same problems, both solved: %d (not after a step one of them did not solve); largest differences: "
+              "steering %.1e rad, pedal %.1e %%, cost %.1e "
               "(relative)\n",
               c["median_ms"].get<double>(), c["median_ratio"].get<double>(), c["p99_ms"].get<double>(),
               c["p99_ratio"].get<double>(), c["max_ms"].get<double>(), c["mean_iterations"].get<double>(),

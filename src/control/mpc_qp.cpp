@@ -249,29 +249,7 @@ CondensedQp condense(const Qp& full, const MpcProblem& p) {
     out.b = res.b - rewrite(res.a, out.a);
     q.residuals.push_back(std::move(out));
   }
-  // The rows are dense now (a state depends on every earlier input): the
-  // Hessian 2 R' W R and its pattern S' S as two products, not pair by pair.
-  const auto nres = static_cast<Eigen::Index>(q.residuals.size());
-  Eigen::MatrixXd R = Eigen::MatrixXd::Zero(nres, ny), S = Eigen::MatrixXd::Zero(nres, ny);
-  Eigen::VectorXd w2(nres);
-  for (Eigen::Index r = 0; r < nres; ++r) {
-    const Residual& res = q.residuals[static_cast<std::size_t>(r)];
-    w2(r) = 2.0 * res.weight;
-    for (const auto& [i, ai] : res.a) {
-      R(r, i) += ai;
-      S(r, i) = 1.0;
-    }
-  }
-  const Eigen::MatrixXd h = R.transpose() * w2.asDiagonal() * R, pattern = S.transpose() * S;
-  for (int j = 0; j < ny; ++j) {
-    for (int i = j; i < ny; ++i) {
-      if (pattern(i, j) > 0.0) {
-        q.hess_row.push_back(i);
-        q.hess_col.push_back(j);
-        q.hess_val.push_back(h(i, j));
-      }
-    }
-  }
+  hessian_from_residuals(q);
   return c;
 }
 
