@@ -164,6 +164,10 @@ int run(int argc, char** argv) {
       ->add_option("--compare-config", bench_mpc.compare_config,
                    "Also solve every step with the MPC of this config file (its horizon set to N), side by side")
       ->check(CLI::ExistingFile);
+  bench_mpc_cmd
+      ->add_option("--mpc-time-cap", bench_mpc.mpc_time_cap_s,
+                   "Replace the wall-clock cap per solve [s] (tests on slow builds: the loops then time no deadline)")
+      ->check(CLI::Range(0.001, 60.0));
   bench_mpc_cmd->add_option("--backend", bench_mpc.backend, "The QP solver of the MPC (default: its config's, ipopt)")
       ->check(CLI::IsMember({"ipopt", "qpoases"}));
   bench_mpc_cmd

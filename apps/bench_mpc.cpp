@@ -216,6 +216,7 @@ int run_bench_mpc(const BenchMpcOptions& opt) {
     control::MpcConfig c = control::load_mpc_config(opt.source_dir + "/config/mpc_setting1.yaml");
     c.solver.deadline_s = 0.0;
     if (const auto b = control::parse_qp_backend(opt.backend, "--backend")) c.solver.backend = *b;
+    if (opt.mpc_time_cap_s > 0.0) c.solver.max_cpu_time_s = opt.mpc_time_cap_s;
     return c;
   }();
   std::optional<control::MpcConfig> compare =
@@ -271,6 +272,7 @@ int run_bench_mpc(const BenchMpcOptions& opt) {
       control::MpcConfig shadow = compare.value_or(cfg);
       shadow.horizon = n;
       shadow.solver.deadline_s = 0.0;
+      if (opt.mpc_time_cap_s > 0.0) shadow.solver.max_cpu_time_s = opt.mpc_time_cap_s;
       const control::MpcConfig* shadow_cfg = compare ? &shadow : nullptr;
       VehicleState s0;
       Run r;

@@ -15,6 +15,7 @@ struct BenchMpcOptions {
   std::string compare_config;
   std::string backend;          ///< the QP solver of the first MPC ("": its config's)
   std::string compare_backend;  ///< the second MPC's solver (with the first's config unless compare_config)
+  double mpc_time_cap_s{0.0};   ///< > 0: the wall-clock cap per solve of both MPCs (tests under sanitizers)
   std::string export_dir;       ///< if set: write MPC problems (N = 20, 30, 40) as JSON for the CasADi cross-check
 };
 

@@ -322,10 +322,18 @@ endif()
 
 if(AUTODRIVE_BUILD_APPS)
   # bench mpc: every closed loop of the table finishes with every solve solved
-  # (exit 1 otherwise: a figure of failing solves is no figure).
+  # (exit 1 otherwise: a figure of failing solves is no figure), with qpOASES
+  # beside Ipopt on the same problems. A 2 s cap: this checks the loops, not
+  # the machine's speed (under the sanitizers parking at N = 40 takes about
+  # 38 ms a solve, near the config's 50 ms, and a loaded machine tips it into
+  # timeouts and an unfinished loop).
+  set(_bench_compare "")
+  if(AUTODRIVE_HAVE_QPOASES)
+    set(_bench_compare --compare-backend qpoases)
+  endif()
   add_test(NAME cli.bench_mpc_json
     COMMAND ${_cli} --exit 0 --json-key failures=0 --json-key unfinished=0 --json-key runs=6 --
-            ${_cli_exe} bench mpc --json --source ${PROJECT_SOURCE_DIR})
+            ${_cli_exe} bench mpc --json --source ${PROJECT_SOURCE_DIR} --mpc-time-cap 2 ${_bench_compare})
   # The planner benchmark runs end to end (one TPCAP case, a short RRT* budget).
   add_test(NAME cli.bench_planner_json
     COMMAND ${_cli} --exit 0 --json-key summary.tpcap_solved=1 --
