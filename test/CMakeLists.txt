@@ -135,7 +135,7 @@ if(AUTODRIVE_BUILD_APPS)
   #   on a loaded machine (test/cli/check_run.py): parked, no collision, no
   #   control step over the stack's 100 ms period (a van's computer has the
   #   period, not more; in the sanitizer build our code runs 2-5x slower, so
-  #   there the period is not asserted), and map.png and signals.png drawn.
+  #   there the period is not asserted, see below), and map.png and signals.png drawn.
   #   A solve cut short by the cap costs re-plans and time, never safety.
   set(_check_run "\"${AUTODRIVE_PYTHON}\" ${CMAKE_CURRENT_SOURCE_DIR}/cli/check_run.py")
   # The figures need the project's Python with its packages (the top level
@@ -147,8 +147,17 @@ if(AUTODRIVE_BUILD_APPS)
     set(_figures "")
     set(_plots "")
   endif()
+  # Under the sanitizers Ipopt's solves take 35-45 ms, at the 40 ms step
+  # deadline, and on a slow machine the van crawls on fallbacks past the
+  # scenario's time: there the real-time runs use qpOASES (a few ms a solve),
+  # so that the deadline's path (the solve on its own thread, late solves
+  # adopted) still runs under ASan; Ipopt's real-time runs are the release build's.
+  set(_rt_backend "")
   if(AUTODRIVE_SANITIZE)
     set(_period "")
+    if(AUTODRIVE_HAVE_QPOASES)
+      set(_rt_backend "--mpc-backend qpoases")
+    endif()
   else()
     set(_period "--max-step-ms 100")
   endif()
@@ -159,7 +168,7 @@ if(AUTODRIVE_BUILD_APPS)
               --out ${PROJECT_BINARY_DIR}/cli_run_${_scenario} --check --no-plots --mpc-time-cap 2)
     set(_o ${PROJECT_BINARY_DIR}/realtime_run_${_scenario})
     add_test(NAME realtime.run_${_scenario}
-      COMMAND sh -c "rm -rf ${_o} && ${_cli_sh} --exit 0 ${_plots} -- ${_cli_exe} run ${PROJECT_SOURCE_DIR}/config/scenarios/${_scenario}.yaml --out ${_o} && ${_check_run} ${_o} --parked ${_period} ${_figures}")
+      COMMAND sh -c "rm -rf ${_o} && ${_cli_sh} --exit 0 ${_plots} -- ${_cli_exe} run ${PROJECT_SOURCE_DIR}/config/scenarios/${_scenario}.yaml --out ${_o} ${_rt_backend} && ${_check_run} ${_o} --parked ${_period} ${_figures}")
     set_tests_properties(cli.run_${_scenario} realtime.run_${_scenario} PROPERTIES LABELS "scenario" TIMEOUT 900)
   endforeach()
   # The HiL variant through the CAN loop keeps the cap out of play: what it
