@@ -2,6 +2,7 @@
 
 #include "autodrive/core/error.hpp"
 
+#include "qp_solver.hpp"
 #include "util/yaml_fields.hpp"
 
 namespace autodrive::control {
@@ -21,9 +22,7 @@ std::optional<QpBackend> parse_qp_backend(const std::string& name, const std::st
   if (name.empty()) return std::nullopt;
   for (const auto& [n, b] : kBackends) {
     if (n != name) continue;
-    if (b == QpBackend::kQpoases && !qpoases_available()) {
-      throw Error(where, "qpoases: this build has no qpOASES (scripts/setup.sh installs it; see docs/control.md)");
-    }
+    detail::require_backend(b, where);
     return b;
   }
   throw Error(where, "expected ipopt or qpoases, got '" + name + "'");

@@ -67,10 +67,7 @@ void MpcConfig::validate() const {
   require::non_negative(slack_linear_weight, "mpc.slack_linear_weight");
   if (solver.max_iterations < 1) throw Error("mpc.solver.max_iterations", "expected >= 1");
   if (solver.max_working_set_changes < 1) throw Error("mpc.solver.max_working_set_changes", "expected >= 1");
-  if (solver.backend == QpBackend::kQpoases && !qpoases_available()) {
-    throw Error("mpc.solver.backend",
-                "qpoases: this build has no qpOASES (scripts/setup.sh installs it; see docs/control.md)");
-  }
+  detail::require_backend(solver.backend, "mpc.solver.backend");
   require::positive(solver.max_cpu_time_s, "mpc.solver.max_cpu_time_s");
   require::in_range(solver.deadline_s, 0.0, 10.0, "mpc.solver.deadline_s");
   require::positive(solver.tolerance, "mpc.solver.tolerance");

@@ -37,6 +37,14 @@ bool qpoases_available() noexcept {
 
 namespace detail {
 
+void require_backend(QpBackend backend, const std::string& where) {
+  if (backend == QpBackend::kQpoases && !qpoases_available()) {
+    throw Error(where,
+                "qpoases: this build has no qpOASES (scripts/setup.sh installs it; CMake looks for it with "
+                "find_package(qpOASES CONFIG), see docs/control.md)");
+  }
+}
+
 #ifdef AUTODRIVE_HAVE_QPOASES
 void check_blas() {
   for (const char* routine : {"dgemm_", "dpotrf_", "dtrtrs_", "dtrcon_"}) {
@@ -238,9 +246,8 @@ std::unique_ptr<QpSolver> make_qpoases_solver(const MpcSolverOptions& options) {
 void check_blas() {}
 
 std::unique_ptr<QpSolver> make_qpoases_solver(const MpcSolverOptions&) {
-  throw Error("mpc.solver.backend",
-              "qpoases: this build has no qpOASES (scripts/setup.sh installs it; CMake looks for it with "
-              "find_package(qpOASES CONFIG), see docs/control.md)");
+  require_backend(QpBackend::kQpoases, "mpc.solver.backend");
+  return nullptr;  // not reached: the build has no qpOASES
 }
 
 #endif

@@ -8,6 +8,7 @@
 
 #include <chrono>
 #include <memory>
+#include <string>
 #include <vector>
 
 #include "autodrive/control/mpc.hpp"
@@ -50,7 +51,11 @@ class QpSolver {
 
 /// Throws autodrive::Error when Ipopt cannot be initialised or refuses an option.
 std::unique_ptr<QpSolver> make_ipopt_solver(const MpcSolverOptions& options);
-/// Throws autodrive::Error when this build has no qpOASES (qpoases_available()).
+/// Throws autodrive::Error naming `where` when `backend` is qpOASES and this
+/// build has none (qpoases_available()): the one check of the config, the
+/// command line and the factory.
+void require_backend(QpBackend backend, const std::string& where);
+/// Throws autodrive::Error when this build has no qpOASES (require_backend).
 std::unique_ptr<QpSolver> make_qpoases_solver(const MpcSolverOptions& options);
 /// Either, by options.backend. In a build with qpOASES it first checks that
 /// the process's BLAS and LAPACK routines are the real ones, not qpOASES's

@@ -152,7 +152,8 @@ std::optional<PlanRequest> Supervisor::watch(const SupervisorInput& in, const co
   const control::Tracking& tr = out.tracking;
 
   // Timers first: they follow the van whichever monitor fires.
-  const double deviation = std::abs(out.command.steering_rad - in.steering_rad);
+  const double asked = out.command.steering_rad - in.steering_rad;  // the command beyond the measured angle
+  const double deviation = std::abs(asked);
   const bool watching_steering = speed > rules_.monitor_speed_mps;
   if (watching_steering && deviation > safety_.max_steering_deviation_rad) {
     if (deviating_since_ < 0.0) deviating_since_ = t;
@@ -161,7 +162,6 @@ std::optional<PlanRequest> Supervisor::watch(const SupervisorInput& in, const co
   }
   // Following: asked one way, the measured angle moves that way by half the
   // threshold within the fault time, or the watch starts again from here.
-  const double asked = out.command.steering_rad - in.steering_rad;
   const double asked_sign = asked > 0.0 ? 1.0 : -1.0;
   if (!watching_steering || std::abs(asked) < safety_.steering_follow_rad ||
       (asking_since_ >= 0.0 && asked_sign != asked_sign_)) {
