@@ -112,6 +112,10 @@ TEST(ParkThroughRos, SelectingASpaceParksTheVanInIt) {
   pnh.param("expected_events", expected_events, expected_events);
   std::string stop_reason;  // an emergency stop whose reason starts with this must happen
   pnh.param("expect_stop_reason", stop_reason, stop_reason);
+  bool every_stop_for_reason = false;  // ... and no stop for any other reason
+  pnh.param("every_stop_for_reason", every_stop_for_reason, every_stop_for_reason);
+  double stops_until_s = 0.0;  // > 0: no stop after this simulated time (a fault's window has ended)
+  pnh.param("stops_until_s", stops_until_s, stops_until_s);
   bool check_diagnostics = true, check_reconfigure = true;
   pnh.param("check_diagnostics", check_diagnostics, check_diagnostics);
   pnh.param("check_reconfigure", check_reconfigure, check_reconfigure);
@@ -147,8 +151,12 @@ TEST(ParkThroughRos, SelectingASpaceParksTheVanInIt) {
   auto s12 =
       nh.subscribe<std_msgs::String>("controller/status", 5, [&](const auto& m) { controller_status = m->data; });
   std::vector<std::string> stops;
+  std::vector<double> stop_times_s;  // simulated time at which each stop arrived
   int paths = 0;
-  auto s9 = nh.subscribe<std_msgs::String>("emergency_stop", 20, [&](const auto& m) { stops.push_back(m->data); });
+  auto s9 = nh.subscribe<std_msgs::String>("emergency_stop", 20, [&](const auto& m) {
+    stops.push_back(m->data);
+    stop_times_s.push_back(ros::Time::now().toSec());
+  });
   auto s10 = nh.subscribe<autodrive::DrivePath>("drive_path", 5, [&](const auto&) { ++paths; });
   ros::Publisher select = nh.advertise<std_msgs::String>("select_space", 1, true);
 
@@ -233,7 +241,12 @@ TEST(ParkThroughRos, SelectingASpaceParksTheVanInIt) {
         std::any_of(why.begin(), why.end(), [&](const std::string& w) { return w.rfind(stop_reason, 0) == 0; });
     EXPECT_TRUE(found) << "no emergency stop for '" << stop_reason << "'";
     std::printf("fault: %s an emergency stop for '%s'\n", found ? "found" : "NO", stop_reason.c_str());
+    if (every_stop_for_reason)
+      for (const std::string& w : why) EXPECT_EQ(w.rfind(stop_reason, 0), 0u) << "a stop for another reason: " << w;
   }
+  if (stops_until_s > 0.0)
+    for (std::size_t i = 0; i < stops.size(); ++i)
+      EXPECT_LE(stop_times_s[i], stops_until_s) << "a stop after the fault's window: " << stops[i];
   for (const std::string& e : events) EXPECT_EQ(e.find("collision"), std::string::npos) << e;
   if (!expect_parked) {  // a stop, and a new path after it
     EXPECT_GE(static_cast<int>(stops.size()), min_stops);
@@ -254,7 +267,8 @@ TEST(ParkThroughRos, SelectingASpaceParksTheVanInIt) {
   // Each emergency stop is followed by a new path (the stack's re-plan).
   EXPECT_GE(static_cast<int>(stops.size()), min_stops);
   EXPECT_LE(static_cast<int>(stops.size()), max_stops);
-  for (const std::string& s : stops) std::printf("emergency stop: %s\n", s.c_str());
+  for (std::size_t i = 0; i < stops.size(); ++i)
+    std::printf("emergency stop: %s (at %.2f s)\n", stops[i].c_str(), stop_times_s[i]);
   EXPECT_GE(paths, 1 + static_cast<int>(stops.size())) << "a stop without a re-plan";
   std::printf("parked in %s: %.3f m, %.2f deg from the goal after %.1f s simulated (/odom %.3f m from the truth)\n",
               space.c_str(), err_m, std::abs(err_yaw) * 180.0 / M_PI, ros::Time::now().toSec() - start_s,
