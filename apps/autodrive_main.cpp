@@ -122,18 +122,34 @@ int run(int argc, char** argv) {
   echo_cmd->add_option("--timeout", echo_timeout, "Give up after this long without a frame [s]");
 
   autodrive::apps::SweepOptions sweep;
+  autodrive::apps::SlurmOptions slurm;
   std::string shard = "1/1";
-  CLI::App* sweep_cmd = app.add_subcommand("sweep", "Many scenario runs in parallel processes and a merged KPI table");
-  sweep_cmd->add_option("sweep", sweep.sweep_file, "Sweep file (scenarios, seeds)")
-      ->required()
+  bool use_slurm = false;
+  CLI::App* sweep_cmd = app.add_subcommand(
+      "sweep", "Many scenario runs in parallel processes and a merged KPI table; resumable, on one machine or Slurm");
+  sweep_cmd->add_option("sweep", sweep.sweep_file, "Sweep file (scenarios, seeds, weight sets, targets)")
       ->check(CLI::ExistingFile);
-  sweep_cmd->add_option("--out", sweep.out_dir, "Folder for the run folders and sweep.csv")->required();
+  sweep_cmd->add_option("--out", sweep.out_dir, "Folder for the run folders and sweep.csv (shared by the shards)");
   sweep_cmd->add_option("--mpc-time-cap", sweep.mpc_time_cap_s, "Passed to every run (tests on slow builds)")
       ->check(CLI::Range(0.001, 60.0));
   sweep_cmd->add_option("--mpc-backend", sweep.mpc_backend, "The MPC's QP solver of every run")
       ->check(CLI::IsMember({"ipopt", "qpoases"}));
-  sweep_cmd->add_option("--jobs", sweep.jobs, "Parallel runs (default: one per core)")->check(CLI::Range(1, 256));
+  sweep_cmd->add_option("--jobs", sweep.jobs, "Parallel runs (default: one per core; under --slurm one per task)")
+      ->check(CLI::Range(1, 256));
   sweep_cmd->add_option("--shard", shard, "K/N: run every N-th job starting at the K-th (batch systems)");
+  sweep_cmd->add_flag("--slurm", use_slurm, "Submit the sweep as one Slurm array job (sbatch), a task per shard");
+  sweep_cmd->add_option("--shards", slurm.shards, "With --slurm: array tasks (default: one per run)")
+      ->check(CLI::Range(1, 100000));
+  sweep_cmd->add_option("--max-parallel", slurm.max_parallel, "With --slurm: tasks at once (--array=1-N%K)")
+      ->check(CLI::Range(1, 100000));
+  sweep_cmd->add_option("--partition", slurm.partition, "With --slurm: the partition");
+  sweep_cmd->add_option("--sbatch-arg", slurm.sbatch_args, "With --slurm: passed to sbatch (repeatable)")
+      ->allow_extra_args(false);
+  sweep_cmd->add_flag("--wait", slurm.wait, "With --slurm: wait for the job, merge, report (exit 1 if a run failed)");
+  std::string merge_dir;
+  CLI::App* merge_cmd =
+      sweep_cmd->add_subcommand("merge", "DIR/sweep.csv from a sweep's folder (every shard's runs), and what is left");
+  merge_cmd->add_option("dir", merge_dir, "The sweep's --out folder")->required()->check(CLI::ExistingDirectory);
 
   autodrive::apps::SoakOptions soak;
   CLI::App* soak_cmd = app.add_subcommand(
@@ -218,7 +234,17 @@ int run(int argc, char** argv) {
     if (*hub_cmd) return autodrive::apps::run_canhub(hub_host, hub_port, hub_bus, hub_seconds);
     if (*echo_cmd) return autodrive::apps::run_can_echo(can_dbc, hub_host, hub_port, echo_frames, echo_timeout);
     if (*can_vectors_cmd) return autodrive::apps::run_can_vectors(can_dbc, can_out, can_count, can_seed);
+    if (*merge_cmd) return autodrive::apps::merge_sweep(merge_dir);
     if (*sweep_cmd) {
+      if (sweep.sweep_file.empty() || sweep.out_dir.empty())
+        throw autodrive::Error("autodrive sweep", "expected a sweep file and --out DIR (or: sweep merge DIR)");
+      const bool slurm_only = slurm.shards > 0 || slurm.max_parallel > 0 || !slurm.partition.empty() ||
+                              !slurm.sbatch_args.empty() || slurm.wait;
+      if (slurm_only && !use_slurm)
+        throw autodrive::Error("autodrive sweep",
+                               "--shards, --max-parallel, --partition, --sbatch-arg and --wait need --slurm");
+      if (use_slurm && shard != "1/1")
+        throw autodrive::Error("autodrive sweep", "--slurm makes the shards itself: no --shard with it");
       int k = 0, n = 0;
       char slash = 0;
       std::istringstream in(shard);
@@ -227,6 +253,7 @@ int run(int argc, char** argv) {
       sweep.shard_index = k;
       sweep.shard_count = n;
       sweep.self = argv[0];
+      if (use_slurm) return autodrive::apps::submit_sweep_slurm(sweep, slurm);
       return autodrive::apps::run_sweep(sweep);
     }
     if (*run_cmd) return autodrive::apps::run_scenario_command(run_opt);

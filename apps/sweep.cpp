@@ -4,6 +4,8 @@
 #include <cerrno>
 #include <chrono>
 #include <cmath>
+#include <csignal>
+#include <cstdint>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -23,6 +25,7 @@
 #include "autodrive/planning/hybrid_astar.hpp"
 #include "autodrive/sim/scenario.hpp"
 
+#include "process.hpp"
 #include "util/yaml_fields.hpp"
 
 namespace autodrive::apps {
@@ -136,7 +139,8 @@ std::vector<Job> load_jobs(const std::string& path) {
                                            path, util::as_string(n[i], w + "[" + std::to_string(i) + "]"));
                                        if (!std::filesystem::exists(f))
                                          throw Error(w + "[" + std::to_string(i) + "]", "no such file: " + f);
-                                       scenarios.push_back(f);
+                                       // One spelling for every shard and host: absolute.
+                                       scenarios.push_back(std::filesystem::absolute(f).lexically_normal().string());
                                      }
                                    }},
                                   {"weight_sets",
@@ -259,14 +263,17 @@ class Progress {
 
   bool live() const { return tty_; }
 
-  void finished(const Job& j, int status, const std::string& log) {
+  /// `result`: false for a run that was stopped (it is left to be redone).
+  void finished(const Job& j, int status, bool result, const std::string& log) {
     ++done_;
-    failed_ += status != 0 ? 1 : 0;
+    const bool failed = result && status != 0;
+    failed_ += failed ? 1 : 0;
+    const char* what = !result ? "stopped" : failed ? "FAILED" : "done";
     if (tty_) {
-      if (status != 0)
-        std::fprintf(stderr, "\r\033[K  %s FAILED (exit %d; log %s)\n", j.name.c_str(), status, log.c_str());
+      if (failed || !result)
+        std::fprintf(stderr, "\r\033[K  %s %s (exit %d; log %s)\n", j.name.c_str(), what, status, log.c_str());
     } else {
-      std::fprintf(stderr, "  [%zu/%zu] %-40s %s\n", done_, total_, j.name.c_str(), status == 0 ? "done" : "FAILED");
+      std::fprintf(stderr, "  [%zu/%zu] %-40s %s\n", done_, total_, j.name.c_str(), what);
     }
   }
 
@@ -290,48 +297,183 @@ class Progress {
   std::chrono::steady_clock::time_point t0_;
 };
 
+// --- The sweep's folder: manifest, run records, table -----------------------
+
+std::string manifest_path(const std::string& dir) {
+  return dir + "/sweep.json";
+}
+std::string record_path(const std::string& dir, const std::string& name) {
+  return dir + "/" + name + ".done.json";
+}
+
+nlohmann::json job_json(const Job& j) {
+  nlohmann::json o = {{"name", j.name},   {"scenario", j.scenario},   {"seed", j.seed},
+                      {"space", j.space}, {"direction", j.direction}, {"weight_set", nullptr}};
+  if (j.weights) {
+    nlohmann::json w = {{"name", j.weights->name}};
+    control::MpcWeights v = j.weights->weights;
+    const auto f = weight_fields(v);
+    for (std::size_t i = 0; i < f.size(); ++i) w[kWeightNames[i]] = *f[i];
+    o["weight_set"] = w;
+  }
+  return o;
+}
+
+Job job_from_json(const nlohmann::json& o) {
+  Job j;
+  j.name = o.at("name").get<std::string>();
+  j.scenario = o.at("scenario").get<std::string>();
+  j.seed = o.at("seed").get<long>();
+  j.space = o.at("space").get<std::string>();
+  j.direction = o.at("direction").get<std::string>();
+  if (!o.at("weight_set").is_null()) {
+    WeightSet w;
+    w.name = o["weight_set"].at("name").get<std::string>();
+    const auto f = weight_fields(w.weights);
+    for (std::size_t i = 0; i < f.size(); ++i) *f[i] = o["weight_set"].at(kWeightNames[i]).get<double>();
+    j.weights = w;
+  }
+  return j;
+}
+
+// Writes `text` to `path` through a temporary file and a rename: a reader (or
+// a resumed sweep) sees the whole file or none.
+void write_atomically(const std::string& path, const std::string& text) {
+  const std::string tmp = path + ".tmp." + std::to_string(::getpid());
+  {
+    std::ofstream f(tmp, std::ios::binary | std::ios::trunc);
+    f << text;
+    f.flush();
+    if (!f) throw Error(tmp, "cannot write");
+  }
+  std::error_code ec;
+  std::filesystem::rename(tmp, path, ec);
+  if (ec) throw Error(path, "cannot write (" + ec.message() + ")");
+}
+
+struct Manifest {
+  std::vector<Job> jobs;
+  nlohmann::json options;
+  std::string executable;  ///< executable_id() of the build that began the sweep
+};
+
+Manifest read_manifest(const std::string& dir) {
+  const std::string path = manifest_path(dir);
+  std::ifstream f(path);
+  if (!f) throw Error(path, "cannot open the sweep's manifest (is " + dir + " a sweep's --out folder?)");
+  try {
+    nlohmann::json m;
+    f >> m;
+    Manifest out;
+    out.options = m.at("options");
+    out.executable = m.at("executable").get<std::string>();
+    for (const auto& r : m.at("runs")) out.jobs.push_back(job_from_json(r));
+    return out;
+  } catch (const std::exception& e) {
+    throw Error(path, std::string("not a sweep manifest: ") + e.what());
+  }
+}
+
+// Which build ran the sweep: a 64-bit FNV-1a of this executable's file. A
+// folder is resumed only by the same build (a rebuilt autodrive would mix
+// two programs' results in one table).
+std::string executable_id() {
+  std::ifstream f("/proc/self/exe", std::ios::binary);
+  std::uint64_t h = 1469598103934665603ULL;
+  std::vector<char> buf(1 << 16);
+  while (f.read(buf.data(), static_cast<std::streamsize>(buf.size())) || f.gcount() > 0) {
+    for (std::streamsize i = 0; i < f.gcount(); ++i) {
+      h = (h ^ static_cast<unsigned char>(buf[static_cast<std::size_t>(i)])) * 1099511628211ULL;
+    }
+  }
+  char out[17];
+  std::snprintf(out, sizeof out, "%016llx", static_cast<unsigned long long>(h));
+  return out;
+}
+
+nlohmann::json options_json(const SweepOptions& opt) {
+  return {{"mpc_time_cap_s", opt.mpc_time_cap_s}, {"mpc_backend", opt.mpc_backend}};
+}
+
+struct RunRecord {
+  int exit_code{0};
+  std::string shard, host;
+  double wall_s{0.0};
+};
+
+// A run is done when its record is whole, and a run that ended with a result
+// (exit 0 or 1) has its summary.
+std::optional<RunRecord> read_record(const std::string& dir, const std::string& name) {
+  std::ifstream f(record_path(dir, name));
+  if (!f) return std::nullopt;
+  try {
+    nlohmann::json r;
+    f >> r;
+    RunRecord rec{r.at("exit_code").get<int>(), r.at("shard").get<std::string>(), r.at("host").get<std::string>(),
+                  r.at("wall_s").get<double>()};
+    if (rec.exit_code <= 1 && !std::filesystem::exists(dir + "/" + name + "/summary.json")) return std::nullopt;
+    return rec;
+  } catch (const std::exception&) {
+    return std::nullopt;
+  }
+}
+
+std::string host_name() {
+  char buf[256] = {};
+  return ::gethostname(buf, sizeof buf - 1) == 0 ? std::string(buf) : std::string("?");
+}
+
+void write_record(const std::string& dir, const std::string& name, const RunRecord& r) {
+  const nlohmann::json j = {{"exit_code", r.exit_code}, {"shard", r.shard}, {"host", r.host}, {"wall_s", r.wall_s}};
+  write_atomically(record_path(dir, name), j.dump() + "\n");
+}
+
+// An interrupted run (SIGINT/SIGTERM: `autodrive run` ends "interrupted" with
+// 130) or one killed by a signal is not a result: it is left to be redone.
+bool is_a_result(int status) {
+  return status != 130 && status <= 128;
+}
+
 }  // namespace
 
-int run_sweep(const SweepOptions& opt) {
-  if (opt.shard_count < 1 || opt.shard_index < 1 || opt.shard_index > opt.shard_count) {
-    throw Error("--shard", "expected K/N with 1 <= K <= N");
-  }
-  std::vector<Job> all = load_jobs(opt.sweep_file), jobs;
-  for (std::size_t i = 0; i < all.size(); ++i) {
-    if (static_cast<int>(i % static_cast<std::size_t>(opt.shard_count)) == opt.shard_index - 1) jobs.push_back(all[i]);
-  }
-  std::filesystem::create_directories(opt.out_dir);
-  const int parallel = opt.jobs > 0 ? opt.jobs : std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
-  std::map<pid_t, std::size_t> running;
-  std::vector<int> status(jobs.size(), -1);
-  std::size_t next = 0;
-  Progress progress(jobs.size());
-  while (next < jobs.size() || !running.empty()) {
-    while (next < jobs.size() && static_cast<int>(running.size()) < parallel) {
-      running[start(opt, jobs[next])] = next;
-      ++next;
-    }
-    progress.show(running.size());
-    int st = 0;
-    // On a terminal, poll so that the line's clock moves between runs.
-    const pid_t done = ::waitpid(-1, &st, progress.live() ? WNOHANG : 0);
-    if (done == 0) {
-      std::this_thread::sleep_for(std::chrono::milliseconds(250));
-      continue;
-    }
-    if (done < 0) {
-      if (errno == EINTR) continue;
-      break;
-    }
-    const auto it = running.find(done);
-    if (it == running.end()) continue;
-    status[it->second] = WIFEXITED(st) ? WEXITSTATUS(st) : 128 + (WIFSIGNALED(st) ? WTERMSIG(st) : 0);
-    progress.finished(jobs[it->second], status[it->second], opt.out_dir + "/" + jobs[it->second].name + ".log");
-    running.erase(it);
-  }
-  progress.end();
+namespace detail {
 
-  // The merged table.
+std::size_t prepare_sweep_folder(const SweepOptions& opt) {
+  const std::vector<Job> jobs = load_jobs(opt.sweep_file);
+  nlohmann::json runs = nlohmann::json::array();
+  for (const Job& j : jobs) runs.push_back(job_json(j));
+  std::filesystem::create_directories(opt.out_dir);
+  const std::string path = manifest_path(opt.out_dir);
+  if (std::filesystem::exists(path)) {
+    const Manifest m = read_manifest(opt.out_dir);
+    nlohmann::json had = nlohmann::json::array();
+    for (const Job& j : m.jobs) had.push_back(job_json(j));
+    if (m.executable != executable_id()) {
+      throw Error(path, "the folder's runs were made by another autodrive build (executable " + m.executable +
+                            ", this one " + executable_id() +
+                            "): use another --out, or remove the folder to start again");
+    }
+    if (m.options != options_json(opt)) {
+      throw Error(path, "the folder holds this sweep run with other options (" + m.options.dump() + ", asked " +
+                            options_json(opt).dump() + "): use another --out, or remove the folder to start again");
+    }
+    if (had != runs) {
+      throw Error(path, "the folder holds another sweep (" + std::to_string(m.jobs.size()) + " runs, not the " +
+                            std::to_string(jobs.size()) + " of " + opt.sweep_file +
+                            "): use another --out, or remove the folder to start again");
+    }
+    return jobs.size();
+  }
+  const nlohmann::json m = {{"sweep_file", std::filesystem::absolute(opt.sweep_file).string()},
+                            {"executable", executable_id()},
+                            {"options", options_json(opt)},
+                            {"runs", runs}};
+  write_atomically(path, m.dump(1) + "\n");
+  return jobs.size();
+}
+
+MergeResult write_sweep_table(const std::string& out_dir) {
+  const Manifest m = read_manifest(out_dir);
   const char* keys[] = {"parked",
                         "end_reason",
                         "final_position_error_m",
@@ -350,27 +492,35 @@ int run_sweep(const SweepOptions& opt) {
                         "sim_time_s",
                         "wall_time_s",
                         "real_time_factor"};
-  std::ofstream csv(opt.out_dir + "/sweep.csv");
+  std::ostringstream csv;
   csv << "name,scenario,seed,space,direction,weight_set";
   for (const char* k : kWeightNames) csv << ',' << k;
-  csv << ",exit_code";
+  csv << ",exit_code,shard";
   for (const char* k : keys) csv << ',' << k;
   csv << '\n';
-  int failed = 0;
-  for (std::size_t i = 0; i < jobs.size(); ++i) {
-    csv << jobs[i].name << ',' << jobs[i].scenario << ',' << jobs[i].seed << ',' << jobs[i].space << ','
-        << jobs[i].direction << ',';
-    if (jobs[i].weights) {
-      control::MpcWeights w = jobs[i].weights->weights;
-      csv << jobs[i].weights->name;
+  MergeResult out;
+  out.total = m.jobs.size();
+  for (const Job& job : m.jobs) {
+    csv << job.name << ',' << job.scenario << ',' << job.seed << ',' << job.space << ',' << job.direction << ',';
+    if (job.weights) {
+      control::MpcWeights w = job.weights->weights;
+      csv << job.weights->name;
       for (double* v : weight_fields(w)) csv << ',' << *v;
     } else {
       csv << ",,,,,,,,";
     }
-    csv << ',' << status[i];
-    std::ifstream js(opt.out_dir + "/" + jobs[i].name + "/summary.json");
+    const std::optional<RunRecord> rec = read_record(out_dir, job.name);
+    csv << ',';
+    if (rec) {
+      csv << rec->exit_code << ',' << rec->shard;
+      ++out.done;
+      out.failed += rec->exit_code != 0 ? 1 : 0;
+    } else {
+      csv << ',';
+    }
     nlohmann::json j;
-    if (js) {
+    std::ifstream js(out_dir + "/" + job.name + "/summary.json");
+    if (rec && js) {
       try {
         js >> j;
       } catch (const std::exception&) {
@@ -389,11 +539,111 @@ int run_sweep(const SweepOptions& opt) {
       }
     }
     csv << '\n';
-    failed += status[i] != 0 ? 1 : 0;
   }
-  std::printf("sweep: %zu runs (shard %d/%d of %zu), %d failed; table: %s/sweep.csv\n", jobs.size(), opt.shard_index,
-              opt.shard_count, all.size(), failed, opt.out_dir.c_str());
-  return failed == 0 ? 0 : 1;
+  write_atomically(out_dir + "/sweep.csv", csv.str());
+  return out;
+}
+
+}  // namespace detail
+
+int merge_sweep(const std::string& out_dir) {
+  const detail::MergeResult r = detail::write_sweep_table(out_dir);
+  std::printf("sweep: %zu runs, %zu done, %zu failed, %zu not done; table: %s/sweep.csv\n", r.total, r.done, r.failed,
+              r.total - r.done, out_dir.c_str());
+  if (r.done < r.total)
+    std::printf("  run the same sweep into %s again (any shard, or --slurm) to do only what is missing\n",
+                out_dir.c_str());
+  return r.done == r.total && r.failed == 0 ? 0 : 1;
+}
+
+int run_sweep(const SweepOptions& opt) {
+  if (opt.shard_count < 1 || opt.shard_index < 1 || opt.shard_index > opt.shard_count) {
+    throw Error("--shard", "expected K/N with 1 <= K <= N");
+  }
+  detail::prepare_sweep_folder(opt);
+  const std::vector<Job> all = read_manifest(opt.out_dir).jobs;
+  std::vector<Job> jobs;
+  std::size_t done_before = 0;
+  int failed_before = 0;
+  for (std::size_t i = 0; i < all.size(); ++i) {
+    if (static_cast<int>(i % static_cast<std::size_t>(opt.shard_count)) != opt.shard_index - 1) continue;
+    if (const auto rec = read_record(opt.out_dir, all[i].name)) {
+      ++done_before;
+      failed_before += rec->exit_code != 0 ? 1 : 0;
+      continue;
+    }
+    // Half-written by a run that was stopped: begin again.
+    std::error_code ec;
+    std::filesystem::remove_all(opt.out_dir + "/" + all[i].name, ec);
+    jobs.push_back(all[i]);
+  }
+  const std::string shard = std::to_string(opt.shard_index) + "/" + std::to_string(opt.shard_count);
+  const std::string host = host_name();
+  const int parallel = opt.jobs > 0 ? opt.jobs : std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
+  StopOnSignal stop;  // SIGINT / SIGTERM (a scheduler's cancel): stop the runs, record none of them
+  bool stopping = false;
+  struct Running {
+    std::size_t job;
+    std::chrono::steady_clock::time_point t0;
+  };
+  std::map<pid_t, Running> running;
+  std::size_t next = 0;
+  int failed = 0, left_undone = 0;
+  Progress progress(jobs.size());
+  while ((next < jobs.size() && !stopping) || !running.empty()) {
+    if (StopOnSignal::requested() && !stopping) {
+      stopping = true;
+      for (const auto& r : running) ::kill(r.first, SIGTERM);
+    }
+    while (!stopping && next < jobs.size() && static_cast<int>(running.size()) < parallel) {
+      running[start(opt, jobs[next])] = {next, std::chrono::steady_clock::now()};
+      ++next;
+    }
+    progress.show(running.size());
+    int st = 0;
+    // Polled: the line's clock moves between runs, and a stop request is seen.
+    const pid_t pid = ::waitpid(-1, &st, WNOHANG);
+    if (pid == 0) {
+      std::this_thread::sleep_for(std::chrono::milliseconds(100));
+      continue;
+    }
+    if (pid < 0) {
+      if (errno == EINTR) continue;
+      break;
+    }
+    const auto it = running.find(pid);
+    if (it == running.end()) continue;
+    const Job& job = jobs[it->second.job];
+    const int status = WIFEXITED(st) ? WEXITSTATUS(st) : 128 + (WIFSIGNALED(st) ? WTERMSIG(st) : 0);
+    if (is_a_result(status)) {
+      const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - it->second.t0).count();
+      write_record(opt.out_dir, job.name, {status, shard, host, wall});
+      failed += status != 0 ? 1 : 0;
+    } else {
+      ++left_undone;
+    }
+    progress.finished(job, status, is_a_result(status), opt.out_dir + "/" + job.name + ".log");
+    running.erase(it);
+  }
+  progress.end();
+  left_undone += static_cast<int>(jobs.size() - next);
+
+  std::printf("sweep: shard %s: %zu runs of %zu (%zu done before), %d failed", shard.c_str(), jobs.size() + done_before,
+              all.size(), done_before, failed + failed_before);
+  if (left_undone > 0) std::printf(", %d left undone (stopped)", left_undone);
+  std::printf("\n");
+  // Whoever finishes the last run writes the table (two shards ending at
+  // once both write the same one: the rename keeps it whole).
+  const detail::MergeResult merged = detail::write_sweep_table(opt.out_dir);
+  if (merged.done == merged.total) {
+    std::printf("sweep: all %zu runs done, %zu failed; table: %s/sweep.csv\n", merged.total, merged.failed,
+                opt.out_dir.c_str());
+  } else {
+    std::printf("sweep: %zu of %zu runs done; %s/sweep.csv has the rows of the others empty\n", merged.done,
+                merged.total, opt.out_dir.c_str());
+  }
+  if (stopping) return 130;
+  return failed + failed_before == 0 && left_undone == 0 ? 0 : 1;
 }
 
 }  // namespace autodrive::apps

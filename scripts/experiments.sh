@@ -45,15 +45,18 @@ for v in 40 60 80; do
     --name dlc_$v --out "$out/report" --check --require-figures "${grip[@]}"
 done
 # 4. Energy study: ten weight sets and the PID on the route.
+rm -rf "${out:?}/energy"  # a sweep folder resumes: start this one anew
 step $bin sweep config/sweeps/energy.yaml --out "$out/energy" "${cap[@]}"
 step $report energy "$out/energy" --out "$out/report" --check --require-figures
 # 5. Integral test: MANUAL to the entrance, AUTO, the box, emergency stop, re-plan, park;
 #    then over 50 seeds (Monte Carlo).
 step $bin run config/scenarios/integral.yaml --out "$out/integral" --check "${cap[@]}"
+rm -rf "${out:?}/integral_monte_carlo"  # a sweep folder resumes: start this one anew
 step $bin sweep config/sweeps/integral_monte_carlo.yaml --out "$out/integral_monte_carlo" "${cap[@]}"
 step $report sweep "$out/integral_monte_carlo" --name integral_monte_carlo --min-success 1.0 --out "$out/report" \
   --title "Integral test over 50 seeds (sensor noise, start, obstacle position and trigger)" --check --require-figures
 # Beyond the paper: every free space of the lot, forward-in and reverse-in.
+rm -rf "${out:?}/parking_all_spaces"  # a sweep folder resumes: start this one anew
 step $bin sweep config/sweeps/parking_all_spaces.yaml --out "$out/parking_all_spaces" "${cap[@]}"
 step $report sweep "$out/parking_all_spaces" --name parking_all_spaces --min-success 1.0 --out "$out/report" \
   --title "Parking into every free space, forward-in and reverse-in (MPC)" --check --require-figures

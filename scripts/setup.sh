@@ -38,6 +38,8 @@ PACKAGES=(
   rviz xvfb ffmpeg xdotool libinteractive-markers-dev
   # the nodes' /diagnostics and the MPC weights at run time (dynamic_reconfigure)
   libdiagnostic-updater-dev libdynamic-reconfigure-config-init-mutex-dev python3-dynamic-reconfigure
+  # one-node Slurm for the cluster sweep's test (scripts/slurm_local.sh)
+  slurmctld slurmd slurm-client munge
 )
 
 # The project's Python: one virtual environment made from Debian's interpreter

@@ -3,8 +3,8 @@
 # the release build and its whole suite; the same code under AddressSanitizer
 # + UBSan with the unit tests and the short scenarios (not the sweeps, label
 # "long": the same code paths, run once in the release build); the libFuzzer
-# targets of the parsers (scripts/fuzz.sh); then the ROS layer
-# (scripts/ros_test.sh: clean catkin and colcon builds, rostest, RViz).
+# targets of the parsers (scripts/fuzz.sh); the cluster sweep on a one-node Slurm (scripts/slurm_test.sh); then the ROS
+# layer (scripts/ros_test.sh: clean catkin and colcon builds, rostest, RViz).
 # Prints a table of the stages' times at the end, also when a stage fails.
 # Usage: scripts/test.sh            (everything)
 #        scripts/test.sh --quick    (set-up, release build and its tests only)
@@ -47,5 +47,6 @@ if [[ "${1:-}" != "--quick" ]]; then
   stage "tests (asan+ubsan, not long)" \
     ctest --test-dir build-asan --output-on-failure --parallel "$(nproc)" --timeout 900 --label-exclude long
   stage "fuzzing (scripts/fuzz.sh)" scripts/fuzz.sh
+  stage "Slurm sweep (scripts/slurm_test.sh)" scripts/slurm_test.sh build
   stage "ROS (scripts/ros_test.sh)" scripts/ros_test.sh
 fi

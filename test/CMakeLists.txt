@@ -188,19 +188,22 @@ if(AUTODRIVE_BUILD_APPS)
   add_test(NAME cli.plan_no_path_in_budget
     COMMAND ${_cli} --exit 1 --expect "no path within the time budget of 1 ms" --
             ${_cli_exe} plan --tpcap ${PROJECT_SOURCE_DIR}/maps/tpcap/Case19.csv --time-limit-ms 1)
-  # autodrive sweep: two seeds in parallel processes, shards, the merged table.
+  # autodrive sweep: two seeds in parallel processes; shards into one folder
+  # merged into the table of the whole sweep; a stopped sweep resumed (each
+  # run done once); a folder's other sweep and a folder without one refused.
   add_test(NAME cli.sweep_seeds_and_shards
-    COMMAND sh -c "\"$<TARGET_FILE:autodrive_cli>\" sweep ${CMAKE_CURRENT_SOURCE_DIR}/data/sweep_aisle.yaml --out ${PROJECT_BINARY_DIR}/cli_sweep --jobs 2 --mpc-time-cap 2 && \"$<TARGET_FILE:autodrive_cli>\" sweep ${CMAKE_CURRENT_SOURCE_DIR}/data/sweep_aisle.yaml --out ${PROJECT_BINARY_DIR}/cli_sweep_shard --shard 2/2 --mpc-time-cap 2 && test $(wc -l < ${PROJECT_BINARY_DIR}/cli_sweep/sweep.csv) -eq 3 && test $(wc -l < ${PROJECT_BINARY_DIR}/cli_sweep_shard/sweep.csv) -eq 2 && grep -q '^aisle_obstacle_seed2,[^,]*,2,.*,parked,' ${PROJECT_BINARY_DIR}/cli_sweep_shard/sweep.csv && grep -q '^aisle_obstacle_seed2,[^,]*,2,,,,,,,,,,,,0,' ${PROJECT_BINARY_DIR}/cli_sweep/sweep.csv")
+    COMMAND ${AUTODRIVE_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/cli/check_sweep_resume.py $<TARGET_FILE:autodrive_cli>
+            ${CMAKE_CURRENT_SOURCE_DIR}/data/sweep_aisle.yaml ${PROJECT_BINARY_DIR}/cli_sweep --mpc-time-cap 2)
   set_tests_properties(cli.sweep_seeds_and_shards PROPERTIES LABELS "scenario" TIMEOUT 900)
   # Progress: on a terminal (script(1) gives the sweep one) a live line with
   # done / total, failures, elapsed and ETA, the runs' own output in their logs;
   # not on a terminal, one line per run.
   add_test(NAME cli.sweep_progress
-    COMMAND sh -c "${_cli_sh} --exit 0 --expect 'sweep: 1/2 done, 0 failed, 1 running, elapsed 0m[0-9]+s, ETA 0m[0-9]+s' --reject 's simulated' -- script -qec '${_cli_exe} sweep ${CMAKE_CURRENT_SOURCE_DIR}/data/sweep_aisle.yaml --out ${PROJECT_BINARY_DIR}/cli_sweep_tty --jobs 2 --mpc-time-cap 2' /dev/null && ${_cli_sh} --exit 0 --expect '\\[2/2\\] aisle_obstacle_seed[12] +done' --reject 'ETA' -- ${_cli_exe} sweep ${CMAKE_CURRENT_SOURCE_DIR}/data/sweep_aisle.yaml --out ${PROJECT_BINARY_DIR}/cli_sweep_plain --jobs 2 --mpc-time-cap 2")
+    COMMAND sh -c "${_cli_sh} --exit 0 --expect 'sweep: 1/2 done, 0 failed, 1 running, elapsed 0m[0-9]+s, ETA 0m[0-9]+s' --reject 's simulated' -- script -qec 'rm -rf ${PROJECT_BINARY_DIR}/cli_sweep_tty ${PROJECT_BINARY_DIR}/cli_sweep_plain && ${_cli_exe} sweep ${CMAKE_CURRENT_SOURCE_DIR}/data/sweep_aisle.yaml --out ${PROJECT_BINARY_DIR}/cli_sweep_tty --jobs 2 --mpc-time-cap 2' /dev/null && ${_cli_sh} --exit 0 --expect '\\[2/2\\] aisle_obstacle_seed[12] +done' --reject 'ETA' -- ${_cli_exe} sweep ${CMAKE_CURRENT_SOURCE_DIR}/data/sweep_aisle.yaml --out ${PROJECT_BINARY_DIR}/cli_sweep_plain --jobs 2 --mpc-time-cap 2")
   set_tests_properties(cli.sweep_progress PROPERTIES LABELS "scenario" TIMEOUT 900)
   # Targets: every listed space and direction is a run, named after both.
   add_test(NAME cli.sweep_targets
-    COMMAND sh -c "\"$<TARGET_FILE:autodrive_cli>\" sweep ${CMAKE_CURRENT_SOURCE_DIR}/data/sweep_targets.yaml --out ${PROJECT_BINARY_DIR}/cli_sweep_targets --jobs 2 --mpc-time-cap 2 && test $(wc -l < ${PROJECT_BINARY_DIR}/cli_sweep_targets/sweep.csv) -eq 3 && grep -q '^reverse_parking_A06_reverse,[^,]*,-1,A06,reverse,.*,parked,' ${PROJECT_BINARY_DIR}/cli_sweep_targets/sweep.csv && grep -q '^reverse_parking_B05_reverse,[^,]*,-1,B05,reverse,.*,parked,' ${PROJECT_BINARY_DIR}/cli_sweep_targets/sweep.csv")
+    COMMAND sh -c "rm -rf ${PROJECT_BINARY_DIR}/cli_sweep_targets && \"$<TARGET_FILE:autodrive_cli>\" sweep ${CMAKE_CURRENT_SOURCE_DIR}/data/sweep_targets.yaml --out ${PROJECT_BINARY_DIR}/cli_sweep_targets --jobs 2 --mpc-time-cap 2 && test $(wc -l < ${PROJECT_BINARY_DIR}/cli_sweep_targets/sweep.csv) -eq 3 && grep -q '^reverse_parking_A06_reverse,[^,]*,-1,A06,reverse,.*,parked,' ${PROJECT_BINARY_DIR}/cli_sweep_targets/sweep.csv && grep -q '^reverse_parking_B05_reverse,[^,]*,-1,B05,reverse,.*,parked,' ${PROJECT_BINARY_DIR}/cli_sweep_targets/sweep.csv")
   set_tests_properties(cli.sweep_targets PROPERTIES LABELS "scenario" TIMEOUT 900)
   # The sweeps run two runs at a time (--jobs 2): ctest is told, so that it does
   # not put more processes than cores on the machine.
@@ -273,12 +276,12 @@ if(AUTODRIVE_BUILD_APPS)
     # Eleven route laps: in the release build only (scripts/test.sh skips the
     # label "long" under the sanitizers; the same code runs in the route test).
     add_test(NAME experiment.energy_sweep${_sfx}
-      COMMAND sh -c "\"$<TARGET_FILE:autodrive_cli>\" sweep ${PROJECT_SOURCE_DIR}/config/sweeps/energy.yaml --out ${_exp}/energy --jobs 2 --mpc-time-cap 2 ${_mpc} && ${_report} energy ${_exp}/energy --out ${_exp}/report --check")
+      COMMAND sh -c "rm -rf ${_exp}/energy && \"$<TARGET_FILE:autodrive_cli>\" sweep ${PROJECT_SOURCE_DIR}/config/sweeps/energy.yaml --out ${_exp}/energy --jobs 2 --mpc-time-cap 2 ${_mpc} && ${_report} energy ${_exp}/energy --out ${_exp}/report --check")
     set_tests_properties(experiment.energy_sweep${_sfx} PROPERTIES LABELS "scenario;experiment;long" TIMEOUT 1800)
     # The fault matrix (reliability): one injected fault per run; all must end
     # without a collision and, after the fault, parked.
     add_test(NAME experiment.fault_matrix${_sfx}
-      COMMAND sh -c "\"$<TARGET_FILE:autodrive_cli>\" sweep ${PROJECT_SOURCE_DIR}/config/sweeps/fault_matrix.yaml --out ${_exp}/fault_matrix --jobs 2 --mpc-time-cap 2 ${_mpc} && ${_report} sweep ${_exp}/fault_matrix --name fault_matrix --min-success 1.0 --out ${_exp}/report --check")
+      COMMAND sh -c "rm -rf ${_exp}/fault_matrix && \"$<TARGET_FILE:autodrive_cli>\" sweep ${PROJECT_SOURCE_DIR}/config/sweeps/fault_matrix.yaml --out ${_exp}/fault_matrix --jobs 2 --mpc-time-cap 2 ${_mpc} && ${_report} sweep ${_exp}/fault_matrix --name fault_matrix --min-success 1.0 --out ${_exp}/report --check")
     set_tests_properties(experiment.fault_matrix${_sfx} PROPERTIES LABELS "scenario;experiment;long" TIMEOUT 1200)
     # The sweeps keep the MPC's cap out of play (--mpc-time-cap 2): with it the
     # runs are deterministic (the planner's budgets are expansion counts, the
@@ -288,9 +291,9 @@ if(AUTODRIVE_BUILD_APPS)
     # box's position and trigger). One failing run is a regression to look at,
     # not noise. Release build only (label long).
     add_test(NAME experiment.integral_monte_carlo${_sfx}
-      COMMAND sh -c "\"$<TARGET_FILE:autodrive_cli>\" sweep ${PROJECT_SOURCE_DIR}/config/sweeps/integral_monte_carlo.yaml --out ${_exp}/integral_monte_carlo --jobs 2 --mpc-time-cap 2 ${_mpc} && ${_report} sweep ${_exp}/integral_monte_carlo --name integral_monte_carlo --min-success 1.0 --out ${_exp}/report --check")
+      COMMAND sh -c "rm -rf ${_exp}/integral_monte_carlo && \"$<TARGET_FILE:autodrive_cli>\" sweep ${PROJECT_SOURCE_DIR}/config/sweeps/integral_monte_carlo.yaml --out ${_exp}/integral_monte_carlo --jobs 2 --mpc-time-cap 2 ${_mpc} && ${_report} sweep ${_exp}/integral_monte_carlo --name integral_monte_carlo --min-success 1.0 --out ${_exp}/report --check")
     add_test(NAME experiment.parking_all_spaces${_sfx}
-      COMMAND sh -c "\"$<TARGET_FILE:autodrive_cli>\" sweep ${PROJECT_SOURCE_DIR}/config/sweeps/parking_all_spaces.yaml --out ${_exp}/parking_all_spaces --jobs 2 --mpc-time-cap 2 ${_mpc} && ${_report} sweep ${_exp}/parking_all_spaces --name parking_all_spaces --min-success 1.0 --out ${_exp}/report --check")
+      COMMAND sh -c "rm -rf ${_exp}/parking_all_spaces && \"$<TARGET_FILE:autodrive_cli>\" sweep ${PROJECT_SOURCE_DIR}/config/sweeps/parking_all_spaces.yaml --out ${_exp}/parking_all_spaces --jobs 2 --mpc-time-cap 2 ${_mpc} && ${_report} sweep ${_exp}/parking_all_spaces --name parking_all_spaces --min-success 1.0 --out ${_exp}/report --check")
     # The soak, six simulated minutes of it (the hour is `autodrive soak`):
     # every leg parks, none collides, and malloc's blocks in use after the
     # warm-up legs grow by less than 0.06 MB. The bound: a leg plans at least
