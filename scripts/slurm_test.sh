@@ -3,7 +3,8 @@
 #  1. test/data/sweep_integral_12.yaml (the integral test, 12 seeds) on this
 #     machine with --jobs 2, then as a Slurm array of 4 tasks (--slurm
 #     --shards 4 --wait): the merged sweep.csv equals the local table in every
-#     column but the wall-clock times and the shard (scripts/sweep_tables_equal.py);
+#     column but the wall-clock times and the shard (scripts/sweep_tables_equal.py),
+#     and the report page of the merged table passes (all 12 parked);
 #  2. the same sweep submitted again into a new folder, array task 2 cancelled
 #     (scancel JOB_2) once it has finished a run and is in its next one: the
 #     merge reports runs not done; the same sweep resubmitted finishes only
@@ -46,6 +47,10 @@ cat "$work/array.log"
 shards=$(cut -d, -f16 "$work/array/sweep.csv" | tail -n +2 | sort -u | tr '\n' ' ')
 [[ "$shards" == "1/4 2/4 3/4 4/4 " ]] || fail "the table's shards are '$shards', not the 4 tasks"
 echo "== slurm: 12 runs, local --jobs 2 ${local_s} s, Slurm array of 4 tasks ${array_s} s (submit to merged)"
+# The experiment's report page from the merged table (with its figure).
+"$py" "$repo/scripts/report_experiments.py" sweep "$work/array" --name integral_12 --min-success 1.0 \
+  --out "$work/report" --check || fail "the report of the merged table"
+[[ -s "$work/report/integral_12_kpis.png" ]] || fail "the report page has no figure"
 
 # 2. A task cancelled half way, the sweep resubmitted.
 out="$work/cancelled"

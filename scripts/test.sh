@@ -3,8 +3,9 @@
 # the release build and its whole suite; the same code under AddressSanitizer
 # + UBSan with the unit tests and the short scenarios (not the sweeps, label
 # "long": the same code paths, run once in the release build); the libFuzzer
-# targets of the parsers (scripts/fuzz.sh); the cluster sweep on a one-node Slurm (scripts/slurm_test.sh); then the ROS
-# layer (scripts/ros_test.sh: clean catkin and colcon builds, rostest, RViz).
+# targets of the parsers (scripts/fuzz.sh); the cluster sweep on a one-node
+# Slurm (scripts/slurm_test.sh); then the ROS layer (scripts/ros_test.sh:
+# clean catkin and colcon builds, rostest, RViz).
 # Prints a table of the stages' times at the end, also when a stage fails.
 # Usage: scripts/test.sh            (everything)
 #        scripts/test.sh --quick    (set-up, release build and its tests only)
