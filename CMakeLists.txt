@@ -159,6 +159,7 @@ autodrive_add_module(map
     src/map/occupancy_grid.cpp
     src/map/map_io.cpp
     src/map/parking_lot.cpp
+    src/map/keep_out.cpp
     src/map/route.cpp
     src/map/tpcap.cpp
     src/map/generators.cpp

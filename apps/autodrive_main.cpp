@@ -59,6 +59,9 @@ int run(int argc, char** argv) {
   plan_cmd->add_option("--goal", plan.goal, "Goal pose x y yaw of the rear axle")->expected(3);
   plan_cmd->add_option("--space", plan.space, "Parking space id (lot planning)");
   plan_cmd->add_option("--direction", plan.direction, "Parking direction: auto, forward or reverse");
+  plan_cmd
+      ->add_option("--space-crossing", plan.space_crossing, "Through other parking spaces: instead of the lot's rule")
+      ->check(CLI::IsMember({"forbid", "cost", "allow"}));
   plan_cmd->add_option("--steering-limit", plan.steering_limit_rad, "Steering limit of the TPCAP vehicle [rad]")
       ->check(CLI::Range(0.1, 1.0));
   plan_cmd->add_option("--time-limit-ms", plan.time_limit_ms, "Planning time budget [ms]")->check(CLI::Range(1.0, 1e6));

@@ -10,6 +10,7 @@
 
 #include "autodrive/core/error.hpp"
 #include "autodrive/core/stats.hpp"
+#include "autodrive/map/keep_out.hpp"
 
 #include "ompl_baseline.hpp"
 #include "planning_setup.hpp"
@@ -24,6 +25,8 @@ struct Query {
   int world{0};  ///< index into the worlds
   Pose2 start;
   Pose2 goal;
+  std::vector<map::Polygon> keep_out;  ///< the lot's other spaces (its space_crossing)
+  double keep_out_cost_per_m{0.0};
 };
 
 struct Row {
@@ -40,6 +43,14 @@ struct Row {
   double yaw_err_rad{0.0};
   double fcl_time_ms{0.0};    ///< --compare-fcl: the same query with FCL's exact check
   bool fcl_same_path{false};  ///< ... and whether it found the same path
+  /// A lot query with keep-out zones is also planned through the spaces
+  /// (space_crossing allow), interleaved: the problem RRT* solves.
+  bool through{false};
+  double through_time_ms{0.0};
+  double through_length_m{0.0};
+  /// What RRT* is compared with: the query through the spaces where there is one.
+  double same_problem_ms() const noexcept { return through ? through_time_ms : time_ms; }
+  double same_problem_length_m() const noexcept { return through ? through_length_m : length_m; }
   std::vector<OmplRun> ompl;
 };
 
@@ -74,6 +85,8 @@ std::vector<Query> lot_queries(const PlanningWorld& w) {
                  s, reverse ? planning::ParkingChoice::kReverseIn : planning::ParkingChoice::kForwardIn, w.footprint)
                  .front();
     q.name = std::string("lot/") + start_names[si] + "->" + s.id + (reverse ? "_rev" : "_fwd");
+    q.keep_out = planning::lot_keep_out(w.lot, w.footprint, q.start, {q.goal});
+    if (w.lot.space_crossing == map::SpaceCrossing::kCost) q.keep_out_cost_per_m = w.lot.crossing_cost_per_m;
     out.push_back(q);
   }
   return out;
@@ -151,15 +164,32 @@ int run_bench_planner(const BenchPlannerOptions& opt) {
     planning::HybridAStar& planner = planner_for(q.world);
     Row row;
     row.q = q;
-    std::vector<double> times, fcl_times;
-    planning::PlanResult r, rf;
+    std::vector<double> times, fcl_times, allow_times;
+    planning::PlanResult r, rf, ra;
+    planning::PlanRequest req;
+    req.start = q.start;
+    req.goals = {q.goal};
+    req.keep_out = q.keep_out;
+    req.keep_out_cost_per_m = q.keep_out_cost_per_m;
+    planning::PlanRequest through = req;
+    through.keep_out.clear();
+    const bool crossing = !q.keep_out.empty();
     for (int k = 0; k < opt.repeat; ++k) {
-      r = planner.plan(q.start, q.goal);
+      r = planner.plan(req);
       times.push_back(r.stats.time_ms);
       if (opt.compare_fcl) {
-        rf = fcl_planner_for(q.world).plan(q.start, q.goal);
+        rf = fcl_planner_for(q.world).plan(req);
         fcl_times.push_back(rf.stats.time_ms);
       }
+      if (crossing) {
+        ra = planner.plan(through);
+        allow_times.push_back(ra.stats.time_ms);
+      }
+    }
+    if (crossing) {
+      row.through = true;
+      row.through_time_ms = median(allow_times);
+      row.through_length_m = ra.solved() ? ra.path.length_m() : NAN;
     }
     if (opt.compare_fcl) {
       row.fcl_time_ms = median(fcl_times);
@@ -184,6 +214,9 @@ int run_bench_planner(const BenchPlannerOptions& opt) {
       std::fprintf(stderr, "  %-34s %-8s %8.2f ms %7lld exp %7.2f m %2zu cusps clr %.2f m%s", q.name.c_str(),
                    row.status.c_str(), row.time_ms, row.expansions, row.length_m, row.cusps, row.min_clearance_m,
                    row.solved && !row.collision_free ? " COLLIDES" : "");
+      if (crossing) {
+        std::fprintf(stderr, " | through spaces %8.2f ms %7.2f m", row.through_time_ms, row.through_length_m);
+      }
       if (opt.compare_fcl) {
         std::fprintf(stderr, " | FCL %8.2f ms (%.1fx)%s", row.fcl_time_ms,
                      row.fcl_time_ms / std::max(1e-9, row.time_ms), row.fcl_same_path ? "" : " DIFFERENT PATH");
@@ -208,7 +241,7 @@ int run_bench_planner(const BenchPlannerOptions& opt) {
   }
 
   // Summary.
-  std::vector<double> lot_ms, tpcap_ms, time_ratio, fcl_lot_ms, fcl_ratio;
+  std::vector<double> lot_ms, tpcap_ms, time_ratio, fcl_lot_ms, fcl_ratio, allow_lot_ms, length_ratio;
   int fcl_same = 0;
   int lot_solved = 0, tpcap_solved = 0, tpcap_total = 0, shorter = 0, compared = 0;
   for (const Row& r : rows) {
@@ -216,6 +249,10 @@ int run_bench_planner(const BenchPlannerOptions& opt) {
       if (!r.q.tpcap) fcl_lot_ms.push_back(r.fcl_time_ms);
       fcl_ratio.push_back(r.fcl_time_ms / std::max(1e-9, r.time_ms));
       fcl_same += r.fcl_same_path ? 1 : 0;
+    }
+    if (r.through) {
+      allow_lot_ms.push_back(r.through_time_ms);
+      if (r.solved && r.through_length_m > 0.0) length_ratio.push_back(r.length_m / r.through_length_m);
     }
     if (r.q.tpcap) {
       ++tpcap_total;
@@ -231,9 +268,10 @@ int run_bench_planner(const BenchPlannerOptions& opt) {
       const OmplRun& last = r.ompl.back();
       if (last.solved) {
         ++compared;
-        shorter += r.length_m <= last.length_m + 1e-6 ? 1 : 0;
+        shorter += r.same_problem_length_m() <= last.length_m + 1e-6 ? 1 : 0;
       }
-      if (r.ompl.back().first_solution_ms > 0.0) time_ratio.push_back(r.ompl.back().first_solution_ms / r.time_ms);
+      if (r.ompl.back().first_solution_ms > 0.0)
+        time_ratio.push_back(r.ompl.back().first_solution_ms / r.same_problem_ms());
     }
   }
   nlohmann::json summary = {
@@ -250,7 +288,13 @@ int run_bench_planner(const BenchPlannerOptions& opt) {
       {"peak_rss_all_mb", rss_mb},  // after every query of ours
       {"rs_table_build_ms", table_ms},
       {"repeat", opt.repeat},
+      {"space_crossing", map::to_string(worlds.front().lot.space_crossing)},
   };
+  if (!allow_lot_ms.empty()) {
+    summary["through_spaces_lot_median_ms"] = median(allow_lot_ms);
+    summary["through_spaces_lot_p95_ms"] = percentile(allow_lot_ms, 95.0);
+    summary["length_ratio_median"] = median(length_ratio);  // the lot's rule / through the spaces
+  }
   if (opt.compare_fcl) {
     summary["fcl_lot_median_ms"] = median(fcl_lot_ms);
     summary["fcl_lot_p95_ms"] = percentile(fcl_lot_ms, 95.0);
@@ -278,6 +322,10 @@ int run_bench_planner(const BenchPlannerOptions& opt) {
                           {"collision_free", r.collision_free},
                           {"final_position_error_m", r.pos_err_m},
                           {"final_yaw_error_rad", r.yaw_err_rad}};
+      if (r.through) {
+        j["through_spaces_time_ms"] = r.through_time_ms;
+        j["through_spaces_length_m"] = r.through_length_m;
+      }
       if (opt.compare_fcl) {
         j["fcl_time_ms"] = r.fcl_time_ms;
         j["fcl_same_path"] = r.fcl_same_path;
@@ -306,8 +354,8 @@ int run_bench_planner(const BenchPlannerOptions& opt) {
                   r.min_clearance_m);
       for (const OmplRun& o : r.ompl) {
         std::printf(" | %17.1f %6.2f %8.1f %9.3f", o.first_solution_ms, o.length_m,
-                    o.first_solution_ms > 0 ? o.first_solution_ms / r.time_ms : NAN,
-                    o.solved ? r.length_m / o.length_m : NAN);
+                    o.first_solution_ms > 0 ? o.first_solution_ms / r.same_problem_ms() : NAN,
+                    o.solved ? r.same_problem_length_m() / o.length_m : NAN);
       }
       std::printf("%s\n", r.solved ? "" : ("  " + r.status).c_str());
     }

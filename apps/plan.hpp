@@ -20,6 +20,7 @@ struct PlanOptions {
   double final_straight_m{0.0};  ///< PlanRequest::final_straight_m
   bool json{false};
   std::string png_file;
+  std::string space_crossing;  ///< forbid, cost or allow instead of the lot's (empty: the lot's)
 };
 
 int run_plan(const PlanOptions& opt);

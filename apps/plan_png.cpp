@@ -86,7 +86,8 @@ void draw_plan_png(const std::string& file, const PlanningWorld& world, const co
   Canvas cv(box, std::clamp(1600.0 / extent, 5.0, 60.0));
 
   const Rgb obstacle{60, 60, 60}, unknown{170, 170, 170}, tree{170, 200, 235}, fwd{210, 30, 30}, rev{30, 60, 200},
-      body{120, 120, 120}, start{20, 150, 20}, goal{230, 140, 0}, space{200, 200, 200};
+      body{120, 120, 120}, start{20, 150, 20}, goal{230, 140, 0}, space{200, 200, 200}, keep_out{250, 225, 225};
+  for (const auto& z : request.keep_out) cv.fill(z, keep_out);  // under the obstacles
   const auto& g = world.grid;
   for (int iy = 0; iy < g.height(); ++iy) {
     for (int ix = 0; ix < g.width(); ++ix) {

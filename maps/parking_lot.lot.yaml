@@ -2,6 +2,9 @@
 # a space's yaw is the heading of a van parked forward-in.
 name: parking_lot
 map: parking_lot.yaml
+space_crossing: forbid
+neighbour_mouth_m: 1
+crossing_cost_per_m: 10
 entrance: {x: 7, y: 9.5, yaw: 0}
 aisles:
   - {id: approach_road, width_m: 6, centerline: [[3, 43], [3, 9.5], [6, 9.5]]}

@@ -262,8 +262,11 @@ class StackNode {
         return;
       }
       last_step_s_ = t;
+      stack::StackOptions options;
+      options.plan_async = true;
+      options.lot = lot_;  // the other spaces are keep-out, as in autodrive run
       stack_.emplace(config_, grid_, stack::Task::park({}), *fix_, hmi_mode_ == "MANUAL" ? Mode::kManual : Mode::kAuto,
-                     t, stack::StackOptions{true});
+                     t, options);
       handover_ = false;
       apply_weights();
       publish_events(stack_->take_events());
@@ -396,7 +399,7 @@ class StackNode {
   // searched again here with the tree recorded (a second search, after the
   // step's command is out; ~search_tree only).
   void publish_tree(const stack::PlanReport& p, const ros::Time& now) {
-    stack::MarginPlanner planner(config_, stack_->perceived(), stack::MarginPlannerOptions{false, true});
+    stack::MarginPlanner planner(config_, stack_->perceived(), stack::MarginPlannerOptions{false, true, lot_});
     planning::PlanRequest req;
     req.start = p.path.front().pose;
     req.goals = stack::space_goals(config_, lot_, target_, direction_);

@@ -22,6 +22,18 @@ const char* to_string(ParkingDirection d) noexcept {
   return d == ParkingDirection::kReverseIn ? "reverse_in" : "forward_in";
 }
 
+const char* to_string(SpaceCrossing c) noexcept {
+  switch (c) {
+    case SpaceCrossing::kForbid:
+      return "forbid";
+    case SpaceCrossing::kCost:
+      return "cost";
+    case SpaceCrossing::kAllow:
+      return "allow";
+  }
+  return "forbid";
+}
+
 const ParkingSpace& ParkingLot::space(const std::string& id) const {
   for (const ParkingSpace& s : spaces) {
     if (s.id == id) return s;
@@ -58,6 +70,30 @@ ParkingLot load_parking_lot(const std::string& path) {
     lot.name = as_string(require_field(root, "name", ""), "name");
     lot.map_file = util::resolve_beside(path, as_string(require_field(root, "map", ""), "map"));
     lot.entrance = read_pose(require_field(root, "entrance", ""), "entrance");
+    if (const YAML::Node c = root["space_crossing"]) {
+      const std::string v = as_string(c, "space_crossing");
+      if (v == "forbid") {
+        lot.space_crossing = SpaceCrossing::kForbid;
+      } else if (v == "cost") {
+        lot.space_crossing = SpaceCrossing::kCost;
+      } else if (v == "allow") {
+        lot.space_crossing = SpaceCrossing::kAllow;
+      } else {
+        throw Error("space_crossing" + util::yaml_line(c), "expected forbid, cost or allow, got '" + v + "'");
+      }
+    }
+    if (root["neighbour_mouth_m"]) {
+      lot.neighbour_mouth_m = as_finite(root["neighbour_mouth_m"], "neighbour_mouth_m");
+      if (lot.neighbour_mouth_m < 0.0 || lot.neighbour_mouth_m > 10.0)
+        throw Error("neighbour_mouth_m" + util::yaml_line(root["neighbour_mouth_m"]),
+                    "expected 0 <= value <= 10 m, got " + std::to_string(lot.neighbour_mouth_m));
+    }
+    if (root["crossing_cost_per_m"]) {
+      lot.crossing_cost_per_m = as_finite(root["crossing_cost_per_m"], "crossing_cost_per_m");
+      if (lot.crossing_cost_per_m < 0.0)
+        throw Error("crossing_cost_per_m" + util::yaml_line(root["crossing_cost_per_m"]),
+                    "expected a value >= 0, got " + std::to_string(lot.crossing_cost_per_m));
+    }
     if (const YAML::Node aisles = root["aisles"]) {
       if (!aisles.IsSequence()) throw Error("aisles" + util::yaml_line(aisles), "expected a list");
       for (std::size_t i = 0; i < aisles.size(); ++i) {
@@ -101,6 +137,7 @@ ParkingLot load_parking_lot(const std::string& path) {
       s.length_m = read_positive(n, "length_m", w);
       s.width_m = read_positive(n, "width_m", w);
       if (const YAML::Node occ = n["occupied"]) s.occupied = as_bool(occ, w + ".occupied");
+      if (const YAML::Node pt = n["pull_through"]) s.pull_through = as_bool(pt, w + ".pull_through");
       lot.spaces.push_back(std::move(s));
     }
   } catch (const Error& e) {
@@ -116,6 +153,8 @@ void save_parking_lot(const ParkingLot& lot, const std::string& path, const std:
   o << "# Parking lot description (format: maps/README.md). Poses are of the rear axle;\n"
        "# a space's yaw is the heading of a van parked forward-in.\n";
   o << "name: " << lot.name << "\nmap: " << map_file_relative << "\n";
+  o << "space_crossing: " << to_string(lot.space_crossing) << "\nneighbour_mouth_m: " << lot.neighbour_mouth_m
+    << "\ncrossing_cost_per_m: " << lot.crossing_cost_per_m << "\n";
   o << "entrance: {x: " << lot.entrance.x_m << ", y: " << lot.entrance.y_m << ", yaw: " << lot.entrance.yaw_rad
     << "}\naisles:\n";
   for (const Aisle& a : lot.aisles) {
@@ -129,7 +168,9 @@ void save_parking_lot(const ParkingLot& lot, const std::string& path, const std:
   for (const ParkingSpace& s : lot.spaces) {
     o << "  - {id: " << s.id << ", type: " << to_string(s.type) << ", x: " << s.center.x_m << ", y: " << s.center.y_m
       << ", yaw: " << s.center.yaw_rad << ", length_m: " << s.length_m << ", width_m: " << s.width_m
-      << ", occupied: " << (s.occupied ? "true" : "false") << "}\n";
+      << ", occupied: " << (s.occupied ? "true" : "false");
+    if (s.pull_through) o << ", pull_through: true";
+    o << "}\n";
   }
 }
 

@@ -12,6 +12,8 @@
 #include <tuple>
 #include <utility>
 
+#include "autodrive/map/keep_out.hpp"
+
 namespace autodrive::planning::detail {
 
 bool Lattice::cell_of(Point2 p, int& ix, int& iy) const noexcept {
@@ -146,9 +148,10 @@ double ReedsSheppTable::distance(const Pose2& p, const ReedsShepp& rs) const noe
 
 // ---------------------------------------------------------------------------
 void ObstacleHeuristic::compute(const Lattice& l, const std::vector<Pose2>& g, const collision::DistanceField& field,
-                                double axle_clearance_m, bool bounded_world) {
+                                double axle_clearance_m, bool bounded_world, const std::vector<map::Polygon>& zones) {
   lattice = l;
   goals = g;
+  keep_out = zones;
   const std::size_t n = l.cells();
   dist_m.assign(n, std::numeric_limits<float>::infinity());
   blocked.assign(n, 0);
@@ -172,6 +175,27 @@ void ObstacleHeuristic::compute(const Lattice& l, const std::vector<Pose2>& g, c
         free = border <= d + field.resolution_m();
       }
       blocked[static_cast<std::size_t>(iy) * l.nx + ix] = free ? 0 : 1;
+    }
+  }
+
+  // Keep-out zones: the body holds the disc of the axle's clearance round
+  // the axle, so an axle nearer a zone than that puts the body in it. A cell
+  // is blocked when even its farthest point is that near (its centre nearer
+  // by half the cell's diagonal).
+  const double reach = axle_clearance_m - l.res * std::sqrt(0.5);
+  for (const map::Polygon& z : zones) {
+    if (reach <= 0.0) break;
+    const map::BoundingBox box = z.bounds();
+    const int x0 = std::max(0, static_cast<int>(std::floor((box.min.x_m - reach - l.origin.x_m) / l.res)));
+    const int y0 = std::max(0, static_cast<int>(std::floor((box.min.y_m - reach - l.origin.y_m) / l.res)));
+    const int x1 = std::min(l.nx - 1, static_cast<int>(std::floor((box.max.x_m + reach - l.origin.x_m) / l.res)));
+    const int y1 = std::min(l.ny - 1, static_cast<int>(std::floor((box.max.y_m + reach - l.origin.y_m) / l.res)));
+    for (int iy = y0; iy <= y1; ++iy) {
+      for (int ix = x0; ix <= x1; ++ix) {
+        if (map::convex_distance(z.vertices, l.cell_center(ix, iy)) < reach - 1e-6) {
+          blocked[static_cast<std::size_t>(iy) * l.nx + ix] = 1;
+        }
+      }
     }
   }
 
@@ -215,8 +239,17 @@ double ObstacleHeuristic::at(Point2 p) const noexcept {
   return std::max(0.0, d - lattice.res * std::sqrt(2.0));
 }
 
-bool ObstacleHeuristic::valid_for(const Lattice& l, const std::vector<Pose2>& g) const noexcept {
-  if (!(lattice == l) || g.size() != goals.size() || dist_m.empty()) return false;
+bool ObstacleHeuristic::valid_for(const Lattice& l, const std::vector<Pose2>& g,
+                                  const std::vector<map::Polygon>& zones) const noexcept {
+  if (!(lattice == l) || g.size() != goals.size() || dist_m.empty() || zones.size() != keep_out.size()) return false;
+  for (std::size_t i = 0; i < zones.size(); ++i) {
+    const auto& a = zones[i].vertices;
+    const auto& b = keep_out[i].vertices;
+    if (a.size() != b.size()) return false;
+    for (std::size_t k = 0; k < a.size(); ++k) {
+      if (a[k].x_m != b[k].x_m || a[k].y_m != b[k].y_m) return false;
+    }
+  }
   for (std::size_t i = 0; i < g.size(); ++i) {
     if (g[i].x_m != goals[i].x_m || g[i].y_m != goals[i].y_m || g[i].yaw_rad != goals[i].yaw_rad) return false;
   }

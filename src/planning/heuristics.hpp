@@ -8,6 +8,7 @@
 
 #include "autodrive/collision/distance_field.hpp"
 #include "autodrive/core/pose.hpp"
+#include "autodrive/map/polygon.hpp"
 #include "autodrive/planning/reeds_shepp.hpp"
 
 namespace autodrive::planning::detail {
@@ -86,12 +87,16 @@ struct ObstacleHeuristic {
   std::vector<Pose2> goals;
   std::vector<float> dist_m;
   std::vector<std::uint8_t> blocked;
+  std::vector<map::Polygon> keep_out;  ///< the zones it was computed with
 
+  /// `keep_out`: zones the body may not enter (PlanRequest::keep_out); a cell
+  /// wholly inside one, deeper than the axle's clearance, cannot hold the axle.
   void compute(const Lattice& l, const std::vector<Pose2>& goals, const collision::DistanceField& field,
-               double axle_clearance_m, bool bounded_world);
+               double axle_clearance_m, bool bounded_world, const std::vector<map::Polygon>& keep_out = {});
   /// A lower bound of the 2D distance from p.
   double at(Point2 p) const noexcept;
-  bool valid_for(const Lattice& l, const std::vector<Pose2>& g) const noexcept;
+  bool valid_for(const Lattice& l, const std::vector<Pose2>& g,
+                 const std::vector<map::Polygon>& keep_out = {}) const noexcept;
 };
 
 }  // namespace autodrive::planning::detail

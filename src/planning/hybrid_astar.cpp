@@ -1,6 +1,7 @@
 #include "autodrive/planning/hybrid_astar.hpp"
 
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -10,6 +11,7 @@
 
 #include "autodrive/core/error.hpp"
 #include "autodrive/core/validate.hpp"
+#include "autodrive/map/keep_out.hpp"
 #include "autodrive/planning/reeds_shepp.hpp"
 
 #include "escape.hpp"
@@ -135,6 +137,10 @@ struct HybridAStar::Impl {
       rs_table = detail::ReedsSheppTable(rs, config.rs_table_radius_m, std::max(res, 0.5), config.heading_bins);
     }
     circles = fp.covering_circles(co.covering_circles);
+    collision::Footprint bare = fp;
+    bare.margin_m = 0.0;
+    const map::Polygon outline = bare.polygon(Pose2{});
+    for (std::size_t i = 0; i < 4; ++i) body_corners[i] = outline.vertices[i];
   }
 
   PlannerConfig config;
@@ -158,6 +164,115 @@ struct HybridAStar::Impl {
   // Per-query scratch, kept between queries to avoid reallocation.
   detail::CellMap cell_node;
   std::vector<Node> nodes;
+
+  // The query's keep-out zones (PlanRequest::keep_out), bucketed on a coarse
+  // grid for the body's look-ups; zone_cost 0: forbidden.
+  std::array<Point2, 4> body_corners{};  ///< the bare body in the rear axle's frame
+  std::vector<map::Polygon> zones;
+  std::vector<map::BoundingBox> zone_boxes;
+  double zone_cost{0.0};
+  Point2 zone_origin{};
+  int zone_nx{0}, zone_ny{0};
+  static constexpr double kZoneBucketM = 4.0;
+  std::vector<std::vector<int>> zone_buckets;
+
+  void set_zones(const std::vector<map::Polygon>& z, double cost_per_m) {
+    zones = z;
+    zone_cost = cost_per_m;
+    zone_boxes.clear();
+    for (const map::Polygon& p : zones) zone_boxes.push_back(p.bounds());
+    zone_buckets.clear();
+    zone_nx = zone_ny = 0;
+    if (zones.empty()) return;
+    map::BoundingBox all = zones.front().bounds();
+    for (const map::Polygon& p : zones) {
+      const map::BoundingBox b = p.bounds();
+      all.min = {std::min(all.min.x_m, b.min.x_m), std::min(all.min.y_m, b.min.y_m)};
+      all.max = {std::max(all.max.x_m, b.max.x_m), std::max(all.max.y_m, b.max.y_m)};
+    }
+    zone_origin = all.min;
+    zone_nx = static_cast<int>((all.max.x_m - all.min.x_m) / kZoneBucketM) + 1;
+    zone_ny = static_cast<int>((all.max.y_m - all.min.y_m) / kZoneBucketM) + 1;
+    zone_buckets.assign(static_cast<std::size_t>(zone_nx) * static_cast<std::size_t>(zone_ny), {});
+    for (std::size_t i = 0; i < zones.size(); ++i) {
+      const map::BoundingBox b = zones[i].bounds();
+      const int x0 = static_cast<int>((b.min.x_m - zone_origin.x_m) / kZoneBucketM);
+      const int x1 = static_cast<int>((b.max.x_m - zone_origin.x_m) / kZoneBucketM);
+      const int y0 = static_cast<int>((b.min.y_m - zone_origin.y_m) / kZoneBucketM);
+      const int y1 = static_cast<int>((b.max.y_m - zone_origin.y_m) / kZoneBucketM);
+      for (int y = y0; y <= y1; ++y) {
+        for (int x = x0; x <= x1; ++x) zone_buckets[static_cast<std::size_t>(y * zone_nx + x)].push_back(int(i));
+      }
+    }
+  }
+
+  /// True when the bare body at `p` enters a keep-out zone.
+  bool in_zone(const Pose2& p) const noexcept {
+    if (zones.empty()) return false;
+    std::array<Point2, 4> c;
+    double x0 = std::numeric_limits<double>::infinity(), y0 = x0, x1 = -x0, y1 = -x0;
+    for (std::size_t i = 0; i < 4; ++i) {
+      c[i] = p.transform(body_corners[i]);
+      x0 = std::min(x0, c[i].x_m);
+      y0 = std::min(y0, c[i].y_m);
+      x1 = std::max(x1, c[i].x_m);
+      y1 = std::max(y1, c[i].y_m);
+    }
+    const int bx0 = std::max(0, static_cast<int>(std::floor((x0 - zone_origin.x_m) / kZoneBucketM)));
+    const int by0 = std::max(0, static_cast<int>(std::floor((y0 - zone_origin.y_m) / kZoneBucketM)));
+    const int bx1 = std::min(zone_nx - 1, static_cast<int>(std::floor((x1 - zone_origin.x_m) / kZoneBucketM)));
+    const int by1 = std::min(zone_ny - 1, static_cast<int>(std::floor((y1 - zone_origin.y_m) / kZoneBucketM)));
+    for (int by = by0; by <= by1; ++by) {
+      for (int bx = bx0; bx <= bx1; ++bx) {
+        for (const int zi : zone_buckets[static_cast<std::size_t>(by * zone_nx + bx)]) {
+          const map::BoundingBox& b = zone_boxes[static_cast<std::size_t>(zi)];
+          if (b.min.x_m >= x1 || b.max.x_m <= x0 || b.min.y_m >= y1 || b.max.y_m <= y0) continue;
+          const auto& v = zones[static_cast<std::size_t>(zi)].vertices;
+          if (map::convex_overlap(c.data(), c.size(), v.data(), v.size())) return true;
+        }
+      }
+    }
+    return false;
+  }
+  /// A lower bound of the bare body's distance to the zones at `p` (the
+  /// covering circles' distances), at most `cap`: the searches need short runs.
+  double zone_clearance(const Pose2& p, double cap) const noexcept {
+    double c = cap;
+    for (const auto& circle : circles) {
+      const Point2 q = p.transform(circle.center);
+      const double reach = cap + circle.radius_m;
+      const int bx0 = std::max(0, static_cast<int>(std::floor((q.x_m - reach - zone_origin.x_m) / kZoneBucketM)));
+      const int by0 = std::max(0, static_cast<int>(std::floor((q.y_m - reach - zone_origin.y_m) / kZoneBucketM)));
+      const int bx1 =
+          std::min(zone_nx - 1, static_cast<int>(std::floor((q.x_m + reach - zone_origin.x_m) / kZoneBucketM)));
+      const int by1 =
+          std::min(zone_ny - 1, static_cast<int>(std::floor((q.y_m + reach - zone_origin.y_m) / kZoneBucketM)));
+      double d = reach;
+      for (int by = by0; by <= by1; ++by) {
+        for (int bx = bx0; bx <= bx1; ++bx) {
+          for (const int zi : zone_buckets[static_cast<std::size_t>(by * zone_nx + bx)]) {
+            const map::BoundingBox& b = zone_boxes[static_cast<std::size_t>(zi)];
+            const double dx = std::max({b.min.x_m - q.x_m, 0.0, q.x_m - b.max.x_m});
+            const double dy = std::max({b.min.y_m - q.y_m, 0.0, q.y_m - b.max.y_m});
+            if (dx * dx + dy * dy >= d * d) continue;
+            d = std::min(d, map::convex_distance(zones[static_cast<std::size_t>(zi)].vertices, q));
+          }
+        }
+      }
+      c = std::min(c, d - circle.radius_m);
+    }
+    return c;
+  }
+  /// How far the axle can drive from `p` with curvature k before the body can reach a zone.
+  double zone_run(const Pose2& p, double k) const noexcept {
+    double run = std::numeric_limits<double>::infinity();
+    const double c = zone_clearance(p, 2.0 * step);
+    for (std::size_t i = 0; i < circles.size(); ++i) run = std::min(run, c / circle_speed(i, k));
+    return run;
+  }
+
+  /// Forbidden: a zone is as an obstacle.
+  bool zone_blocks(const Pose2& p) const noexcept { return zone_cost <= 0.0 && in_zone(p); }
 
   void lattice_for_grid() {
     lattice.origin = grid.origin();
@@ -206,6 +321,7 @@ struct HybridAStar::Impl {
     if (!p.is_finite()) return "pose " + pose_text(p) + " is not finite";
     if (!in_lattice(p)) return "pose " + pose_text(p) + " is outside the map";
     if (checker.in_collision(p)) return "the footprint at " + pose_text(p) + " collides with an obstacle";
+    if (zone_blocks(p)) return "the van's body at " + pose_text(p) + " is in a keep-out zone";
     return {};
   }
 
@@ -269,7 +385,7 @@ struct HybridAStar::Impl {
     lim.max_curvature_1pm = kappa_max;
     lim.trigger_m = config.escape_trigger_m;
     lim.sample_spacing_m = config.path_spacing_m;
-    lim.in_collision = [this](const Pose2& q) { return !in_lattice(q) || checker.in_collision(q); };
+    lim.in_collision = [this](const Pose2& q) { return !in_lattice(q) || checker.in_collision(q) || zone_blocks(q); };
     lim.clearance_m = [this](const Pose2& q) { return body_clearance(q); };
     lim.free_run = [this](const Pose2& q, double k) { return std::max(0.0, free_run(q, k)); };
     return lim;
@@ -342,6 +458,17 @@ struct HybridAStar::Impl {
     return 1.0 + std::abs(k) * std::hypot(circles[i].center.x_m, circles[i].center.y_m);
   }
 
+  /// Metres of the arc from `p` driven with the body in a zone (sampled at the path spacing).
+  double zone_metres(const Pose2& p, double k, double length_m) const noexcept {
+    const int n = samples_for(length_m);
+    const double ds = std::abs(length_m) / n;
+    double m = 0.0;
+    for (int i = 1; i <= n; ++i) {
+      if (in_zone(drive_arc(p, k, length_m * i / n))) m += ds;
+    }
+    return m;
+  }
+
   int samples_for(double length_m) const noexcept {
     return std::max(1, static_cast<int>(std::ceil(std::abs(length_m) / config.path_spacing_m - 1e-9)));
   }
@@ -352,10 +479,22 @@ struct HybridAStar::Impl {
   bool motion_free(const Pose2& from, double k, double length_m, int n, std::int64_t& checks) const noexcept {
     const double total = std::abs(length_m), sign = length_m < 0.0 ? -1.0 : 1.0;
     double proven = free_run(from, k);  // `from` itself is known to be free
+    const bool hard_zones = !zones.empty() && zone_cost <= 0.0;
+    double zone_proven = hard_zones ? zone_run(from, k) : std::numeric_limits<double>::infinity();
     for (int i = 1; i <= n; ++i) {
       const double s = total * i / n;
-      if (s <= proven) continue;
+      if (s <= proven && s <= zone_proven) continue;
       const Pose2 q = drive_arc(from, k, sign * s);
+      if (s > zone_proven) {
+        const double run = zone_run(q, k);
+        if (run > 0.0) {
+          zone_proven = s + run;
+        } else {
+          if (in_zone(q)) return false;
+          zone_proven = s;
+        }
+      }
+      if (s <= proven) continue;
       const double run = free_run(q, k);
       if (run > 0.0) {
         proven = s + run;
@@ -377,6 +516,9 @@ struct HybridAStar::Impl {
     Pose2 p = from;
     for (const ArcSegment& a : arcs) {
       if (!motion_free(p, a.steering_curvature_1pm, a.length_m, samples_for(a.length_m), checks)) return false;
+      // A shot ends the search as soon as it is free, whatever it costs: at a
+      // cost, only the search's own motions may cross a zone (and pay).
+      if (zone_cost > 0.0 && zone_metres(p, a.steering_curvature_1pm, a.length_m) > 0.0) return false;
       p = drive_arc(p, a.steering_curvature_1pm, a.length_m);
     }
     return true;
@@ -397,6 +539,15 @@ PlanResult HybridAStar::Impl::plan(const PlanRequest& req) {
   };
 
   if (req.goals.empty()) return finish(PlanStatus::kInvalidGoal, "no goal given");
+  for (std::size_t i = 0; i < req.keep_out.size(); ++i) {
+    if (req.keep_out[i].vertices.size() < 3 || !req.keep_out[i].is_convex()) {
+      return finish(PlanStatus::kInvalidGoal, "keep_out[" + std::to_string(i) + "] is not a convex polygon");
+    }
+  }
+  if (!(req.keep_out_cost_per_m >= 0.0) || !std::isfinite(req.keep_out_cost_per_m)) {
+    return finish(PlanStatus::kInvalidGoal, "keep_out_cost_per_m must be finite and >= 0");
+  }
+  set_zones(req.keep_out, req.keep_out_cost_per_m);
   if (!bounded) lattice_for_query(req.start, req.goals);
   if (const std::string p = pose_problem(req.start); !p.empty()) {
     return finish(PlanStatus::kInvalidStart, "start: " + p);
@@ -431,11 +582,14 @@ PlanResult HybridAStar::Impl::plan(const PlanRequest& req) {
   coarse.nx = static_cast<int>(std::ceil(lattice.nx * lattice.res / coarse.res));
   coarse.ny = static_cast<int>(std::ceil(lattice.ny * lattice.res / coarse.res));
   coarse.bins = 1;
-  if (!h2d_stale && h2d.valid_for(coarse, goals)) {
+  // Forbidden zones block the heuristic's cells; zones at a cost do not (a lower bound).
+  static const std::vector<map::Polygon> kNoZones;
+  const std::vector<map::Polygon>& h_zones = zone_cost > 0.0 ? kNoZones : zones;
+  if (!h2d_stale && h2d.valid_for(coarse, goals, h_zones)) {
     out.stats.heuristic_reused = true;
   } else {
     const auto th = Clock::now();
-    h2d.compute(coarse, goals, checker.distance_field(), axle_clearance, bounded);
+    h2d.compute(coarse, goals, checker.distance_field(), axle_clearance, bounded, h_zones);
     h2d_stale = false;
     out.stats.heuristic_time_ms = ms_since(th);
   }
@@ -518,7 +672,7 @@ PlanResult HybridAStar::Impl::plan(const PlanRequest& req) {
             lim.spacing_m = config.path_spacing_m;
             lim.waypoint_spacings_m = {config.smooth_waypoint_spacing_m, 0.5 * config.smooth_waypoint_spacing_m};
             lim.in_collision = [this](const Pose2& q) {
-              return (!bounded && !in_lattice(q)) || checker.in_collision(q);
+              return (!bounded && !in_lattice(q)) || checker.in_collision(q) || zone_blocks(q);
             };
             out.stats.smoothed_segments = detail::smooth_path(out.path, lim);
           }
@@ -542,7 +696,8 @@ PlanResult HybridAStar::Impl::plan(const PlanRequest& req) {
         const int existing = node_at(key);
         if (existing >= 0 && nodes[static_cast<std::size_t>(existing)].closed) continue;
         const double prev_k = cur.steer >= 0 ? kappas[static_cast<std::size_t>(cur.steer)] : 0.0;
-        const double g = cur.g + motion_cost(step, k, dir, prev_k, cur.dir) + clearance_cost(end) * step;
+        double g = cur.g + motion_cost(step, k, dir, prev_k, cur.dir) + clearance_cost(end) * step;
+        if (zone_cost > 0.0 && in_zone(end)) g += zone_cost * step;
         if (existing >= 0 && nodes[static_cast<std::size_t>(existing)].g <= g) continue;
         Node n;
         n.pose = end;
@@ -683,6 +838,22 @@ std::vector<Pose2> parking_goals(const map::ParkingSpace& space, ParkingChoice c
   if (choice != ParkingChoice::kForwardIn)
     out.push_back(map::parking_goal(space, map::ParkingDirection::kReverseIn, d));
   return out;
+}
+
+std::vector<std::string> spaces_in_use(const map::ParkingLot& lot, const collision::Footprint& footprint,
+                                       const Pose2& start, const std::vector<Pose2>& goals) {
+  std::vector<std::string> ids = map::spaces_overlapped(lot, footprint.polygon(start));
+  for (const Pose2& g : goals) {
+    for (std::string& id : map::spaces_overlapped(lot, footprint.polygon(g))) ids.push_back(std::move(id));
+  }
+  std::sort(ids.begin(), ids.end());
+  ids.erase(std::unique(ids.begin(), ids.end()), ids.end());
+  return ids;
+}
+
+std::vector<map::Polygon> lot_keep_out(const map::ParkingLot& lot, const collision::Footprint& footprint,
+                                       const Pose2& start, const std::vector<Pose2>& goals) {
+  return map::keep_out_zones(lot, spaces_in_use(lot, footprint, start, goals));
 }
 
 PathCheck check_path(const Path& path, const collision::FclCollisionChecker& checker, bool exact) {

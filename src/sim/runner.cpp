@@ -210,9 +210,11 @@ RunSummary run_scenario(const Scenario& sc, const RunOptions& opt) {
   };
 
   // The driving stack, as on the van.
+  stack::StackOptions stack_options;
+  stack_options.lot = lot;  // its other spaces are keep-out for the planner
   stack::Stack stack(config, static_map,
                      on_route ? stack::Task::follow(route_path, route->name) : stack::Task::park(goals), start,
-                     manual_first ? Mode::kManual : Mode::kAuto, 0.0);
+                     manual_first ? Mode::kManual : Mode::kAuto, 0.0, stack_options);
   record(stack.take_events(), stack.take_plans());
   if (stack.end() != stack::End::kNone) sum.end_reason = to_string(stack.end());
   // Optionally through CAN: stack -> gate -> bus -> rig emulator -> plant.

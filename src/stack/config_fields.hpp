@@ -62,6 +62,7 @@ inline util::FieldTable supervisor_fields(SupervisorConfig& s) {
           {"stall_time_s", set_number(s.stall_time_s)},
           {"max_corrections", set_int(s.max_corrections)},
           {"retry_s", set_number(s.retry_s)},
+          {"blocked_wait_s", set_number(s.blocked_wait_s)},
           {"imminent_margin_m", set_number(s.imminent_margin_m)},
           {"imminent_step_m", set_number(s.imminent_step_m)},
           {"escape_out_m", set_number(s.escape_out_m)},

@@ -3,12 +3,14 @@
 #include <algorithm>
 #include <atomic>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <future>
 #include <string>
 
 #include "autodrive/control/mpc.hpp"
 #include "autodrive/control/pid.hpp"
+#include "autodrive/map/keep_out.hpp"
 
 namespace autodrive::stack {
 
@@ -67,7 +69,8 @@ std::vector<Pose2> space_goals(const StackConfig& config, const map::ParkingLot&
 
 MarginPlanner::MarginPlanner(const StackConfig& config, const map::OccupancyGrid& grid,
                              const MarginPlannerOptions& options)
-    : config_(config.planner), van_(van_footprint(config.vehicle)), grid_(grid) {
+    : config_(config.planner), van_(van_footprint(config.vehicle)), grid_(grid), lot_(options.lot) {
+  if (lot_ && lot_->space_crossing == map::SpaceCrossing::kAllow) lot_.reset();
   config_.record_tree = config_.record_tree || options.record_tree;
   margins_.push_back(config.safety.planning_margin_m);
   if (config.safety.blocked_margin_m < margins_.back()) margins_.push_back(config.safety.blocked_margin_m);
@@ -91,6 +94,12 @@ planning::HybridAStar& MarginPlanner::attempt(std::size_t i) {
 }
 
 namespace {
+
+std::string join(const std::vector<std::string>& ids) {
+  std::string out;
+  for (const std::string& id : ids) out += (out.empty() ? "" : ", ") + id;
+  return out.empty() ? std::string("no space") : out;
+}
 
 // The search polls its cancel function every 32 expansions.
 constexpr long long kPollExpansions = 32;
@@ -165,6 +174,43 @@ MarginPlanner::Outcome MarginPlanner::race(const planning::PlanRequest& request)
 }
 
 MarginPlanner::Outcome MarginPlanner::plan(const planning::PlanRequest& request) {
+  if (!lot_) return plan_margins(request);
+  // The spaces the goals and the start stand in are the van's to use.
+  collision::Footprint f = van_;
+  f.margin_m = margins_.front();
+  const std::vector<std::string> exempt = planning::spaces_in_use(*lot_, f, request.start, request.goals);
+  planning::PlanRequest kept = request;
+  kept.keep_out = map::keep_out_zones(*lot_, exempt);
+  zones_ = kept.keep_out;
+  if (lot_->space_crossing == map::SpaceCrossing::kCost) {
+    kept.keep_out_cost_per_m = lot_->crossing_cost_per_m;
+    Outcome o = plan_margins(kept);
+    if (o.result.solved()) {
+      const std::vector<std::string> crossed = spaces_crossed(*lot_, o.result.path, van_, exempt);
+      if (!crossed.empty()) o.note += " (through spaces " + join(crossed) + ", at a cost)";
+    }
+    return o;
+  }
+  Outcome o = plan_margins(kept);
+  const planning::PlanStatus s = o.result.status;
+  if (o.result.solved() || s == planning::PlanStatus::kCancelled || s == planning::PlanStatus::kInvalidGoal ||
+      s == planning::PlanStatus::kInvalidStart) {
+    return o;
+  }
+  // No way that keeps out of the spaces: is there one through them? Then the
+  // van waits (the aisle may clear) instead of cutting across the rows.
+  const Outcome through = plan_margins(request);
+  o.time_ms += through.time_ms;
+  if (through.result.solved()) {
+    o.result.status = planning::PlanStatus::kNoPath;
+    o.result.message = std::string(kBlockedBySpaces) + " (the way found, " +
+                       std::to_string(static_cast<int>(std::lround(through.result.path.length_m()))) + " m, crosses " +
+                       join(spaces_crossed(*lot_, through.result.path, van_, exempt)) + ")";
+  }
+  return o;
+}
+
+MarginPlanner::Outcome MarginPlanner::plan_margins(const planning::PlanRequest& request) {
   // The planning margin and the thin one search side by side (two cores: the
   // wall time of the faster that wins); the bare body only after both.
   const bool racing = margins_.size() > 1 && escape_ != 1;
@@ -196,6 +242,24 @@ void MarginPlanner::update_grid(const map::OccupancyGrid& grid, const std::vecto
   for (auto& p : planners_) {
     if (p) p->update_grid(grid, changed);
   }
+}
+
+std::vector<std::string> spaces_crossed(const map::ParkingLot& lot, const Path& path, const collision::Footprint& body,
+                                        const std::vector<std::string>& exempt) {
+  std::vector<std::string> ids;
+  for (const map::ParkingSpace& s : lot.spaces) {
+    if (s.pull_through || std::find(exempt.begin(), exempt.end(), s.id) != exempt.end()) continue;
+    const std::vector<Point2> zone = map::keep_out_zone(lot, s, lot.neighbour_mouth_m);
+    if (zone.empty()) continue;
+    const map::Polygon z{zone};
+    for (const PathPoint& p : path.points()) {
+      if (map::convex_overlap(z, body.polygon(p.pose))) {
+        ids.push_back(s.id);
+        break;
+      }
+    }
+  }
+  return ids;
 }
 
 }  // namespace autodrive::stack

@@ -34,7 +34,7 @@ Stack::Stack(const StackConfig& config, const map::OccupancyGrid& static_map, Ta
       last_t_(t0_s) {
   config_.validate();
   if (!task_.is_route()) {
-    planner_.emplace(config_, static_map, MarginPlannerOptions{/*bare_body_escape=*/true, false});
+    planner_.emplace(config_, static_map, MarginPlannerOptions{/*bare_body_escape=*/true, false, options_.lot});
     collision::Footprint f = footprint_;
     f.margin_m = config_.safety.blocked_margin_m;
     blocked_checker_.emplace(f, static_map, std::vector<map::Polygon>{});
@@ -175,7 +175,8 @@ void Stack::take(const PlanRequest& request, double t, double speed_mps, MarginP
     detail += buf;
   }
   events_.push_back({now, plan_count_ == 0 ? "plan" : "replan", std::move(detail)});
-  if (!supervisor_.on_plan(request, r.solved(), planned.margin_m, now)) {
+  const bool blocked_by_spaces = r.message.rfind(MarginPlanner::kBlockedBySpaces, 0) == 0;
+  if (!supervisor_.on_plan(request, r.solved(), planned.margin_m, now, blocked_by_spaces)) {
     events_.push_back({now, "plan_dropped", "the van stopped while it was planned"});
     return;
   }

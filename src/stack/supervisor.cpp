@@ -326,10 +326,11 @@ SupervisorOutput Supervisor::step(const SupervisorInput& in) {
   return o;
 }
 
-bool Supervisor::on_plan(const PlanRequest& request, bool solved, double margin_m, double t_s) {
+bool Supervisor::on_plan(const PlanRequest& request, bool solved, double margin_m, double t_s, bool blocked_by_spaces) {
   pending_ = false;
   const bool asked_in_auto = request.reason != PlanReason::kStart && request.reason != PlanReason::kResume;
   if (asked_in_auto && request.epoch != emergency_stops_) return false;  // stopped since: stale
+  const double retry_s = blocked_by_spaces ? rules_.blocked_wait_s : rules_.retry_s;
   if (solved) {
     planned_ = true;
     plan_margin_m_ = margin_m;
@@ -346,23 +347,24 @@ bool Supervisor::on_plan(const PlanRequest& request, bool solved, double margin_
         full_brake_ = false;  // the next stop that is not an emergency stop brakes as configured
         set_mode(Mode::kAuto, t_s);
       } else {
-        next_retry_ = t_s + rules_.retry_s;
+        next_retry_ = t_s + retry_s;
       }
       break;
     case PlanReason::kEscaped:
       // The way out is kept to stand on; the stop re-plans when it may.
       if (!solved) {
         emergency_stop(t_s, "no path with the margins from where the way out led");
-        next_retry_ = t_s + rules_.retry_s;
+        next_retry_ = t_s + retry_s;
       }
       break;
     case PlanReason::kBlocked:
     case PlanReason::kStalled:
       if (!solved) {
         planned_ = false;
-        emergency_stop(t_s, request.reason == PlanReason::kBlocked ? "no path around the blocked path"
-                                                                   : "no path from where the van stalled");
-        next_retry_ = t_s + rules_.retry_s;
+        emergency_stop(t_s, blocked_by_spaces ? "no way along the aisles: waiting for it to clear"
+                            : request.reason == PlanReason::kBlocked ? "no path around the blocked path"
+                                                                     : "no path from where the van stalled");
+        next_retry_ = t_s + retry_s;
       }
       break;
     case PlanReason::kOffTarget:

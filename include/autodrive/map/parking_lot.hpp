@@ -26,6 +26,8 @@ struct ParkingSpace {
   double length_m{5.5};
   double width_m{2.5};
   bool occupied{false};  ///< a parked car stands in it (and is drawn into the map)
+  /// A bay meant to be driven through: never keep-out (see keep_out.hpp).
+  bool pull_through{false};
 
   Polygon outline() const { return Polygon::rectangle(center, length_m, width_m); }
 };
@@ -36,12 +38,26 @@ struct Aisle {
   double width_m{7.0};
 };
 
+/// Whether the planner may drive through parking spaces other than its
+/// target: never (`forbid`, the default: the van keeps to the aisles), at a
+/// cost per metre (`cost`), or as through any free ground (`allow`).
+enum class SpaceCrossing { kForbid, kCost, kAllow };
+const char* to_string(SpaceCrossing c) noexcept;
+
 struct ParkingLot {
   std::string name;
   std::string map_file;  ///< resolved path of the occupancy-grid YAML
   Pose2 entrance;        ///< rear-axle pose where self-driving starts
   std::vector<Aisle> aisles;
   std::vector<ParkingSpace> spaces;
+  SpaceCrossing space_crossing{SpaceCrossing::kForbid};
+  /// How deep [m] the van's body may sweep into a neighbouring space from its
+  /// mouth (the side that opens on the aisle) while it turns in or out.
+  double neighbour_mouth_m{1.0};
+  /// With SpaceCrossing::kCost: the extra cost per metre that the van's
+  /// wheelbase centre drives inside another space (the planner's unit: a
+  /// metre of forward driving).
+  double crossing_cost_per_m{10.0};
 
   /// Throws autodrive::Error ("unknown parking space 'X'") if absent.
   const ParkingSpace& space(const std::string& id) const;

@@ -132,6 +132,13 @@ struct PlanRequest {
   /// heading settled). A goal with less than half of it free ahead and
   /// behind is aimed at as it is.
   double final_straight_m{0.0};
+  /// Zones the van's body (the footprint without its margin) keeps out of:
+  /// convex polygons, e.g. a lot's other parking spaces (map::keep_out_zones).
+  /// Every pose of the path is kept out, and the 2D heuristic routes round them.
+  std::vector<map::Polygon> keep_out;
+  /// > 0: the zones are not forbidden but cost this much per metre driven
+  /// with the body in one (the heuristic then ignores them).
+  double keep_out_cost_per_m{0.0};
 };
 
 class HybridAStar {
@@ -173,6 +180,15 @@ ParkingChoice parse_parking_choice(const std::string& s, const std::string& wher
 /// forced one. Throws autodrive::Error if the space is occupied.
 std::vector<Pose2> parking_goals(const map::ParkingSpace& space, ParkingChoice choice,
                                  const collision::Footprint& footprint);
+
+/// The spaces of `lot` a query uses: those the footprint (with its margin)
+/// overlaps at the start and at the goals.
+std::vector<std::string> spaces_in_use(const map::ParkingLot& lot, const collision::Footprint& footprint,
+                                       const Pose2& start, const std::vector<Pose2>& goals);
+/// The keep-out zones of such a query (map::keep_out_zones): every space but
+/// those in use and pull-through bays; none with space_crossing allow.
+std::vector<map::Polygon> lot_keep_out(const map::ParkingLot& lot, const collision::Footprint& footprint,
+                                       const Pose2& start, const std::vector<Pose2>& goals);
 
 struct PathCheck {
   bool collision_free{true};

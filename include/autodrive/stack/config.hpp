@@ -72,6 +72,10 @@ struct SupervisorConfig {
   double stall_time_s{3.0};       ///< standing this long in AUTO without arriving: a correction
   int max_corrections{3};         ///< re-plans from where the van stands (stalled, stopped off the goal) per run
   double retry_s{1.0};            ///< after a re-plan that found no path, the next try waits this long
+  /// ... and this long when the only way found crosses other parking spaces
+  /// (stack::MarginPlanner::kBlockedBySpaces): the van stands and waits for
+  /// the aisle to clear, as a driver would.
+  double blocked_wait_s{5.0};
   /// Collision imminent: the van's own arc is checked over its stopping
   /// distance plus this, at this step.
   double imminent_margin_m{0.5};

@@ -46,6 +46,11 @@ std::optional<Blocked> first_blocked(const Path& path, std::size_t from_index, d
 std::vector<Pose2> space_goals(const StackConfig& config, const map::ParkingLot& lot, const std::string& space,
                                planning::ParkingChoice direction);
 
+/// The spaces of `lot` (but `exempt` and pull-through bays) whose keep-out
+/// zone `body` enters somewhere along `path`.
+std::vector<std::string> spaces_crossed(const map::ParkingLot& lot, const Path& path, const collision::Footprint& body,
+                                        const std::vector<std::string>& exempt);
+
 /// The stack's planner: hybrid A* with the planning footprint (the van grown
 /// by safety.planning_margin_m) and, where no path keeps that margin (a
 /// parallel space by a wall, a van that swerved close to an obstacle), a
@@ -64,6 +69,9 @@ std::vector<Pose2> space_goals(const StackConfig& config, const map::ParkingLot&
 struct MarginPlannerOptions {
   bool bare_body_escape{false};  ///< the third, bare-body attempt (see MarginPlanner)
   bool record_tree{false};       ///< keep each search's tree in the result (PlannerConfig::record_tree)
+  /// The lot the grid belongs to: its spaces are keep-out for the van (see
+  /// map/keep_out.hpp and MarginPlanner::plan) unless its space_crossing is allow.
+  std::optional<map::ParkingLot> lot;
 };
 
 class MarginPlanner {
@@ -85,13 +93,26 @@ class MarginPlanner {
   };
   /// `request.cancel`, if set, is called from two threads at once (the race):
   /// it must be thread-safe (e.g. read an atomic flag).
+  /// With a lot (MarginPlannerOptions::lot) every space is keep-out for the
+  /// van's body (PlanRequest::keep_out) but the ones the goals and the start
+  /// stand in (their footprints grown by the planning margin overlap them)
+  /// and pull-through bays. space_crossing forbid: when no path keeps out,
+  /// the search is repeated through the spaces, and if that finds a way the
+  /// outcome is kNoPath with a message starting kBlockedBySpaces (the van
+  /// waits for the aisle to clear; stack::Supervisor). cost: the zones cost
+  /// crossing_cost_per_m per metre (a crossing is noted in Outcome::note).
   Outcome plan(const planning::PlanRequest& request);
+  static constexpr const char* kBlockedBySpaces = "blocked: only through other spaces";
+
+  /// The keep-out zones of the last plan (empty without a lot).
+  const std::vector<map::Polygon>& keep_out() const noexcept { return zones_; }
 
   /// The perceived map changed (same frame): every planner follows.
   void update_grid(const map::OccupancyGrid& grid, const std::vector<map::CellIndex>& changed);
 
  private:
   planning::HybridAStar& attempt(std::size_t i);  ///< the planner of margin i (made on first need)
+  Outcome plan_margins(const planning::PlanRequest& request);
   /// Attempts 0 and 1 on two threads, decided by expansion counts (the run
   /// repeats exactly however the threads are scheduled).
   Outcome race(const planning::PlanRequest& request);
@@ -101,6 +122,8 @@ class MarginPlanner {
   std::vector<double> margins_;                                   ///< of the attempts, decreasing
   std::size_t escape_{~std::size_t{0}};                           ///< index of the bare-body attempt, if any
   map::OccupancyGrid grid_;                                       // the latest map, for planners made later
+  std::optional<map::ParkingLot> lot_;                            ///< none: no keep-out (or space_crossing allow)
+  std::vector<map::Polygon> zones_;                               ///< of the last plan
   std::vector<std::unique_ptr<planning::HybridAStar>> planners_;  ///< one per margin, null until needed
 };
 

@@ -64,6 +64,9 @@ struct StackOptions {
   /// is done). Off: each plan is made within the step that asks for it (the
   /// scenario runner, whose simulated clock waits; the run repeats exactly).
   bool plan_async{false};
+  /// The lot of the map: its other spaces are keep-out for the planner
+  /// (MarginPlanner; the lot's space_crossing). None: the grid is all it knows.
+  std::optional<map::ParkingLot> lot;
 };
 
 class Stack {

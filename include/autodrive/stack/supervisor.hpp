@@ -109,7 +109,9 @@ class Supervisor {
   /// plan is stale, to be dropped (asked for in AUTO, and the van has
   /// stopped since; the stop re-plans from where it stands).
   /// `margin_m`: the margin the planner kept (below safety.blocked_margin_m: a way out).
-  bool on_plan(const PlanRequest& request, bool solved, double margin_m, double t_s);
+  /// `blocked_by_spaces`: not solved because the only way crosses other
+  /// parking spaces: the next try waits supervisor.blocked_wait_s.
+  bool on_plan(const PlanRequest& request, bool solved, double margin_m, double t_s, bool blocked_by_spaces = false);
   /// A plan asked for has not come yet.
   bool planning() const noexcept { return pending_; }
 

@@ -1,0 +1,220 @@
+// The stack's planner on the shipped lot keeps to the aisles: over every free
+// space, forward-in and reverse-in, from the entrance, no pose of the path
+// puts the van's wheelbase centre in another space, and the van's body enters
+// no other space deeper than the lot's neighbour_mouth_m from its mouth.
+// Checked with polygons of their own (the spaces' rectangles, the body's
+// outline clipped to them), not with the planner's grid.
+
+#include "autodrive/map/keep_out.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+#include <string>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include "autodrive/map/map_io.hpp"
+#include "autodrive/map/parking_lot.hpp"
+#include "autodrive/sim/scenario.hpp"
+#include "autodrive/stack/planner.hpp"
+
+namespace autodrive::stack {
+namespace {
+
+// Sutherland-Hodgman: `subject` clipped to the convex polygon `clip`.
+std::vector<Point2> clip_convex(std::vector<Point2> subject, const std::vector<Point2>& clip) {
+  double area = 0.0;
+  for (std::size_t i = 0; i < clip.size(); ++i) {
+    const Point2 a = clip[i], b = clip[(i + 1) % clip.size()];
+    area += a.x_m * b.y_m - b.x_m * a.y_m;
+  }
+  const double orient = area > 0.0 ? 1.0 : -1.0;
+  for (std::size_t i = 0; i < clip.size() && !subject.empty(); ++i) {
+    const Point2 a = clip[i], b = clip[(i + 1) % clip.size()];
+    auto side = [&](Point2 p) {
+      return orient * ((b.x_m - a.x_m) * (p.y_m - a.y_m) - (b.y_m - a.y_m) * (p.x_m - a.x_m));
+    };
+    std::vector<Point2> out;
+    for (std::size_t k = 0; k < subject.size(); ++k) {
+      const Point2 p = subject[k], q = subject[(k + 1) % subject.size()];
+      const double sp = side(p), sq = side(q);
+      if (sp >= 0.0) out.push_back(p);
+      if ((sp >= 0.0) != (sq >= 0.0)) {
+        const double t = sp / (sp - sq);
+        out.push_back({p.x_m + t * (q.x_m - p.x_m), p.y_m + t * (q.y_m - p.y_m)});
+      }
+    }
+    subject = std::move(out);
+  }
+  return subject;
+}
+
+struct Crossing {
+  int centre_in_other_space{0};  ///< poses with the wheelbase centre inside another space
+  double deepest_m{0.0};         ///< deepest the body reaches into another space from its mouth
+  std::string where;
+};
+
+Crossing crossings(const map::ParkingLot& lot, const Path& path, const collision::Footprint& body, double wheelbase_m,
+                   const std::string& target) {
+  Crossing c;
+  for (const PathPoint& p : path.points()) {
+    const Point2 centre = p.pose.transform({0.5 * wheelbase_m, 0.0});
+    const std::vector<Point2> outline = body.polygon(p.pose).vertices;
+    for (const map::ParkingSpace& s : lot.spaces) {
+      if (s.id == target) continue;
+      const map::Polygon rect = s.outline();
+      if (rect.signed_distance(centre) < -1e-9) {
+        ++c.centre_in_other_space;
+        c.where = s.id + " (centre)";
+      }
+      const std::vector<Point2> inside = clip_convex(outline, rect.vertices);
+      const map::SpaceMouth mouth = map::space_mouth(lot, s);
+      for (const Point2& q : inside) {
+        const double d = map::depth_from_mouth(mouth, q);
+        if (d > c.deepest_m) {
+          c.deepest_m = d;
+          c.where = s.id;
+        }
+      }
+    }
+  }
+  return c;
+}
+
+}  // namespace
+
+TEST(KeepOut, OnEveryQueryOfTheLotTheVanKeepsToTheAislesAndOutOfOtherSpaces) {
+  const sim::Scenario sc =
+      sim::load_scenario(std::string(AUTODRIVE_SOURCE_DIR) + "/config/scenarios/reverse_parking.yaml");
+  const StackConfig config = sim::stack_config(sc);
+  const map::ParkingLot lot = map::load_parking_lot(sc.lot_file);
+  ASSERT_EQ(lot.space_crossing, map::SpaceCrossing::kForbid);
+  MarginPlannerOptions options;
+  options.lot = lot;
+  if (std::getenv("KO_ALLOW")) options.lot->space_crossing = map::SpaceCrossing::kAllow;
+  MarginPlanner planner(config, map::load_map(lot.map_file), options);
+  const collision::Footprint body = van_footprint(config.vehicle);
+  int queries = 0, solved = 0;
+  double deepest = 0.0;
+  std::vector<double> times;
+  for (const map::ParkingSpace& s : lot.spaces) {
+    if (s.occupied) continue;
+    for (const auto dir : {planning::ParkingChoice::kForwardIn, planning::ParkingChoice::kReverseIn}) {
+      ++queries;
+      planning::PlanRequest req;
+      req.start = lot.entrance;
+      req.goals = space_goals(config, lot, s.id, dir);
+      const MarginPlanner::Outcome o = planner.plan(req);
+      const std::string q = s.id + (dir == planning::ParkingChoice::kForwardIn ? " forward" : " reverse");
+      EXPECT_TRUE(o.result.solved()) << q << ": " << o.result.message;
+      if (!o.result.solved()) continue;
+      ++solved;
+      times.push_back(o.time_ms);
+      if (std::getenv("KO_DEBUG"))
+        std::printf("%s: %.1f ms, %lld exp, h %.1f ms, search %.1f ms, %.1f m, margin %.2f%s\n", q.c_str(), o.time_ms,
+                    (long long)o.result.stats.expansions, o.result.stats.heuristic_time_ms, o.result.stats.time_ms,
+                    o.result.path.length_m(), o.margin_m, o.note.c_str());
+      const Crossing c = crossings(lot, o.result.path, body, config.vehicle.geometry.wheelbase_m, s.id);
+      EXPECT_EQ(c.centre_in_other_space, 0) << q << ": the wheelbase centre in " << c.where;
+      EXPECT_LE(c.deepest_m, lot.neighbour_mouth_m + 1e-6) << q << ": " << c.deepest_m << " m into " << c.where;
+      deepest = std::max(deepest, c.deepest_m);
+    }
+  }
+  EXPECT_EQ(queries, 88);
+  std::sort(times.begin(), times.end());
+  std::printf(
+      "keep-out: %d of %d queries solved; deepest into a neighbour %.3f m (limit %.2f m); plan median %.1f ms\n",
+      solved, queries, deepest, lot.neighbour_mouth_m, times.empty() ? 0.0 : times[times.size() / 2]);
+}
+
+// The same queries with space_crossing: allow are the planner as it was: many
+// of its paths cut across rows of spaces (the check above must be able to fail).
+TEST(KeepOut, WithCrossingAllowedPathsCutThroughSpaces) {
+  const sim::Scenario sc =
+      sim::load_scenario(std::string(AUTODRIVE_SOURCE_DIR) + "/config/scenarios/reverse_parking.yaml");
+  const StackConfig config = sim::stack_config(sc);
+  map::ParkingLot lot = map::load_parking_lot(sc.lot_file);
+  lot.space_crossing = map::SpaceCrossing::kAllow;
+  MarginPlannerOptions options;
+  options.lot = lot;
+  MarginPlanner planner(config, map::load_map(lot.map_file), options);
+  const collision::Footprint body = van_footprint(config.vehicle);
+  int crossing = 0;
+  for (const std::string id : {"C11", "C08", "C09"}) {
+    planning::PlanRequest req;
+    req.start = lot.entrance;
+    req.goals = space_goals(config, lot, id, planning::ParkingChoice::kForwardIn);
+    const MarginPlanner::Outcome o = planner.plan(req);
+    ASSERT_TRUE(o.result.solved()) << id << ": " << o.result.message;
+    const Crossing c = crossings(lot, o.result.path, body, config.vehicle.geometry.wheelbase_m, id);
+    if (c.centre_in_other_space > 0) ++crossing;
+  }
+  EXPECT_GE(crossing, 2);
+}
+
+// Both connectors walled off between the rows: from the entrance, aisle 2 is
+// reachable only across rows B and C. forbid: no plan, and the planner says
+// why (the stack then waits for the aisle to clear); cost: the way through
+// the spaces, noted; allow: the same way, silently.
+TEST(KeepOut, WhenTheOnlyWayCrossesOtherSpacesThePlannerSaysSoOrPaysForIt) {
+  const sim::Scenario sc =
+      sim::load_scenario(std::string(AUTODRIVE_SOURCE_DIR) + "/config/scenarios/reverse_parking.yaml");
+  const StackConfig config = sim::stack_config(sc);
+  const map::ParkingLot shipped = map::load_parking_lot(sc.lot_file);
+  map::OccupancyGrid grid = map::load_map(shipped.map_file);
+  for (const double x0 : {6.0, 57.0}) {  // the west and east connectors, at y = 20 m
+    for (double x = x0; x < x0 + 8.0; x += 0.25) {
+      const map::CellIndex c = grid.cell_of({x, 20.0});
+      grid.set(c.x, c.y, map::OccupancyGrid::kOccupied);
+    }
+  }
+  planning::PlanRequest req;
+  req.start = shipped.entrance;
+  req.goals = space_goals(config, shipped, "C11", planning::ParkingChoice::kReverseIn);
+  auto plan_with = [&](map::SpaceCrossing rule) {
+    MarginPlannerOptions options;
+    options.lot = shipped;
+    options.lot->space_crossing = rule;
+    MarginPlanner planner(config, grid, options);
+    return planner.plan(req);
+  };
+  const MarginPlanner::Outcome forbid = plan_with(map::SpaceCrossing::kForbid);
+  EXPECT_EQ(forbid.result.status, planning::PlanStatus::kNoPath);
+  EXPECT_EQ(forbid.result.message.rfind(MarginPlanner::kBlockedBySpaces, 0), 0u) << forbid.result.message;
+  EXPECT_NE(forbid.result.message.find("crosses B"), std::string::npos) << forbid.result.message;
+  const MarginPlanner::Outcome cost = plan_with(map::SpaceCrossing::kCost);
+  ASSERT_TRUE(cost.result.solved()) << cost.result.message;
+  EXPECT_NE(cost.note.find("through spaces"), std::string::npos) << cost.note;
+  const MarginPlanner::Outcome allow = plan_with(map::SpaceCrossing::kAllow);
+  ASSERT_TRUE(allow.result.solved()) << allow.result.message;
+  EXPECT_EQ(allow.note.find("through spaces"), std::string::npos) << allow.note;
+  std::printf("walled connectors: forbid '%s'; cost %.1f m; allow %.1f m\n", forbid.result.message.c_str(),
+              cost.result.path.length_m(), allow.result.path.length_m());
+}
+
+// With cost, a crossing is taken only where it saves more than it costs: on
+// the open lot, C11 (41 m through B11, 53 m along the aisles) is reached
+// along the aisles at 10 per metre.
+TEST(KeepOut, AtACostPerMetreTheAislesWinWhereTheDetourIsShort) {
+  const sim::Scenario sc =
+      sim::load_scenario(std::string(AUTODRIVE_SOURCE_DIR) + "/config/scenarios/reverse_parking.yaml");
+  const StackConfig config = sim::stack_config(sc);
+  MarginPlannerOptions options;
+  options.lot = map::load_parking_lot(sc.lot_file);
+  options.lot->space_crossing = map::SpaceCrossing::kCost;
+  MarginPlanner planner(config, map::load_map(options.lot->map_file), options);
+  planning::PlanRequest req;
+  req.start = options.lot->entrance;
+  req.goals = space_goals(config, *options.lot, "C11", planning::ParkingChoice::kAuto);
+  const MarginPlanner::Outcome o = planner.plan(req);
+  ASSERT_TRUE(o.result.solved()) << o.result.message;
+  const Crossing c =
+      crossings(*options.lot, o.result.path, van_footprint(config.vehicle), config.vehicle.geometry.wheelbase_m, "C11");
+  EXPECT_EQ(c.centre_in_other_space, 0) << c.where;
+  EXPECT_EQ(o.note.find("through spaces"), std::string::npos) << o.note;
+}
+
+}  // namespace autodrive::stack
