@@ -466,6 +466,34 @@ TEST(Supervisor, OneTransitionPerStepWhenSeveralMonitorsFire) {
   EXPECT_EQ(lane.sup->mode(), Mode::kEmergencyStop);
 }
 
+// A re-plan that found a way only through other parking spaces
+// (MarginPlanner::kBlockedBySpaces) is tried again after blocked_wait_s: the
+// van waits for the aisle to clear instead of asking every second.
+TEST(Supervisor, AWayOnlyThroughOtherSpacesIsWaitedOutForBlockedWaitS) {
+  Lane lane;
+  lane.occupy(20.0, 9.5, 21.0, 10.5);
+  lane.start();
+  Step s;
+  s.x = 15.0;
+  s.v = 2.0;
+  ASSERT_EQ(lane.step(s).mode, Mode::kEmergencyStop);
+  s.v = 0.0;
+  std::vector<double> asked;
+  for (int i = 0; i < 160; ++i) {
+    const SupervisorOutput r = lane.step(s);
+    if (!r.plan) continue;
+    asked.push_back(lane.t);
+    lane.sup->on_plan(*r.plan, false, 0.0, lane.t, /*blocked_by_spaces=*/true);
+  }
+  ASSERT_GE(asked.size(), 3u);
+  const double wait = StackConfig{}.supervisor.blocked_wait_s;
+  for (std::size_t i = 1; i < 3; ++i) {  // at the first step (0.1 s) after the wait
+    EXPECT_GE(asked[i] - asked[i - 1], wait - 1e-9);
+    EXPECT_LE(asked[i] - asked[i - 1], wait + 0.1 + 1e-9);
+  }
+  EXPECT_EQ(lane.sup->mode(), Mode::kEmergencyStop);
+}
+
 // After a full-brake stop the next ordinary stop brakes as configured again.
 TEST(Supervisor, TheFullBrakeOfAnImminentCollisionIsForgottenOnResuming) {
   Lane lane;
