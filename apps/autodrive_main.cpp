@@ -218,6 +218,10 @@ int run(int argc, char** argv) {
   bench_planner_cmd->add_option("--tpcap-config", bench_planner.tpcap_config, "Planner config for the TPCAP cases")
       ->check(CLI::ExistingFile);
   bench_planner_cmd->add_option("--only", bench_planner.only, "Run only queries whose name contains this");
+  bench_planner_cmd
+      ->add_option("--space-crossing", bench_planner.space_crossing,
+                   "The lot's rule for other spaces; with zones each lot query is also planned through them")
+      ->check(CLI::IsMember({"forbid", "cost", "allow"}));
   bench_planner_cmd->add_flag("--compare-fcl", bench_planner.compare_fcl,
                               "Also plan every query with FCL's exact check, interleaved, and print the time ratio");
 

@@ -18,6 +18,9 @@ struct BenchPlannerOptions {
   /// Also plan every query with FCL's exact check (CollisionOptions::exact_through_fcl),
   /// interleaved with ours, and report the time ratio and whether the paths agree.
   bool compare_fcl{false};
+  /// forbid, cost or allow instead of the lot's space_crossing; with zones,
+  /// every lot query is also planned through the spaces, interleaved.
+  std::string space_crossing;
 };
 
 int run_bench_planner(const BenchPlannerOptions& opt);

@@ -8,6 +8,7 @@
 
 #include "autodrive/core/angles.hpp"
 #include "autodrive/core/error.hpp"
+#include "autodrive/map/keep_out.hpp"
 
 namespace autodrive::ros_bridge {
 
@@ -342,6 +343,33 @@ visualization_msgs::MarkerArray space_markers(const map::ParkingLot& lot, const 
     text.color.r = 0.15f, text.color.g = 0.35f, text.color.b = 0.95f;  // readable on free (white) and occupied (black)
     arr.markers.push_back(text);
   }
+  // The keep-out zones (the lot's space_crossing): translucent red beyond
+  // each other space's mouth strip; none when crossing is allowed.
+  visualization_msgs::Marker zones;
+  zones.header.frame_id = frame;
+  zones.header.stamp = stamp;
+  zones.ns = "keep_out";
+  zones.id = 0;
+  zones.type = visualization_msgs::Marker::TRIANGLE_LIST;
+  zones.action = visualization_msgs::Marker::ADD;
+  zones.pose.orientation.w = 1.0;
+  zones.scale.x = zones.scale.y = zones.scale.z = 1.0;
+  zones.color.r = 0.9f, zones.color.g = 0.2f, zones.color.b = 0.2f, zones.color.a = 0.25f;
+  const std::vector<std::string> exempt =
+      selected.empty() ? std::vector<std::string>{} : std::vector<std::string>{selected};
+  for (const map::Polygon& z : map::keep_out_zones(lot, exempt)) {
+    for (std::size_t i = 1; i + 1 < z.vertices.size(); ++i) {
+      for (const Point2& v : {z.vertices[0], z.vertices[i], z.vertices[i + 1]}) {
+        geometry_msgs::Point p;
+        p.x = v.x_m;
+        p.y = v.y_m;
+        p.z = 0.02;
+        zones.points.push_back(p);
+      }
+    }
+  }
+  if (zones.points.empty()) zones.action = visualization_msgs::Marker::DELETE;
+  arr.markers.push_back(zones);
   return arr;
 }
 

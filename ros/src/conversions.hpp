@@ -91,7 +91,8 @@ Command to_command(const autodrive::DriveCommand& msg);
 
 autodrive::ParkingSpaceArray to_msg(const map::ParkingLot& lot, const std::string& frame, const ros::Time& stamp);
 
-/// Spaces as outlines (free green, occupied grey, `selected` orange) with their ids.
+/// Spaces as outlines (free green, occupied grey, `selected` orange) with their
+/// ids, and the keep-out zones of every space but `selected` (map/keep_out.hpp).
 visualization_msgs::MarkerArray space_markers(const map::ParkingLot& lot, const std::string& selected,
                                               const std::string& frame, const ros::Time& stamp);
 /// The footprint every `every_m` metres along a path.

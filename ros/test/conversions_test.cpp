@@ -1,6 +1,6 @@
 // The message conversions keep what the stack needs: a path's directions and
 // cusps through nav_msgs/Path, poses through quaternions, commands clamped,
-// the motion sensors' fields, scans, and the event lines.
+// the motion sensors' fields, scans, the event lines, the keep-out markers.
 
 #include "conversions.hpp"
 
@@ -91,6 +91,29 @@ TEST(Conversions, TreeAndPredictionBecomeLinesOfTheirPoints) {
   EXPECT_DOUBLE_EQ(line.points[1].x, 0.5);
   EXPECT_EQ(line.ns, "mpc_prediction");
   EXPECT_GT(line.color.a, 0.0f);
+}
+
+// The spaces' markers carry the keep-out zones of every space but the target
+// (two triangles each), and none when the lot allows crossing.
+TEST(Conversions, TheSpaceMarkersDrawTheKeepOutZones) {
+  map::ParkingLot lot;
+  for (int i = 0; i < 3; ++i) {
+    map::ParkingSpace s;
+    s.id = "S" + std::to_string(i);
+    s.center = {2.5 * i, 0.0, M_PI / 2};
+    lot.spaces.push_back(s);
+  }
+  auto zones = [](const visualization_msgs::MarkerArray& a) {
+    for (const auto& m : a.markers) {
+      if (m.ns == "keep_out") return m;
+    }
+    return visualization_msgs::Marker{};
+  };
+  const visualization_msgs::Marker m = zones(space_markers(lot, "S1", "map", ros::Time(1.0)));
+  EXPECT_EQ(m.type, visualization_msgs::Marker::TRIANGLE_LIST);
+  EXPECT_EQ(m.points.size(), 2u * 2u * 3u);  // S0 and S2
+  lot.space_crossing = map::SpaceCrossing::kAllow;
+  EXPECT_EQ(zones(space_markers(lot, "S1", "map", ros::Time(1.0))).action, visualization_msgs::Marker::DELETE);
 }
 
 TEST(Conversions, AStackEventIsOneLineAndReadsBack) {

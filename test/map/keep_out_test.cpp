@@ -41,7 +41,6 @@ std::string write_lot(const std::string& name, const std::string& extra_top, con
 // lane open on the lane, their south side.
 TEST(KeepOut, EverySpaceOpensOnItsAisle) {
   const ParkingLot lot = load_parking_lot(kLot);
-  EXPECT_EQ(lot.space_crossing, SpaceCrossing::kForbid);
   EXPECT_DOUBLE_EQ(lot.neighbour_mouth_m, 1.0);
   const auto mouth_y = [&](const std::string& id) {
     const SpaceMouth m = space_mouth(lot, lot.space(id));
@@ -67,6 +66,7 @@ TEST(KeepOut, EverySpaceOpensOnItsAisle) {
 
 TEST(KeepOut, ZonesLeaveOutTheExemptAndPullThroughSpacesAndAllAllowed) {
   ParkingLot lot = load_parking_lot(kLot);
+  lot.space_crossing = SpaceCrossing::kForbid;  // the shipped lot allows crossing
   const std::size_t all = keep_out_zones(lot, {}).size();
   EXPECT_EQ(all, lot.spaces.size());
   EXPECT_EQ(keep_out_zones(lot, {"B05", "A06"}).size(), all - 2);
@@ -98,6 +98,7 @@ TEST(KeepOut, TheLotFilesRulesAreReadAndCheckedWithWhereAndWhat) {
   EXPECT_DOUBLE_EQ(lot.neighbour_mouth_m, 0.8);
   EXPECT_DOUBLE_EQ(lot.crossing_cost_per_m, 4.0);
   EXPECT_TRUE(lot.spaces.front().pull_through);
+  EXPECT_EQ(load_parking_lot(write_lot("defaults", "", "")).space_crossing, SpaceCrossing::kForbid);
   auto error_of = [](const std::string& path) {
     try {
       load_parking_lot(path);
