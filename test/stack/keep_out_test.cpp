@@ -9,7 +9,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdlib>
 #include <string>
 #include <vector>
 
@@ -84,42 +83,51 @@ Crossing crossings(const map::ParkingLot& lot, const Path& path, const collision
   return c;
 }
 
+// The shipped lot with `rule`, and planners of the stack's config on it.
+struct Shipped {
+  sim::Scenario sc = sim::load_scenario(std::string(AUTODRIVE_SOURCE_DIR) + "/config/scenarios/reverse_parking.yaml");
+  StackConfig config = sim::stack_config(sc);
+  map::ParkingLot lot = map::load_parking_lot(sc.lot_file);
+  collision::Footprint body = van_footprint(config.vehicle);
+  explicit Shipped(map::SpaceCrossing rule) { lot.space_crossing = rule; }
+  MarginPlanner planner(const map::OccupancyGrid& grid) const {
+    MarginPlannerOptions options;
+    options.lot = lot;
+    return MarginPlanner(config, grid, options);
+  }
+  MarginPlanner planner() const { return planner(map::load_map(lot.map_file)); }
+  planning::PlanRequest from_entrance(const std::string& space, planning::ParkingChoice dir) const {
+    planning::PlanRequest req;
+    req.start = lot.entrance;
+    req.goals = space_goals(config, lot, space, dir);
+    return req;
+  }
+  Crossing crossings_of(const Path& path, const std::string& target) const {
+    return crossings(lot, path, body, config.vehicle.geometry.wheelbase_m, target);
+  }
+};
+
 }  // namespace
 
 TEST(KeepOut, OnEveryQueryOfTheLotTheVanKeepsToTheAislesAndOutOfOtherSpaces) {
-  const sim::Scenario sc =
-      sim::load_scenario(std::string(AUTODRIVE_SOURCE_DIR) + "/config/scenarios/reverse_parking.yaml");
-  const StackConfig config = sim::stack_config(sc);
-  map::ParkingLot lot = map::load_parking_lot(sc.lot_file);
-  lot.space_crossing = map::SpaceCrossing::kForbid;
-  MarginPlannerOptions options;
-  options.lot = lot;
-  if (std::getenv("KO_ALLOW")) options.lot->space_crossing = map::SpaceCrossing::kAllow;
-  MarginPlanner planner(config, map::load_map(lot.map_file), options);
-  const collision::Footprint body = van_footprint(config.vehicle);
+  const Shipped w(map::SpaceCrossing::kForbid);  // the shipped lot allows crossing
+  MarginPlanner planner = w.planner();
   int queries = 0, solved = 0;
   double deepest = 0.0;
   std::vector<double> times;
-  for (const map::ParkingSpace& s : lot.spaces) {
+  for (const map::ParkingSpace& s : w.lot.spaces) {
     if (s.occupied) continue;
     for (const auto dir : {planning::ParkingChoice::kForwardIn, planning::ParkingChoice::kReverseIn}) {
       ++queries;
-      planning::PlanRequest req;
-      req.start = lot.entrance;
-      req.goals = space_goals(config, lot, s.id, dir);
-      const MarginPlanner::Outcome o = planner.plan(req);
+      const MarginPlanner::Outcome o = planner.plan(w.from_entrance(s.id, dir));
       const std::string q = s.id + (dir == planning::ParkingChoice::kForwardIn ? " forward" : " reverse");
       EXPECT_TRUE(o.result.solved()) << q << ": " << o.result.message;
       if (!o.result.solved()) continue;
       ++solved;
       times.push_back(o.time_ms);
-      if (std::getenv("KO_DEBUG"))
-        std::printf("%s: %.1f ms, %lld exp, h %.1f ms, search %.1f ms, %.1f m, margin %.2f%s\n", q.c_str(), o.time_ms,
-                    (long long)o.result.stats.expansions, o.result.stats.heuristic_time_ms, o.result.stats.time_ms,
-                    o.result.path.length_m(), o.margin_m, o.note.c_str());
-      const Crossing c = crossings(lot, o.result.path, body, config.vehicle.geometry.wheelbase_m, s.id);
+      const Crossing c = w.crossings_of(o.result.path, s.id);
       EXPECT_EQ(c.centre_in_other_space, 0) << q << ": the wheelbase centre in " << c.where;
-      EXPECT_LE(c.deepest_m, lot.neighbour_mouth_m + 1e-6) << q << ": " << c.deepest_m << " m into " << c.where;
+      EXPECT_LE(c.deepest_m, w.lot.neighbour_mouth_m + 1e-6) << q << ": " << c.deepest_m << " m into " << c.where;
       deepest = std::max(deepest, c.deepest_m);
     }
   }
@@ -127,30 +135,19 @@ TEST(KeepOut, OnEveryQueryOfTheLotTheVanKeepsToTheAislesAndOutOfOtherSpaces) {
   std::sort(times.begin(), times.end());
   std::printf(
       "keep-out: %d of %d queries solved; deepest into a neighbour %.3f m (limit %.2f m); plan median %.1f ms\n",
-      solved, queries, deepest, lot.neighbour_mouth_m, times.empty() ? 0.0 : times[times.size() / 2]);
+      solved, queries, deepest, w.lot.neighbour_mouth_m, times.empty() ? 0.0 : times[times.size() / 2]);
 }
 
 // The same queries with space_crossing: allow are the planner as it was: many
 // of its paths cut across rows of spaces (the check above must be able to fail).
 TEST(KeepOut, WithCrossingAllowedPathsCutThroughSpaces) {
-  const sim::Scenario sc =
-      sim::load_scenario(std::string(AUTODRIVE_SOURCE_DIR) + "/config/scenarios/reverse_parking.yaml");
-  const StackConfig config = sim::stack_config(sc);
-  map::ParkingLot lot = map::load_parking_lot(sc.lot_file);
-  lot.space_crossing = map::SpaceCrossing::kAllow;
-  MarginPlannerOptions options;
-  options.lot = lot;
-  MarginPlanner planner(config, map::load_map(lot.map_file), options);
-  const collision::Footprint body = van_footprint(config.vehicle);
+  const Shipped w(map::SpaceCrossing::kAllow);
+  MarginPlanner planner = w.planner();
   int crossing = 0;
   for (const std::string id : {"C11", "C08", "C09"}) {
-    planning::PlanRequest req;
-    req.start = lot.entrance;
-    req.goals = space_goals(config, lot, id, planning::ParkingChoice::kForwardIn);
-    const MarginPlanner::Outcome o = planner.plan(req);
+    const MarginPlanner::Outcome o = planner.plan(w.from_entrance(id, planning::ParkingChoice::kForwardIn));
     ASSERT_TRUE(o.result.solved()) << id << ": " << o.result.message;
-    const Crossing c = crossings(lot, o.result.path, body, config.vehicle.geometry.wheelbase_m, id);
-    if (c.centre_in_other_space > 0) ++crossing;
+    if (w.crossings_of(o.result.path, id).centre_in_other_space > 0) ++crossing;
   }
   EXPECT_GE(crossing, 2);
 }
@@ -160,26 +157,17 @@ TEST(KeepOut, WithCrossingAllowedPathsCutThroughSpaces) {
 // why (the stack then waits for the aisle to clear); cost: the way through
 // the spaces, noted; allow: the same way, silently.
 TEST(KeepOut, WhenTheOnlyWayCrossesOtherSpacesThePlannerSaysSoOrPaysForIt) {
-  const sim::Scenario sc =
-      sim::load_scenario(std::string(AUTODRIVE_SOURCE_DIR) + "/config/scenarios/reverse_parking.yaml");
-  const StackConfig config = sim::stack_config(sc);
-  const map::ParkingLot shipped = map::load_parking_lot(sc.lot_file);
-  map::OccupancyGrid grid = map::load_map(shipped.map_file);
+  map::OccupancyGrid grid = map::load_map(Shipped(map::SpaceCrossing::kAllow).lot.map_file);
   for (const double x0 : {6.0, 57.0}) {  // the west and east connectors, at y = 20 m
     for (double x = x0; x < x0 + 8.0; x += 0.25) {
       const map::CellIndex c = grid.cell_of({x, 20.0});
       grid.set(c.x, c.y, map::OccupancyGrid::kOccupied);
     }
   }
-  planning::PlanRequest req;
-  req.start = shipped.entrance;
-  req.goals = space_goals(config, shipped, "C11", planning::ParkingChoice::kReverseIn);
   auto plan_with = [&](map::SpaceCrossing rule) {
-    MarginPlannerOptions options;
-    options.lot = shipped;
-    options.lot->space_crossing = rule;
-    MarginPlanner planner(config, grid, options);
-    return planner.plan(req);
+    const Shipped w(rule);
+    MarginPlanner planner = w.planner(grid);
+    return planner.plan(w.from_entrance("C11", planning::ParkingChoice::kReverseIn));
   };
   const MarginPlanner::Outcome forbid = plan_with(map::SpaceCrossing::kForbid);
   EXPECT_EQ(forbid.result.status, planning::PlanStatus::kNoPath);
@@ -199,20 +187,11 @@ TEST(KeepOut, WhenTheOnlyWayCrossesOtherSpacesThePlannerSaysSoOrPaysForIt) {
 // the open lot, C11 (41 m through B11, 53 m along the aisles) is reached
 // along the aisles at 10 per metre.
 TEST(KeepOut, AtACostPerMetreTheAislesWinWhereTheDetourIsShort) {
-  const sim::Scenario sc =
-      sim::load_scenario(std::string(AUTODRIVE_SOURCE_DIR) + "/config/scenarios/reverse_parking.yaml");
-  const StackConfig config = sim::stack_config(sc);
-  MarginPlannerOptions options;
-  options.lot = map::load_parking_lot(sc.lot_file);
-  options.lot->space_crossing = map::SpaceCrossing::kCost;  // the shipped lot allows crossing
-  MarginPlanner planner(config, map::load_map(options.lot->map_file), options);
-  planning::PlanRequest req;
-  req.start = options.lot->entrance;
-  req.goals = space_goals(config, *options.lot, "C11", planning::ParkingChoice::kAuto);
-  const MarginPlanner::Outcome o = planner.plan(req);
+  const Shipped w(map::SpaceCrossing::kCost);
+  MarginPlanner planner = w.planner();
+  const MarginPlanner::Outcome o = planner.plan(w.from_entrance("C11", planning::ParkingChoice::kAuto));
   ASSERT_TRUE(o.result.solved()) << o.result.message;
-  const Crossing c =
-      crossings(*options.lot, o.result.path, van_footprint(config.vehicle), config.vehicle.geometry.wheelbase_m, "C11");
+  const Crossing c = w.crossings_of(o.result.path, "C11");
   EXPECT_EQ(c.centre_in_other_space, 0) << c.where;
   EXPECT_EQ(o.note.find("through spaces"), std::string::npos) << o.note;
 }
