@@ -181,7 +181,6 @@ MarginPlanner::Outcome MarginPlanner::plan(const planning::PlanRequest& request)
   const std::vector<std::string> exempt = planning::spaces_in_use(*lot_, f, request.start, request.goals);
   planning::PlanRequest kept = request;
   kept.keep_out = map::keep_out_zones(*lot_, exempt);
-  zones_ = kept.keep_out;
   if (lot_->space_crossing == map::SpaceCrossing::kCost) {
     kept.keep_out_cost_per_m = lot_->crossing_cost_per_m;
     Outcome o = plan_margins(kept);

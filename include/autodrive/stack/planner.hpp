@@ -104,9 +104,6 @@ class MarginPlanner {
   Outcome plan(const planning::PlanRequest& request);
   static constexpr const char* kBlockedBySpaces = "blocked: only through other spaces";
 
-  /// The keep-out zones of the last plan (empty without a lot).
-  const std::vector<map::Polygon>& keep_out() const noexcept { return zones_; }
-
   /// The perceived map changed (same frame): every planner follows.
   void update_grid(const map::OccupancyGrid& grid, const std::vector<map::CellIndex>& changed);
 
@@ -123,7 +120,6 @@ class MarginPlanner {
   std::size_t escape_{~std::size_t{0}};                           ///< index of the bare-body attempt, if any
   map::OccupancyGrid grid_;                                       // the latest map, for planners made later
   std::optional<map::ParkingLot> lot_;                            ///< none: no keep-out (or space_crossing allow)
-  std::vector<map::Polygon> zones_;                               ///< of the last plan
   std::vector<std::unique_ptr<planning::HybridAStar>> planners_;  ///< one per margin, null until needed
 };
 
