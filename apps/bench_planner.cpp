@@ -109,9 +109,9 @@ int run_bench_planner(const BenchPlannerOptions& opt) {
   std::vector<Query> queries;
 
   worlds.push_back(lot_world(src + "/maps/parking_lot.lot.yaml", src + "/config/evan.yaml", opt.lot_config));
-  if (opt.space_crossing == "forbid") worlds.back().lot.space_crossing = map::SpaceCrossing::kForbid;
-  if (opt.space_crossing == "cost") worlds.back().lot.space_crossing = map::SpaceCrossing::kCost;
-  if (opt.space_crossing == "allow") worlds.back().lot.space_crossing = map::SpaceCrossing::kAllow;
+  if (!opt.space_crossing.empty()) {
+    worlds.back().lot.space_crossing = map::parse_space_crossing(opt.space_crossing, "--space-crossing");
+  }
   for (Query& q : lot_queries(worlds[0])) queries.push_back(q);
 
   std::vector<std::string> cases;

@@ -41,9 +41,8 @@ int run_plan(const PlanOptions& opt) {
                                   : planning::parking_goals(
                                         w.lot.space(opt.space),
                                         planning::parse_parking_choice(opt.direction, "--direction"), w.footprint);
-    if (opt.space_crossing == "forbid") w.lot.space_crossing = map::SpaceCrossing::kForbid;
-    if (opt.space_crossing == "cost") w.lot.space_crossing = map::SpaceCrossing::kCost;
-    if (opt.space_crossing == "allow") w.lot.space_crossing = map::SpaceCrossing::kAllow;
+    if (!opt.space_crossing.empty())
+      w.lot.space_crossing = map::parse_space_crossing(opt.space_crossing, "--space-crossing");
     // The lot's other spaces are keep-out (its space_crossing), as for the stack.
     req.keep_out = planning::lot_keep_out(w.lot, w.footprint, req.start, req.goals);
     if (w.lot.space_crossing == map::SpaceCrossing::kCost) req.keep_out_cost_per_m = w.lot.crossing_cost_per_m;

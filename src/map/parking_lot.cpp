@@ -34,6 +34,13 @@ const char* to_string(SpaceCrossing c) noexcept {
   return "forbid";
 }
 
+SpaceCrossing parse_space_crossing(const std::string& s, const std::string& where) {
+  for (const SpaceCrossing c : {SpaceCrossing::kForbid, SpaceCrossing::kCost, SpaceCrossing::kAllow}) {
+    if (s == to_string(c)) return c;
+  }
+  throw Error(where, "expected forbid, cost or allow, got '" + s + "'");
+}
+
 const ParkingSpace& ParkingLot::space(const std::string& id) const {
   for (const ParkingSpace& s : spaces) {
     if (s.id == id) return s;
@@ -71,16 +78,7 @@ ParkingLot load_parking_lot(const std::string& path) {
     lot.map_file = util::resolve_beside(path, as_string(require_field(root, "map", ""), "map"));
     lot.entrance = read_pose(require_field(root, "entrance", ""), "entrance");
     if (const YAML::Node c = root["space_crossing"]) {
-      const std::string v = as_string(c, "space_crossing");
-      if (v == "forbid") {
-        lot.space_crossing = SpaceCrossing::kForbid;
-      } else if (v == "cost") {
-        lot.space_crossing = SpaceCrossing::kCost;
-      } else if (v == "allow") {
-        lot.space_crossing = SpaceCrossing::kAllow;
-      } else {
-        throw Error("space_crossing" + util::yaml_line(c), "expected forbid, cost or allow, got '" + v + "'");
-      }
+      lot.space_crossing = parse_space_crossing(as_string(c, "space_crossing"), "space_crossing" + util::yaml_line(c));
     }
     if (root["neighbour_mouth_m"]) {
       lot.neighbour_mouth_m = as_finite(root["neighbour_mouth_m"], "neighbour_mouth_m");

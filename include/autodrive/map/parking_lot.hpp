@@ -43,6 +43,8 @@ struct Aisle {
 /// cost per metre (`cost`), or as through any free ground (`allow`).
 enum class SpaceCrossing { kForbid, kCost, kAllow };
 const char* to_string(SpaceCrossing c) noexcept;
+/// "forbid", "cost" or "allow"; anything else throws autodrive::Error at `where`.
+SpaceCrossing parse_space_crossing(const std::string& s, const std::string& where);
 
 struct ParkingLot {
   std::string name;
