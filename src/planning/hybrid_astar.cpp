@@ -116,6 +116,69 @@ struct HeapItem {
   bool operator>(const HeapItem& o) const noexcept { return f > o.f || (f == o.f && h > o.h); }
 };
 
+// Convex zones bucketed on a 4 m grid: the zones whose bounding box may
+// meet a box, for the body's look-ups in the search's inner loop.
+class ZoneIndex {
+ public:
+  void assign(const std::vector<map::Polygon>& zones) {
+    zones_ = zones;
+    boxes_.clear();
+    buckets_.clear();
+    nx_ = ny_ = 0;
+    if (zones_.empty()) return;
+    map::BoundingBox all = zones_.front().bounds();
+    for (const map::Polygon& z : zones_) {
+      boxes_.push_back(z.bounds());
+      all.min = {std::min(all.min.x_m, boxes_.back().min.x_m), std::min(all.min.y_m, boxes_.back().min.y_m)};
+      all.max = {std::max(all.max.x_m, boxes_.back().max.x_m), std::max(all.max.y_m, boxes_.back().max.y_m)};
+    }
+    origin_ = all.min;
+    nx_ = static_cast<int>((all.max.x_m - all.min.x_m) / kBucketM) + 1;
+    ny_ = static_cast<int>((all.max.y_m - all.min.y_m) / kBucketM) + 1;
+    buckets_.assign(static_cast<std::size_t>(nx_) * static_cast<std::size_t>(ny_), {});
+    for (std::size_t i = 0; i < zones_.size(); ++i) {
+      const Range r = range(boxes_[i]);
+      for (int y = r.y0; y <= r.y1; ++y) {
+        for (int x = r.x0; x <= r.x1; ++x) buckets_[index(x, y)].push_back(static_cast<int>(i));
+      }
+    }
+  }
+  bool empty() const noexcept { return zones_.empty(); }
+  const std::vector<map::Polygon>& zones() const noexcept { return zones_; }
+  /// Calls f(zone, its bounding box) for the zones bucketed where `box` is
+  /// (a zone may come more than once) until f returns true.
+  template <typename F>
+  void near(const map::BoundingBox& box, F&& f) const {
+    const Range r = range(box);
+    for (int y = r.y0; y <= r.y1; ++y) {
+      for (int x = r.x0; x <= r.x1; ++x) {
+        for (const int zi : buckets_[index(x, y)]) {
+          if (f(zones_[static_cast<std::size_t>(zi)], boxes_[static_cast<std::size_t>(zi)])) return;
+        }
+      }
+    }
+  }
+
+ private:
+  static constexpr double kBucketM = 4.0;
+  int bucket(double v, double origin, int n) const noexcept {
+    return std::clamp(static_cast<int>(std::floor((v - origin) / kBucketM)), 0, n - 1);
+  }
+  struct Range {
+    int x0, x1, y0, y1;
+  };
+  Range range(const map::BoundingBox& box) const noexcept {  // the buckets `box` meets, clamped to the grid
+    return {bucket(box.min.x_m, origin_.x_m, nx_), bucket(box.max.x_m, origin_.x_m, nx_),
+            bucket(box.min.y_m, origin_.y_m, ny_), bucket(box.max.y_m, origin_.y_m, ny_)};
+  }
+  std::size_t index(int x, int y) const noexcept { return static_cast<std::size_t>(y) * nx_ + x; }
+  std::vector<map::Polygon> zones_;
+  std::vector<map::BoundingBox> boxes_;
+  Point2 origin_{};
+  int nx_{0}, ny_{0};
+  std::vector<std::vector<int>> buckets_;
+};
+
 }  // namespace
 
 struct HybridAStar::Impl {
@@ -165,74 +228,30 @@ struct HybridAStar::Impl {
   detail::CellMap cell_node;
   std::vector<Node> nodes;
 
-  // The query's keep-out zones (PlanRequest::keep_out), bucketed on a coarse
-  // grid for the body's look-ups; zone_cost 0: forbidden.
+  // The query's keep-out zones (PlanRequest::keep_out); zone_cost 0: forbidden.
   std::array<Point2, 4> body_corners{};  ///< the bare body in the rear axle's frame
-  std::vector<map::Polygon> zones;
-  std::vector<map::BoundingBox> zone_boxes;
+  ZoneIndex zones;
   double zone_cost{0.0};
-  Point2 zone_origin{};
-  int zone_nx{0}, zone_ny{0};
-  static constexpr double kZoneBucketM = 4.0;
-  std::vector<std::vector<int>> zone_buckets;
-
-  void set_zones(const std::vector<map::Polygon>& z, double cost_per_m) {
-    zones = z;
-    zone_cost = cost_per_m;
-    zone_boxes.clear();
-    for (const map::Polygon& p : zones) zone_boxes.push_back(p.bounds());
-    zone_buckets.clear();
-    zone_nx = zone_ny = 0;
-    if (zones.empty()) return;
-    map::BoundingBox all = zones.front().bounds();
-    for (const map::Polygon& p : zones) {
-      const map::BoundingBox b = p.bounds();
-      all.min = {std::min(all.min.x_m, b.min.x_m), std::min(all.min.y_m, b.min.y_m)};
-      all.max = {std::max(all.max.x_m, b.max.x_m), std::max(all.max.y_m, b.max.y_m)};
-    }
-    zone_origin = all.min;
-    zone_nx = static_cast<int>((all.max.x_m - all.min.x_m) / kZoneBucketM) + 1;
-    zone_ny = static_cast<int>((all.max.y_m - all.min.y_m) / kZoneBucketM) + 1;
-    zone_buckets.assign(static_cast<std::size_t>(zone_nx) * static_cast<std::size_t>(zone_ny), {});
-    for (std::size_t i = 0; i < zones.size(); ++i) {
-      const map::BoundingBox b = zones[i].bounds();
-      const int x0 = static_cast<int>((b.min.x_m - zone_origin.x_m) / kZoneBucketM);
-      const int x1 = static_cast<int>((b.max.x_m - zone_origin.x_m) / kZoneBucketM);
-      const int y0 = static_cast<int>((b.min.y_m - zone_origin.y_m) / kZoneBucketM);
-      const int y1 = static_cast<int>((b.max.y_m - zone_origin.y_m) / kZoneBucketM);
-      for (int y = y0; y <= y1; ++y) {
-        for (int x = x0; x <= x1; ++x) zone_buckets[static_cast<std::size_t>(y * zone_nx + x)].push_back(int(i));
-      }
-    }
-  }
 
   /// True when the bare body at `p` enters a keep-out zone.
   bool in_zone(const Pose2& p) const noexcept {
     if (zones.empty()) return false;
     std::array<Point2, 4> c;
-    double x0 = std::numeric_limits<double>::infinity(), y0 = x0, x1 = -x0, y1 = -x0;
+    map::BoundingBox box{{std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity()},
+                         {-std::numeric_limits<double>::infinity(), -std::numeric_limits<double>::infinity()}};
     for (std::size_t i = 0; i < 4; ++i) {
       c[i] = p.transform(body_corners[i]);
-      x0 = std::min(x0, c[i].x_m);
-      y0 = std::min(y0, c[i].y_m);
-      x1 = std::max(x1, c[i].x_m);
-      y1 = std::max(y1, c[i].y_m);
+      box.min = {std::min(box.min.x_m, c[i].x_m), std::min(box.min.y_m, c[i].y_m)};
+      box.max = {std::max(box.max.x_m, c[i].x_m), std::max(box.max.y_m, c[i].y_m)};
     }
-    const int bx0 = std::max(0, static_cast<int>(std::floor((x0 - zone_origin.x_m) / kZoneBucketM)));
-    const int by0 = std::max(0, static_cast<int>(std::floor((y0 - zone_origin.y_m) / kZoneBucketM)));
-    const int bx1 = std::min(zone_nx - 1, static_cast<int>(std::floor((x1 - zone_origin.x_m) / kZoneBucketM)));
-    const int by1 = std::min(zone_ny - 1, static_cast<int>(std::floor((y1 - zone_origin.y_m) / kZoneBucketM)));
-    for (int by = by0; by <= by1; ++by) {
-      for (int bx = bx0; bx <= bx1; ++bx) {
-        for (const int zi : zone_buckets[static_cast<std::size_t>(by * zone_nx + bx)]) {
-          const map::BoundingBox& b = zone_boxes[static_cast<std::size_t>(zi)];
-          if (b.min.x_m >= x1 || b.max.x_m <= x0 || b.min.y_m >= y1 || b.max.y_m <= y0) continue;
-          const auto& v = zones[static_cast<std::size_t>(zi)].vertices;
-          if (map::convex_overlap(c.data(), c.size(), v.data(), v.size())) return true;
-        }
-      }
-    }
-    return false;
+    bool hit = false;
+    zones.near(box, [&](const map::Polygon& z, const map::BoundingBox& b) {
+      if (b.min.x_m >= box.max.x_m || b.max.x_m <= box.min.x_m || b.min.y_m >= box.max.y_m || b.max.y_m <= box.min.y_m)
+        return false;
+      hit = map::convex_overlap(c.data(), c.size(), z.vertices.data(), z.vertices.size());
+      return hit;
+    });
+    return hit;
   }
   /// A lower bound of the bare body's distance to the zones at `p` (the
   /// covering circles' distances), at most `cap`: the searches need short runs.
@@ -240,25 +259,14 @@ struct HybridAStar::Impl {
     double c = cap;
     for (const auto& circle : circles) {
       const Point2 q = p.transform(circle.center);
-      const double reach = cap + circle.radius_m;
-      const int bx0 = std::max(0, static_cast<int>(std::floor((q.x_m - reach - zone_origin.x_m) / kZoneBucketM)));
-      const int by0 = std::max(0, static_cast<int>(std::floor((q.y_m - reach - zone_origin.y_m) / kZoneBucketM)));
-      const int bx1 =
-          std::min(zone_nx - 1, static_cast<int>(std::floor((q.x_m + reach - zone_origin.x_m) / kZoneBucketM)));
-      const int by1 =
-          std::min(zone_ny - 1, static_cast<int>(std::floor((q.y_m + reach - zone_origin.y_m) / kZoneBucketM)));
-      double d = reach;
-      for (int by = by0; by <= by1; ++by) {
-        for (int bx = bx0; bx <= bx1; ++bx) {
-          for (const int zi : zone_buckets[static_cast<std::size_t>(by * zone_nx + bx)]) {
-            const map::BoundingBox& b = zone_boxes[static_cast<std::size_t>(zi)];
-            const double dx = std::max({b.min.x_m - q.x_m, 0.0, q.x_m - b.max.x_m});
-            const double dy = std::max({b.min.y_m - q.y_m, 0.0, q.y_m - b.max.y_m});
-            if (dx * dx + dy * dy >= d * d) continue;
-            d = std::min(d, map::convex_distance(zones[static_cast<std::size_t>(zi)].vertices, q));
-          }
-        }
-      }
+      double d = cap + circle.radius_m;
+      const map::BoundingBox reach{{q.x_m - d, q.y_m - d}, {q.x_m + d, q.y_m + d}};
+      zones.near(reach, [&](const map::Polygon& z, const map::BoundingBox& b) {
+        const double dx = std::max({b.min.x_m - q.x_m, 0.0, q.x_m - b.max.x_m});
+        const double dy = std::max({b.min.y_m - q.y_m, 0.0, q.y_m - b.max.y_m});
+        if (dx * dx + dy * dy < d * d) d = std::min(d, map::convex_distance(z.vertices, q));
+        return false;
+      });
       c = std::min(c, d - circle.radius_m);
     }
     return c;
@@ -458,15 +466,13 @@ struct HybridAStar::Impl {
     return 1.0 + std::abs(k) * std::hypot(circles[i].center.x_m, circles[i].center.y_m);
   }
 
-  /// Metres of the arc from `p` driven with the body in a zone (sampled at the path spacing).
-  double zone_metres(const Pose2& p, double k, double length_m) const noexcept {
+  /// True when the body enters a zone somewhere on the arc from `p` (sampled at the path spacing).
+  bool arc_in_zone(const Pose2& p, double k, double length_m) const noexcept {
     const int n = samples_for(length_m);
-    const double ds = std::abs(length_m) / n;
-    double m = 0.0;
     for (int i = 1; i <= n; ++i) {
-      if (in_zone(drive_arc(p, k, length_m * i / n))) m += ds;
+      if (in_zone(drive_arc(p, k, length_m * i / n))) return true;
     }
-    return m;
+    return false;
   }
 
   int samples_for(double length_m) const noexcept {
@@ -518,7 +524,7 @@ struct HybridAStar::Impl {
       if (!motion_free(p, a.steering_curvature_1pm, a.length_m, samples_for(a.length_m), checks)) return false;
       // A shot ends the search as soon as it is free, whatever it costs: at a
       // cost, only the search's own motions may cross a zone (and pay).
-      if (zone_cost > 0.0 && zone_metres(p, a.steering_curvature_1pm, a.length_m) > 0.0) return false;
+      if (zone_cost > 0.0 && arc_in_zone(p, a.steering_curvature_1pm, a.length_m)) return false;
       p = drive_arc(p, a.steering_curvature_1pm, a.length_m);
     }
     return true;
@@ -547,7 +553,8 @@ PlanResult HybridAStar::Impl::plan(const PlanRequest& req) {
   if (!(req.keep_out_cost_per_m >= 0.0) || !std::isfinite(req.keep_out_cost_per_m)) {
     return finish(PlanStatus::kInvalidGoal, "keep_out_cost_per_m must be finite and >= 0");
   }
-  set_zones(req.keep_out, req.keep_out_cost_per_m);
+  zones.assign(req.keep_out);
+  zone_cost = req.keep_out_cost_per_m;
   if (!bounded) lattice_for_query(req.start, req.goals);
   if (const std::string p = pose_problem(req.start); !p.empty()) {
     return finish(PlanStatus::kInvalidStart, "start: " + p);
@@ -584,7 +591,7 @@ PlanResult HybridAStar::Impl::plan(const PlanRequest& req) {
   coarse.bins = 1;
   // Forbidden zones block the heuristic's cells; zones at a cost do not (a lower bound).
   static const std::vector<map::Polygon> kNoZones;
-  const std::vector<map::Polygon>& h_zones = zone_cost > 0.0 ? kNoZones : zones;
+  const std::vector<map::Polygon>& h_zones = zone_cost > 0.0 ? kNoZones : zones.zones();
   if (!h2d_stale && h2d.valid_for(coarse, goals, h_zones)) {
     out.stats.heuristic_reused = true;
   } else {
