@@ -196,6 +196,23 @@ MarginPlanner::Outcome MarginPlanner::plan(const planning::PlanRequest& request)
       s == planning::PlanStatus::kInvalidStart) {
     return o;
   }
+  // Hemmed in where it stands (a bay between two others: every first move
+  // reaches a neighbour's zone): a van leaves a space over its neighbours'
+  // ends, so they are the van's to use too, for this way out.
+  if (s == planning::PlanStatus::kNoPath && o.result.stats.expansions < kHemmedExpansions) {
+    collision::Footprint reach = van_;
+    reach.margin_m = kLeavingReachM;
+    std::vector<std::string> leaving = planning::spaces_in_use(*lot_, reach, request.start, {});
+    leaving.insert(leaving.end(), exempt.begin(), exempt.end());
+    planning::PlanRequest out = request;
+    out.keep_out = map::keep_out_zones(*lot_, leaving);
+    Outcome left = plan_margins(out);
+    left.time_ms += o.time_ms;
+    if (left.result.solved()) {
+      left.note += " (leaving over the neighbours of the space it stood in)";
+      return left;
+    }
+  }
   // No way that keeps out of the spaces: is there one through them? Then the
   // van waits (the aisle may clear) instead of cutting across the rows.
   const Outcome through = plan_margins(request);

@@ -57,13 +57,13 @@ struct Crossing {
 };
 
 Crossing crossings(const map::ParkingLot& lot, const Path& path, const collision::Footprint& body, double wheelbase_m,
-                   const std::string& target) {
+                   const std::vector<std::string>& own) {
   Crossing c;
   for (const PathPoint& p : path.points()) {
     const Point2 centre = p.pose.transform({0.5 * wheelbase_m, 0.0});
     const std::vector<Point2> outline = body.polygon(p.pose).vertices;
     for (const map::ParkingSpace& s : lot.spaces) {
-      if (s.id == target) continue;
+      if (std::find(own.begin(), own.end(), s.id) != own.end()) continue;
       const map::Polygon rect = s.outline();
       if (rect.signed_distance(centre) < -1e-9) {
         ++c.centre_in_other_space;
@@ -102,8 +102,9 @@ struct Shipped {
     req.goals = space_goals(config, lot, space, dir);
     return req;
   }
-  Crossing crossings_of(const Path& path, const std::string& target) const {
-    return crossings(lot, path, body, config.vehicle.geometry.wheelbase_m, target);
+  /// `own`: the target and the spaces the van may use (where it stands).
+  Crossing crossings_of(const Path& path, const std::vector<std::string>& own) const {
+    return crossings(lot, path, body, config.vehicle.geometry.wheelbase_m, own);
   }
 };
 
@@ -125,7 +126,7 @@ TEST(KeepOut, OnEveryQueryOfTheLotTheVanKeepsToTheAislesAndOutOfOtherSpaces) {
       if (!o.result.solved()) continue;
       ++solved;
       times.push_back(o.time_ms);
-      const Crossing c = w.crossings_of(o.result.path, s.id);
+      const Crossing c = w.crossings_of(o.result.path, {s.id});
       EXPECT_EQ(c.centre_in_other_space, 0) << q << ": the wheelbase centre in " << c.where;
       EXPECT_LE(c.deepest_m, w.lot.neighbour_mouth_m + 1e-6) << q << ": " << c.deepest_m << " m into " << c.where;
       deepest = std::max(deepest, c.deepest_m);
@@ -147,7 +148,7 @@ TEST(KeepOut, WithCrossingAllowedPathsCutThroughSpaces) {
   for (const std::string id : {"C11", "C08", "C09"}) {
     const MarginPlanner::Outcome o = planner.plan(w.from_entrance(id, planning::ParkingChoice::kForwardIn));
     ASSERT_TRUE(o.result.solved()) << id << ": " << o.result.message;
-    if (w.crossings_of(o.result.path, id).centre_in_other_space > 0) ++crossing;
+    if (w.crossings_of(o.result.path, {id}).centre_in_other_space > 0) ++crossing;
   }
   EXPECT_GE(crossing, 2);
 }
@@ -191,9 +192,27 @@ TEST(KeepOut, AtACostPerMetreTheAislesWinWhereTheDetourIsShort) {
   MarginPlanner planner = w.planner();
   const MarginPlanner::Outcome o = planner.plan(w.from_entrance("C11", planning::ParkingChoice::kAuto));
   ASSERT_TRUE(o.result.solved()) << o.result.message;
-  const Crossing c = w.crossings_of(o.result.path, "C11");
+  const Crossing c = w.crossings_of(o.result.path, {"C11"});
   EXPECT_EQ(c.centre_in_other_space, 0) << c.where;
   EXPECT_EQ(o.note.find("through spaces"), std::string::npos) << o.note;
+}
+
+// Parked reverse-in in P2 with 0.7 m to each neighbour, every first move of
+// the lattice reaches a neighbour's zone: the van leaves over the
+// neighbours' ends, and then keeps to the aisles.
+TEST(KeepOut, AVanHemmedInABayLeavesOverItsNeighboursEnds) {
+  const Shipped w(map::SpaceCrossing::kForbid);
+  MarginPlanner planner = w.planner();
+  planning::PlanRequest req;
+  req.start = {24.242, 43.293, -3.1038};  // where a soak leg ended in P2
+  req.goals = space_goals(w.config, w.lot, "A10", planning::ParkingChoice::kForwardIn);
+  const MarginPlanner::Outcome o = planner.plan(req);
+  ASSERT_TRUE(o.result.solved()) << o.result.message << o.note;
+  EXPECT_NE(o.note.find("leaving over the neighbours"), std::string::npos) << o.note;
+  // Over P2 and its neighbours on the way out, through no other space.
+  const Crossing c = w.crossings_of(o.result.path, {"A10", "P1", "P2", "P3"});
+  EXPECT_EQ(c.centre_in_other_space, 0) << c.where;
+  EXPECT_LE(c.deepest_m, w.lot.neighbour_mouth_m + 1e-6) << c.where;
 }
 
 }  // namespace autodrive::stack

@@ -82,6 +82,10 @@ class MarginPlanner {
   /// margin's needed; else the thin margin's path.
   static constexpr long long kRaceFloorExpansions = 20000;
   static constexpr long long kRaceRatio = 4;
+  /// A start hemmed in by keep-out zones (no path after fewer than
+  /// kHemmedExpansions) is planned again with the spaces within this of the
+  /// van's body at the start exempt too (its neighbours).
+  static constexpr double kLeavingReachM = 1.0;
 
   MarginPlanner(const StackConfig& config, const map::OccupancyGrid& grid, const MarginPlannerOptions& options = {});
 
