@@ -41,6 +41,7 @@ struct Tally {
   std::map<std::string, int> reasons;
   std::size_t legs{0};
   int parked{0}, collisions{0}, stops{0}, replans{0}, appeared{0}, over50{0};
+  int other_space{0};  ///< legs that ended in (or at) an alternative the operator picked
   double step_max{0.0}, step_p99_max{0.0}, solve_max{0.0};
   std::vector<double> plans_ms, step_medians, rss_mb, anon_mb, heap_mb;
 
@@ -48,7 +49,7 @@ struct Tally {
     if (!csv) throw Error(csv_file.string(), "cannot be written");
     csv << "leg,space,direction,end_reason,parked,sim_time_s,wall_time_s,collisions,emergency_stops,replans,"
            "obstacles_appeared,final_position_error_m,step_median_ms,step_p99_ms,step_max_ms,steps_over_50ms,"
-           "solve_max_ms,rss_mb,anon_mb,heap_mb\n";
+           "solve_max_ms,rss_mb,anon_mb,heap_mb,space_at_end\n";
     csv.flush();
     for (std::vector<double>* v : {&step_medians, &rss_mb, &anon_mb, &heap_mb}) v->reserve(expected_legs);
     plans_ms.reserve(4 * expected_legs);
@@ -57,14 +58,16 @@ struct Tally {
   void add(const Leg& l) {
     const sim::RunSummary& s = l.summary;
     char row[512];
-    std::snprintf(row, sizeof row, "%d,%s,%s,%s,%d,%.1f,%.2f,%d,%d,%d,%d,%.4f,%.3f,%.3f,%.3f,%d,%.3f,%.2f,%.2f,%.3f\n",
-                  l.index, l.space.c_str(), l.direction.c_str(), s.end_reason.c_str(), s.parked ? 1 : 0, s.sim_time_s,
+    std::snprintf(row, sizeof row,
+                  "%d,%s,%s,%s,%d,%.1f,%.2f,%d,%d,%d,%d,%.4f,%.3f,%.3f,%.3f,%d,%.3f,%.2f,%.2f,%.3f,%s\n", l.index,
+                  l.space.c_str(), l.direction.c_str(), s.end_reason.c_str(), s.parked ? 1 : 0, s.sim_time_s,
                   s.wall_time_s, s.collisions, s.emergency_stops, s.replans, l.obstacles_appeared,
                   s.final_position_error_m, s.step_median_ms, s.step_p99_ms, s.step_max_ms, s.steps_over_50ms,
-                  s.solve_max_ms, l.rss_mb, l.anon_mb, l.heap_mb);
+                  s.solve_max_ms, l.rss_mb, l.anon_mb, l.heap_mb, s.space.c_str());
     csv << row << std::flush;
     ++legs;
     ++reasons[s.end_reason];
+    other_space += s.space != l.space;
     parked += s.parked;
     collisions += s.collisions;
     stops += s.emergency_stops;
@@ -127,6 +130,7 @@ int soak_command(const SoakOptions& opt) {
   // consecutive legs go to different parts of the lot and every space comes up.
   std::size_t stride = 7;
   while (std::gcd(stride, free.size()) != 1) ++stride;
+  constexpr std::size_t kAlternatives = 3;
   std::filesystem::create_directories(opt.out_dir);
 
   std::optional<StopOnSignal> stop(std::in_place);
@@ -147,6 +151,12 @@ int soak_command(const SoakOptions& opt) {
     sim::Scenario sc = base;
     sc.name = base.name + "_leg" + std::to_string(i);
     sc.target_space = leg.space;
+    // Told that the way is blocked, the operator picks later spaces of the
+    // stride (not the next leg's: that leg would start in its own target).
+    sc.target_alternatives.clear();
+    for (std::size_t k = 2; k < 2 + kAlternatives; ++k) {
+      sc.target_alternatives.push_back(free[(static_cast<std::size_t>(i) * stride + k * stride) % free.size()]);
+    }
     sc.target_pose.reset();
     sc.target_direction = reverse ? planning::ParkingChoice::kReverseIn : planning::ParkingChoice::kForwardIn;
     sc.start = start;
@@ -177,9 +187,10 @@ int soak_command(const SoakOptions& opt) {
     const sim::RunSummary& s = leg.summary;
     std::printf(
         "  leg %3d %s-in %-4s %-10s %6.1f s, %d ES, %d replans, step max %5.1f ms, RSS %.1f MB (anon %.2f), heap %.2f "
-        "MB\n",
+        "MB%s%s\n",
         i, leg.direction.c_str(), leg.space.c_str(), s.end_reason.c_str(), s.sim_time_s, s.emergency_stops, s.replans,
-        s.step_max_ms, leg.rss_mb, leg.anon_mb, leg.heap_mb);
+        s.step_max_ms, leg.rss_mb, leg.anon_mb, leg.heap_mb,
+        s.space != leg.space ? "; blocked, the operator picked " : "", s.space != leg.space ? s.space.c_str() : "");
     std::fflush(stdout);
     tally.add(leg);
     if (s.end_reason == "interrupted") {
@@ -205,7 +216,7 @@ int soak_command(const SoakOptions& opt) {
   const std::size_t warm = static_cast<std::size_t>(std::max(opt.warmup_legs, 0));
   const Growth rss(tally.rss_mb, warm), anon(tally.anon_mb, warm), heap(tally.heap_mb, warm);
   const int parked = tally.parked, collisions = tally.collisions, stops = tally.stops, replans = tally.replans;
-  const int appeared = tally.appeared;
+  const int appeared = tally.appeared, other_space = tally.other_space;
   const std::size_t legs = tally.legs;
 
   nlohmann::json reasons_json = nlohmann::json::object();
@@ -214,6 +225,7 @@ int soak_command(const SoakOptions& opt) {
       {"scenario", base.name},
       {"legs", legs},
       {"parked", parked},
+      {"retargeted_by_operator", other_space},
       {"end_reasons", reasons_json},
       {"collisions", collisions},
       {"emergency_stops", stops},
@@ -246,9 +258,10 @@ int soak_command(const SoakOptions& opt) {
   } else {
     std::printf(
         "soak: %zu legs, %.2f h simulated in %.0f s (%.0fx real time): %d parked, %d collisions, %d emergency "
-        "stops, %d replans, %d obstacles appeared; %d legs did not park (the next started from the start)\n",
+        "stops, %d replans, %d obstacles appeared; %d legs did not park (the next started from the start); %d legs "
+        "blocked on their way to the space and the operator picked another\n",
         legs, sim_s / 3600.0, wall_s, wall_s > 0.0 ? sim_s / wall_s : 0.0, parked, collisions, stops, replans, appeared,
-        restarts);
+        restarts, other_space);
     std::printf(
         "  control step compute (without the planner): max %.1f ms, worst leg's p99 %.1f ms, %d steps over 50 ms; "
         "MPC solve max %.1f ms\n",

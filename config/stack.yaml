@@ -19,6 +19,7 @@ supervisor:
   max_corrections: 3
   retry_s: 1.0                # a re-plan that found nothing is retried after this
   blocked_wait_s: 5.0         # ... and after this when the only way crosses other parking spaces
+  blocked_give_up_s: 30.0     # blocked so this long: give up on the space, stand until another is picked
 localizer: {position_gain: 1.0, yaw_gain: 1.0}   # 1: each GPS fix as it is
 # The larger range noise of the lidar (0.02 m) and the radar (0.05 m); where they sit (rear-axle frame).
 perception: {range_noise_m: 0.05, lidar_mount: {x: 1.2, y: 0.0, yaw: 0.0}, radar_mount: {x: 3.521, y: 0.0, yaw: 0.0}}

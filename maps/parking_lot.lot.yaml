@@ -2,7 +2,7 @@
 # a space's yaw is the heading of a van parked forward-in.
 name: parking_lot
 map: parking_lot.yaml
-space_crossing: allow
+space_crossing: forbid
 neighbour_mouth_m: 1
 crossing_cost_per_m: 10
 entrance: {x: 7, y: 9.5, yaw: 0}

@@ -180,6 +180,13 @@ if(AUTODRIVE_BUILD_APPS)
             ${_cli_exe} run ${PROJECT_SOURCE_DIR}/config/scenarios/reverse_parking_can.yaml
             --out ${PROJECT_BINARY_DIR}/cli_run_reverse_parking_can --check --no-plots --mpc-time-cap 2)
   set_tests_properties(cli.run_reverse_parking_can PROPERTIES LABELS "scenario" TIMEOUT 900)
+  # A box in front of the target's mouth: the van waits, gives up after
+  # supervisor.blocked_give_up_s, the operator picks another space, it parks there.
+  add_test(NAME cli.run_blocked_space
+    COMMAND ${_cli} --exit 0 --expect "all checks passed" --
+            ${_cli_exe} run ${PROJECT_SOURCE_DIR}/config/scenarios/blocked_space.yaml
+            --out ${PROJECT_BINARY_DIR}/cli_run_blocked_space --check --no-plots --mpc-time-cap 2)
+  set_tests_properties(cli.run_blocked_space PROPERTIES LABELS "scenario" TIMEOUT 900)
   # A plot that cannot be made is one clear message, and the run still succeeds.
   add_test(NAME cli.run_without_matplotlib
     COMMAND ${CMAKE_COMMAND} -E env AUTODRIVE_PYTHON=/nonexistent/python3

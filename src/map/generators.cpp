@@ -58,12 +58,8 @@ GeneratedLot make_parking_lot() {
   OccupancyGrid& g = out.grid;
   ParkingLot& lot = out.lot;
   lot.name = "parking_lot";
-  // Keep-out of other spaces is implemented and tested on this lot
-  // (stack.KeepOut.*, `autodrive plan --space-crossing forbid`), but the shipped
-  // lot allows crossing: with forbid, leaving a parallel bay between two others
-  // finds no way out, and a box in front of a space's mouth is waited out for
-  // ever (docs/planning.md#keeping-to-the-aisles).
-  lot.space_crossing = SpaceCrossing::kAllow;
+  // The van keeps to the aisles (docs/planning.md#keeping-to-the-aisles).
+  lot.space_crossing = SpaceCrossing::kForbid;
 
   // Walls: south, north, east; the west wall has the entrance gap at aisle 1.
   const double aisle1_lo = 6.0, aisle1_hi = 13.0;

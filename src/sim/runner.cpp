@@ -52,6 +52,7 @@ std::vector<std::string> RunSummary::failed_checks(const KpiChecks& c) const {
     std::snprintf(buf, sizeof buf, "min_clearance_m is %.3f, required %.3f", min_clearance_m, *c.min_clearance_m);
     out.emplace_back(buf);
   }
+  if (c.space && *c.space != space) out.push_back("space is " + space + ", expected " + *c.space);
   if (c.end_reason && *c.end_reason != end_reason) {
     out.push_back("end_reason is " + end_reason + ", expected " + *c.end_reason);
   }
@@ -66,6 +67,7 @@ std::string summary_json(const RunSummary& s) {
       {"parked", s.parked},
       {"end_reason", s.end_reason},
       {"error", s.error},
+      {"space", s.space},
       {"faults_injected", s.faults_injected},
       {"gps_fixes_rejected", s.gps_fixes_rejected},
       {"final_position_error_m", s.final_position_error_m},
@@ -181,6 +183,13 @@ RunSummary run_scenario(const Scenario& sc, const RunOptions& opt) {
   } else {
     goals = stack::space_goals(config, *lot, sc.target_space, sc.target_direction);
   }
+  // The operator's picks when the stack gives up on its target (checked now:
+  // an unknown space is an error before the run, not in the middle of it).
+  std::vector<std::vector<Pose2>> alternatives;
+  for (const std::string& id : sc.target_alternatives) {
+    alternatives.push_back(stack::space_goals(config, *lot, id, sc.target_direction));
+  }
+  std::size_t next_alternative = 0;
 
   // The simulated van and its world.
   Pose2 start = sc.start ? *sc.start : (on_route ? route_path.front().pose : lot->entrance);
@@ -191,6 +200,7 @@ RunSummary run_scenario(const Scenario& sc, const RunOptions& opt) {
 
   RunSummary sum;
   sum.scenario = sc.name;
+  sum.space = sc.target_space;
   std::vector<double> cross, solve_ms, speed_error, step_ms;
   // Where the vehicle really is relative to the reference (the stack sees
   // its estimate): the tracking KPIs and run.csv use this.
@@ -271,6 +281,15 @@ RunSummary run_scenario(const Scenario& sc, const RunOptions& opt) {
       record(std::move(out.events), out.plans);
       if (out.command) cmd = *out.command;
       const Mode mode = out.mode;
+      // Told that the way to the space is blocked, the operator picks the next one.
+      if (stack.end() == stack::End::kBlocked && next_alternative < alternatives.size()) {
+        const std::string& id = sc.target_alternatives[next_alternative];
+        goals = alternatives[next_alternative++];
+        stack.set_goals(goals, t);
+        sum.space = id;
+        sum.events.push_back({t, "operator", "picks " + id});
+        record(stack.take_events(), stack.take_plans());
+      }
       if (stack.end() != stack::End::kNone && sum.end_reason.empty()) sum.end_reason = to_string(stack.end());
       sum.parked = stack.end() == stack::End::kParked;
 

@@ -79,6 +79,9 @@ void Scenario::validate() const {
   } else if (target_space.empty() == !target_pose.has_value()) {
     throw Error("target", "give exactly one of space or pose");
   }
+  if (!target_alternatives.empty() && target_space.empty()) {
+    throw Error("target.alternatives", "spaces to pick instead of a target space: give target.space");
+  }
   if (start && !start->is_finite()) throw Error("start", "not finite");
   require::in_range(start_speed_mps, 0.0, 50.0, "start_speed_mps");
   speed.validate();
@@ -229,6 +232,13 @@ Scenario load_scenario(const std::string& path) {
     const FieldTable target = {
         {"space", [&](const YAML::Node& n, const std::string& w) { s.target_space = util::as_string(n, w); }},
         {"direction", [&](const YAML::Node& n, const std::string& w) { direction = util::as_string(n, w); }},
+        {"alternatives",
+         [&](const YAML::Node& n, const std::string& w) {
+           if (!n.IsSequence()) throw Error(w + util::yaml_line(n), "expected a list of space ids");
+           for (std::size_t i = 0; i < n.size(); ++i) {
+             s.target_alternatives.push_back(util::as_string(n[i], w + "[" + std::to_string(i) + "]"));
+           }
+         }},
         {"pose", set_pose(s.target_pose)}};
     const FieldTable speed = stack::detail::speed_fields(s.speed);
     const FieldTable sim = {
@@ -277,15 +287,15 @@ Scenario load_scenario(const std::string& path) {
                                 }},
                                {"driver", util::nested(driver)}};
     const FieldTable parked = stack::detail::parked_fields(s.parked, yaw_deg);
-    const FieldTable checks = {{"parked", set_optional(s.checks.parked)},
-                               {"emergency_stops", set_optional(s.checks.emergency_stops)},
-                               {"replans", set_optional(s.checks.replans)},
-                               {"collisions", set_optional(s.checks.collisions)},
-                               {"max_cross_track_m", set_optional(s.checks.max_cross_track_m)},
-                               {"min_clearance_m", set_optional(s.checks.min_clearance_m)},
-                               {"end_reason", [&](const YAML::Node& n, const std::string& w) {
-                                  s.checks.end_reason = util::as_string(n, w);
-                                }}};
+    const FieldTable checks = {
+        {"parked", set_optional(s.checks.parked)},
+        {"emergency_stops", set_optional(s.checks.emergency_stops)},
+        {"replans", set_optional(s.checks.replans)},
+        {"collisions", set_optional(s.checks.collisions)},
+        {"max_cross_track_m", set_optional(s.checks.max_cross_track_m)},
+        {"min_clearance_m", set_optional(s.checks.min_clearance_m)},
+        {"end_reason", [&](const YAML::Node& n, const std::string& w) { s.checks.end_reason = util::as_string(n, w); }},
+        {"space", [&](const YAML::Node& n, const std::string& w) { s.checks.space = util::as_string(n, w); }}};
     const FieldTable top = {
         {"name", [&](const YAML::Node& n, const std::string& w) { s.name = util::as_string(n, w); }},
         {"description", util::ignore_field()},

@@ -39,6 +39,7 @@ void SupervisorConfig::validate() const {
   }
   require::in_range(retry_s, 0.01, 60.0, "supervisor.retry_s");
   require::in_range(blocked_wait_s, 0.01, 600.0, "supervisor.blocked_wait_s");
+  require::in_range(blocked_give_up_s, blocked_wait_s, 3600.0, "supervisor.blocked_give_up_s");
   require::in_range(imminent_margin_m, 0.0, 10.0, "supervisor.imminent_margin_m");
   require::in_range(imminent_step_m, 0.05, 2.0, "supervisor.imminent_step_m");
   require::in_range(escape_out_m, 0.0, 20.0, "supervisor.escape_out_m");

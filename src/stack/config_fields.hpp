@@ -63,6 +63,7 @@ inline util::FieldTable supervisor_fields(SupervisorConfig& s) {
           {"max_corrections", set_int(s.max_corrections)},
           {"retry_s", set_number(s.retry_s)},
           {"blocked_wait_s", set_number(s.blocked_wait_s)},
+          {"blocked_give_up_s", set_number(s.blocked_give_up_s)},
           {"imminent_margin_m", set_number(s.imminent_margin_m)},
           {"imminent_step_m", set_number(s.imminent_step_m)},
           {"escape_out_m", set_number(s.escape_out_m)},

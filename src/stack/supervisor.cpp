@@ -55,6 +55,8 @@ const char* to_string(End e) noexcept {
       return "finished_off_target";
     case End::kNoPath:
       return "no_path";
+    case End::kBlocked:
+      return "blocked";
   }
   return "?";
 }
@@ -103,6 +105,8 @@ std::optional<PlanRequest> Supervisor::retarget(std::vector<Pose2> goals, double
   if (mode_ == Mode::kManual) return std::nullopt;
   end_ = End::kNone;
   corrections_ = 0;
+  blocked_since_ = -1.0;
+  next_retry_ = t_s;  // a new target is planned for as soon as the van may
   event(t_s, "target", std::to_string(goals_.size()) + " goal poses");
   // Stopped: the stop's own rules (standstill, localised) re-plan, to the new goals.
   if (mode_ == Mode::kEmergencyStop) return std::nullopt;
@@ -316,8 +320,8 @@ SupervisorOutput Supervisor::step(const SupervisorInput& in) {
     o.command = Command{in.steering_rad, 0.0, pct, gear_};
     if (std::abs(in.speed_mps) < rules_.standstill_mps) {
       if (stopped_since_ < 0.0) stopped_since_ = t;
-      if (!pending_ && transition_t_ != t && t - stopped_since_ >= safety_.resume_delay_s && t >= next_retry_ &&
-          in.localized) {
+      if (end_ == End::kNone && !pending_ && transition_t_ != t && t - stopped_since_ >= safety_.resume_delay_s &&
+          t >= next_retry_ && in.localized) {
         o.plan = ask(PlanReason::kResume, t);
       }
     }
@@ -334,6 +338,9 @@ bool Supervisor::on_plan(const PlanRequest& request, bool solved, double margin_
   if (solved) {
     planned_ = true;
     plan_margin_m_ = margin_m;
+    blocked_since_ = -1.0;
+  } else if (blocked_by_spaces && request.reason != PlanReason::kStart) {
+    if (blocked_since_ < 0.0) blocked_since_ = t_s;
   }
   switch (request.reason) {
     case PlanReason::kStart:
@@ -373,6 +380,17 @@ bool Supervisor::on_plan(const PlanRequest& request, bool solved, double margin_
         end_ = End::kFinishedOffTarget;
       }
       break;
+  }
+  // Waited long enough for the aisle: the operator is asked for another
+  // space (the van stands braked, in EMERGENCY_STOP, until one comes).
+  if (!solved && blocked_by_spaces && blocked_since_ >= 0.0 && end_ == End::kNone &&
+      t_s - blocked_since_ >= rules_.blocked_give_up_s - 1e-9) {
+    planned_ = false;
+    end_ = End::kBlocked;
+    char b[128];
+    std::snprintf(b, sizeof b, "no way along the aisles for %.0f s: pick another space or clear the aisle",
+                  t_s - blocked_since_);
+    event(t_s, "blocked", b);
   }
   return true;
 }

@@ -160,6 +160,18 @@ TEST(Runner, AnInterruptedRunKeepsEveryStepAndSaysWhy) {
   EXPECT_NE(read((dir / "summary.json").string()).find("\"error\": \"injected fault\""), std::string::npos);
 }
 
+// The operator's alternatives are checked before the van moves.
+TEST(Runner, AnUnknownAlternativeSpaceIsAnErrorBeforeTheRun) {
+  Scenario sc = load_scenario(kScenarios + "/blocked_space.yaml");
+  sc.target_alternatives = {"C11", "Z99"};
+  try {
+    run_scenario(sc, capped());
+    FAIL() << "no error";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("unknown parking space 'Z99'"), std::string::npos) << e.what();
+  }
+}
+
 TEST(Runner, SameScenarioAndSeedGiveAByteIdenticalRunCsv) {
   Scenario sc = load_scenario(kScenarios + "/aisle_obstacle.yaml");
   sc.duration_s = 8.0;  // through the emergency stop

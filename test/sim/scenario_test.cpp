@@ -92,6 +92,13 @@ TEST(Scenario, BadFieldsAreNamedWithTheirLine) {
   EXPECT_NE(m.find("randomize.start_xy_m"), std::string::npos) << m;
   m = error_of(write_scenario("s13.yaml", "target: {space: B05}\nrandomize: {obstacle_speed: 1}\n"));
   EXPECT_NE(m.find("randomize.obstacle_speed (line 5): unknown field"), std::string::npos) << m;
+  // The operator's alternatives: space ids, and only beside a target space.
+  m = error_of(write_scenario("s14.yaml", "target: {space: B05, alternatives: C11}\n"));
+  EXPECT_NE(m.find("target.alternatives (line 4): expected a list of space ids"), std::string::npos) << m;
+  m = error_of(write_scenario("s15.yaml", "target: {pose: {x: 1, y: 2, yaw: 0}, alternatives: [C11]}\n"));
+  EXPECT_NE(m.find("target.alternatives: spaces to pick instead of a target space: give target.space"),
+            std::string::npos)
+      << m;
 }
 
 TEST(Scenario, RandomisationIsDrawnFromTheSeedWithinItsAmplitudes) {

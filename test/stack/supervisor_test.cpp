@@ -494,6 +494,71 @@ TEST(Supervisor, AWayOnlyThroughOtherSpacesIsWaitedOutForBlockedWaitS) {
   EXPECT_EQ(lane.sup->mode(), Mode::kEmergencyStop);
 }
 
+// Blocked so for blocked_give_up_s, the van gives up on its target: it stands
+// braked, asks for no plan and the run ends "blocked", telling the operator;
+// another space picked then is planned for at once. A way found in between
+// starts the count again.
+TEST(Supervisor, BlockedForBlockedGiveUpSTheVanStandsUntilTheOperatorPicksAnotherSpace) {
+  for (const bool found_between : {false, true}) {
+    SCOPED_TRACE(found_between ? "a way found in between" : "blocked throughout");
+    Lane lane;
+    lane.occupy(20.0, 9.5, 21.0, 10.5);
+    lane.start();
+    Step s;
+    s.x = 15.0;
+    s.v = 2.0;
+    ASSERT_EQ(lane.step(s).mode, Mode::kEmergencyStop);
+    s.v = 0.0;
+    const SupervisorConfig rules = StackConfig{}.supervisor;
+    double first = -1.0, blocked_from = -1.0, ended = -1.0;
+    int asked_after_end = 0;
+    for (int i = 0; i < 600; ++i) {
+      const SupervisorOutput r = lane.step(s);
+      ASSERT_TRUE(r.command) << "at " << lane.t << " s: the van stands braked";
+      EXPECT_GT(r.command->brake_pct, 0.0);
+      if (ended >= 0.0) {
+        asked_after_end += r.plan.has_value();
+        continue;
+      }
+      if (!r.plan) continue;
+      if (first < 0.0) first = lane.t;
+      // One way found (then blocked again at once, as the box is still there).
+      const bool solved = found_between && lane.t - first > 10.0 && lane.t - first < 16.0;
+      lane.sup->on_plan(*r.plan, solved, 0.3, lane.t, !solved);
+      if (!solved && blocked_from < 0.0) blocked_from = lane.t;
+      if (solved) {
+        blocked_from = -1.0;
+        lane.step(s);  // AUTO again; the path watch stops it at once
+        s.v = 2.0;
+        ASSERT_EQ(lane.step(s).mode, Mode::kEmergencyStop);
+        s.v = 0.0;
+      }
+      if (lane.sup->end() == End::kBlocked) ended = lane.t;
+    }
+    ASSERT_GE(ended, 0.0) << "never gave up";
+    EXPECT_GE(ended - blocked_from, rules.blocked_give_up_s - 1e-9);
+    EXPECT_LE(ended - blocked_from, rules.blocked_give_up_s + rules.blocked_wait_s + 0.2);
+    if (found_between) {
+      EXPECT_GT(ended - first, rules.blocked_give_up_s + 10.0);
+    }
+    EXPECT_EQ(asked_after_end, 0);
+    EXPECT_FALSE(lane.sup->active());
+    bool told = false;
+    for (const Event& e : lane.events)
+      told |= e.type == "blocked" && e.detail.find("pick another space") != std::string::npos;
+    EXPECT_TRUE(told);
+    // The operator picks another space: planned for once the stop allows.
+    ASSERT_FALSE(lane.sup->retarget({{12.0, 9.5, 0.0}}, lane.t));
+    EXPECT_TRUE(lane.sup->active());
+    std::optional<PlanRequest> next;
+    for (int i = 0; i < 20 && !next; ++i) next = lane.step(s).plan;
+    ASSERT_TRUE(next) << "no plan for the new target";
+    lane.sup->on_plan(*next, true, 0.3, lane.t);
+    EXPECT_EQ(lane.sup->mode(), Mode::kAuto);
+    EXPECT_EQ(lane.sup->end(), End::kNone);
+  }
+}
+
 // After a full-brake stop the next ordinary stop brakes as configured again.
 TEST(Supervisor, TheFullBrakeOfAnImminentCollisionIsForgottenOnResuming) {
   Lane lane;

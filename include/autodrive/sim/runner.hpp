@@ -21,9 +21,13 @@ struct RunSummary {
   std::string scenario;
   bool parked{false};
   /// parked, finished (a route's end), timeout, collision, no_path, finished_off_target,
-  /// gate_refused, interrupted (RunOptions::stop_requested), error (an exception in the loop: `error`)
+  /// blocked (only through other spaces, and no alternative left), gate_refused, interrupted
+  /// (RunOptions::stop_requested), error (an exception in the loop: `error`)
   std::string end_reason;
   std::string error;  ///< what the exception said, when end_reason is error
+  /// The space parked in or aimed at last (the target, or the alternative the
+  /// operator picked when the stack gave up on it); empty on a route or a pose.
+  std::string space;
   double final_position_error_m{0.0};
   double final_yaw_error_rad{0.0};
   double max_cross_track_m{0.0};

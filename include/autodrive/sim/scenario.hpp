@@ -54,6 +54,7 @@ struct KpiChecks {
   std::optional<double> max_cross_track_m;
   std::optional<double> min_clearance_m;
   std::optional<std::string> end_reason;  ///< e.g. finished (a route's end), parked
+  std::optional<std::string> space;       ///< RunSummary::space: where the van ended up aiming
 };
 
 /// Seeded perturbations for Monte Carlo runs: each run draws, from its seed,
@@ -89,6 +90,10 @@ struct Scenario {
   double start_speed_mps{0.0};  ///< forward speed at t = 0 (a lane change is entered at speed)
   std::string target_space;
   planning::ParkingChoice target_direction{planning::ParkingChoice::kAuto};
+  /// The spaces the operator picks in turn, in the same direction, when the
+  /// stack gives up on its target (stack::End::kBlocked: the only way crosses
+  /// other spaces); `target.alternatives`.
+  std::vector<std::string> target_alternatives;
   std::optional<Pose2> target_pose;
   control::SpeedProfileConfig speed;
   double duration_s{120.0};

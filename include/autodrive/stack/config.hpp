@@ -76,6 +76,11 @@ struct SupervisorConfig {
   /// (stack::MarginPlanner::kBlockedBySpaces): the van stands and waits for
   /// the aisle to clear, as a driver would.
   double blocked_wait_s{5.0};
+  /// Blocked so (no way but through other spaces) this long from the first
+  /// such answer, the van gives up on its target: it stands braked and the
+  /// run ends "blocked" until the operator picks another space
+  /// (Stack::set_goals) or clears the aisle.
+  double blocked_give_up_s{30.0};
   /// Collision imminent: the van's own arc is checked over its stopping
   /// distance plus this, at this step.
   double imminent_margin_m{0.5};

@@ -49,8 +49,10 @@ struct PlanRequest {
 };
 
 /// How a run of the stack ends (none while it drives).
-enum class End { kNone, kParked, kFinished, kFinishedOffTarget, kNoPath };
-const char* to_string(End e) noexcept;  ///< parked, finished, finished_off_target, no_path
+/// kBlocked: the only way to the target crossed other spaces for
+/// supervisor.blocked_give_up_s; the van stands braked until retarget().
+enum class End { kNone, kParked, kFinished, kFinishedOffTarget, kNoPath, kBlocked };
+const char* to_string(End e) noexcept;  ///< parked, finished, finished_off_target, no_path, blocked
 
 /// Position [m] and heading error [rad] of `pose` to the nearest of `goals`
 /// (the parking tolerance's measure; infinity without goals).
@@ -110,7 +112,8 @@ class Supervisor {
   /// stopped since; the stop re-plans from where it stands).
   /// `margin_m`: the margin the planner kept (below safety.blocked_margin_m: a way out).
   /// `blocked_by_spaces`: not solved because the only way crosses other
-  /// parking spaces: the next try waits supervisor.blocked_wait_s.
+  /// parking spaces: the next try waits supervisor.blocked_wait_s, and after
+  /// supervisor.blocked_give_up_s of such answers the run ends kBlocked.
   bool on_plan(const PlanRequest& request, bool solved, double margin_m, double t_s, bool blocked_by_spaces = false);
   /// A plan asked for has not come yet.
   bool planning() const noexcept { return pending_; }
@@ -151,6 +154,7 @@ class Supervisor {
   bool full_brake_{false};     ///< this stop brakes with all the brakes have (a collision was imminent)
   Gear gear_{Gear::kDrive};    ///< of the last command (a stop holds it)
   double stalled_since_{-1.0}, stopped_since_{-1.0}, deviating_since_{-1.0}, next_retry_{0.0};
+  double blocked_since_{-1.0};  ///< the first answer "only through other spaces" of this target (-1: none)
   /// The actuator's following: since when the command asks one way (sign)
   /// beyond steering_follow_rad, and the measured angle then.
   double asking_since_{-1.0}, asked_sign_{0.0}, asked_from_rad_{0.0};
