@@ -303,16 +303,16 @@ if(AUTODRIVE_BUILD_APPS)
       COMMAND sh -c "rm -rf ${_exp}/integral_monte_carlo && \"$<TARGET_FILE:autodrive_cli>\" sweep ${PROJECT_SOURCE_DIR}/config/sweeps/integral_monte_carlo.yaml --out ${_exp}/integral_monte_carlo --jobs 2 --mpc-time-cap 2 ${_mpc} && ${_report} sweep ${_exp}/integral_monte_carlo --name integral_monte_carlo --min-success 1.0 --out ${_exp}/report --check")
     add_test(NAME experiment.parking_all_spaces${_sfx}
       COMMAND sh -c "rm -rf ${_exp}/parking_all_spaces && \"$<TARGET_FILE:autodrive_cli>\" sweep ${PROJECT_SOURCE_DIR}/config/sweeps/parking_all_spaces.yaml --out ${_exp}/parking_all_spaces --jobs 2 --mpc-time-cap 2 ${_mpc} && ${_report} sweep ${_exp}/parking_all_spaces --name parking_all_spaces --min-success 1.0 --out ${_exp}/report --check")
-    # The soak, six simulated minutes of it (the hour is `autodrive soak`):
+    # The soak, nine simulated minutes of it (the hour is `autodrive soak`):
     # every leg parks, none collides, and malloc's blocks in use after the
     # warm-up legs grow by less than 0.06 MB. The bound: a leg plans at least
     # one path of 30-60 m (0.1 m samples, 32-byte poses: 10-20 kB), so keeping
     # one path per leg over the run's 7 legs after the warm-up (11 legs in
-    # 0.1 h, the baseline after the 4th) would grow the heap by 0.07 MB or
-    # more (measured: 0.03 MB); resident memory is printed, not bounded (it
+    # 0.15 h, the baseline after the 4th) would grow the heap by 0.07 MB or
+    # more (measured: 0.01 MB); resident memory is printed, not bounded (it
     # moves by whole pages with glibc's arenas).
     add_test(NAME reliability.soak_short${_sfx}
-      COMMAND sh -c "\"$<TARGET_FILE:autodrive_cli>\" soak ${PROJECT_SOURCE_DIR}/config/scenarios/soak.yaml --out ${_exp}/soak --hours 0.1 --mpc-time-cap 2 ${_mpc} && \"${AUTODRIVE_PYTHON}\" -c \"import json, sys; j = json.load(open('${_exp}/soak/soak.json')); print(j); sys.exit(0 if j['collisions'] == 0 and j['parked'] == j['legs'] and j['legs'] >= 10 and j['heap_in_use_mb']['growth_after_warmup'] < 0.06 else 1)\"")
+      COMMAND sh -c "\"$<TARGET_FILE:autodrive_cli>\" soak ${PROJECT_SOURCE_DIR}/config/scenarios/soak.yaml --out ${_exp}/soak --hours 0.15 --mpc-time-cap 2 ${_mpc} && \"${AUTODRIVE_PYTHON}\" -c \"import json, sys; j = json.load(open('${_exp}/soak/soak.json')); print(j); sys.exit(0 if j['collisions'] == 0 and j['parked'] == j['legs'] and j['legs'] >= 10 and j['heap_in_use_mb']['growth_after_warmup'] < 0.06 else 1)\"")
     set_tests_properties(experiment.integral_monte_carlo${_sfx} experiment.parking_all_spaces${_sfx} reliability.soak_short${_sfx}
       PROPERTIES LABELS "scenario;experiment;long" TIMEOUT 2400)
     set_tests_properties(experiment.energy_sweep${_sfx} experiment.fault_matrix${_sfx} experiment.integral_monte_carlo${_sfx}
