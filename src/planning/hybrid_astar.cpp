@@ -116,21 +116,65 @@ struct HeapItem {
   bool operator>(const HeapItem& o) const noexcept { return f > o.f || (f == o.f && h > o.h); }
 };
 
-// Convex zones bucketed on a 4 m grid: the zones whose bounding box may
-// meet a box, for the body's look-ups in the search's inner loop.
+// A pose with its heading's cosine and sine: body points without trigonometry.
+struct Frame {
+  double x, y, c, s;
+  explicit Frame(const Pose2& p) noexcept : x(p.x_m), y(p.y_m), c(std::cos(p.yaw_rad)), s(std::sin(p.yaw_rad)) {}
+  Frame(double x_m, double y_m, double cos_yaw, double sin_yaw) noexcept : x(x_m), y(y_m), c(cos_yaw), s(sin_yaw) {}
+  Point2 apply(Point2 b) const noexcept { return {x + c * b.x_m - s * b.y_m, y + s * b.x_m + c * b.y_m}; }
+};
+
+// The poses along an arc from one start (drive_arc's, without recomputing
+// the start's heading), each with its frame.
+class ArcFrom {
+ public:
+  ArcFrom(const Pose2& from, double k) noexcept
+      : from_(from), k_(k), c0_(std::cos(from.yaw_rad)), s0_(std::sin(from.yaw_rad)) {}
+  Pose2 at(double signed_length_m, Frame& f) const noexcept {
+    const double s = signed_length_m, dyaw = k_ * s;
+    const double sd = std::sin(dyaw), cd = std::cos(dyaw);
+    double fx = s, fy = 0.0;  // displacement in the start frame
+    if (std::abs(dyaw) > 1e-9) {
+      fx = sd / k_;
+      fy = (1.0 - cd) / k_;
+    } else {
+      fy = 0.5 * k_ * s * s;
+    }
+    const Pose2 p{from_.x_m + c0_ * fx - s0_ * fy, from_.y_m + s0_ * fx + c0_ * fy, wrap_angle(from_.yaw_rad + dyaw)};
+    f = Frame(p.x_m, p.y_m, c0_ * cd - s0_ * sd, s0_ * cd + c0_ * sd);
+    return p;
+  }
+
+ private:
+  Pose2 from_;
+  double k_, c0_, s0_;
+};
+
+// Convex zones bucketed on a 4 m grid (the zones whose bounding box may meet
+// a box: the body's overlap test), their edges' outward normals, and a
+// raster of a lower bound of the distance to the nearest zone (the covering
+// circles' clearance in the search's inner loop: one look-up per circle).
 class ZoneIndex {
  public:
-  void assign(const std::vector<map::Polygon>& zones) {
+  /// `reach_m`: distances are resolved up to this (0: no raster); the raster's cells are `cell_m`.
+  void assign(const std::vector<map::Polygon>& zones, double reach_m, double cell_m) {
+    if (same_zones(zones) && reach_m == reach_m_ && cell_m == cell_m_) return;
     zones_ = zones;
+    reach_m_ = reach_m;
+    cell_m_ = cell_m;
     boxes_.clear();
     buckets_.clear();
-    nx_ = ny_ = 0;
+    edges_.clear();
+    first_edge_.assign(1, 0);
+    field_.clear();
+    nx_ = ny_ = fx_ = fy_ = 0;
     if (zones_.empty()) return;
     map::BoundingBox all = zones_.front().bounds();
     for (const map::Polygon& z : zones_) {
       boxes_.push_back(z.bounds());
       all.min = {std::min(all.min.x_m, boxes_.back().min.x_m), std::min(all.min.y_m, boxes_.back().min.y_m)};
       all.max = {std::max(all.max.x_m, boxes_.back().max.x_m), std::max(all.max.y_m, boxes_.back().max.y_m)};
+      add_edges(z);
     }
     origin_ = all.min;
     nx_ = static_cast<int>((all.max.x_m - all.min.x_m) / kBucketM) + 1;
@@ -142,6 +186,7 @@ class ZoneIndex {
         for (int x = r.x0; x <= r.x1; ++x) buckets_[index(x, y)].push_back(static_cast<int>(i));
       }
     }
+    if (reach_m_ > 0.0) rasterise(all);
   }
   bool empty() const noexcept { return zones_.empty(); }
   const std::vector<map::Polygon>& zones() const noexcept { return zones_; }
@@ -158,9 +203,78 @@ class ZoneIndex {
       }
     }
   }
+  /// A lower bound of the distance from `p` to the nearest zone, at most the reach.
+  double distance_lower_bound(Point2 p) const noexcept {
+    const double fx = (p.x_m - field_origin_.x_m) / cell_m_, fy = (p.y_m - field_origin_.y_m) / cell_m_;
+    if (!(fx >= 0.0 && fy >= 0.0 && fx < fx_ && fy < fy_)) return reach_m_;  // no zone within the reach
+    return field_[static_cast<std::size_t>(fy) * static_cast<std::size_t>(fx_) + static_cast<std::size_t>(fx)];
+  }
 
  private:
   static constexpr double kBucketM = 4.0;
+  struct Edge {
+    double nx, ny, offset;  ///< outward unit normal; the zone is where nx x + ny y <= offset
+  };
+  bool same_zones(const std::vector<map::Polygon>& zones) const noexcept {
+    if (zones.size() != zones_.size()) return false;
+    for (std::size_t i = 0; i < zones.size(); ++i) {
+      const auto& a = zones[i].vertices;
+      const auto& b = zones_[i].vertices;
+      if (a.size() != b.size()) return false;
+      for (std::size_t k = 0; k < a.size(); ++k) {
+        if (a[k].x_m != b[k].x_m || a[k].y_m != b[k].y_m) return false;
+      }
+    }
+    return true;
+  }
+  void add_edges(const map::Polygon& z) {
+    const auto& v = z.vertices;
+    const double orient = z.signed_area() >= 0.0 ? 1.0 : -1.0;
+    for (std::size_t i = 0; i < v.size(); ++i) {
+      const Point2 a = v[i], b = v[(i + 1) % v.size()];
+      const double len = std::hypot(b.x_m - a.x_m, b.y_m - a.y_m);
+      if (len <= 0.0) continue;
+      const double nx = orient * (b.y_m - a.y_m) / len, ny = -orient * (b.x_m - a.x_m) / len;
+      edges_.push_back({nx, ny, nx * a.x_m + ny * a.y_m});
+    }
+    first_edge_.push_back(edges_.size());
+  }
+  // The largest distance of `p` outside one of zone i's edge lines: a lower
+  // bound of its distance to the (convex) zone, 0 inside.
+  double outside(std::size_t i, Point2 p) const noexcept {
+    double d = 0.0;
+    for (std::size_t e = first_edge_[i]; e < first_edge_[i + 1]; ++e) {
+      d = std::max(d, edges_[e].nx * p.x_m + edges_[e].ny * p.y_m - edges_[e].offset);
+    }
+    return d;
+  }
+  // Each cell holds the bound at its centre less half its diagonal (any
+  // point of the cell is no farther from the centre), clamped to [0, reach].
+  void rasterise(const map::BoundingBox& all) {
+    const double half_diagonal = cell_m_ * std::sqrt(0.5);
+    field_origin_ = {all.min.x_m - reach_m_ - cell_m_, all.min.y_m - reach_m_ - cell_m_};
+    fx_ = static_cast<int>(std::ceil((all.max.x_m + reach_m_ + cell_m_ - field_origin_.x_m) / cell_m_));
+    fy_ = static_cast<int>(std::ceil((all.max.y_m + reach_m_ + cell_m_ - field_origin_.y_m) / cell_m_));
+    field_.assign(static_cast<std::size_t>(fx_) * static_cast<std::size_t>(fy_), static_cast<float>(reach_m_));
+    const double grow = reach_m_ + half_diagonal;
+    for (std::size_t i = 0; i < zones_.size(); ++i) {
+      const map::BoundingBox& b = boxes_[i];
+      const int x0 = std::max(0, static_cast<int>(std::floor((b.min.x_m - grow - field_origin_.x_m) / cell_m_)));
+      const int y0 = std::max(0, static_cast<int>(std::floor((b.min.y_m - grow - field_origin_.y_m) / cell_m_)));
+      const int x1 = std::min(fx_ - 1, static_cast<int>(std::floor((b.max.x_m + grow - field_origin_.x_m) / cell_m_)));
+      const int y1 = std::min(fy_ - 1, static_cast<int>(std::floor((b.max.y_m + grow - field_origin_.y_m) / cell_m_)));
+      for (int y = y0; y <= y1; ++y) {
+        for (int x = x0; x <= x1; ++x) {
+          const Point2 c{field_origin_.x_m + (x + 0.5) * cell_m_, field_origin_.y_m + (y + 0.5) * cell_m_};
+          // Less a micrometre: a float of the bound stays one.
+          const float d = static_cast<float>(std::max(0.0, outside(i, c) - half_diagonal - 1e-6));
+          float& cell =
+              field_[static_cast<std::size_t>(y) * static_cast<std::size_t>(fx_) + static_cast<std::size_t>(x)];
+          cell = std::min(cell, d);
+        }
+      }
+    }
+  }
   int bucket(double v, double origin, int n) const noexcept {
     return std::clamp(static_cast<int>(std::floor((v - origin) / kBucketM)), 0, n - 1);
   }
@@ -174,9 +288,16 @@ class ZoneIndex {
   std::size_t index(int x, int y) const noexcept { return static_cast<std::size_t>(y) * nx_ + x; }
   std::vector<map::Polygon> zones_;
   std::vector<map::BoundingBox> boxes_;
+  std::vector<Edge> edges_;
+  std::vector<std::size_t> first_edge_{0};  ///< zone i's edges: [first_edge_[i], first_edge_[i + 1])
   Point2 origin_{};
   int nx_{0}, ny_{0};
   std::vector<std::vector<int>> buckets_;
+  double reach_m_{0.0};
+  double cell_m_{0.25};
+  Point2 field_origin_{};
+  int fx_{0}, fy_{0};
+  std::vector<float> field_;
 };
 
 }  // namespace
@@ -200,6 +321,11 @@ struct HybridAStar::Impl {
       rs_table = detail::ReedsSheppTable(rs, config.rs_table_radius_m, std::max(res, 0.5), config.heading_bins);
     }
     circles = fp.covering_circles(co.covering_circles);
+    if (circles.size() > kMaxCircles) throw Error("collision.covering_circles", "more than 20");
+    for (const collision::Circle& circle : circles) {
+      circle_arm.push_back(std::hypot(circle.center.x_m, circle.center.y_m));
+      circle_radius = std::max(circle_radius, circle.radius_m);
+    }
     collision::Footprint bare = fp;
     bare.margin_m = 0.0;
     const map::Polygon outline = bare.polygon(Pose2{});
@@ -219,6 +345,8 @@ struct HybridAStar::Impl {
   std::vector<double> kappas;
   double axle_clearance{0.9};
   std::vector<collision::Circle> circles;
+  std::vector<double> circle_arm;  ///< each circle's centre's distance from the rear axle
+  double circle_radius{0.0};       ///< the largest radius
   Lattice lattice;
   detail::ReedsSheppTable rs_table;
   detail::ObstacleHeuristic h2d;
@@ -232,15 +360,16 @@ struct HybridAStar::Impl {
   std::array<Point2, 4> body_corners{};  ///< the bare body in the rear axle's frame
   ZoneIndex zones;
   double zone_cost{0.0};
+  static constexpr double kZoneCellM = 0.25;  ///< the zone raster's cells
 
-  /// True when the bare body at `p` enters a keep-out zone.
-  bool in_zone(const Pose2& p) const noexcept {
+  /// True when the bare body at `f` enters a keep-out zone.
+  bool in_zone(const Frame& f) const noexcept {
     if (zones.empty()) return false;
     std::array<Point2, 4> c;
     map::BoundingBox box{{std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity()},
                          {-std::numeric_limits<double>::infinity(), -std::numeric_limits<double>::infinity()}};
     for (std::size_t i = 0; i < 4; ++i) {
-      c[i] = p.transform(body_corners[i]);
+      c[i] = f.apply(body_corners[i]);
       box.min = {std::min(box.min.x_m, c[i].x_m), std::min(box.min.y_m, c[i].y_m)};
       box.max = {std::max(box.max.x_m, c[i].x_m), std::max(box.max.y_m, c[i].y_m)};
     }
@@ -253,30 +382,53 @@ struct HybridAStar::Impl {
     });
     return hit;
   }
-  /// A lower bound of the bare body's distance to the zones at `p` (the
-  /// covering circles' distances), at most `cap`: the searches need short runs.
-  double zone_clearance(const Pose2& p, double cap) const noexcept {
-    double c = cap;
-    for (const auto& circle : circles) {
-      const Point2 q = p.transform(circle.center);
-      double d = cap + circle.radius_m;
-      const map::BoundingBox reach{{q.x_m - d, q.y_m - d}, {q.x_m + d, q.y_m + d}};
-      zones.near(reach, [&](const map::Polygon& z, const map::BoundingBox& b) {
-        const double dx = std::max({b.min.x_m - q.x_m, 0.0, q.x_m - b.max.x_m});
-        const double dy = std::max({b.min.y_m - q.y_m, 0.0, q.y_m - b.max.y_m});
-        if (dx * dx + dy * dy < d * d) d = std::min(d, map::convex_distance(z.vertices, q));
-        return false;
-      });
-      c = std::min(c, d - circle.radius_m);
+  bool in_zone(const Pose2& p) const noexcept { return !zones.empty() && in_zone(Frame(p)); }
+  /// Forbidden zones: the motion checks keep the body out of them.
+  bool hard_zones() const noexcept { return zone_cost <= 0.0 && !zones.empty(); }
+
+  static constexpr std::size_t kMaxCircles = 20;  ///< CollisionOptions::covering_circles at most
+  /// Each covering circle's clearance at a pose (lower bounds): to the
+  /// obstacles (the distance field) and, with forbidden zones, to the zones
+  /// (at most the zone raster's reach less its radius).
+  struct Clearances {
+    std::array<double, kMaxCircles> obstacle{};
+    std::array<double, kMaxCircles> zone{};
+  };
+  Clearances clearances(const Frame& f) const noexcept {
+    Clearances c;
+    const bool hard = hard_zones();
+    for (std::size_t i = 0; i < circles.size(); ++i) {
+      const Point2 q = f.apply(circles[i].center);
+      c.obstacle[i] = checker.distance_field().lower_bound_m(q) - circles[i].radius_m;
+      c.zone[i] = hard ? zones.distance_lower_bound(q) - circles[i].radius_m : std::numeric_limits<double>::infinity();
     }
     return c;
   }
-  /// How far the axle can drive from `p` with curvature k before the body can reach a zone.
-  double zone_run(const Pose2& p, double k) const noexcept {
-    double run = std::numeric_limits<double>::infinity();
-    const double c = zone_clearance(p, 2.0 * step);
-    for (std::size_t i = 0; i < circles.size(); ++i) run = std::min(run, c / circle_speed(i, k));
-    return run;
+  /// How far the axle can drive with curvature k before a circle with these
+  /// clearances can reach what they measure: a body point at distance b from
+  /// the axle moves at most (1 + |k| b) per metre.
+  double run(const std::array<double, kMaxCircles>& clearance, double k) const noexcept {
+    double r = std::numeric_limits<double>::infinity();
+    for (std::size_t i = 0; i < circles.size(); ++i) r = std::min(r, clearance[i] / circle_speed(i, k));
+    return r;
+  }
+  /// The zones' run alone (run() of the zone clearances, without the distance field).
+  double zone_run(const Frame& f, double k) const noexcept {
+    double r = std::numeric_limits<double>::infinity();
+    for (std::size_t i = 0; i < circles.size(); ++i) {
+      const double c = zones.distance_lower_bound(f.apply(circles[i].center)) - circles[i].radius_m;
+      r = std::min(r, c / circle_speed(i, k));
+    }
+    return r;
+  }
+  /// The obstacles' run alone.
+  double obstacle_run(const Frame& f, double k) const noexcept {
+    double r = std::numeric_limits<double>::infinity();
+    for (std::size_t i = 0; i < circles.size(); ++i) {
+      const double c = checker.distance_field().lower_bound_m(f.apply(circles[i].center)) - circles[i].radius_m;
+      r = std::min(r, c / circle_speed(i, k));
+    }
+    return r;
   }
 
   /// Forbidden: a zone is as an obstacle.
@@ -335,9 +487,10 @@ struct HybridAStar::Impl {
 
   /// The covering circles' clearance on the distance field (a lower bound of the body's).
   double body_clearance(const Pose2& p) const noexcept {
+    const Frame f(p);
     double c = std::numeric_limits<double>::infinity();
     for (const auto& circle : circles) {
-      c = std::min(c, checker.distance_field().distance_m(p.transform(circle.center)) - circle.radius_m);
+      c = std::min(c, checker.distance_field().distance_m(f.apply(circle.center)) - circle.radius_m);
     }
     return c;
   }
@@ -454,17 +607,8 @@ struct HybridAStar::Impl {
   /// before any covering circle of the footprint can reach an obstacle: a body
   /// point at distance b from the axle moves at most (1 + |k| b) per metre.
   /// Not positive when the pre-check cannot prove p free.
-  double free_run(const Pose2& p, double k) const noexcept {
-    double run = std::numeric_limits<double>::infinity();
-    for (std::size_t i = 0; i < circles.size(); ++i) {
-      const double lb = checker.distance_field().lower_bound_m(p.transform(circles[i].center)) - circles[i].radius_m;
-      run = std::min(run, lb / circle_speed(i, k));
-    }
-    return run;
-  }
-  double circle_speed(std::size_t i, double k) const noexcept {
-    return 1.0 + std::abs(k) * std::hypot(circles[i].center.x_m, circles[i].center.y_m);
-  }
+  double free_run(const Pose2& p, double k) const noexcept { return obstacle_run(Frame(p), k); }
+  double circle_speed(std::size_t i, double k) const noexcept { return 1.0 + std::abs(k) * circle_arm[i]; }
 
   /// True when the body enters a zone somewhere on the arc from `p` (sampled at the path spacing).
   bool arc_in_zone(const Pose2& p, double k, double length_m) const noexcept {
@@ -480,30 +624,34 @@ struct HybridAStar::Impl {
   }
 
   /// True if every pose at length * i / n (i = 1..n) along the arc from
-  /// `from` is collision-free. Poses are proven free in runs by the distance
-  /// field (free_run) and checked exactly only near obstacles.
-  bool motion_free(const Pose2& from, double k, double length_m, int n, std::int64_t& checks) const noexcept {
+  /// `from` (whose clearances are `at_from`) is collision-free and, with
+  /// forbidden zones, keeps the body out of them. Poses are proven free in
+  /// runs by the distance field and the zone raster, and checked exactly
+  /// only near obstacles and zones.
+  bool motion_free(const Pose2& from, const Clearances& at_from, double k, double length_m, int n,
+                   std::int64_t& checks) const noexcept {
     const double total = std::abs(length_m), sign = length_m < 0.0 ? -1.0 : 1.0;
-    double proven = free_run(from, k);  // `from` itself is known to be free
-    const bool hard_zones = !zones.empty() && zone_cost <= 0.0;
-    double zone_proven = hard_zones ? zone_run(from, k) : std::numeric_limits<double>::infinity();
+    double proven = run(at_from.obstacle, k);  // `from` itself is known to be free
+    double zone_proven = hard_zones() ? run(at_from.zone, k) : std::numeric_limits<double>::infinity();
+    const ArcFrom arc(from, k);
     for (int i = 1; i <= n; ++i) {
       const double s = total * i / n;
       if (s <= proven && s <= zone_proven) continue;
-      const Pose2 q = drive_arc(from, k, sign * s);
+      Frame f(0.0, 0.0, 1.0, 0.0);
+      const Pose2 q = arc.at(sign * s, f);
       if (s > zone_proven) {
-        const double run = zone_run(q, k);
-        if (run > 0.0) {
-          zone_proven = s + run;
+        const double r = zone_run(f, k);
+        if (r > 0.0) {
+          zone_proven = s + r;
         } else {
-          if (in_zone(q)) return false;
+          if (in_zone(f)) return false;
           zone_proven = s;
         }
       }
       if (s <= proven) continue;
-      const double run = free_run(q, k);
-      if (run > 0.0) {
-        proven = s + run;
+      const double r = obstacle_run(f, k);
+      if (r > 0.0) {
+        proven = s + r;
         continue;
       }
       ++checks;
@@ -521,7 +669,8 @@ struct HybridAStar::Impl {
     cost = arcs_cost(arcs, prev_k, prev_dir, clearance_cost(from));
     Pose2 p = from;
     for (const ArcSegment& a : arcs) {
-      if (!motion_free(p, a.steering_curvature_1pm, a.length_m, samples_for(a.length_m), checks)) return false;
+      if (!motion_free(p, clearances(Frame(p)), a.steering_curvature_1pm, a.length_m, samples_for(a.length_m), checks))
+        return false;
       // A shot ends the search as soon as it is free, whatever it costs: at a
       // cost, only the search's own motions may cross a zone (and pay).
       if (zone_cost > 0.0 && arc_in_zone(p, a.steering_curvature_1pm, a.length_m)) return false;
@@ -553,8 +702,9 @@ PlanResult HybridAStar::Impl::plan(const PlanRequest& req) {
   if (!(req.keep_out_cost_per_m >= 0.0) || !std::isfinite(req.keep_out_cost_per_m)) {
     return finish(PlanStatus::kInvalidGoal, "keep_out_cost_per_m must be finite and >= 0");
   }
-  zones.assign(req.keep_out);
   zone_cost = req.keep_out_cost_per_m;
+  // The raster resolves the distances a motion primitive's runs need.
+  zones.assign(req.keep_out, zone_cost > 0.0 ? 0.0 : 2.0 * step + circle_radius, kZoneCellM);
   if (!bounded) lattice_for_query(req.start, req.goals);
   if (const std::string p = pose_problem(req.start); !p.empty()) {
     return finish(PlanStatus::kInvalidStart, "start: " + p);
@@ -656,10 +806,10 @@ PlanResult HybridAStar::Impl::plan(const PlanRequest& req) {
     if (++since_shot >= interval) {
       since_shot = 0;
       const double prev_k = cur.steer >= 0 ? kappas[static_cast<std::size_t>(cur.steer)] : 0.0;
-      // Goals in order of their Reeds-Shepp distance.
+      // Goals in order of their Reeds-Shepp distance (one goal needs no order).
       std::vector<std::pair<double, int>> order;
       for (std::size_t i = 0; i < goals.size(); ++i) {
-        order.emplace_back(rs.distance(cur.pose, goals[i]) + goal_extra[i], int(i));
+        order.emplace_back(goals.size() > 1 ? rs.distance(cur.pose, goals[i]) + goal_extra[i] : 0.0, int(i));
       }
       std::sort(order.begin(), order.end());
       for (const auto& [d, gi] : order) {
@@ -692,12 +842,14 @@ PlanResult HybridAStar::Impl::plan(const PlanRequest& req) {
     }
 
     // Motion primitives.
+    const Clearances at_cur = clearances(Frame(cur.pose));
     for (int di = 0; di < dirs; ++di) {
       const int dir = di == 0 ? 1 : -1;
       for (std::size_t j = 0; j < kappas.size(); ++j) {
         const double k = kappas[j];
         const Pose2 end = drive_arc(cur.pose, k, dir * step);
-        if (!in_lattice(end) || !motion_free(cur.pose, k, dir * step, substeps, out.stats.collision_checks)) continue;
+        if (!in_lattice(end) || !motion_free(cur.pose, at_cur, k, dir * step, substeps, out.stats.collision_checks))
+          continue;
         const std::uint32_t key = cell_key(end);
         if (key == cur.cell) continue;
         const int existing = node_at(key);
