@@ -349,8 +349,13 @@ struct HybridAStar::Impl {
   double circle_radius{0.0};       ///< the largest radius
   Lattice lattice;
   detail::ReedsSheppTable rs_table;
-  detail::ObstacleHeuristic h2d;
+  /// The 2D heuristics of the last two distinct goals and zones: a planner
+  /// asked alternately with and without zones (a query kept out of the
+  /// spaces, then the same query through them) keeps both.
+  std::array<detail::ObstacleHeuristic, 2> h2d_kept;
+  std::size_t h2d_in_use{0};
   bool h2d_stale{false};
+  const detail::ObstacleHeuristic& h2d() const noexcept { return h2d_kept[h2d_in_use]; }
 
   // Per-query scratch, kept between queries to avoid reallocation.
   detail::CellMap cell_node;
@@ -523,7 +528,7 @@ struct HybridAStar::Impl {
     for (std::size_t i = 0; i < goals.size(); ++i) {
       h_rs = std::min(h_rs, rs_table.distance(goals[i].relative(p), rs) + goal_extra[i]);
     }
-    return config.heuristic_weight * std::max(h_rs, h2d.at(p.position()));
+    return config.heuristic_weight * std::max(h_rs, h2d().at(p.position()));
   }
 
   /// The goals the search aims at: the request's (those usable), or poses
@@ -733,7 +738,7 @@ PlanResult HybridAStar::Impl::plan(const PlanRequest& req) {
   }
 
   // 2D heuristic, on cells of at least 0.5 m (it only guides the search):
-  // reused for the same goals unless the map lost obstacles.
+  // reused for the same goals and zones unless the map lost obstacles.
   Lattice coarse = lattice;
   coarse.res = std::max(lattice.res, 0.5);
   coarse.nx = static_cast<int>(std::ceil(lattice.nx * lattice.res / coarse.res));
@@ -742,15 +747,22 @@ PlanResult HybridAStar::Impl::plan(const PlanRequest& req) {
   // Forbidden zones block the heuristic's cells; zones at a cost do not (a lower bound).
   static const std::vector<map::Polygon> kNoZones;
   const std::vector<map::Polygon>& h_zones = zone_cost > 0.0 ? kNoZones : zones.zones();
-  if (!h2d_stale && h2d.valid_for(coarse, goals, h_zones)) {
+  std::size_t slot = h2d_kept.size();
+  for (std::size_t i = 0; i < h2d_kept.size() && !h2d_stale; ++i) {
+    if (h2d_kept[i].valid_for(coarse, goals, h_zones)) slot = i;
+  }
+  if (slot < h2d_kept.size()) {
     out.stats.heuristic_reused = true;
   } else {
     const auto th = Clock::now();
-    h2d.compute(coarse, goals, checker.distance_field(), axle_clearance, bounded, h_zones);
+    slot = 1 - h2d_in_use;  // the older one goes
+    if (h2d_stale) h2d_kept[h2d_in_use] = {};
+    h2d_kept[slot].compute(coarse, goals, checker.distance_field(), axle_clearance, bounded, h_zones);
     h2d_stale = false;
     out.stats.heuristic_time_ms = ms_since(th);
   }
-  if (!std::isfinite(h2d.at(req.start.position()))) {
+  h2d_in_use = slot;
+  if (!std::isfinite(h2d().at(req.start.position()))) {
     return finish(PlanStatus::kNoPath, "no corridor wide enough for the van connects the start to " +
                                            std::string(goals.size() == 1 ? "the goal" : "any goal") +
                                            (goal_problems.empty() ? "" : " (" + goal_problems + ")"));
@@ -848,8 +860,8 @@ PlanResult HybridAStar::Impl::plan(const PlanRequest& req) {
       for (std::size_t j = 0; j < kappas.size(); ++j) {
         const double k = kappas[j];
         const Pose2 end = drive_arc(cur.pose, k, dir * step);
-        if (!in_lattice(end) || !motion_free(cur.pose, at_cur, k, dir * step, substeps, out.stats.collision_checks))
-          continue;
+        if (!in_lattice(end)) continue;
+        // The motion is checked last: most ends that no node takes are found cheaply.
         const std::uint32_t key = cell_key(end);
         if (key == cur.cell) continue;
         const int existing = node_at(key);
@@ -858,6 +870,7 @@ PlanResult HybridAStar::Impl::plan(const PlanRequest& req) {
         double g = cur.g + motion_cost(step, k, dir, prev_k, cur.dir) + clearance_cost(end) * step;
         if (zone_cost > 0.0 && in_zone(end)) g += zone_cost * step;
         if (existing >= 0 && nodes[static_cast<std::size_t>(existing)].g <= g) continue;
+        if (!motion_free(cur.pose, at_cur, k, dir * step, substeps, out.stats.collision_checks)) continue;
         Node n;
         n.pose = end;
         n.g = g;
