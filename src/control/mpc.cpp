@@ -416,7 +416,10 @@ struct MpcController::Impl {
     const MpcProblem problem =
         detail::build_problem(vehicle, config, s, prev, ref, dynamic, have_warm ? &solved_pedal : nullptr,
                               have_warm && warm_dynamic && dynamic ? &lateral_plan : nullptr);
-    const Qp qp = detail::assemble(problem);
+    // The condensed form solves over the inputs and slacks only (qpOASES
+    // solves no other); starts and results stay in the full problem's variables.
+    const bool condensed = config.solver.condensed || solver->dense_only();
+    const Qp qp = detail::assemble(problem, !condensed);
     if (dynamic != warm_dynamic) have_warm = false;
     const bool warm = config.solver.warm_start && have_warm && static_cast<int>(warm_x.size()) == qp.n;
     if (warm) shift_warm_start(qp);
@@ -438,9 +441,6 @@ struct MpcController::Impl {
       }
     }
 
-    // The condensed form solves over the inputs and slacks only (qpOASES
-    // solves no other); starts and results stay in the full problem's variables.
-    const bool condensed = config.solver.condensed || solver->dense_only();
     detail::CondensedQp cq;
     std::vector<double> cstart, czl, czu, clambda;
     if (condensed) {

@@ -1,5 +1,6 @@
 #include "mpc_qp.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -36,7 +37,7 @@ std::array<double, 9> Qp::terms(const double* z) const noexcept {
   return t;
 }
 
-Qp assemble(const MpcProblem& p) {
+Qp assemble(const MpcProblem& p, bool hessian) {
   const int nx = p.layout.nx, nu = 2;
   const int N = static_cast<int>(p.stages.size());
   const double inf = std::numeric_limits<double>::infinity();
@@ -152,9 +153,10 @@ Qp assemble(const MpcProblem& p) {
     residual(7, weight(w.w_v, sc.speed_mps), {{iv, 1.0}}, vr);
     residual(8, p.slack_weight, {{q.s_index(k + 1), 1.0}}, 0.0);
     q.linear[static_cast<std::size_t>(q.s_index(k + 1))] = p.slack_linear_weight;
+    q.slacks.push_back(q.s_index(k + 1));
   }
 
-  hessian_from_residuals(q);
+  if (hessian) hessian_from_residuals(q);
   return q;
 }
 
@@ -244,6 +246,7 @@ CondensedQp condense(const Qp& full, const MpcProblem& p) {
     q.g_u.push_back(full.g_u[static_cast<std::size_t>(r)] - constant);
   }
   q.m = full.m - c.dynamics_rows;
+  for (int j : full.slacks) q.slacks.push_back(y_of[static_cast<std::size_t>(j)]);
   for (const Residual& res : full.residuals) {
     Residual out = res;
     out.b = res.b - rewrite(res.a, out.a);
@@ -267,25 +270,46 @@ std::vector<double> CondensedQp::reduce(const std::vector<double>& z) const {
 }
 
 void hessian_from_residuals(Qp& q) {
-  // Constant: 2 sum w a a', lower triangle, accumulated densely.
-  Eigen::MatrixXd h = Eigen::MatrixXd::Zero(q.n, q.n);
-  Eigen::Matrix<bool, Eigen::Dynamic, Eigen::Dynamic> pattern =
-      Eigen::Matrix<bool, Eigen::Dynamic, Eigen::Dynamic>::Constant(q.n, q.n, false);
+  // Constant: 2 sum w a a', lower triangle, accumulated densely; each pair
+  // of a residual's entries once (the entries in order of their index).
+  const auto n = static_cast<std::size_t>(q.n);
+  std::vector<double> h(n * n, 0.0);
+  std::vector<char> pattern(n * n, 0);
+  std::vector<std::pair<int, double>> a;
   for (const Residual& r : q.residuals) {
-    for (const auto& [i, ai] : r.a) {
-      for (const auto& [j, aj] : r.a) {
-        if (j > i) continue;
-        h(i, j) += 2.0 * r.weight * ai * aj;
-        pattern(i, j) = true;
+    a = r.a;
+    if (!std::is_sorted(a.begin(), a.end())) std::sort(a.begin(), a.end());
+    std::size_t kept = 0;  // an index twice: one entry with the sum
+    for (std::size_t u = 0; u < a.size(); ++u) {
+      if (kept > 0 && a[kept - 1].first == a[u].first) {
+        a[kept - 1].second += a[u].second;
+      } else {
+        a[kept++] = a[u];
+      }
+    }
+    a.resize(kept);
+    const double w2 = 2.0 * r.weight;
+    for (std::size_t u = 0; u < a.size(); ++u) {
+      const auto i = static_cast<std::size_t>(a[u].first);
+      const double wi = w2 * a[u].second;
+      double* row = h.data() + i * n;
+      char* used = pattern.data() + i * n;
+      for (std::size_t v = 0; v <= u; ++v) {
+        const auto j = static_cast<std::size_t>(a[v].first);
+        row[j] += wi * a[v].second;
+        used[j] = 1;
       }
     }
   }
-  for (int j = 0; j < q.n; ++j) {
-    for (int i = j; i < q.n; ++i) {
-      if (pattern(i, j)) {
-        q.hess_row.push_back(i);
-        q.hess_col.push_back(j);
-        q.hess_val.push_back(h(i, j));
+  q.hess_row.clear();
+  q.hess_col.clear();
+  q.hess_val.clear();
+  for (std::size_t j = 0; j < n; ++j) {
+    for (std::size_t i = j; i < n; ++i) {
+      if (pattern[i * n + j]) {
+        q.hess_row.push_back(static_cast<int>(i));
+        q.hess_col.push_back(static_cast<int>(j));
+        q.hess_val.push_back(h[i * n + j]);
       }
     }
   }

@@ -67,6 +67,10 @@ struct Qp {
   std::vector<double> hess_val;
   std::vector<double> linear;
   std::vector<Residual> residuals;
+  /// The soft bounds' slack variables: each >= 0 (no upper bound), in the
+  /// objective only as linear[i] s + its own square, in rows only with a
+  /// negative coefficient (a row's bound loosened by it).
+  std::vector<int> slacks;
 
   int stage_base(int k) const noexcept { return k * (nu + nx + 1); }
   int u_index(int k, int i) const noexcept { return stage_base(k) + i; }
@@ -78,7 +82,8 @@ struct Qp {
   std::array<double, 9> terms(const double* z) const noexcept;
 };
 
-Qp assemble(const MpcProblem& p);
+/// `hessian`: also fill the Hessian (not needed for a QP that is condensed).
+Qp assemble(const MpcProblem& p, bool hessian = true);
 /// Fills q's Hessian (2 sum w a a', lower triangle) from its residuals.
 void hessian_from_residuals(Qp& q);
 

@@ -65,6 +65,162 @@ namespace {
 // (qpOASES's own are exact zeros when inactive; Ipopt's never quite are).
 constexpr double kActive = 1e-9;
 
+using Clock = std::chrono::steady_clock;
+
+double seconds_left(Clock::time_point t0, Clock::duration cap) {
+  return std::chrono::duration<double>(t0 + cap - Clock::now()).count();
+}
+
+bool usable(qpOASES::returnValue rv) {
+  return rv == qpOASES::SUCCESSFUL_RETURN || rv == qpOASES::RET_MAX_NWSR_REACHED;
+}
+
+/// One dense QP in qpOASES over a subset of a Qp's variables (the others
+/// held at 0), with the working set qpOASES keeps between solves.
+class DenseQp {
+ public:
+  /// `columns`: the Qp's variables it solves over, in order.
+  void densify(const Qp& qp, const std::vector<int>& columns) {
+    const auto n = columns.size(), m = static_cast<std::size_t>(qp.m);
+    where_.assign(static_cast<std::size_t>(qp.n), -1);
+    for (std::size_t c = 0; c < n; ++c) where_[static_cast<std::size_t>(columns[c])] = static_cast<int>(c);
+    columns_ = columns;
+    // 1/2 y' H y + g' y: the residuals' Hessian (2 sum w a a', from its lower
+    // triangle) and the gradient at 0; rows of the constraint matrix.
+    H_.assign(n * n, 0.0);
+    for (std::size_t k = 0; k < qp.hess_val.size(); ++k) {
+      const int i = where_[static_cast<std::size_t>(qp.hess_row[k])],
+                j = where_[static_cast<std::size_t>(qp.hess_col[k])];
+      if (i < 0 || j < 0) continue;
+      const auto ui = static_cast<std::size_t>(i), uj = static_cast<std::size_t>(j);
+      H_[ui * n + uj] += qp.hess_val[k];
+      if (ui != uj) H_[uj * n + ui] += qp.hess_val[k];
+    }
+    std::vector<double> zero(static_cast<std::size_t>(qp.n), 0.0), g(static_cast<std::size_t>(qp.n));
+    qp.gradient(zero.data(), g.data());
+    g_.resize(n);
+    for (std::size_t c = 0; c < n; ++c) g_[c] = g[static_cast<std::size_t>(columns[c])];
+    A_.assign(m * n, 0.0);
+    for (std::size_t k = 0; k < qp.jac_val.size(); ++k) {
+      const int j = where_[static_cast<std::size_t>(qp.jac_col[k])];
+      if (j >= 0) A_[static_cast<std::size_t>(qp.jac_row[k]) * n + static_cast<std::size_t>(j)] += qp.jac_val[k];
+    }
+    auto finite = [](double x) { return std::clamp(x, -qpOASES::INFTY, qpOASES::INFTY); };
+    lb_.resize(n);
+    ub_.resize(n);
+    for (std::size_t c = 0; c < n; ++c) {
+      lb_[c] = finite(qp.x_l[static_cast<std::size_t>(columns[c])]);
+      ub_[c] = finite(qp.x_u[static_cast<std::size_t>(columns[c])]);
+    }
+    lbA_.resize(m);
+    ubA_.resize(m);
+    for (std::size_t r = 0; r < m; ++r) {
+      lbA_[r] = finite(qp.g_l[r]);
+      ubA_[r] = finite(qp.g_u[r]);
+    }
+    if (static_cast<int>(n) != n_ || qp.m != m_ || !problem_) reset(static_cast<int>(n), qp.m);
+  }
+
+  /// Hot-started from `start`'s working set (its multipliers over the Qp's
+  /// variables), else from the last one; from scratch when there is none or
+  /// qpOASES refuses it and `cold` allows. Adds the working-set changes.
+  qpOASES::returnValue solve(const QpStart& start, Clock::time_point t0, Clock::duration cap, int max_changes,
+                             bool cold, int& changes) {
+    const std::size_t full = where_.size();
+    const bool guess = start.zl != nullptr && start.zu != nullptr && start.lambda != nullptr &&
+                       start.zl->size() == full && start.zu->size() == full &&
+                       static_cast<int>(start.lambda->size()) == m_;
+    qpOASES::returnValue rv = qpOASES::RET_QP_NOT_SOLVED;
+    if (initialised_ && guess) {
+      qpOASES::Bounds bounds(n_);
+      qpOASES::Constraints constraints(m_);
+      working_set(*start.zl, *start.zu, *start.lambda, bounds, constraints);
+      rv = run(t0, cap, max_changes, changes, &bounds, &constraints, false);
+    } else if (initialised_) {
+      rv = run(t0, cap, max_changes, changes, nullptr, nullptr, false);  // the last working set as it is
+    }
+    if ((!initialised_ || !usable(rv)) && cold && seconds_left(t0, cap) > 0.0) {
+      // From scratch: a first solve, or a hot start qpOASES could not make
+      // (a guessed working set it found dependent, a failed factorisation).
+      reset(n_, m_);
+      rv = run(t0, cap, max_changes, changes, nullptr, nullptr, true);
+    }
+    initialised_ = usable(rv);
+    return rv;
+  }
+
+  /// The solution over the Qp's variables (0 off the columns) and its
+  /// multipliers in QpStart's signs (none for the variables off the columns).
+  void result(QpResult& r) const {
+    const std::size_t full = where_.size();
+    std::vector<double> x(static_cast<std::size_t>(n_)), y(static_cast<std::size_t>(n_ + m_));
+    problem_->getPrimalSolution(x.data());
+    problem_->getDualSolution(y.data());
+    r.x.assign(full, 0.0);
+    r.zl.assign(full, 0.0);
+    r.zu.assign(full, 0.0);
+    // qpOASES: y > 0 on a lower bound, < 0 on an upper one; Ipopt's signs (QpStart).
+    for (std::size_t c = 0; c < columns_.size(); ++c) {
+      const auto i = static_cast<std::size_t>(columns_[c]);
+      r.x[i] = x[c];
+      r.zl[i] = std::max(y[c], 0.0);
+      r.zu[i] = std::max(-y[c], 0.0);
+    }
+    r.lambda.resize(static_cast<std::size_t>(m_));
+    for (int j = 0; j < m_; ++j) r.lambda[static_cast<std::size_t>(j)] = -y[static_cast<std::size_t>(n_ + j)];
+  }
+
+ private:
+  void reset(int n, int m) {
+    n_ = n;
+    m_ = m;
+    problem_ = std::make_unique<qpOASES::SQProblem>(n, m);
+    qpOASES::Options o;
+    o.setToDefault();  // setToMPC() measured about 5 % faster here, with fewer safeguards
+    o.printLevel = qpOASES::PL_NONE;
+    problem_->setOptions(o);
+    initialised_ = false;
+  }
+
+  void working_set(const std::vector<double>& zl, const std::vector<double>& zu, const std::vector<double>& lambda,
+                   qpOASES::Bounds& bounds, qpOASES::Constraints& constraints) const {
+    for (std::size_t c = 0; c < columns_.size(); ++c) {
+      const auto i = static_cast<std::size_t>(columns_[c]);
+      const qpOASES::SubjectToStatus s = lb_[c] == ub_[c]  ? qpOASES::ST_LOWER
+                                         : zl[i] > kActive ? qpOASES::ST_LOWER
+                                         : zu[i] > kActive ? qpOASES::ST_UPPER
+                                                           : qpOASES::ST_INACTIVE;
+      bounds.setupBound(static_cast<int>(c), s);
+    }
+    for (int j = 0; j < m_; ++j) {
+      const double l = lambda[static_cast<std::size_t>(j)];
+      constraints.setupConstraint(j, l < -kActive  ? qpOASES::ST_LOWER
+                                     : l > kActive ? qpOASES::ST_UPPER
+                                                   : qpOASES::ST_INACTIVE);
+    }
+  }
+
+  qpOASES::returnValue run(Clock::time_point t0, Clock::duration cap, int max_changes, int& changes,
+                           const qpOASES::Bounds* bounds, const qpOASES::Constraints* constraints, bool init) {
+    qpOASES::int_t nwsr = max_changes;
+    qpOASES::real_t seconds = seconds_left(t0, cap);
+    const qpOASES::returnValue rv =
+        init ? problem_->init(H_.data(), g_.data(), A_.data(), lb_.data(), ub_.data(), lbA_.data(), ubA_.data(), nwsr,
+                              &seconds)
+             : problem_->hotstart(H_.data(), g_.data(), A_.data(), lb_.data(), ub_.data(), lbA_.data(), ubA_.data(),
+                                  nwsr, &seconds, bounds, constraints);
+    changes += static_cast<int>(nwsr);
+    return rv;
+  }
+
+  std::unique_ptr<qpOASES::SQProblem> problem_;
+  bool initialised_{false};
+  int n_{-1}, m_{-1};
+  std::vector<int> columns_, where_;
+  // qpOASES keeps shallow copies of the matrices: they live here between solves.
+  std::vector<double> H_, g_, A_, lb_, ub_, lbA_, ubA_;
+};
+
 class QpoasesQpSolver final : public QpSolver {
  public:
   explicit QpoasesQpSolver(const MpcSolverOptions& o) : options_(o) {}
@@ -72,42 +228,63 @@ class QpoasesQpSolver final : public QpSolver {
   bool dense_only() const noexcept override { return true; }
   void configure(const MpcSolverOptions& o) override { options_ = o; }
 
-  QpResult solve(const Qp& qp, const QpStart& start, std::chrono::steady_clock::duration cap) override {
-    const auto t0 = std::chrono::steady_clock::now();
+  // With soft bounds, first the QP with their slacks held at 0 (the bounds
+  // hard: a third fewer variables, and no slack bounds for the hot start to
+  // add one by one). Its solution is the soft QP's own when every slack's
+  // bound multiplier is >= 0 there (exact penalty: the linear weight exceeds
+  // what the bounds' multipliers ask), which the KKT conditions of the soft
+  // QP then confirm; otherwise (or when that QP is infeasible) the soft QP.
+  // After a solution with a slack in use, the soft QP is solved directly
+  // until one needs none.
+  QpResult solve(const Qp& qp, const QpStart& start, Clock::duration cap) override {
+    const auto t0 = Clock::now();
     QpResult r;
-    if (cap <= std::chrono::steady_clock::duration::zero() || seconds_left(t0, cap) <= 0.0) {
+    if (cap <= Clock::duration::zero() || seconds_left(t0, cap) <= 0.0) {
       r.status = MpcStatus::kTimeout;  // no time to start (a cap of nothing: the fault injection's)
       return r;
     }
-    densify(qp);
-    const bool resized = qp.n != n_ || qp.m != m_;
-    if (resized || !problem_) reset(qp.n, qp.m);
-    const bool guess = start.zl != nullptr && start.zu != nullptr && start.lambda != nullptr &&
-                       static_cast<int>(start.zl->size()) == n_ && static_cast<int>(start.zu->size()) == n_ &&
-                       static_cast<int>(start.lambda->size()) == m_;
-    qpOASES::returnValue rv = qpOASES::RET_QP_NOT_SOLVED;
     int changes = 0;
-    if (initialised_ && guess) {
-      qpOASES::Bounds bounds(n_);
-      qpOASES::Constraints constraints(m_);
-      working_set(*start.zl, *start.zu, *start.lambda, bounds, constraints);
-      rv = hotstart(t0, cap, changes, &bounds, &constraints);
-    } else if (initialised_) {
-      rv = hotstart(t0, cap, changes, nullptr, nullptr);  // the last working set as it is
+    qpOASES::returnValue rv = qpOASES::RET_QP_NOT_SOLVED;
+    bool solved_hard = false;
+    if (!qp.slacks.empty() && hard_first_) {
+      std::vector<char> slack(static_cast<std::size_t>(qp.n), 0);
+      for (int i : qp.slacks) slack[static_cast<std::size_t>(i)] = 1;
+      std::vector<int> columns;
+      for (int i = 0; i < qp.n; ++i) {
+        if (!slack[static_cast<std::size_t>(i)]) columns.push_back(i);
+      }
+      hard_.densify(qp, columns);
+      rv = hard_.solve(start, t0, cap, options_.max_working_set_changes, true, changes);
+      if (rv == qpOASES::SUCCESSFUL_RETURN) {
+        hard_.result(r);
+        solved_hard = slacks_unused(qp, r);
+      } else if (usable(rv) && Clock::now() - t0 > cap) {
+        hard_.result(r);  // out of time: its iterate starts the next solve
+        r.iterations = changes;
+        r.status = MpcStatus::kTimeout;
+        return r;
+      }
     }
-    if ((!initialised_ || !usable(rv)) && seconds_left(t0, cap) > 0.0) {
-      // From scratch: a first solve, or a hot start qpOASES could not make
-      // (a guessed working set it found dependent, a failed factorisation).
-      reset(n_, m_);
-      int more = 0;
-      rv = init(t0, cap, more);
-      changes += more;
+    if (!solved_hard && seconds_left(t0, cap) <= 0.0) {
+      r.iterations = changes;  // the hard QP's solution (if any) starts the next solve
+      r.status = MpcStatus::kTimeout;
+      return r;
     }
-    initialised_ = usable(rv);
+    if (!solved_hard) {
+      std::vector<int> columns(static_cast<std::size_t>(qp.n));
+      for (int i = 0; i < qp.n; ++i) columns[static_cast<std::size_t>(i)] = i;
+      soft_.densify(qp, columns);
+      rv = soft_.solve(start, t0, cap, options_.max_working_set_changes, true, changes);
+      if (usable(rv)) {
+        soft_.result(r);
+        hard_first_ = true;
+        for (int i : qp.slacks) hard_first_ = hard_first_ && r.x[static_cast<std::size_t>(i)] <= 0.0;
+      }
+    }
     r.iterations = changes;
     // As Ipopt's cap: a solve that ends past it is a timeout (its iterate
     // still starts the next one).
-    const bool late = std::chrono::steady_clock::now() - t0 > cap;
+    const bool late = Clock::now() - t0 > cap;
     switch (rv) {
       case qpOASES::SUCCESSFUL_RETURN:
         r.status = late ? MpcStatus::kTimeout : MpcStatus::kSolved;
@@ -122,117 +299,41 @@ class QpoasesQpSolver final : public QpSolver {
       default:
         r.status = MpcStatus::kFailed;
     }
-    if (usable(rv)) {
-      r.x.resize(static_cast<std::size_t>(n_));
-      std::vector<double> y(static_cast<std::size_t>(n_ + m_));
-      problem_->getPrimalSolution(r.x.data());
-      problem_->getDualSolution(y.data());
-      // qpOASES: y > 0 on a lower bound, < 0 on an upper one; Ipopt's signs (QpStart).
-      r.zl.resize(static_cast<std::size_t>(n_));
-      r.zu.resize(static_cast<std::size_t>(n_));
-      for (int i = 0; i < n_; ++i) {
-        const double yi = y[static_cast<std::size_t>(i)];
-        r.zl[static_cast<std::size_t>(i)] = std::max(yi, 0.0);
-        r.zu[static_cast<std::size_t>(i)] = std::max(-yi, 0.0);
-      }
-      r.lambda.resize(static_cast<std::size_t>(m_));
-      for (int j = 0; j < m_; ++j) r.lambda[static_cast<std::size_t>(j)] = -y[static_cast<std::size_t>(n_ + j)];
+    if (!usable(rv) && !solved_hard) {
+      r.x.clear();
+      r.zl.clear();
+      r.zu.clear();
+      r.lambda.clear();
     }
     return r;
   }
 
  private:
-  static bool usable(qpOASES::returnValue rv) {
-    return rv == qpOASES::SUCCESSFUL_RETURN || rv == qpOASES::RET_MAX_NWSR_REACHED;
-  }
-
-  void reset(int n, int m) {
-    n_ = n;
-    m_ = m;
-    problem_ = std::make_unique<qpOASES::SQProblem>(n, m);
-    qpOASES::Options o;
-    o.setToDefault();  // setToMPC() measured about 5 % faster here, with fewer safeguards
-    o.printLevel = qpOASES::PL_NONE;
-    problem_->setOptions(o);
-    initialised_ = false;
-  }
-
-  // 1/2 y' H y + g' y: the residuals' Hessian (2 sum w a a', from its lower
-  // triangle) and the gradient at 0; rows of the constraint matrix.
-  void densify(const Qp& qp) {
-    const auto n = static_cast<std::size_t>(qp.n), m = static_cast<std::size_t>(qp.m);
-    H_.assign(n * n, 0.0);
-    for (std::size_t k = 0; k < qp.hess_val.size(); ++k) {
-      const auto i = static_cast<std::size_t>(qp.hess_row[k]), j = static_cast<std::size_t>(qp.hess_col[k]);
-      H_[i * n + j] += qp.hess_val[k];
-      if (i != j) H_[j * n + i] += qp.hess_val[k];
+  // Stationarity of the soft QP in each slack at s = 0 gives its bound's
+  // multiplier: zl = linear + sum over its rows of (coefficient x lambda).
+  // All >= 0 (to a tolerance): the hard QP's solution is the soft one's.
+  static bool slacks_unused(const Qp& qp, QpResult& r) {
+    std::vector<double> zl(static_cast<std::size_t>(qp.n), 0.0);
+    std::vector<char> slack(static_cast<std::size_t>(qp.n), 0);
+    for (int i : qp.slacks) {
+      slack[static_cast<std::size_t>(i)] = 1;
+      zl[static_cast<std::size_t>(i)] = qp.linear[static_cast<std::size_t>(i)];
     }
-    g_.assign(n, 0.0);
-    const std::vector<double> zero(n, 0.0);
-    qp.gradient(zero.data(), g_.data());
-    A_.assign(m * n, 0.0);
-    for (std::size_t k = 0; k < qp.jac_val.size(); ++k) {
-      A_[static_cast<std::size_t>(qp.jac_row[k]) * n + static_cast<std::size_t>(qp.jac_col[k])] += qp.jac_val[k];
+    for (std::size_t e = 0; e < qp.jac_val.size(); ++e) {
+      const auto i = static_cast<std::size_t>(qp.jac_col[e]);
+      if (slack[i]) zl[i] += qp.jac_val[e] * r.lambda[static_cast<std::size_t>(qp.jac_row[e])];
     }
-    auto finite = [](const std::vector<double>& v) {
-      std::vector<double> out(v);
-      for (double& x : out) x = std::clamp(x, -qpOASES::INFTY, qpOASES::INFTY);
-      return out;
-    };
-    lb_ = finite(qp.x_l);
-    ub_ = finite(qp.x_u);
-    lbA_ = finite(qp.g_l);
-    ubA_ = finite(qp.g_u);
-  }
-
-  void working_set(const std::vector<double>& zl, const std::vector<double>& zu, const std::vector<double>& lambda,
-                   qpOASES::Bounds& bounds, qpOASES::Constraints& constraints) const {
-    for (int i = 0; i < n_; ++i) {
+    for (int i : qp.slacks) {
       const auto k = static_cast<std::size_t>(i);
-      const qpOASES::SubjectToStatus s = lb_[k] == ub_[k]  ? qpOASES::ST_LOWER
-                                         : zl[k] > kActive ? qpOASES::ST_LOWER
-                                         : zu[k] > kActive ? qpOASES::ST_UPPER
-                                                           : qpOASES::ST_INACTIVE;
-      bounds.setupBound(i, s);
+      if (zl[k] < -1e-9 * std::max(1.0, std::abs(qp.linear[k]))) return false;
+      r.zl[k] = std::max(zl[k], 0.0);
     }
-    for (int j = 0; j < m_; ++j) {
-      const double l = lambda[static_cast<std::size_t>(j)];
-      constraints.setupConstraint(j, l < -kActive  ? qpOASES::ST_LOWER
-                                     : l > kActive ? qpOASES::ST_UPPER
-                                                   : qpOASES::ST_INACTIVE);
-    }
-  }
-
-  static double seconds_left(std::chrono::steady_clock::time_point t0, std::chrono::steady_clock::duration cap) {
-    return std::chrono::duration<double>(t0 + cap - std::chrono::steady_clock::now()).count();
-  }
-
-  qpOASES::returnValue hotstart(std::chrono::steady_clock::time_point t0, std::chrono::steady_clock::duration cap,
-                                int& changes, const qpOASES::Bounds* bounds, const qpOASES::Constraints* constraints) {
-    qpOASES::int_t nwsr = options_.max_working_set_changes;
-    qpOASES::real_t seconds = seconds_left(t0, cap);
-    const qpOASES::returnValue rv = problem_->hotstart(H_.data(), g_.data(), A_.data(), lb_.data(), ub_.data(),
-                                                       lbA_.data(), ubA_.data(), nwsr, &seconds, bounds, constraints);
-    changes += static_cast<int>(nwsr);
-    return rv;
-  }
-
-  qpOASES::returnValue init(std::chrono::steady_clock::time_point t0, std::chrono::steady_clock::duration cap,
-                            int& changes) {
-    qpOASES::int_t nwsr = options_.max_working_set_changes;
-    qpOASES::real_t seconds = seconds_left(t0, cap);
-    const qpOASES::returnValue rv = problem_->init(H_.data(), g_.data(), A_.data(), lb_.data(), ub_.data(), lbA_.data(),
-                                                   ubA_.data(), nwsr, &seconds);
-    changes += static_cast<int>(nwsr);
-    return rv;
+    return true;
   }
 
   MpcSolverOptions options_;
-  std::unique_ptr<qpOASES::SQProblem> problem_;
-  bool initialised_{false};
-  int n_{-1}, m_{-1};
-  // qpOASES keeps shallow copies of the matrices: they live here between solves.
-  std::vector<double> H_, g_, A_, lb_, ub_, lbA_, ubA_;
+  DenseQp hard_, soft_;
+  bool hard_first_{true};
 };
 
 }  // namespace

@@ -65,14 +65,22 @@ TEST(QpSolver, QpoasesFindsIpoptsOptimumOnEveryStepOfTheClosedLoops) {
     ReferenceTrajectory ref;
     double speed_mps;
     PredictionModel model;
+    double lane_half_width_m;  ///< the soft cross-track bound: tight, its slacks are in use
+    double cost_rel;           ///< relative cost tolerance
   };
-  const Case cases[] = {{"parking", parking(), 0.0, PredictionModel::kKinematic},
-                        {"lane change", lane_change(), 11.0, PredictionModel::kDynamic}};
+  // In the tight corridor, at the step where the bound engages (a hundred
+  // working-set changes), qpOASES ends 1.1e-6 (relative) above Ipopt's cost
+  // in the slack's term, with or without the hard-bound first try; the
+  // inputs still agree to 1e-5.
+  const Case cases[] = {{"parking", parking(), 0.0, PredictionModel::kKinematic, 1.0, 1e-6},
+                        {"lane change", lane_change(), 11.0, PredictionModel::kDynamic, 1.0, 1e-6},
+                        {"parking in a tight corridor", parking(), 0.0, PredictionModel::kKinematic, 0.2, 2e-6}};
   for (const Case& c : cases) {
     for (int n : {20, 30, 40}) {
       MpcConfig ci = test_config(QpBackend::kIpopt), cq = test_config(QpBackend::kQpoases);
       ci.horizon = cq.horizon = n;
       ci.model = cq.model = c.model;
+      ci.lane_half_width_m = cq.lane_half_width_m = c.lane_half_width_m;
       // Ipopt drives; qpOASES solves each of its problems, hot-started from its own last one.
       MpcController ipopt(p, ci), qpoases(p, cq);
       VehicleState start;
@@ -80,7 +88,7 @@ TEST(QpSolver, QpoasesFindsIpoptsOptimumOnEveryStepOfTheClosedLoops) {
       start.vx_mps = c.speed_mps;
       vehicle::VehiclePlant plant(p, vehicle::BodyModel::kFourWheel, start);
       Command previous{};
-      int compared = 0, hot = 0;
+      int compared = 0, hot = 0, softened = 0;
       for (int step = 0; step < 60; ++step) {
         const VehicleState s = plant.snapshot().state;
         const std::uint64_t before = ipopt.solve_count();
@@ -92,7 +100,9 @@ TEST(QpSolver, QpoasesFindsIpoptsOptimumOnEveryStepOfTheClosedLoops) {
           ASSERT_EQ(b.status, MpcStatus::kSolved) << c.what << " N " << n << " step " << step;
           ++compared;
           hot += step > 0 && b.iterations < n;  // fewer working-set changes than a cold start's
-          EXPECT_NEAR(a.cost, b.cost, 1e-6 * std::max(1.0, std::abs(a.cost))) << c.what << " N " << n << " " << step;
+          softened += b.cost_terms[8] > 0.0;    // a slack in use: the soft QP's own solution
+          EXPECT_NEAR(a.cost, b.cost, c.cost_rel * std::max(1.0, std::abs(a.cost)))
+              << c.what << " N " << n << " " << step;
           ASSERT_EQ(a.steering_rad.size(), b.steering_rad.size());
           for (std::size_t k = 0; k < a.steering_rad.size(); ++k) {
             EXPECT_NEAR(a.steering_rad[k], b.steering_rad[k], 1e-5) << c.what << " N " << n << " " << step << " " << k;
@@ -105,6 +115,11 @@ TEST(QpSolver, QpoasesFindsIpoptsOptimumOnEveryStepOfTheClosedLoops) {
       }
       EXPECT_GE(compared, 40) << c.what << " N " << n;
       EXPECT_GE(hot, compared / 2) << c.what << " N " << n << ": the hot starts are not warm";
+      // Off by 0.3 m in a 0.2 m corridor: the bound is violated first, kept later.
+      if (c.lane_half_width_m < 0.3) {
+        EXPECT_GE(softened, 3) << c.what << " N " << n;
+        EXPECT_GE(compared - softened, 3) << c.what << " N " << n;
+      }
     }
   }
 }
