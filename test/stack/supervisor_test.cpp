@@ -469,15 +469,21 @@ TEST(Supervisor, OneTransitionPerStepWhenSeveralMonitorsFire) {
 // A re-plan that found a way only through other parking spaces
 // (MarginPlanner::kBlockedBySpaces) is tried again after blocked_wait_s: the
 // van waits for the aisle to clear instead of asking every second.
-TEST(Supervisor, AWayOnlyThroughOtherSpacesIsWaitedOutForBlockedWaitS) {
-  Lane lane;
+// The van at 2 m/s 5 m before a box on its path: stopped; the step of it standing.
+Step stopped_before_a_box(Lane& lane) {
   lane.occupy(20.0, 9.5, 21.0, 10.5);
   lane.start();
   Step s;
   s.x = 15.0;
   s.v = 2.0;
-  ASSERT_EQ(lane.step(s).mode, Mode::kEmergencyStop);
+  EXPECT_EQ(lane.step(s).mode, Mode::kEmergencyStop);
   s.v = 0.0;
+  return s;
+}
+
+TEST(Supervisor, AWayOnlyThroughOtherSpacesIsWaitedOutForBlockedWaitS) {
+  Lane lane;
+  const Step s = stopped_before_a_box(lane);
   std::vector<double> asked;
   for (int i = 0; i < 160; ++i) {
     const SupervisorOutput r = lane.step(s);
@@ -502,13 +508,7 @@ TEST(Supervisor, BlockedForBlockedGiveUpSTheVanStandsUntilTheOperatorPicksAnothe
   for (const bool found_between : {false, true}) {
     SCOPED_TRACE(found_between ? "a way found in between" : "blocked throughout");
     Lane lane;
-    lane.occupy(20.0, 9.5, 21.0, 10.5);
-    lane.start();
-    Step s;
-    s.x = 15.0;
-    s.v = 2.0;
-    ASSERT_EQ(lane.step(s).mode, Mode::kEmergencyStop);
-    s.v = 0.0;
+    Step s = stopped_before_a_box(lane);
     const SupervisorConfig rules = StackConfig{}.supervisor;
     double first = -1.0, blocked_from = -1.0, ended = -1.0;
     int asked_after_end = 0;
