@@ -57,6 +57,9 @@ class HmiNode {
     im.name = s.id;
     im.description = "";
     im.pose = ros_bridge::to_msg(s.center);
+    // Above the lot's markers (outlines and keep-out zones at 0.02 m), or
+    // RViz picks those under the cursor instead of the button.
+    im.pose.position.z = 0.1;
     im.scale = static_cast<float>(std::max(s.length_m, s.width_m));
     visualization_msgs::Marker box;
     box.type = visualization_msgs::Marker::CUBE;
