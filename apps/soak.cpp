@@ -185,12 +185,13 @@ int soak_command(const SoakOptions& opt) {
     sim_s += leg.summary.sim_time_s;
     wall_s += leg.summary.wall_time_s;
     const sim::RunSummary& s = leg.summary;
+    const bool retargeted = s.space != leg.space;
     std::printf(
         "  leg %3d %s-in %-4s %-10s %6.1f s, %d ES, %d replans, step max %5.1f ms, RSS %.1f MB (anon %.2f), heap %.2f "
         "MB%s%s\n",
         i, leg.direction.c_str(), leg.space.c_str(), s.end_reason.c_str(), s.sim_time_s, s.emergency_stops, s.replans,
-        s.step_max_ms, leg.rss_mb, leg.anon_mb, leg.heap_mb,
-        s.space != leg.space ? "; blocked, the operator picked " : "", s.space != leg.space ? s.space.c_str() : "");
+        s.step_max_ms, leg.rss_mb, leg.anon_mb, leg.heap_mb, retargeted ? "; blocked, the operator picked " : "",
+        retargeted ? s.space.c_str() : "");
     std::fflush(stdout);
     tally.add(leg);
     if (s.end_reason == "interrupted") {

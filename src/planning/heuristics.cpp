@@ -241,15 +241,7 @@ double ObstacleHeuristic::at(Point2 p) const noexcept {
 
 bool ObstacleHeuristic::valid_for(const Lattice& l, const std::vector<Pose2>& g,
                                   const std::vector<map::Polygon>& zones) const noexcept {
-  if (!(lattice == l) || g.size() != goals.size() || dist_m.empty() || zones.size() != keep_out.size()) return false;
-  for (std::size_t i = 0; i < zones.size(); ++i) {
-    const auto& a = zones[i].vertices;
-    const auto& b = keep_out[i].vertices;
-    if (a.size() != b.size()) return false;
-    for (std::size_t k = 0; k < a.size(); ++k) {
-      if (a[k].x_m != b[k].x_m || a[k].y_m != b[k].y_m) return false;
-    }
-  }
+  if (!(lattice == l) || g.size() != goals.size() || dist_m.empty() || !(zones == keep_out)) return false;
   for (std::size_t i = 0; i < g.size(); ++i) {
     if (g[i].x_m != goals[i].x_m || g[i].y_m != goals[i].y_m || g[i].yaw_rad != goals[i].yaw_rad) return false;
   }

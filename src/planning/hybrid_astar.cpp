@@ -158,7 +158,7 @@ class ZoneIndex {
  public:
   /// `reach_m`: distances are resolved up to this (0: no raster); the raster's cells are `cell_m`.
   void assign(const std::vector<map::Polygon>& zones, double reach_m, double cell_m) {
-    if (same_zones(zones) && reach_m == reach_m_ && cell_m == cell_m_) return;
+    if (zones == zones_ && reach_m == reach_m_ && cell_m == cell_m_) return;
     zones_ = zones;
     reach_m_ = reach_m;
     cell_m_ = cell_m;
@@ -215,18 +215,6 @@ class ZoneIndex {
   struct Edge {
     double nx, ny, offset;  ///< outward unit normal; the zone is where nx x + ny y <= offset
   };
-  bool same_zones(const std::vector<map::Polygon>& zones) const noexcept {
-    if (zones.size() != zones_.size()) return false;
-    for (std::size_t i = 0; i < zones.size(); ++i) {
-      const auto& a = zones[i].vertices;
-      const auto& b = zones_[i].vertices;
-      if (a.size() != b.size()) return false;
-      for (std::size_t k = 0; k < a.size(); ++k) {
-        if (a[k].x_m != b[k].x_m || a[k].y_m != b[k].y_m) return false;
-      }
-    }
-    return true;
-  }
   void add_edges(const map::Polygon& z) {
     const auto& v = z.vertices;
     const double orient = z.signed_area() >= 0.0 ? 1.0 : -1.0;

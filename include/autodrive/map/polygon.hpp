@@ -28,6 +28,14 @@ struct Polygon {
   /// Signed distance: negative inside, positive outside.
   double signed_distance(Point2 p) const noexcept;
   bool is_convex() const noexcept;
+  /// The same vertices, exactly, in the same order (a cache's key).
+  bool operator==(const Polygon& o) const noexcept {
+    if (vertices.size() != o.vertices.size()) return false;
+    for (std::size_t i = 0; i < vertices.size(); ++i) {
+      if (vertices[i].x_m != o.vertices[i].x_m || vertices[i].y_m != o.vertices[i].y_m) return false;
+    }
+    return true;
+  }
 
   /// Ear-clipping triangulation (indices into vertices, counter-clockwise).
   std::vector<std::array<int, 3>> triangulate() const;
