@@ -88,6 +88,11 @@ int run(int argc, char** argv) {
       ->add_option("--mpc-time-cap", run_opt.mpc_time_cap_s,
                    "Replace the MPC's wall-clock cap per solve [s] (tests on slow builds)")
       ->check(CLI::Range(0.001, 60.0));
+  run_cmd
+      ->add_option("--plan-latency", run_opt.plan_latency_s,
+                   "Take each plan this long after it was asked for, the van driving on meanwhile [s] "
+                   "(a car computer's planning time, repeatably)")
+      ->check(CLI::Range(0.0, 10.0));
   run_cmd->add_option("--mpc-backend", run_opt.mpc_backend, "The MPC's QP solver instead of its config's")
       ->check(CLI::IsMember({"ipopt", "qpoases"}));
   run_cmd

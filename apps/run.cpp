@@ -29,6 +29,7 @@ int run_scenario_command(const RunCommandOptions& opt) {
   ro.out_dir = opt.out_dir;
   ro.deterministic = opt.deterministic;
   ro.controller.mpc_time_cap_s = opt.mpc_time_cap_s;
+  ro.plan_latency_s = opt.plan_latency_s;
   ro.controller.mpc_backend = control::parse_qp_backend(opt.mpc_backend, "--mpc-backend");
   if (!opt.weights.empty()) {
     if (opt.weights.size() != 8)

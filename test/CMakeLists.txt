@@ -187,13 +187,14 @@ if(AUTODRIVE_BUILD_APPS)
             ${_cli_exe} run ${PROJECT_SOURCE_DIR}/config/scenarios/blocked_space.yaml
             --out ${PROJECT_BINARY_DIR}/cli_run_blocked_space --check --no-plots --mpc-time-cap 2)
   set_tests_properties(cli.run_blocked_space PROPERTIES LABELS "scenario" TIMEOUT 900)
-  # The integral test keeping to the aisles (the shipped lot): one emergency
-  # stop, the box passed inside the aisle, parked.
-  add_test(NAME cli.run_integral_aisles
+  # The integral test with each plan taken 0.5 s after it was asked for (as
+  # on a car computer whose search takes that long): its checks still hold.
+  add_test(NAME cli.run_integral_plan_latency
     COMMAND ${_cli} --exit 0 --expect "all checks passed" --
-            ${_cli_exe} run ${PROJECT_SOURCE_DIR}/config/scenarios/integral_aisles.yaml
-            --out ${PROJECT_BINARY_DIR}/cli_run_integral_aisles --check --no-plots --mpc-time-cap 2)
-  set_tests_properties(cli.run_integral_aisles PROPERTIES LABELS "scenario" TIMEOUT 900)
+            ${_cli_exe} run ${PROJECT_SOURCE_DIR}/config/scenarios/integral.yaml
+            --out ${PROJECT_BINARY_DIR}/cli_run_integral_plan_latency --check --no-plots --mpc-time-cap 2
+            --plan-latency 0.5)
+  set_tests_properties(cli.run_integral_plan_latency PROPERTIES LABELS "scenario" TIMEOUT 900)
   # A plot that cannot be made is one clear message, and the run still succeeds.
   add_test(NAME cli.run_without_matplotlib
     COMMAND ${CMAKE_COMMAND} -E env AUTODRIVE_PYTHON=/nonexistent/python3

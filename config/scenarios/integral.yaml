@@ -6,13 +6,12 @@
 # obstacle layer updates the planner's map, hybrid A* re-plans around the box,
 # and the van passes it and parks reverse-in. Monte Carlo over seeds with the
 # randomisation below: config/sweeps/integral_monte_carlo.yaml.
-# On the lot where empty spaces may be crossed (parking_lot_crossing): keeping
-# to the aisles (integral_aisles.yaml) the way round the box is a three-point
-# turn beside B01's parked car, and through ROS its re-plans then come at
-# other times than in autodrive run (docs/planning.md#keeping-to-the-aisles).
+# The van keeps to the aisles (the lot's space_crossing: forbid): stopped
+# before the box it backs up a little and swerves past it inside aisle 1
+# (docs/planning.md#keeping-to-the-aisles).
 name: integral
 description: "MANUAL to the entrance, AUTO to B05, a box appears: emergency stop, re-plan, pass, park reverse-in"
-map: ../../maps/parking_lot_crossing.lot.yaml
+map: ../../maps/parking_lot.lot.yaml
 stack: ../stack.yaml   # the van's computer: vehicle, planner, controller, speed, safety
 start: {x: 3.0, y: 40.0, yaw: -1.5707963}
 manual:

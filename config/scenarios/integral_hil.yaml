@@ -8,7 +8,7 @@
 # emergency stop, the re-plan, reverse-in to B05.
 name: integral_hil
 description: "Through the CAN loop: MANUAL at the rig's wheel and pedals to the entrance, AUTO to B05, a box appears: emergency stop, re-plan, pass, park reverse-in"
-map: ../../maps/parking_lot_crossing.lot.yaml   # as integral.yaml
+map: ../../maps/parking_lot.lot.yaml
 vehicle: ../evan.yaml
 planner: ../planner.yaml
 controller: {type: mpc, config: ../mpc_setting1_parking.yaml}

@@ -213,11 +213,6 @@ void write_shipped_maps(const std::string& dir, double vehicle_width_m) {
   const GeneratedLot lot = make_parking_lot();
   save_map(lot.grid, (fs::path(dir) / "parking_lot.yaml").string());
   save_parking_lot(lot.lot, (fs::path(dir) / "parking_lot.lot.yaml").string(), "parking_lot.yaml");
-  // The same lot where the van may cut through empty spaces: the integral
-  // test's (docs/planning.md#keeping-to-the-aisles says why).
-  ParkingLot crossing = lot.lot;
-  crossing.space_crossing = SpaceCrossing::kAllow;
-  save_parking_lot(crossing, (fs::path(dir) / "parking_lot_crossing.lot.yaml").string(), "parking_lot.yaml");
   const GeneratedCourse route = make_route_course();
   save_map(route.grid, (fs::path(dir) / "route_loop.yaml").string());
   save_route(route.route, (fs::path(dir) / "route_loop.route.yaml").string(), "route_loop.yaml");

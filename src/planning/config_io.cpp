@@ -26,6 +26,8 @@ PlannerConfig from_yaml(const YAML::Node& root, const std::string& origin) {
                                   {"xy_resolution_m", set_number(c.xy_resolution_m)},
                                   {"heading_bins", set_int(c.heading_bins)},
                                   {"steering_samples", set_int(c.steering_samples)},
+                                  {"start_steering_samples", set_int(c.start_steering_samples)},
+                                  {"start_fine_radius_m", set_number(c.start_fine_radius_m)},
                                   {"step_length_m", set_number(c.step_length_m)},
                                   {"path_spacing_m", set_number(c.path_spacing_m)},
                                   {"allow_reverse", set_bool(c.allow_reverse)},

@@ -50,6 +50,13 @@ void PlannerConfig::validate() const {
   if (steering_samples < 3 || steering_samples > 15 || steering_samples % 2 == 0) {
     throw Error("steering_samples", "is " + std::to_string(steering_samples) + ", expected an odd number 3..15");
   }
+  if (start_steering_samples != 0 && (start_steering_samples <= steering_samples || start_steering_samples > 15 ||
+                                      (start_steering_samples - 1) % (steering_samples - 1) != 0)) {
+    throw Error("start_steering_samples", "is " + std::to_string(start_steering_samples) +
+                                              ", expected 0 or at most 15, more than steering_samples (" +
+                                              std::to_string(steering_samples) + ") and containing its angles");
+  }
+  require::non_negative(start_fine_radius_m, "start_fine_radius_m");
   require::non_negative(step_length_m, "step_length_m");
   require::in_range(path_spacing_m, 0.01, 0.2, "path_spacing_m");
   costs.validate();
@@ -299,8 +306,12 @@ struct HybridAStar::Impl {
     step = config.step_length_m > 0.0 ? config.step_length_m : std::sqrt(2.0) * res;
     substeps = static_cast<int>(std::ceil(step / config.path_spacing_m - 1e-9));
     kappa_max = std::tan(config.path_steering_rad()) / config.wheelbase_m;
-    for (int j = 0; j < config.steering_samples; ++j) {
-      kappas.push_back(kappa_max * (2.0 * j / (config.steering_samples - 1) - 1.0));
+    // The finer set near the start holds the coarse one: every stride-th angle.
+    const int samples = config.start_steering_samples > 0 ? config.start_steering_samples : config.steering_samples;
+    const int stride = (samples - 1) / (config.steering_samples - 1);
+    for (int j = 0; j < samples; ++j) {
+      kappas.push_back(kappa_max * (2.0 * j / (samples - 1) - 1.0));
+      kappa_coarse.push_back(j % stride == 0);
     }
     // The rear axle's clearance inside its own footprint: obstacles can come no nearer.
     axle_clearance = std::min(fp.half_width_m(), fp.rear_overhang_m + fp.margin_m);
@@ -331,6 +342,7 @@ struct HybridAStar::Impl {
   int substeps{4};
   double kappa_max{0.2};
   std::vector<double> kappas;
+  std::vector<bool> kappa_coarse;  ///< kappas[j] is one of steering_samples (else only near the start)
   double axle_clearance{0.9};
   std::vector<collision::Circle> circles;
   std::vector<double> circle_arm;  ///< each circle's centre's distance from the rear axle
@@ -843,9 +855,11 @@ PlanResult HybridAStar::Impl::plan(const PlanRequest& req) {
 
     // Motion primitives.
     const Clearances at_cur = clearances(Frame(cur.pose));
+    const bool fine = distance(cur.pose.position(), req.start.position()) <= config.start_fine_radius_m;
     for (int di = 0; di < dirs; ++di) {
       const int dir = di == 0 ? 1 : -1;
       for (std::size_t j = 0; j < kappas.size(); ++j) {
+        if (!fine && !kappa_coarse[j]) continue;
         const double k = kappas[j];
         const Pose2 end = drive_arc(cur.pose, k, dir * step);
         if (!in_lattice(end)) continue;

@@ -222,6 +222,7 @@ RunSummary run_scenario(const Scenario& sc, const RunOptions& opt) {
   // The driving stack, as on the van.
   stack::StackOptions stack_options;
   stack_options.lot = lot;  // its other spaces are keep-out for the planner
+  stack_options.plan_latency_s = opt.plan_latency_s;
   stack::Stack stack(config, static_map,
                      on_route ? stack::Task::follow(route_path, route->name) : stack::Task::park(goals), start,
                      manual_first ? Mode::kManual : Mode::kAuto, 0.0, stack_options);

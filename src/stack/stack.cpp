@@ -150,13 +150,19 @@ void Stack::plan(const PlanRequest& request, double t, double speed_mps) {
   if (std::abs(speed_mps) > config_.supervisor.plan_on_move_mps) {
     req.moving = speed_mps > 0.0 ? Direction::kForward : Direction::kReverse;
   }
-  if (!options_.plan_async) {
+  if (!options_.plan_async && options_.plan_latency_s <= 0.0) {
     take(request, t, speed_mps, planner_->plan(req), t);
     return;
   }
-  req.cancel = [this] { return cancel_.load(); };
-  Search s{request, t, speed_mps, {}};
-  s.outcome = std::async(std::launch::async, [this, req] { return planner_->plan(req); });
+  Search s{request, t, speed_mps, {}, t + options_.plan_latency_s - 1e-9};
+  if (options_.plan_async) {
+    req.cancel = [this] { return cancel_.load(); };
+    s.outcome = std::async(std::launch::async, [this, req] { return planner_->plan(req); });
+  } else {
+    std::promise<MarginPlanner::Outcome> made;
+    made.set_value(planner_->plan(req));
+    s.outcome = made.get_future();
+  }
   search_ = std::move(s);
 }
 
@@ -204,7 +210,8 @@ StackOutput Stack::step(const Measurements& m) {
   stepped_ = true;
   last_t_ = t;
   last_speed_mps_ = m.speed_mps;
-  if (search_ && search_->outcome.wait_for(std::chrono::seconds(0)) == std::future_status::ready) {
+  if (search_ && t >= search_->take_at_s &&
+      search_->outcome.wait_for(std::chrono::seconds(0)) == std::future_status::ready) {
     Search done = std::move(*search_);
     search_.reset();
     MarginPlanner::Outcome planned = done.outcome.get();

@@ -321,16 +321,18 @@ TEST(Runner, TheIntegralTestThroughTheCanLoopMatchesTheDirectRun) {
   ASSERT_GT(first(a, "emergency_stop"), 0.0);
   EXPECT_NEAR(first(b, "emergency_stop"), first(a, "emergency_stop"), dt + 1e-9);
   // After the stop the re-plan starts from where the van stood, a few
-  // centimetres apart, and may take the other margin's path (measured: the
-  // direct run 23.0 m with 1 cusp at 0.1 m, parked at 44.2 s; through CAN
-  // 32.3 m with 3 cusps at 0.3 m, 58.5 s; both runs are deterministic). Only a
+  // centimetres apart, and may find another path (measured: both 23.0 m with
+  // 1 cusp, parked at 44.5 s direct and 44.8 s through CAN; both runs are
+  // deterministic). Only a
   // stall is a failure. A stall (3 s standing) or a stop off the goal is met
   // by another re-plan, so there are no more re-plans than in the direct run;
   // and the drive may take longer only by what the longer path costs: its
   // extra metres at the 2 m/s cruise, and per extra segment a ramp down and
   // up (v / 2a each way at 0.8 m/s^2), the wheel turned at standstill (at
   // most lock to lock at the EPS rate, config/evan.yaml) and the creep over
-  // the stop tolerance. Here 4.65 s + 2 x 5.33 s = 15.3 s (measured 14.3 s).
+  // the stop tolerance. With paths of the same shape, the final creep into
+  // the space may take a few control periods more or less (the CAN loop's
+  // quantised pedal: measured 0.2 s over the 23.5 s after the re-plan).
   EXPECT_EQ(b.replans, a.replans);
   const PlanShape pa = plan_shape(first_event(a, "replan")), pb = plan_shape(first_event(b, "replan"));
   ASSERT_GT(pa.length_m, 0.0);
@@ -341,7 +343,9 @@ TEST(Runner, TheIntegralTestThroughTheCanLoopMatchesTheDirectRun) {
       sp.max_speed_mps / (2.0 * sp.max_decel_mps2) + sp.max_speed_mps / (2.0 * sp.max_accel_mps2) +
       2.0 * van.steering.max_angle_rad / van.steering.max_rate_radps + sp.stop_tolerance_m / sp.min_speed_mps;
   const double longer_s = (pb.length_m - pa.length_m) / sp.max_speed_mps + (pb.cusps - pa.cusps) * per_segment_s;
-  EXPECT_LE(b.sim_time_s - first(b, "replan"), a.sim_time_s - first(a, "replan") + longer_s);
+  EXPECT_LE(b.sim_time_s - first(b, "replan"), a.sim_time_s - first(a, "replan") + std::max(longer_s, 0.0) + 5.0 * dt)
+      << "direct: " << pa.length_m << " m, " << pa.cusps << " cusps; through CAN: " << pb.length_m << " m, " << pb.cusps
+      << " cusps";
   // The gate: MANUAL from the start, AUTO at the handover, never disengaged after.
   std::vector<std::pair<double, std::string>> gate;
   for (const RunEvent& e : b.events) {
@@ -399,10 +403,15 @@ namespace {
 
 // The paper's integral test (sec. 5.4): MANUAL to the entrance, AUTO, the box
 // appears and is seen, one emergency stop, a re-plan, the van passes the box
-// and parks in B05 within tolerance, without a collision, in this order.
-TEST(Runner, TheIntegralTestRunsItsSequenceOfModesAndEvents) {
+// and parks in B05 within tolerance, without a collision, in this order;
+// also with each plan taken 0.5 s after it was asked for (a car computer's
+// search time: the van drives on, or stands, meanwhile).
+class IntegralTest : public ::testing::TestWithParam<double> {};
+
+TEST_P(IntegralTest, RunsItsSequenceOfModesAndEvents) {
   const Scenario sc = load_scenario(kScenarios + "/integral.yaml");
   RunOptions o = capped();
+  o.plan_latency_s = GetParam();
   const RunSummary s = run_scenario(sc, o);
   EXPECT_TRUE(s.parked) << s.end_reason;
   EXPECT_EQ(s.collisions, 0);
@@ -437,6 +446,8 @@ TEST(Runner, TheIntegralTestRunsItsSequenceOfModesAndEvents) {
                                              "PARKED"};
   EXPECT_EQ(order, expected);
 }
+
+INSTANTIATE_TEST_SUITE_P(PlanLatency, IntegralTest, ::testing::Values(0.0, 0.5));
 
 // A parallel space by the lot's north wall leaves 3 cm beside a van grown by
 // the 0.3 m planning margin: no path keeps it, so the runner plans once more

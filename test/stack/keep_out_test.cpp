@@ -215,4 +215,45 @@ TEST(KeepOut, AVanHemmedInABayLeavesOverItsNeighboursEnds) {
   EXPECT_LE(c.deepest_m, w.lot.neighbour_mouth_m + 1e-6) << c.where;
 }
 
+// The integral test on the shipped lot: the van stopped 2.6 m before the box
+// (where seed 7 puts it: x 18.14-19.14, y 8.67-10.17). From 25 poses around
+// the stop (0.3 m along, 0.15 rad of heading: where a run with another
+// planning latency or GPS noise stands) the planning margin's path passes
+// the box inside aisle 1 and reverses into B05: at most two cusps, through
+// no other space. With the three full-lock arcs alone (no finer steering
+// near the start) 13 of the 25 were detours of 3-4 cusps through the west
+// connector, up to 18,847 expansions, one with the thin margin only.
+TEST(KeepOut, StoppedBeforeTheIntegralTestsBoxTheVanSwervesPastItInTheAisle) {
+  const Shipped w(map::SpaceCrossing::kForbid);
+  ASSERT_GT(w.config.planner.start_steering_samples, w.config.planner.steering_samples);
+  map::OccupancyGrid grid = map::load_map(w.lot.map_file);
+  for (double x = 18.14; x <= 19.14 + 1e-9; x += 0.1) {
+    for (double y = 8.67; y <= 10.17 + 1e-9; y += 0.1) {
+      const map::CellIndex c = grid.cell_of({x, y});
+      grid.set(c.x, c.y, map::OccupancyGrid::kOccupied);
+    }
+  }
+  MarginPlanner planner = w.planner(grid);
+  long long most = 0;
+  double longest = 0.0;
+  for (int i = 0; i < 5; ++i) {
+    for (int k = 0; k < 5; ++k) {
+      planning::PlanRequest req;
+      req.start = {12.3 + 0.07 * i, 10.19, 0.08 + 0.03 * k};  // stopped at (12.51, 10.19, 0.147)
+      req.goals = space_goals(w.config, w.lot, "B05", planning::ParkingChoice::kReverseIn);
+      const MarginPlanner::Outcome o = planner.plan(req);
+      ASSERT_TRUE(o.result.solved()) << o.result.message << o.note;
+      const std::string at = "from (" + std::to_string(req.start.x_m) + ", " + std::to_string(req.start.yaw_rad) + ")";
+      EXPECT_DOUBLE_EQ(o.margin_m, w.config.safety.planning_margin_m) << at << o.note;
+      EXPECT_LE(o.result.path.cusp_count(), 2u) << at;
+      const Crossing c = w.crossings_of(o.result.path, {"B05"});
+      EXPECT_EQ(c.centre_in_other_space, 0) << at << ": " << c.where;
+      EXPECT_LE(c.deepest_m, w.lot.neighbour_mouth_m + 1e-6) << at << ": " << c.where;
+      most = std::max<long long>(most, o.result.stats.expansions);
+      longest = std::max(longest, o.result.path.length_m());
+    }
+  }
+  std::printf("past the box from 25 poses: longest path %.1f m, most expansions %lld\n", longest, most);
+}
+
 }  // namespace autodrive::stack

@@ -44,7 +44,15 @@ struct PlannerConfig {
   /// Lattice cell size; 0 uses the map's resolution (or 0.25 m without a map).
   double xy_resolution_m{0.0};
   int heading_bins{72};
-  int steering_samples{3};     ///< odd, >= 3: full left .. straight .. full right
+  int steering_samples{3};  ///< odd, >= 3: full left .. straight .. full right
+  /// Near the start the lattice steers finer: within start_fine_radius_m of
+  /// the start's position the primitives use start_steering_samples angles
+  /// (odd, more than steering_samples, and containing them: (start - 1) a
+  /// multiple of (steering_samples - 1)). A van stopped close before an
+  /// obstacle passes it with a small swerve that full-lock arcs do not make
+  /// (config/planner.yaml). 0 = steering_samples everywhere.
+  int start_steering_samples{0};
+  double start_fine_radius_m{0.0};
   double step_length_m{0};     ///< length of a motion primitive; 0 = sqrt(2) x cell size
   double path_spacing_m{0.1};  ///< output spacing; every output pose is collision-checked
   bool allow_reverse{true};

@@ -71,6 +71,10 @@ struct RunOptions {
   /// The MPC's wall-clock cap (> 0 replaces it, so that a test's outcome does
   /// not depend on the machine's speed) and weights (a sweep over weight sets).
   stack::ControllerOverrides controller;
+  /// > 0: each plan is taken this long after it was asked for (the van drives
+  /// on meanwhile; stack::StackOptions::plan_latency_s), as on a car computer
+  /// whose search takes that long.
+  double plan_latency_s{0.0};
   std::function<void(double sim_s, double duration_s)> progress;  ///< called about once per simulated second
   /// Asked once per control step; true ends the run as "interrupted" (e.g. on
   /// SIGINT). Like every other end, run.csv keeps each step up to then and

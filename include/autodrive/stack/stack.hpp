@@ -64,6 +64,12 @@ struct StackOptions {
   /// is done). Off: each plan is made within the step that asks for it (the
   /// scenario runner, whose simulated clock waits; the run repeats exactly).
   bool plan_async{false};
+  /// > 0 (without plan_async): each plan is made within the step that asks
+  /// for it but taken only at the first step this long after, as from a
+  /// search on its own thread that takes this long: the van stands braked or
+  /// drives on its old path meanwhile. The scenario runner's way to show what
+  /// a car computer's planning time does to a run, repeatably.
+  double plan_latency_s{0.0};
   /// The lot of the map: its other spaces are keep-out for the planner
   /// (MarginPlanner; the lot's space_crossing). None: the grid is all it knows.
   std::optional<map::ParkingLot> lot;
@@ -110,6 +116,7 @@ class Stack {
     PlanRequest request;
     double t_s{0.0}, speed_mps{0.0};
     std::future<MarginPlanner::Outcome> outcome;
+    double take_at_s{0.0};  ///< not before (StackOptions::plan_latency_s)
   };
 
   void localize(const Measurements& m);
