@@ -10,7 +10,8 @@ steering_reserve: 0.1     # paths use at most 90 % of the lock; the rest is the 
 xy_resolution_m: 0.0      # 0 = the map's resolution (0.25 m without a map)
 heading_bins: 72          # 5 degrees
 steering_samples: 3       # full left, straight, full right (odd, 3..15)
-# Within 6 m of the start also half lock left and right: stopped 2.6 m before the
+# Re-plans (the stack's, from where the van was stopped) also steer half lock left
+# and right within 6 m of their start: stopped 2.6 m before the
 # integral test's box, from 25 poses within 0.3 m / 0.15 rad of the stop, the
 # three arcs alone found 13 paths with 3-4 cusps (up to 37.8 m, 18,847 expansions,
 # one only with the thin margin); with these, all 25 pass the box in the aisle

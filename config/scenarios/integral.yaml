@@ -7,7 +7,7 @@
 # and the van passes it and parks reverse-in. Monte Carlo over seeds with the
 # randomisation below: config/sweeps/integral_monte_carlo.yaml.
 # The van keeps to the aisles (the lot's space_crossing: forbid): stopped
-# before the box it backs up a little and swerves past it inside aisle 1
+# before the box it swerves past it inside aisle 1
 # (docs/planning.md#keeping-to-the-aisles).
 name: integral
 description: "MANUAL to the entrance, AUTO to B05, a box appears: emergency stop, re-plan, pass, park reverse-in"

@@ -855,7 +855,8 @@ PlanResult HybridAStar::Impl::plan(const PlanRequest& req) {
 
     // Motion primitives.
     const Clearances at_cur = clearances(Frame(cur.pose));
-    const bool fine = distance(cur.pose.position(), req.start.position()) <= config.start_fine_radius_m;
+    const bool fine =
+        req.fine_start && distance(cur.pose.position(), req.start.position()) <= config.start_fine_radius_m;
     for (int di = 0; di < dirs; ++di) {
       const int dir = di == 0 ? 1 : -1;
       for (std::size_t j = 0; j < kappas.size(); ++j) {

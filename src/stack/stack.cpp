@@ -147,6 +147,7 @@ void Stack::plan(const PlanRequest& request, double t, double speed_mps) {
   req.start = localizer_.pose();
   req.goals = task_.goals;
   req.final_straight_m = request.final_straight_m;
+  req.fine_start = request.reason != PlanReason::kStart;  // from where the van was stopped or turned back
   if (std::abs(speed_mps) > config_.supervisor.plan_on_move_mps) {
     req.moving = speed_mps > 0.0 ? Direction::kForward : Direction::kReverse;
   }

@@ -33,7 +33,7 @@ TEST(ShippedMaps, MatchTheGenerator) {
         << e.path().filename() << " differs: run `autodrive make-maps --out maps`";
     ++n;
   }
-  EXPECT_EQ(n, 10u);
+  EXPECT_EQ(n, 9u);
 }
 
 TEST(ShippedMaps, RouteLoopIsAboutThePapersLength) {

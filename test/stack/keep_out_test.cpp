@@ -223,6 +223,8 @@ TEST(KeepOut, AVanHemmedInABayLeavesOverItsNeighboursEnds) {
 // no other space. With the three full-lock arcs alone (no finer steering
 // near the start) 13 of the 25 were detours of 3-4 cusps through the west
 // connector, up to 18,847 expansions, one with the thin margin only.
+// (The stack steers finer near the start of its re-plans only: its first
+// plans start in an open aisle or a space.)
 TEST(KeepOut, StoppedBeforeTheIntegralTestsBoxTheVanSwervesPastItInTheAisle) {
   const Shipped w(map::SpaceCrossing::kForbid);
   ASSERT_GT(w.config.planner.start_steering_samples, w.config.planner.steering_samples);
@@ -240,6 +242,7 @@ TEST(KeepOut, StoppedBeforeTheIntegralTestsBoxTheVanSwervesPastItInTheAisle) {
     for (int k = 0; k < 5; ++k) {
       planning::PlanRequest req;
       req.start = {12.3 + 0.07 * i, 10.19, 0.08 + 0.03 * k};  // stopped at (12.51, 10.19, 0.147)
+      req.fine_start = true;                                  // a re-plan, as the stack asks it
       req.goals = space_goals(w.config, w.lot, "B05", planning::ParkingChoice::kReverseIn);
       const MarginPlanner::Outcome o = planner.plan(req);
       ASSERT_TRUE(o.result.solved()) << o.result.message << o.note;

@@ -45,11 +45,12 @@ struct PlannerConfig {
   double xy_resolution_m{0.0};
   int heading_bins{72};
   int steering_samples{3};  ///< odd, >= 3: full left .. straight .. full right
-  /// Near the start the lattice steers finer: within start_fine_radius_m of
-  /// the start's position the primitives use start_steering_samples angles
-  /// (odd, more than steering_samples, and containing them: (start - 1) a
-  /// multiple of (steering_samples - 1)). A van stopped close before an
-  /// obstacle passes it with a small swerve that full-lock arcs do not make
+  /// Near the start of a request with PlanRequest::fine_start the lattice
+  /// steers finer: within start_fine_radius_m of the start's position the
+  /// primitives use start_steering_samples angles (odd, more than
+  /// steering_samples, and containing them: (start - 1) a multiple of
+  /// (steering_samples - 1)). A van stopped close before an obstacle passes
+  /// it with a small swerve that full-lock arcs do not make
   /// (config/planner.yaml). 0 = steering_samples everywhere.
   int start_steering_samples{0};
   double start_fine_radius_m{0.0};
@@ -134,6 +135,9 @@ struct PlanRequest {
   /// The van moves this way at the start (a re-plan on the move): a path
   /// that starts the other way pays a gear switch (costs.gear_switch_m).
   std::optional<Direction> moving;
+  /// Steer finer near the start (PlannerConfig::start_steering_samples): the
+  /// stack's re-plans, which start where something stopped the van.
+  bool fine_start{false};
   double max_time_ms{-1.0};  ///< overrides the config's budget when >= 0
   /// > 0: the path ends with a straight move of up to this length into its
   /// goal (a driver's second try: pull out straight and come back in with the
