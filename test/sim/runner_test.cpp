@@ -321,8 +321,8 @@ TEST(Runner, TheIntegralTestThroughTheCanLoopMatchesTheDirectRun) {
   ASSERT_GT(first(a, "emergency_stop"), 0.0);
   EXPECT_NEAR(first(b, "emergency_stop"), first(a, "emergency_stop"), dt + 1e-9);
   // After the stop the re-plan starts from where the van stood, a few
-  // centimetres apart, and may find another path (measured: both 23.0 m with
-  // 1 cusp, parked at 44.5 s direct and 44.8 s through CAN; both runs are
+  // centimetres apart, and may find another path (measured: both 22.9 m with
+  // 1 cusp, parked at 44.3 s direct and 44.1 s through CAN; both runs are
   // deterministic). Only a
   // stall is a failure. A stall (3 s standing) or a stop off the goal is met
   // by another re-plan, so there are no more re-plans than in the direct run;
@@ -332,7 +332,7 @@ TEST(Runner, TheIntegralTestThroughTheCanLoopMatchesTheDirectRun) {
   // most lock to lock at the EPS rate, config/evan.yaml) and the creep over
   // the stop tolerance. With paths of the same shape, the final creep into
   // the space may take a few control periods more or less (the CAN loop's
-  // quantised pedal: measured 0.2 s over the 23.5 s after the re-plan).
+  // quantised pedal: measured up to 0.2 s over the 23.5 s after the re-plan).
   EXPECT_EQ(b.replans, a.replans);
   const PlanShape pa = plan_shape(first_event(a, "replan")), pb = plan_shape(first_event(b, "replan"));
   ASSERT_GT(pa.length_m, 0.0);
