@@ -403,6 +403,7 @@ class StackNode {
     planning::PlanRequest req;
     req.start = p.path.front().pose;
     req.goals = stack::space_goals(config_, lot_, target_, direction_);
+    req.fine_start = p.reason != stack::PlanReason::kStart;  // as the stack asked it
     const stack::MarginPlanner::Outcome o = planner.plan(req);
     tree_pub_.publish(ros_bridge::tree_marker(o.result.tree, "map", now));
   }

@@ -1,6 +1,7 @@
 #include "autodrive/stack/stack.hpp"
 
 #include <chrono>
+#include <cmath>
 #include <string>
 #include <thread>
 
@@ -92,6 +93,28 @@ TEST(Stack, ParksTheVanWithTheSearchBesideTheSteps) {
   EXPECT_EQ(r.plans, 1);
   EXPECT_TRUE(r.braked_until_plan);
   EXPECT_NEAR(r.plan_taken_s, r.steps_before_plan * d.config.control_dt_s, 1e-9);
+}
+
+// A planning latency: the plan made at construction is taken 0.5 s later
+// (the van braked meanwhile, the controller idle), and the van parks.
+TEST(Stack, WithAPlanningLatencyThePlanIsTakenThatLongAfterAndTheVanParks) {
+  Drive d;
+  StackOptions o;
+  o.plan_latency_s = 0.5;
+  const Drive::Result r = d.run(o);
+  EXPECT_EQ(r.end, End::kParked);
+  EXPECT_EQ(r.plans, 1);
+  EXPECT_TRUE(r.braked_until_plan);
+  EXPECT_NEAR(r.plan_taken_s, 0.5, 1e-9);
+  for (const double bad : {-0.1, std::nan(""), 61.0}) {
+    o.plan_latency_s = bad;
+    try {
+      Stack(d.config, d.grid, Task::park({d.lot.entrance}), d.lot.entrance, Mode::kManual, 0.0, o);
+      ADD_FAILURE() << "plan_latency_s " << bad << " accepted";
+    } catch (const Error& e) {
+      EXPECT_NE(std::string(e.what()).find("plan_latency_s"), std::string::npos) << e.what();
+    }
+  }
 }
 
 TEST(Stack, ABadConfigurationIsRefusedWithTheField) {

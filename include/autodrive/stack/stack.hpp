@@ -64,11 +64,12 @@ struct StackOptions {
   /// is done). Off: each plan is made within the step that asks for it (the
   /// scenario runner, whose simulated clock waits; the run repeats exactly).
   bool plan_async{false};
-  /// > 0 (without plan_async): each plan is made within the step that asks
-  /// for it but taken only at the first step this long after, as from a
-  /// search on its own thread that takes this long: the van stands braked or
-  /// drives on its old path meanwhile. The scenario runner's way to show what
-  /// a car computer's planning time does to a run, repeatably.
+  /// > 0: each plan is taken only at the first step this long after it was
+  /// asked for, as from a search on its own thread that takes this long: the
+  /// van stands braked or drives on its old path meanwhile. Without
+  /// plan_async the plan is made within the step that asks for it (the
+  /// scenario runner's way to show what a car computer's planning time does
+  /// to a run, repeatably); with it, no plan is taken sooner. 0..60 s.
   double plan_latency_s{0.0};
   /// The lot of the map: its other spaces are keep-out for the planner
   /// (MarginPlanner; the lot's space_crossing). None: the grid is all it knows.
