@@ -1,4 +1,4 @@
-cmake_minimum_required(VERSION 3.22)
+cmake_minimum_required(VERSION 3.16...3.25)
 
 project(autodrive
   VERSION 0.1.0
@@ -278,7 +278,7 @@ if(AUTODRIVE_BUILD_ROS)
   set(_autodrive_ros_deps roscpp std_msgs geometry_msgs nav_msgs sensor_msgs visualization_msgs rosgraph_msgs tf2_ros
     interactive_markers diagnostic_updater dynamic_reconfigure)
   find_package(catkin REQUIRED COMPONENTS ${_autodrive_ros_deps} message_generation)
-  add_message_files(DIRECTORY ros/msg FILES DriveCommand.msg DrivePath.msg ParkingSpace.msg ParkingSpaceArray.msg)
+  add_message_files(DIRECTORY msg FILES DriveCommand.msg DrivePath.msg ParkingSpace.msg ParkingSpaceArray.msg)
   generate_messages(DEPENDENCIES std_msgs geometry_msgs)
   generate_dynamic_reconfigure_options(ros/cfg/MpcWeights.cfg)
   catkin_package(CATKIN_DEPENDS message_runtime ${_autodrive_ros_deps})

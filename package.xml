@@ -21,7 +21,19 @@
   <depend>interactive_markers</depend>
   <depend>diagnostic_updater</depend>
   <depend>dynamic_reconfigure</depend>
+  <exec_depend>rviz</exec_depend>
+  <exec_depend>roslaunch</exec_depend>
+  <!-- The core's system libraries (keys Debian's rosdep database lacks are in
+       ros/rosdep.yaml) -->
+  <depend>eigen</depend>
+  <depend>yaml-cpp</depend>
+  <depend>libstb-dev</depend>
+  <depend>libfcl-dev</depend>
+  <depend>octomap</depend>
+  <depend>ompl</depend>
+  <depend>coinor-libipopt-dev</depend>
   <test_depend>rostest</test_depend>
+  <test_depend>gtest</test_depend>
 
   <export>
     <build_type>catkin</build_type>

@@ -46,7 +46,7 @@ install(DIRECTORY launch rviz DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION}/ro
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/maps DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 
 # rostest nodes (rostest autodrive <file>.test; scripts/ros_test.sh runs them).
-find_package(GTest REQUIRED)
+include(AutodriveGTest)
 add_executable(autodrive_ros_park_test test/park_test.cpp)
 target_link_libraries(autodrive_ros_park_test PRIVATE autodrive_ros_common GTest::gtest)
 set_target_properties(autodrive_ros_park_test PROPERTIES

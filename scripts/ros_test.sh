@@ -40,6 +40,28 @@ stage_secs() { echo "$(( $(date +%s) - stage_t0 )) s"; }
 
 # From clean: nothing of a previous run's build survives (build and result
 # folders of both tools; src/ keeps only the link to this repository).
+# rosdep resolves every key of package.xml (Debian's database for the ROS
+# packages, ros/rosdep.yaml for the core's system libraries; no network: an
+# empty rosdistro index) and finds each installed: what `rosdep install
+# --from-paths src --ignore-src` would install on a fresh machine.
+stage_start
+rd="$work/rosdep"
+rm -rf "$rd" && mkdir -p "$rd/sources.list.d"
+cp /etc/ros/rosdep/sources.list.d/10-debian.list "$rd/sources.list.d/"
+echo "yaml file://$repo/ros/rosdep.yaml" > "$rd/sources.list.d/30-autodrive.list"
+printf 'type: index\nversion: 4\ndistributions: {}\n' > "$rd/index-v4.yaml"
+rosdep_env=(env ROSDEP_SOURCE_PATH="$rd/sources.list.d" ROSDISTRO_INDEX_URL="file://$rd/index-v4.yaml" ROS_HOME="$rd/home")
+# (`rosdep check` passes a key it cannot resolve: install --simulate does not,
+# and prints nothing when every package is installed.)
+if "${rosdep_env[@]}" rosdep update > "$rd/update.log" 2>&1 &&
+   "${rosdep_env[@]}" rosdep install --from-paths "$repo" --ignore-src --simulate > "$rd/check.log" 2>&1 &&
+   ! grep -q . "$rd/check.log" &&
+   "${rosdep_env[@]}" rosdep install --from-paths "$repo" --ignore-src --simulate --reinstall > "$rd/all.log" 2>&1; then
+  echo "== rosdep: $("${rosdep_env[@]}" rosdep keys --from-paths "$repo" --ignore-src | wc -l) keys of package.xml, $(grep -c 'apt-get install' "$rd/all.log") Debian packages, all installed ($(stage_secs))"
+else
+  cat "$rd/update.log" "$rd/check.log"; echo "== rosdep: FAILED"; exit 1
+fi
+
 stage_start
 for ws in catkin_ws colcon_ws; do
   rm -rf "$work/$ws"/{build,devel,install,log,logs,build_isolated,devel_isolated,install_isolated}
@@ -156,6 +178,12 @@ source "$work/catkin_ws/devel_isolated/setup.bash"
 set -u
 fail=0
 "$work/catkin_ws/devel_isolated/autodrive/lib/autodrive/conversions_test" --gtest_brief=1 || fail=1
+# The ROS tools find the package's messages (msg/ at the package root).
+if rosmsg show autodrive/DriveCommand > "$work/rosmsg.log" 2>&1 && grep -q "steering_rad" "$work/rosmsg.log"; then
+  echo "== rosmsg show autodrive/DriveCommand: $(wc -l < "$work/rosmsg.log") fields"
+else
+  cat "$work/rosmsg.log"; echo "== rosmsg show autodrive/DriveCommand: FAILED"; fail=1
+fi
 # rostest --text exits 0 even when its gtest fails ("overall test result is not
 # accurate when --text is enabled"): the test's own verdict decides.
 run_rostest() {  # run_rostest NAME LABEL [ARG:=VALUE...]: ros/test/NAME.test, its log in $work/rostest_LABEL.log

@@ -38,6 +38,8 @@ PACKAGES=(
   rviz xvfb ffmpeg xdotool libinteractive-markers-dev
   # the nodes' /diagnostics and the MPC weights at run time (dynamic_reconfigure)
   libdiagnostic-updater-dev libdynamic-reconfigure-config-init-mutex-dev python3-dynamic-reconfigure
+  python3-rosdep2 python3-tf2-ros python3-interactive-markers python3-diagnostic-updater librviz-dev
+  libdynamicedt3d-dev
   # one-node Slurm for the cluster sweep's test (scripts/slurm_local.sh)
   slurmctld slurmd slurm-client munge
 )
@@ -87,6 +89,22 @@ setup_venv() {
   echo "$want" > "$stamp"
 }
 
+# The oldest CMake the project supports (cmake_minimum_required), from PyPI
+# into its own environment (never on PATH): scripts/cmake_min_test.sh builds with it.
+CMAKE_MIN_VERSION=3.16.8
+CMAKE_MIN="${AUTODRIVE_CMAKE_MIN:-$HOME/.cache/autodrive/cmake-$CMAKE_MIN_VERSION}"
+setup_cmake_min() {
+  if [[ -x "$CMAKE_MIN/bin/cmake" ]] && "$CMAKE_MIN/bin/cmake" --version | grep -q "version $CMAKE_MIN_VERSION$"; then
+    echo "setup: CMake $CMAKE_MIN_VERSION ready at $CMAKE_MIN"
+    return
+  fi
+  echo "setup: CMake $CMAKE_MIN_VERSION (PyPI) into $CMAKE_MIN"
+  rm -rf "$CMAKE_MIN"
+  /usr/bin/python3 -m venv "$CMAKE_MIN"
+  "$CMAKE_MIN/bin/python" -m pip install -q --disable-pip-version-check "cmake==$CMAKE_MIN_VERSION"
+  "$CMAKE_MIN/bin/cmake" --version | head -1
+}
+
 SUDO=""
 if [[ $(id -u) -ne 0 ]]; then SUDO="sudo"; fi
 
@@ -106,4 +124,5 @@ else
   $SUDO apt-get install -y -q --no-install-recommends "${missing[@]}"
 fi
 setup_venv
+setup_cmake_min
 echo "setup: done"

@@ -49,5 +49,6 @@ if [[ "${1:-}" != "--quick" ]]; then
     ctest --test-dir build-asan --output-on-failure --parallel "$(nproc)" --timeout 900 --label-exclude long
   stage "fuzzing (scripts/fuzz.sh)" scripts/fuzz.sh
   stage "Slurm sweep (scripts/slurm_test.sh)" scripts/slurm_test.sh build
+  stage "CMake 3.16 (scripts/cmake_min_test.sh)" scripts/cmake_min_test.sh
   stage "ROS (scripts/ros_test.sh)" scripts/ros_test.sh
 fi

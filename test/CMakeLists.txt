@@ -1,4 +1,4 @@
-find_package(GTest REQUIRED)
+include(AutodriveGTest)
 include(GoogleTest)
 
 # autodrive_add_test(<module> <name>): test/<module>/<name>.cpp -> one gtest
