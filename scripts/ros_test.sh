@@ -38,8 +38,6 @@ stage_t0=0
 stage_start() { stage_t0=$(date +%s); }
 stage_secs() { echo "$(( $(date +%s) - stage_t0 )) s"; }
 
-# From clean: nothing of a previous run's build survives (build and result
-# folders of both tools; src/ keeps only the link to this repository).
 # rosdep resolves every key of package.xml (Debian's database for the ROS
 # packages, ros/rosdep.yaml for the core's system libraries; no network: an
 # empty rosdistro index) and finds each installed: what `rosdep install
@@ -62,6 +60,8 @@ else
   cat "$rd/update.log" "$rd/check.log"; echo "== rosdep: FAILED"; exit 1
 fi
 
+# From clean: nothing of a previous run's build survives (build and result
+# folders of both tools; src/ keeps only the link to this repository).
 stage_start
 for ws in catkin_ws colcon_ws; do
   rm -rf "$work/$ws"/{build,devel,install,log,logs,build_isolated,devel_isolated,install_isolated}

@@ -7,6 +7,7 @@
 #include <string>
 
 #include "autodrive/core/error.hpp"
+#include "autodrive/core/validate.hpp"
 
 namespace autodrive::stack {
 namespace {
@@ -33,10 +34,7 @@ Stack::Stack(const StackConfig& config, const map::OccupancyGrid& static_map, Ta
       footprint_(van_footprint(config.vehicle)),
       last_t_(t0_s) {
   config_.validate();
-  if (!(options_.plan_latency_s >= 0.0 && options_.plan_latency_s <= 60.0)) {
-    throw Error("StackOptions::plan_latency_s",
-                "is " + std::to_string(options_.plan_latency_s) + " s, expected 0..60 s");
-  }
+  require::in_range(options_.plan_latency_s, 0.0, 60.0, "StackOptions::plan_latency_s");
   if (!task_.is_route()) {
     planner_.emplace(config_, static_map, MarginPlannerOptions{/*bare_body_escape=*/true, false, options_.lot});
     collision::Footprint f = footprint_;
